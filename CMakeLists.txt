@@ -1,0 +1,91 @@
+cmake_minimum_required(VERSION 3.16)
+project(da_bsp_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  diagnostic_msgs geometry_msgs nav_msgs roscpp rospy sensor_msgs std_msgs tf2 tf2_ros visualization_msgs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2.0 REQUIRED)
+find_package(octomap REQUIRED)
+
+catkin_python_setup()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES da_bsp_core
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs nav_msgs roscpp rospy sensor_msgs std_msgs tf2 tf2_ros
+                 visualization_msgs
+  DEPENDS CERES EIGEN3 OCTOMAP)
+
+# The ROS layer's headers; the core's sources include none of them.
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+set(DA_BSP_WARNINGS -Wall -Wextra -Werror)
+
+# ---- da_bsp_core: ROS-free (Eigen, Ceres, OctoMap only) ----
+add_library(da_bsp_core
+  src/core/abstract_example.cpp
+  src/core/association.cpp
+  src/core/cost.cpp
+  src/core/event_likelihood.cpp
+  src/core/gaussian.cpp
+  src/core/gmm.cpp
+  src/core/linear_gaussian_model.cpp
+  src/core/motion_model.cpp
+  src/core/planner.cpp
+  src/core/range_bearing_model.cpp
+  src/core/se2.cpp
+  src/core/state_space.cpp
+  src/core/stripe_events.cpp
+  src/core/validation.cpp)
+target_include_directories(da_bsp_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(da_bsp_core PUBLIC Eigen3::Eigen Ceres::ceres)
+target_compile_options(da_bsp_core PRIVATE ${DA_BSP_WARNINGS})
+set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- offline tools ----
+add_executable(abstract_example src/tools/abstract_example_main.cpp)
+target_link_libraries(abstract_example PRIVATE da_bsp_core)
+target_compile_options(abstract_example PRIVATE ${DA_BSP_WARNINGS})
+
+# ---- install ----
+install(TARGETS da_bsp_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS abstract_example RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/plot_abstract_example DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# ---- tests (gtest, no ROS master) ----
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_core
+    test/unit/test_abstract_example.cpp
+    test/unit/test_association.cpp
+    test/unit/test_ceres_residuals.cpp
+    test/unit/test_cost_planner.cpp
+    test/unit/test_gaussian.cpp
+    test/unit/test_gmm.cpp
+    test/unit/test_options.cpp
+    test/unit/test_property.cpp
+    test/unit/test_se2.cpp)
+  if(TARGET test_core)
+    target_link_libraries(test_core da_bsp_core gtest_main)
+    target_compile_options(test_core PRIVATE ${DA_BSP_WARNINGS})
+  endif()
+endif()
+
+# ---- benchmarks (make bench; they measure and never fail on time) ----
+if(CATKIN_ENABLE_TESTING)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_core test/benchmarks/bench_core.cpp)
+  target_link_libraries(bench_core PRIVATE da_bsp_core benchmark::benchmark)
+  target_compile_options(bench_core PRIVATE ${DA_BSP_WARNINGS})
+  install(TARGETS bench_core RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()

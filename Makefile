@@ -1,0 +1,40 @@
+# The two commands of the README (`make demo`, `make test`) and `make bench`. Each installs the Debian
+# packages it needs (scripts/install_deps.sh) and builds in the catkin workspace build/ws.
+SHELL := /bin/bash
+WS := build/ws
+PKG := $(WS)/src/da_bsp_planner
+CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+JOBS ?= 2
+
+.PHONY: all deps build demo test bench clean
+all: build
+
+deps:
+	bash scripts/install_deps.sh
+
+$(PKG):
+	mkdir -p $(WS)/src
+	ln -sfn ../../.. $(PKG)
+
+build: deps $(PKG)
+	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
+
+# The main job. Until the node exists it runs the paper's abstract example: Table 1 and Fig. 3.
+demo: build
+	mkdir -p build/demo
+	source $(WS)/devel/setup.bash && rosrun da_bsp_planner abstract_example \
+	  --csv build/demo/table1.csv --figure-json build/demo/figure3.json
+	source $(WS)/devel/setup.bash && rosrun da_bsp_planner plot_abstract_example \
+	  build/demo/figure3.json build/demo/figure3.png
+	@echo "wrote build/demo/table1.csv and build/demo/figure3.png"
+
+# Every test; exits non-zero on any failure and ends with one line "N passed, N failed".
+test: build
+	bash scripts/run_tests.sh $(WS)
+
+bench: build
+	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core
+	bash scripts/run_benchmarks.sh $(WS)
+
+clean:
+	rm -rf build

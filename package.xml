@@ -1,0 +1,37 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>da_bsp_planner</name>
+  <version>0.1.0</version>
+  <description>
+    Data-association aware belief space planning (DA-BSP) for robots in perceptually aliased buildings:
+    a Gaussian-mixture belief updated by DA-aware inference, and a planner that scores motion
+    primitives by the expected cost of the posterior mixture, ambiguity included.
+  </description>
+  <maintainer email="maintainers@da-bsp-planner.invalid">da_bsp_planner maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>rospy</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>eigen</depend>
+  <depend>ceres-solver</depend>
+  <depend>octomap</depend>
+
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+
+  <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>benchmark</test_depend>
+</package>

@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Turns Google Benchmark JSON files into build/bench/results.json (flat, units in the names) and a table.
+
+usage: bench_summary.py OUT_DIR BENCH.json [BENCH.json ...]
+The medians of the repetitions are reported."""
+import json
+import os
+import platform
+import sys
+
+# benchmark name -> (figure name, unit the benchmark reports in)
+FIGURES = {
+    "BM_AbstractUpdate": ("abstract_update_3h_us", "us"),
+    "BM_AbstractPlan": ("abstract_plan_2x1000_ms", "ms"),
+    "BM_RangeBearingSolve": ("range_bearing_solve_us", "us"),
+    "BM_RangeBearingUpdate8": ("range_bearing_update_8c4s_ms", "ms"),
+}
+
+
+def main(out_dir, files):
+    results = {}
+    for path in files:
+        with open(path) as f:
+            data = json.load(f)
+        for b in data["benchmarks"]:
+            if b.get("aggregate_name") != "median":
+                continue
+            base = b["run_name"].split("/")[0]
+            if base in FIGURES:
+                name, _ = FIGURES[base]
+                results[name] = round(b["real_time"], 4)
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    results["machine"] = "%s, %d cores" % (cpu, os.cpu_count())
+    with open(os.path.join(out_dir, "results.json"), "w") as f:
+        json.dump(results, f, indent=2, sort_keys=True)
+    print("%-34s %12s" % ("figure", "value"))
+    for k in sorted(results):
+        print("%-34s %12s" % (k, results[k]))
+    print("wrote %s" % os.path.join(out_dir, "results.json"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2:])

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Runs the benchmark executables of the workspace $1 and writes build/bench/results.json: one flat JSON
+# object, each figure named with its unit. Prints a table. Never fails on a time.
+set -euo pipefail
+WS=${1:-build/ws}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+OUT="$ROOT/build/bench"
+mkdir -p "$OUT"
+BIN="$WS/devel/lib/da_bsp_planner"
+"$BIN/bench_core" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$OUT/bench_core.json" --benchmark_out_format=json
+/usr/bin/python3 "$ROOT/scripts/bench_summary.py" "$OUT" "$OUT/bench_core.json"

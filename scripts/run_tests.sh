@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Builds and runs every test of the workspace given as $1, checks catkin_lint, and ends with one line
+# "N passed, N failed" counted from the JUnit results. Exits non-zero on any failure.
+set -uo pipefail
+WS=${1:-build/ws}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+RESULTS="$WS/build/test_results"
+CATKIN_ARGS=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release)
+
+rm -rf "$RESULTS"
+mkdir -p "$RESULTS/da_bsp_planner"
+status=0
+
+(cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" tests)
+build_rc=$?
+# Test failures show in the results below; run_tests' own exit code is not relied on.
+(cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" run_tests) || true
+# A test target that fails to build writes no result: record the build step, so it counts as failed.
+/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/build_tests.xml" \
+  build_tests "$build_rc" "catkin_make tests exited $build_rc"
+[ "$build_rc" -eq 0 ] || status=1
+
+# After run_tests, which clears the results folder. catkin_lint: no errors and no warnings, recorded as a JUnit case so it is counted like the others.
+# Linted through the workspace link, whose folder name is the package name.
+lint_out=$(catkin_lint -W2 --strict "$WS/src/da_bsp_planner" 2>&1)
+lint_rc=$?
+/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/catkin_lint.xml" catkin_lint "$lint_rc" "$lint_out"
+if [ "$lint_rc" -ne 0 ]; then
+  echo "catkin_lint failed:"; echo "$lint_out"; status=1
+fi
+
+catkin_test_results --all "$RESULTS" || status=1
+/usr/bin/python3 "$ROOT/scripts/count_results.py" "$RESULTS" || status=1
+exit $status

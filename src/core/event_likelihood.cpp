@@ -1,0 +1,22 @@
+#include "da_bsp_planner/core/event_likelihood.h"
+
+namespace da_bsp {
+
+double EventLikelihood::expectedProbability(int scene, const Gaussian& g) const { return probability(scene, g.mean); }
+
+std::vector<int> EventLikelihood::candidateScenes(const Component&, double) const {
+  std::vector<int> all(numScenes());
+  for (int i = 0; i < numScenes(); ++i) all[i] = i;
+  return all;
+}
+
+int EventLikelihood::sampleScene(const Eigen::VectorXd& x, std::mt19937_64& rng) const {
+  double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  for (int i = 0; i < numScenes(); ++i) {
+    u -= probability(i, x);
+    if (u < 0.0) return i;
+  }
+  return -1;
+}
+
+}  // namespace da_bsp

@@ -1,0 +1,1 @@
+"""Python side of da_bsp_planner: plots and evaluation over the C++ core's outputs."""

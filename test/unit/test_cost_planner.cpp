@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "da_bsp_planner/core/abstract_example.h"
+#include "da_bsp_planner/core/cost.h"
+#include "da_bsp_planner/core/planner.h"
+#include "test_helpers.h"
+
+namespace da_bsp {
+namespace {
+
+const StateSpace kPlane = StateSpace::euclidean(2);
+
+TEST(Cost, TermsOfASingleCertainMode) {
+  Gmm g;
+  g.components = {makeComponent(1.0, Eigen::Vector2d(1, 1), Eigen::Matrix2d::Identity() * 0.5)};
+  CostOptions o;
+  const CostTerms t = evaluateCost(g, 3, 2.0, Eigen::Vector2d(4, 5), kPlane, o);
+  EXPECT_NEAR(t.kl_u, std::log(3.0), 1e-12);  // certain among 3 possible associations
+  EXPECT_NEAR(t.ambiguity, 1.0 / (std::log(3.0) + o.ambiguity_epsilon), 1e-12);
+  EXPECT_NEAR(t.goal, 5.0, 1e-12);
+  EXPECT_NEAR(t.uncertainty, 1.0, 1e-12);
+  EXPECT_NEAR(t.total, o.control_weight * 2.0 + o.goal_weight * 5.0 + o.uncertainty_weight * 1.0 + o.ambiguity_weight * t.ambiguity, 1e-12);
+}
+
+TEST(Cost, AmbiguityGrowsAsWeightsSpread) {
+  Gmm certain, split;
+  certain.components = {makeComponent(1.0, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity())};
+  split.components = {makeComponent(0.5, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity()),
+                      makeComponent(0.5, Eigen::Vector2d(2, 0), Eigen::Matrix2d::Identity())};
+  const CostOptions o;
+  EXPECT_GT(evaluateCost(split, 3, 0, std::nullopt, kPlane, o).ambiguity,
+            evaluateCost(certain, 3, 0, std::nullopt, kPlane, o).ambiguity);
+}
+
+TEST(Cost, CovarianceVariants) {
+  Gmm g;
+  g.components = {makeComponent(0.7, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity() * 0.1),
+                  makeComponent(0.3, Eigen::Vector2d(2, 0), Eigen::Matrix2d::Identity() * 0.4)};
+  EXPECT_NEAR(covarianceTrace(g, CovarianceCost::kWorstCase, kPlane), 0.8, 1e-12);
+  EXPECT_NEAR(covarianceTrace(g, CovarianceCost::kMaxWeight, kPlane), 0.2, 1e-12);
+  // collapsed: within-component 0.7*0.2 + 0.3*0.8, plus the spread of the means along x: 0.21 * 4
+  EXPECT_NEAR(covarianceTrace(g, CovarianceCost::kCollapsed, kPlane), 0.14 + 0.24 + 0.84, 1e-12);
+}
+
+class PlannerTest : public ::testing::Test {
+ protected:
+  AbstractExampleOptions o;
+  AbstractWorld w = makeAbstractWorld(Aliasing::kA1A3, o);
+
+  PlanResult plan(PlannerOptions p, const std::optional<Eigen::VectorXd>& goal = std::nullopt) const {
+    return Planner(*w.motion, *w.model, *w.events, kPlane, p).plan(w.prior, w.actions, goal);
+  }
+};
+
+TEST_F(PlannerTest, DeterministicForASeedAndAcrossThreads) {
+  PlannerOptions p;
+  p.samples = 100;
+  const PlanResult a = plan(p);
+  const PlanResult b = plan(p);
+  p.threads = 2;
+  const PlanResult c = plan(p);
+  for (std::size_t k = 0; k < a.evaluations.size(); ++k) {
+    EXPECT_EQ(a.evaluations[k].J, b.evaluations[k].J);
+    EXPECT_EQ(a.evaluations[k].J, c.evaluations[k].J);
+  }
+  p.seed = 99;
+  EXPECT_NE(plan(p).evaluations[0].J, a.evaluations[0].J);
+}
+
+TEST_F(PlannerTest, ChoosesTheDisambiguatingAction) {
+  PlannerOptions p;
+  p.samples = 200;
+  const PlanResult r = plan(p);
+  ASSERT_EQ(r.evaluations.size(), 2u);
+  EXPECT_EQ(r.evaluations[r.best].action.name, "u2");
+  EXPECT_GT(r.evaluations[0].mean_terms.ambiguity, r.evaluations[1].mean_terms.ambiguity);
+  EXPECT_GT(r.evaluations[1].eta_da, 0.95);
+}
+
+TEST_F(PlannerTest, GoalTermFavoursTheActionTowardsTheGoal) {
+  PlannerOptions p;
+  p.samples = 50;
+  p.cost.goal_weight = 10.0;
+  const PlanResult r = plan(p, Eigen::Vector2d(0.0, 2.0));  // where u1 (up) leads
+  EXPECT_LT(r.evaluations[0].mean_terms.goal, r.evaluations[1].mean_terms.goal);
+  EXPECT_EQ(r.best, 0);
+}
+
+TEST_F(PlannerTest, RejectsAnEmptyCandidateList) {
+  const Planner planner(*w.motion, *w.model, *w.events, kPlane, PlannerOptions());
+  EXPECT_THROW(planner.plan(w.prior, {}), std::invalid_argument);
+  Gmm bad = w.prior;
+  bad.components[0].cov(1, 1) = -1.0;
+  EXPECT_THROW(planner.plan(bad, w.actions), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace da_bsp
