@@ -22,9 +22,9 @@ build: deps $(PKG)
 # The main job. Until the node exists it runs the paper's abstract example: Table 1 and Fig. 3.
 demo: build
 	mkdir -p build/demo
-	source $(WS)/devel/setup.bash && rosrun da_bsp_planner abstract_example \
+	$(WS)/devel/lib/da_bsp_planner/abstract_example \
 	  --csv build/demo/table1.csv --figure-json build/demo/figure3.json
-	source $(WS)/devel/setup.bash && rosrun da_bsp_planner plot_abstract_example \
+	/usr/bin/python3 scripts/plot_abstract_example \
 	  build/demo/figure3.json build/demo/figure3.png
 	@echo "wrote build/demo/table1.csv and build/demo/figure3.png"
 

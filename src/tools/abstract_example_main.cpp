@@ -89,9 +89,13 @@ int main(int argc, char** argv) {
                   r.action.c_str(), r.worst, r.max_weight, r.kl_applicable ? num(r.kl_u).c_str() : "-na-", r.modes,
                   r.eps_bsp, r.eps_da, r.J, r.chosen ? "*" : "");
     if (!csv.empty()) writeCsv(rows, csv);
-    if (!figure.empty())
-      writeFigureJson(da_bsp::abstractFigure(options, Eigen::Vector2d(0.3, 0.1)),
-                      da_bsp::makeAbstractWorld(da_bsp::Aliasing::kNone, options), figure);
+    if (!figure.empty()) {
+      // As the paper's Fig. 3: the true pose near the centre (observing A2), then on the left (A1).
+      auto panels = da_bsp::abstractFigure(options, Eigen::Vector2d(0.3, 0.1));
+      const auto left = da_bsp::abstractFigure(options, Eigen::Vector2d(-0.7, 0.1));
+      panels.insert(panels.end(), left.begin(), left.end());
+      writeFigureJson(panels, da_bsp::makeAbstractWorld(da_bsp::Aliasing::kNone, options), figure);
+    }
   } catch (const std::exception& e) {
     std::cerr << "abstract_example: " << e.what() << "\n";
     usage();
