@@ -1,5 +1,7 @@
 #include "da_bsp_planner/core/event_likelihood.h"
 
+#include <stdexcept>
+
 namespace da_bsp {
 
 double EventLikelihood::expectedProbability(int scene, const Gaussian& g) const { return probability(scene, g.mean); }
@@ -17,6 +19,10 @@ int EventLikelihood::sampleScene(const Eigen::VectorXd& x, std::mt19937_64& rng)
     if (u < 0.0) return i;
   }
   return -1;
+}
+
+UniformEvents::UniformEvents(int num_scenes) : n_(num_scenes) {
+  if (num_scenes < 1) throw std::invalid_argument("UniformEvents needs at least one scene");
 }
 
 }  // namespace da_bsp

@@ -7,15 +7,6 @@
 namespace da_bsp {
 namespace {
 
-class Everywhere final : public EventLikelihood {
- public:
-  explicit Everywhere(int n) : n_(n) {}
-  int numScenes() const override { return n_; }
-  double probability(int, const Eigen::VectorXd&) const override { return 1.0 / n_; }
-
- private:
-  int n_;
-};
 
 // One DA update of the abstract example under full aliasing (3 hypotheses).
 void BM_AbstractUpdate(benchmark::State& state) {
@@ -53,7 +44,7 @@ void BM_RangeBearingUpdate8(benchmark::State& state) {
   RangeBearingSpec spec;
   spec.landmarks = {{4, 1}, {4, -1}, {-4, 1}, {-4, -1}};
   const RangeBearingModel model(spec);
-  const Everywhere events(4);
+  const UniformEvents events(4);
   Gmm prior;
   for (int k = 0; k < 8; ++k) {
     Component c;

@@ -15,15 +15,6 @@ namespace {
 
 const StateSpace kPlane = StateSpace::euclidean(2);
 
-class Everywhere final : public EventLikelihood {
- public:
-  explicit Everywhere(int n) : n_(n) {}
-  int numScenes() const override { return n_; }
-  double probability(int, const Eigen::VectorXd&) const override { return 1.0 / n_; }
-
- private:
-  int n_;
-};
 
 LinearGaussianModel identityModel(std::vector<Eigen::VectorXd> offsets, double sigma) {
   LinearGaussianSpec spec;
@@ -38,7 +29,7 @@ TEST(Association, SingleSceneLinearUpdateIsTheKalmanUpdate) {
   Gmm prior;
   prior.components = {makeComponent(1.0, Eigen::Vector2d(1.0, 2.0), Eigen::Matrix2d::Identity() * 0.09)};
   const Eigen::Vector2d z(1.3, 1.8);
-  const UpdateResult r = update(prior, *model.bind(z), Everywhere(1), kPlane, UpdateOptions());
+  const UpdateResult r = update(prior, *model.bind(z), UniformEvents(1), kPlane, UpdateOptions());
   ASSERT_EQ(r.posterior.size(), 1u);
   const double k = 0.09 / (0.09 + 0.04);
   EXPECT_LT((r.posterior.components[0].mean - (Eigen::Vector2d(1.0, 2.0) + k * (z - Eigen::Vector2d(1.0, 2.0)))).norm(), 1e-12);
@@ -52,7 +43,7 @@ TEST(Association, WeightsAreNormalisedOverAllComponentsNotPerComponent) {
   Gmm prior;
   prior.components = {makeComponent(0.5, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity() * 0.04, 0),
                       makeComponent(0.5, Eigen::Vector2d(2, 0), Eigen::Matrix2d::Identity() * 0.04, 1)};
-  const UpdateResult r = update(prior, *model.bind(Eigen::Vector2d(2.05, 0.0)), Everywhere(1), kPlane, UpdateOptions());
+  const UpdateResult r = update(prior, *model.bind(Eigen::Vector2d(2.05, 0.0)), UniformEvents(1), kPlane, UpdateOptions());
   ASSERT_TRUE(isValidBelief(r.posterior, 2));
   EXPECT_GT(heaviest(r.posterior).weight, 0.99);
   EXPECT_EQ(heaviest(r.posterior).floor, 1);
@@ -84,10 +75,10 @@ TEST(Association, PointHypothesesFailTheCounterExampleDaDoesNot) {
                       makeComponent(0.5, Eigen::Vector2d(3, 0), Eigen::Matrix2d::Identity() * 1.0, 1)};
   const auto z = model.bind(Eigen::Vector2d(1.2, 0.0));
   UpdateOptions da;
-  const UpdateResult rda = update(prior, *z, Everywhere(1), kPlane, da);
+  const UpdateResult rda = update(prior, *z, UniformEvents(1), kPlane, da);
   UpdateOptions point;
   point.policy = AssociationPolicy::kPoint;
-  const UpdateResult rpt = update(prior, *z, Everywhere(1), kPlane, point);
+  const UpdateResult rpt = update(prior, *z, UniformEvents(1), kPlane, point);
   EXPECT_EQ(heaviest(rda.posterior).floor, 1);
   EXPECT_GT(heaviest(rda.posterior).weight, 0.99);
   EXPECT_EQ(heaviest(rpt.posterior).floor, 0);
@@ -113,7 +104,7 @@ TEST(Association, UnexplainableObservationKeepsThePrior) {
   Gmm prior;
   prior.components = {makeComponent(2.0, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity())};
   for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
-    const UpdateResult r = update(prior, *model.bind(Eigen::Vector2d(bad, 0.0)), Everywhere(1), kPlane, UpdateOptions());
+    const UpdateResult r = update(prior, *model.bind(Eigen::Vector2d(bad, 0.0)), UniformEvents(1), kPlane, UpdateOptions());
     EXPECT_FALSE(r.informative);
     EXPECT_FALSE(r.message.empty());
     ASSERT_TRUE(isValidBelief(r.posterior, 2));
@@ -163,7 +154,7 @@ TEST(Association, AliasedLandmarksSplitTheSe2Belief) {
   // Prior mean midway between the pose seeing landmark 0 and the one seeing landmark 1 alike.
   prior.components = {makeComponent(1.0, Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(1.0, 1.0, 0.01).asDiagonal())};
   const auto z = model.bind(model.predict(Eigen::Vector3d(0.0, 0.0, 0.0), 0));
-  const UpdateResult r = update(prior, *z, Everywhere(2), se2, UpdateOptions());
+  const UpdateResult r = update(prior, *z, UniformEvents(2), se2, UpdateOptions());
   ASSERT_TRUE(isValidBelief(r.posterior, 3));
   ASSERT_EQ(r.posterior.size(), 2u);
   EXPECT_NEAR(r.posterior.components[0].weight, 0.5, 0.1);

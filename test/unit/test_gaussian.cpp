@@ -13,16 +13,6 @@ namespace {
 
 const StateSpace kPlane = StateSpace::euclidean(2);
 
-// Every scene observable everywhere: the update then reduces to the plain Bayes update per scene.
-class Everywhere final : public EventLikelihood {
- public:
-  explicit Everywhere(int n) : n_(n) {}
-  int numScenes() const override { return n_; }
-  double probability(int, const Eigen::VectorXd&) const override { return 1.0 / n_; }
-
- private:
-  int n_;
-};
 
 TEST(Gaussian, LogDensityOfStandardNormal) {
   const Gaussian g{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity()};
@@ -67,7 +57,7 @@ TEST(Gaussian, LinearLaplaceEvidenceMatchesGridIntegral) {
   cov << 0.25, 0.05, 0.05, 0.16;
   prior.components = {makeComponent(1.0, Eigen::Vector2d(0.1, 0.2), cov)};
   const Eigen::Vector2d z(0.5, -0.1);
-  const Everywhere events(1);
+  const UniformEvents events(1);
   const UpdateResult r = update(prior, *model.bind(z), events, kPlane, UpdateOptions());
   ASSERT_TRUE(r.informative);
   // p(z) = integral of p(z | x) N(x; prior) P(A|x) dx on a grid.
@@ -92,7 +82,7 @@ TEST(Gaussian, NonlinearLaplaceEvidenceIsCloseToGridIntegral) {
   prior.components = {makeComponent(1.0, Eigen::Vector3d(0.0, 0.0, 0.1),
                                     Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal())};
   const Eigen::Vector2d z = model.predict(Eigen::Vector3d(0.1, -0.05, 0.05), 0);
-  const Everywhere events(1);
+  const UniformEvents events(1);
   const auto lik = model.bind(z);
   const UpdateResult r = update(prior, *lik, events, se2, UpdateOptions());
   ASSERT_TRUE(r.informative);

@@ -18,15 +18,6 @@ namespace {
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-class Everywhere final : public EventLikelihood {
- public:
-  explicit Everywhere(int n) : n_(n) {}
-  int numScenes() const override { return n_; }
-  double probability(int, const Eigen::VectorXd&) const override { return 1.0 / n_; }
-
- private:
-  int n_;
-};
 
 double pick(std::mt19937_64& rng, std::initializer_list<double> values) {
   std::uniform_int_distribution<std::size_t> d(0, values.size() - 1);
@@ -87,7 +78,7 @@ TEST(Property, LinearModelPosteriorsStayFiniteAndNormalised) {
   spec.offsets = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 3)};
   const LinearGaussianModel model(spec);
   const StripeEvents stripes(0, {{-kInf, -0.5}, {-0.5, 0.5}, {0.5, kInf}});
-  const Everywhere everywhere(3);
+  const UniformEvents everywhere(3);
   const StateSpace plane = StateSpace::euclidean(2);
   for (int trial = 0; trial < 400; ++trial) {
     const Gmm prior = randomGmm(rng, 2, true);
@@ -107,7 +98,7 @@ TEST(Property, RangeBearingPosteriorsStayFiniteAndNormalised) {
   RangeBearingSpec spec;
   spec.landmarks = {Eigen::Vector2d(4, 1), Eigen::Vector2d(4, -1), Eigen::Vector2d(-3, 0)};
   const RangeBearingModel model(spec);
-  const Everywhere everywhere(3);
+  const UniformEvents everywhere(3);
   const StateSpace se2 = StateSpace::se2();
   for (int trial = 0; trial < 150; ++trial) {
     const Gmm prior = randomGmm(rng, 3, true);

@@ -28,4 +28,15 @@ class EventLikelihood {
   int sampleScene(const Eigen::VectorXd& x, std::mt19937_64& rng) const;
 };
 
+// Every scene equally likely from everywhere: no information on association from the pose alone.
+class UniformEvents final : public EventLikelihood {
+ public:
+  explicit UniformEvents(int num_scenes);  // throws std::invalid_argument unless num_scenes >= 1
+  int numScenes() const override { return n_; }
+  double probability(int, const Eigen::VectorXd&) const override { return 1.0 / n_; }
+
+ private:
+  int n_;
+};
+
 }  // namespace da_bsp
