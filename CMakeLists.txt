@@ -12,6 +12,8 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
 find_package(octomap REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)
 
 catkin_python_setup()
 
@@ -20,7 +22,7 @@ catkin_package(
   LIBRARIES da_bsp_core
   CATKIN_DEPENDS diagnostic_msgs geometry_msgs nav_msgs roscpp rospy sensor_msgs std_msgs tf2 tf2_ros
                  visualization_msgs
-  DEPENDS CERES EIGEN3 OCTOMAP)
+  DEPENDS CERES EIGEN3 OCTOMAP YAML_CPP ZLIB)
 
 # The ROS layer's headers; the core's sources include none of them.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
@@ -31,21 +33,35 @@ set(DA_BSP_WARNINGS -Wall -Wextra -Werror)
 add_library(da_bsp_core
   src/core/abstract_example.cpp
   src/core/association.cpp
+  src/core/beam_model.cpp
+  src/core/carmen_log.cpp
   src/core/cost.cpp
+  src/core/distance_field.cpp
   src/core/event_likelihood.cpp
   src/core/gaussian.cpp
+  src/core/global_search.cpp
   src/core/gmm.cpp
+  src/core/laser_model.cpp
+  src/core/laser_scan.cpp
   src/core/linear_gaussian_model.cpp
+  src/core/map_io.cpp
   src/core/motion_model.cpp
+  src/core/occupancy_map.cpp
   src/core/planner.cpp
+  src/core/polygon.cpp
   src/core/range_bearing_model.cpp
+  src/core/raycaster.cpp
+  src/core/scan_matcher.cpp
+  src/core/scene_events.cpp
   src/core/se2.cpp
   src/core/state_space.cpp
   src/core/stripe_events.cpp
-  src/core/validation.cpp)
+  src/core/validation.cpp
+  src/core/world.cpp)
 target_include_directories(da_bsp_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(da_bsp_core PUBLIC Eigen3::Eigen Ceres::ceres)
+target_include_directories(da_bsp_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(da_bsp_core PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ${OCTOMAP_LIBRARIES} yaml-cpp ZLIB::ZLIB)
 target_compile_options(da_bsp_core PRIVATE ${DA_BSP_WARNINGS})
 set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -54,13 +70,19 @@ add_executable(abstract_example src/tools/abstract_example_main.cpp)
 target_link_libraries(abstract_example PRIVATE da_bsp_core)
 target_compile_options(abstract_example PRIVATE ${DA_BSP_WARNINGS})
 
+add_executable(make_octomap src/tools/make_octomap_main.cpp)
+target_link_libraries(make_octomap PRIVATE da_bsp_core)
+target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
+
 # ---- install ----
 install(TARGETS da_bsp_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/plot_abstract_example DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/make_worlds scripts/plot_abstract_example
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests (gtest, no ROS master) ----
@@ -71,12 +93,26 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_ceres_residuals.cpp
     test/unit/test_cost_planner.cpp
     test/unit/test_gaussian.cpp
+    test/unit/test_global_search.cpp
     test/unit/test_gmm.cpp
+    test/unit/test_intel_log.cpp
+    test/unit/test_laser_association.cpp
+    test/unit/test_laser_bad_input.cpp
+    test/unit/test_map_io.cpp
     test/unit/test_options.cpp
     test/unit/test_property.cpp
-    test/unit/test_se2.cpp)
+    test/unit/test_raycaster.cpp
+    test/unit/test_scan_matcher.cpp
+    test/unit/test_se2.cpp
+    test/unit/test_world.cpp)
   if(TARGET test_core)
     target_link_libraries(test_core da_bsp_core gtest_main)
+    # Tests read ../shared/data beside the repository (CI has the same folder); the workspace reaches
+    # the package through a link, so resolve it first.
+    get_filename_component(DA_BSP_REAL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
+    target_compile_definitions(test_core PRIVATE
+      DA_BSP_SOURCE_DIR="${DA_BSP_REAL_SOURCE_DIR}"
+      DA_BSP_SHARED_DATA="${DA_BSP_REAL_SOURCE_DIR}/../shared/data")
     target_compile_options(test_core PRIVATE ${DA_BSP_WARNINGS})
   endif()
 endif()

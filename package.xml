@@ -25,6 +25,8 @@
   <depend>eigen</depend>
   <depend>ceres-solver</depend>
   <depend>octomap</depend>
+  <depend>yaml-cpp</depend>
+  <depend>zlib</depend>
 
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

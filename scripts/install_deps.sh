@@ -13,7 +13,7 @@ PKGS=(
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev python3-tf2-ros
   rviz
   # the core's numerics
-  libeigen3-dev libceres-dev liboctomap-dev
+  libeigen3-dev libceres-dev liboctomap-dev octomap-tools libyaml-cpp-dev zlib1g-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # plots, headless RViz screenshots

@@ -131,7 +131,7 @@ std::vector<FigurePanel> abstractFigure(const AbstractExampleOptions& o, const E
     p.propagated = propagated.components[0].gaussian();
     p.true_pose = p.propagated.mean + offset;
     std::mt19937_64 rng(o.seed);
-    p.true_scene = w.events->sampleScene(p.true_pose, rng);
+    p.true_scene = w.events->sampleScene(p.true_pose, 0, rng);
     const auto z = w.model->simulate(p.true_pose, p.true_scene, rng);
     UpdateOptions u;
     p.posterior = update(propagated, *z, *w.events, space, u).posterior;

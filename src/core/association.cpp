@@ -31,6 +31,7 @@ const char* toString(SolveStatus status) {
     case SolveStatus::kConverged: return "converged";
     case SolveStatus::kNotConverged: return "not converged";
     case SolveStatus::kDegenerate: return "degenerate";
+    case SolveStatus::kFailed: return "failed";
     case SolveStatus::kNoInformation: return "no information";
   }
   return "?";

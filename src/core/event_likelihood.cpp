@@ -6,15 +6,17 @@ namespace da_bsp {
 
 double EventLikelihood::expectedProbability(int scene, const Gaussian& g) const { return probability(scene, g.mean); }
 
-std::vector<int> EventLikelihood::candidateScenes(const Component&, double) const {
-  std::vector<int> all(numScenes());
-  for (int i = 0; i < numScenes(); ++i) all[i] = i;
+std::vector<int> EventLikelihood::candidateScenes(const Component& c, double) const {
+  std::vector<int> all;
+  for (int i = 0; i < numScenes(); ++i)
+    if (floorOf(i) == kAnyFloor || floorOf(i) == c.floor) all.push_back(i);
   return all;
 }
 
-int EventLikelihood::sampleScene(const Eigen::VectorXd& x, std::mt19937_64& rng) const {
+int EventLikelihood::sampleScene(const Eigen::VectorXd& x, int floor, std::mt19937_64& rng) const {
   double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
   for (int i = 0; i < numScenes(); ++i) {
+    if (floorOf(i) != kAnyFloor && floorOf(i) != floor) continue;
     u -= probability(i, x);
     if (u < 0.0) return i;
   }

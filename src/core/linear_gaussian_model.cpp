@@ -39,7 +39,7 @@ LocalPosterior LinearGaussianLikelihood::solve(const Gaussian& prior, int scene)
   const Eigen::MatrixXd S = H * prior.cov * H.transpose() + spec_->R;
   const Eigen::LLT<Eigen::MatrixXd> llt(S);
   if (llt.info() != Eigen::Success) {
-    out.status = SolveStatus::kDegenerate;
+    out.status = SolveStatus::kFailed;
     return out;
   }
   const Eigen::MatrixXd K = llt.solve(H * prior.cov).transpose();  // Sigma H^T S^-1
@@ -51,7 +51,7 @@ LocalPosterior LinearGaussianLikelihood::solve(const Gaussian& prior, int scene)
   out.posterior.cov = A * prior.cov * A.transpose() + K * spec_->R * K.transpose();
   out.posterior.cov = 0.5 * (out.posterior.cov + out.posterior.cov.transpose());
   out.log_likelihood = logLikelihood(out.posterior.mean, scene);
-  out.status = std::isfinite(out.log_likelihood) ? SolveStatus::kConverged : SolveStatus::kDegenerate;
+  out.status = std::isfinite(out.log_likelihood) ? SolveStatus::kConverged : SolveStatus::kFailed;
   return out;
 }
 

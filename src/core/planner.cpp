@@ -68,8 +68,9 @@ ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
     std::seed_seq seq{static_cast<std::uint64_t>(options_.seed), static_cast<std::uint64_t>(s)};
     std::mt19937_64 rng(seq);
     SampleOutcome out;
-    out.true_pose = sampleFrom(eval.propagated, space_, rng);
-    out.true_scene = events_.sampleScene(out.true_pose, rng);
+    int component = 0;
+    out.true_pose = sampleFrom(eval.propagated, space_, rng, &component);
+    out.true_scene = events_.sampleScene(out.true_pose, eval.propagated.components[component].floor, rng);
     if (out.true_scene >= 0) {
       const auto z = observations_.simulate(out.true_pose, out.true_scene, rng);
       UpdateResult r = update(eval.propagated, *z, events_, space_, options_.update);

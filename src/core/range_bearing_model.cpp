@@ -68,7 +68,7 @@ LocalPosterior RangeBearingLikelihood::solve(const Gaussian& prior, int scene) c
   const Eigen::Matrix3d H = J.transpose() * J;
   const Eigen::LLT<Eigen::Matrix3d> llt(H);
   if (!x.allFinite() || llt.info() != Eigen::Success) {
-    out.status = SolveStatus::kDegenerate;
+    out.status = SolveStatus::kFailed;
     return out;
   }
   x[2] = wrapAngle(x[2]);

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "da_bsp_planner/core/distance_field.h"
+
 namespace da_bsp {
 
 template <typename T>
@@ -76,6 +78,34 @@ struct RangeBearingResidual {
   Eigen::Vector2d landmark_;
   Eigen::Vector2d z_;
   Eigen::Matrix2d sqrt_info_;
+};
+
+// One laser return against the likelihood field: r = d(x (+) p) / sigma, with d the distance from the
+// endpoint to the nearest obstacle and p the endpoint in the base frame.
+struct LikelihoodFieldResidual {
+  LikelihoodFieldResidual(const DistanceField& field, const Eigen::Vector2d& point, double inv_sigma)
+      : field_(field), point_(point), inv_sigma_(inv_sigma) {}
+
+  template <typename T>
+  bool operator()(const T* const x, T* residual) const {
+    using std::cos;
+    using std::sin;
+    const T c = cos(x[2]), s = sin(x[2]);
+    const T px = x[0] + c * T(point_.x()) - s * T(point_.y());
+    const T py = x[1] + s * T(point_.x()) + c * T(point_.y());
+    residual[0] = field_.distance(px, py) * T(inv_sigma_);
+    return true;
+  }
+
+  static ceres::CostFunction* create(const DistanceField& field, const Eigen::Vector2d& point, double inv_sigma) {
+    return new ceres::AutoDiffCostFunction<LikelihoodFieldResidual, 1, 3>(
+        new LikelihoodFieldResidual(field, point, inv_sigma));
+  }
+
+ private:
+  const DistanceField& field_;
+  Eigen::Vector2d point_;
+  double inv_sigma_;
 };
 
 }  // namespace da_bsp

@@ -15,6 +15,10 @@ class EventLikelihood {
   virtual ~EventLikelihood() = default;
 
   virtual int numScenes() const = 0;
+  // The floor scene A_i lies on; components only associate with scenes of their own floor.
+  // kAnyFloor: the scene is seen from every floor (models without floors).
+  static constexpr int kAnyFloor = -1;
+  virtual int floorOf(int /*scene*/) const { return kAnyFloor; }
   // P(A_scene | x); over all scenes it sums to at most 1 (the rest: nothing observable).
   virtual double probability(int scene, const Eigen::VectorXd& x) const = 0;
   // E[P(A_scene | x)] for x ~ g. The default evaluates at the mean (Laplace); models with a closed
@@ -24,8 +28,8 @@ class EventLikelihood {
   // (parsimonious data association). The default returns every scene.
   virtual std::vector<int> candidateScenes(const Component& c, double n_sigma) const;
 
-  // Draws the observed scene at x by P(A_i | x); -1 when no scene is observable from x.
-  int sampleScene(const Eigen::VectorXd& x, std::mt19937_64& rng) const;
+  // Draws the observed scene at x on `floor` by P(A_i | x); -1 when no scene is observable from x.
+  int sampleScene(const Eigen::VectorXd& x, int floor, std::mt19937_64& rng) const;
 };
 
 // Every scene equally likely from everywhere: no information on association from the pose alone.

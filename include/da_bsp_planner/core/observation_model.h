@@ -12,7 +12,9 @@
 
 namespace da_bsp {
 
-enum class SolveStatus { kConverged, kNotConverged, kDegenerate, kNoInformation };
+// kDegenerate: solved, but the observation leaves a direction unconstrained (a corridor along its
+// axis); the prior keeps the posterior proper. kFailed: no posterior. kNoInformation: nothing in z.
+enum class SolveStatus { kConverged, kNotConverged, kDegenerate, kFailed, kNoInformation };
 const char* toString(SolveStatus status);
 
 // The posterior of one prior component given z and one scene: MAP mean, Laplace covariance, and the
@@ -22,7 +24,9 @@ struct LocalPosterior {
   double log_likelihood = 0.0;
   SolveStatus status = SolveStatus::kNoInformation;
 
-  bool usable() const { return status == SolveStatus::kConverged || status == SolveStatus::kNotConverged; }
+  bool usable() const {
+    return status == SolveStatus::kConverged || status == SolveStatus::kNotConverged || status == SolveStatus::kDegenerate;
+  }
 };
 
 class ObservationLikelihood {

@@ -1,0 +1,40 @@
+// The likelihood-field beam model (Thrun et al., as AMCL's likelihood_field): each return's endpoint
+// is scored by the distance d to the nearest obstacle, p = z_hit N(d; 0, sigma_hit) + z_rand / range_max.
+// No-return readings contribute the constant max-range term and carry no information on the pose.
+#pragma once
+
+#include <cstddef>
+
+#include "da_bsp_planner/core/distance_field.h"
+#include "da_bsp_planner/core/laser_scan.h"
+#include "da_bsp_planner/core/se2.h"
+
+namespace da_bsp {
+
+struct BeamModelOptions {
+  double sigma_hit = 0.1;   // [m] std. dev. of the endpoint's distance to the obstacle
+  double z_hit = 0.9;       // mixture weights of the hit, random and max-range parts; sum to 1
+  double z_rand = 0.05;
+  double z_max = 0.05;
+  double range_max = 8.0;   // [m] range of the random part's uniform density
+  std::size_t max_beams = 60;  // returns used per scan (evenly subsampled), >= 1
+
+  void validate() const;
+};
+
+class BeamModel {
+ public:
+  explicit BeamModel(BeamModelOptions options);
+  const BeamModelOptions& options() const { return options_; }
+  // log p(z | x) over the beams (endpoints in the base frame) on one floor.
+  double logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field) const;
+  // log p of one endpoint at distance d from the nearest obstacle.
+  double logBeam(double d) const;
+
+ private:
+  BeamModelOptions options_;
+  double hit_norm_;  // z_hit / (sqrt(2 pi) sigma_hit)
+  double rand_;      // z_rand / range_max
+};
+
+}  // namespace da_bsp

@@ -1,0 +1,80 @@
+// The laser as the DA update's measurement model, on a building: p(z | x, A_i) is the beam model on
+// the floor of scene A_i, and the per-hypothesis posterior is a Ceres scan match. A component whose
+// mean lies in scene i starts the match there (a plain scan match: no extra cost without aliasing);
+// for another scene, a coarse correlative search over that scene's region within the component's
+// gate finds the start, so a component spanning two aliased rooms splits into one mode per room.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <string>
+
+#include "da_bsp_planner/core/beam_model.h"
+#include "da_bsp_planner/core/laser_scan.h"
+#include "da_bsp_planner/core/observation_model.h"
+#include "da_bsp_planner/core/scan_matcher.h"
+#include "da_bsp_planner/core/world.h"
+
+namespace da_bsp {
+
+struct LaserModelOptions {
+  BeamModelOptions beams;
+  ScanMatcherOptions matcher;
+  double search_step = 0.25;      // [m] translation step of the per-scene correlative search
+  double search_yaw_step = 0.05;  // [rad]
+  double search_sigma = 3.0;      // the search covers the scene within this many sigma of the prior
+  int search_beams = 30;          // returns scored in the search
+  int max_search_poses = 20000;   // the step grows to stay under this
+  double range_noise = 0.01;      // [m] std. dev. of simulated range noise
+
+  void validate() const;
+};
+
+class LaserModel;
+
+// p(z | x, A_i) for one scan. Borrows its model, which must outlive it.
+class LaserLikelihood final : public ObservationLikelihood {
+ public:
+  LaserLikelihood(const LaserModel& model, const LaserScan& scan);
+  double logLikelihood(const Eigen::VectorXd& x, int scene) const override;
+  LocalPosterior solve(const Gaussian& prior, int scene) const override;
+
+  const BeamSet& beams() const { return beams_; }
+  const std::string& error() const { return error_; }  // why the scan was rejected, if it was
+
+ private:
+  Pose2 searchStart(const Gaussian& prior, int scene) const;
+
+  const LaserModel& model_;
+  BeamSet beams_;
+  BeamSet search_beams_;
+  std::string error_;
+};
+
+class LaserModel final : public ObservationModel {
+ public:
+  // `layout` gives the beam angles and range limits of simulated scans; the world is borrowed.
+  LaserModel(const World& world, const Pose2& base_to_laser, LaserScan layout, LaserModelOptions options);
+
+  std::unique_ptr<LaserLikelihood> bind(const LaserScan& scan) const;
+  std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene,
+                                                  std::mt19937_64& rng) const override;
+  // The noise-free scan from base pose x on a floor.
+  LaserScan expectedScan(const Pose2& x, int floor) const;
+
+  const World& world() const { return world_; }
+  const Pose2& baseToLaser() const { return base_to_laser_; }
+  const BeamModel& beamModel() const { return beam_model_; }
+  const ScanMatcher& matcher() const { return matcher_; }
+  const LaserModelOptions& options() const { return options_; }
+
+ private:
+  const World& world_;
+  Pose2 base_to_laser_;
+  LaserScan layout_;
+  LaserModelOptions options_;
+  BeamModel beam_model_;
+  ScanMatcher matcher_;
+};
+
+}  // namespace da_bsp

@@ -1,0 +1,30 @@
+// Expected ranges from a pose on a floor, by sphere tracing the distance field: each step advances by
+// the distance to the nearest obstacle, so open space costs few steps.
+#pragma once
+
+#include <vector>
+
+#include "da_bsp_planner/core/distance_field.h"
+#include "da_bsp_planner/core/laser_scan.h"
+#include "da_bsp_planner/core/occupancy_map.h"
+#include "da_bsp_planner/core/se2.h"
+
+namespace da_bsp {
+
+class Raycaster {
+ public:
+  // Both are borrowed and must outlive the ray caster.
+  Raycaster(const OccupancyMap& map, const DistanceField& field);
+  // Range [m] from the sensor at (x, y) along `angle` to the first occupied cell; infinity when no
+  // obstacle lies within max_range or the ray leaves the map.
+  double cast(const Eigen::Vector2d& origin, double angle, double max_range) const;
+  // A full scan from the laser at `base` (+) `base_to_laser` with the beams of `layout` (its angles and
+  // range limits); no-return beams are +inf.
+  std::vector<float> castScan(const Pose2& base, const Pose2& base_to_laser, const LaserScan& layout) const;
+
+ private:
+  const OccupancyMap& map_;
+  const DistanceField& field_;
+};
+
+}  // namespace da_bsp

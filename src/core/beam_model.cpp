@@ -1,0 +1,41 @@
+#include "da_bsp_planner/core/beam_model.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "da_bsp_planner/core/validation.h"
+
+namespace da_bsp {
+
+void BeamModelOptions::validate() const {
+  requirePositive("sigma_hit", sigma_hit);
+  requireNonNegative("z_hit", z_hit);
+  requireNonNegative("z_rand", z_rand);
+  requireNonNegative("z_max", z_max);
+  if (std::abs(z_hit + z_rand + z_max - 1.0) > 1e-6)
+    throw std::invalid_argument("z_hit + z_rand + z_max must sum to 1");
+  if (!(z_hit > 0.0)) throw std::invalid_argument("z_hit must be positive");
+  requirePositive("range_max", range_max);
+  requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
+}
+
+BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
+  options_.validate();
+  hit_norm_ = options_.z_hit / (std::sqrt(2.0 * M_PI) * options_.sigma_hit);
+  rand_ = options_.z_rand / options_.range_max;
+}
+
+double BeamModel::logBeam(double d) const {
+  const double u = d / options_.sigma_hit;
+  return std::log(hit_norm_ * std::exp(-0.5 * u * u) + rand_);
+}
+
+double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field) const {
+  const double c = std::cos(x.yaw), s = std::sin(x.yaw);
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : beams.points)
+    sum += logBeam(field.distance(x.x + c * p.x() - s * p.y(), x.y + s * p.x() + c * p.y()));
+  return sum;
+}
+
+}  // namespace da_bsp

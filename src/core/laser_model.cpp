@@ -1,0 +1,125 @@
+#include "da_bsp_planner/core/laser_model.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+
+#include "da_bsp_planner/core/validation.h"
+
+namespace da_bsp {
+
+void LaserModelOptions::validate() const {
+  beams.validate();
+  matcher.validate();
+  requirePositive("search_step", search_step);
+  requirePositive("search_yaw_step", search_yaw_step);
+  requirePositive("search_sigma", search_sigma);
+  requireAtLeast("search_beams", search_beams, 1);
+  requireAtLeast("max_search_poses", max_search_poses, 1);
+  requireNonNegative("range_noise", range_noise);
+}
+
+LaserLikelihood::LaserLikelihood(const LaserModel& model, const LaserScan& scan) : model_(model) {
+  error_ = checkScan(scan);
+  if (!error_.empty()) return;
+  beams_ = extractBeams(scan, model.baseToLaser(), model.options().beams.max_beams);
+  search_beams_ = extractBeams(scan, model.baseToLaser(), static_cast<std::size_t>(model.options().search_beams));
+}
+
+double LaserLikelihood::logLikelihood(const Eigen::VectorXd& x, int scene) const {
+  const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];
+  return model_.beamModel().logLikelihood(beams_, Pose2{x[0], x[1], x[2]}, *floor.field);
+}
+
+Pose2 LaserLikelihood::searchStart(const Gaussian& prior, int scene) const {
+  const World& world = model_.world();
+  const Scene& s = world.scenes[scene];
+  const Floor& floor = world.floors[s.floor];
+  const LaserModelOptions& o = model_.options();
+  const Eigen::Vector2d half(o.search_sigma * std::sqrt(prior.cov(0, 0)), o.search_sigma * std::sqrt(prior.cov(1, 1)));
+  const Eigen::Vector2d lo = (prior.mean.head<2>() - half).cwiseMax(s.region.min());
+  const Eigen::Vector2d hi = (prior.mean.head<2>() + half).cwiseMin(s.region.max());
+  const Eigen::Vector2d start = s.region.clampToBox(prior.mean.head<2>());
+  Pose2 best{start.x(), start.y(), prior.mean[2]};
+  if ((hi - lo).minCoeff() < 0.0) return best;  // the gate misses the scene: start at its nearest point
+  const double yaw_half = std::min(M_PI, o.search_sigma * std::sqrt(prior.cov(2, 2)));
+  const int n_yaw = 1 + 2 * static_cast<int>(yaw_half / o.search_yaw_step);
+  double step = o.search_step;
+  auto count = [&](double st) { return (1.0 + (hi.x() - lo.x()) / st) * (1.0 + (hi.y() - lo.y()) / st) * n_yaw; };
+  while (count(step) > o.max_search_poses) step *= 1.5;
+
+  const BeamModel& bm = model_.beamModel();
+  const Eigen::Matrix3d info = Eigen::Matrix3d(prior.cov).inverse();
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n_yaw; ++k) {
+    const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
+    const double c = std::cos(yaw), sn = std::sin(yaw);
+    for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
+      for (double x = lo.x(); x <= hi.x() + 1e-9; x += step) {
+        const Eigen::Vector2d p(x, y);
+        if (!s.region.contains(p) || !floor.map->isFree(p)) continue;
+        double score = 0.0;
+        for (const Eigen::Vector2d& b : search_beams_.points)
+          score += bm.logBeam(floor.field->bilinear(x + c * b.x() - sn * b.y(), y + sn * b.x() + c * b.y()));
+        // Scale to the full beam count, so the prior weighs as it will in the match.
+        score *= static_cast<double>(beams_.points.size()) / std::max<std::size_t>(1, search_beams_.points.size());
+        const Eigen::Vector3d d(x - prior.mean[0], y - prior.mean[1], wrapAngle(yaw - prior.mean[2]));
+        score -= 0.5 * d.dot(info * d);
+        if (score > best_score) {
+          best_score = score;
+          best = {x, y, wrapAngle(yaw)};
+        }
+      }
+  }
+  return best;
+}
+
+LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
+  LocalPosterior out;
+  if (!error_.empty() || prior.mean.size() != 3) return out;  // kNoInformation
+  const World& world = model_.world();
+  const Scene& s = world.scenes.at(scene);
+  const Floor& floor = world.floors[s.floor];
+  const Pose2 start = s.region.contains(prior.mean.head<2>()) ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
+                                                               : searchStart(prior, scene);
+  const ScanMatch m = model_.matcher().match(beams_, *floor.field, prior, start);
+  out.status = m.status;
+  if (!out.usable()) return out;
+  out.posterior = m.posterior;
+  out.log_likelihood = logLikelihood(out.posterior.mean, scene);
+  return out;
+}
+
+LaserModel::LaserModel(const World& world, const Pose2& base_to_laser, LaserScan layout, LaserModelOptions options)
+    : world_(world),
+      base_to_laser_(base_to_laser),
+      layout_(std::move(layout)),
+      options_(options),
+      beam_model_(options.beams),
+      matcher_(beam_model_, options.matcher) {
+  options_.validate();
+  const std::string why = checkScan(layout_);
+  if (!why.empty()) throw std::invalid_argument("laser layout: " + why);
+}
+
+std::unique_ptr<LaserLikelihood> LaserModel::bind(const LaserScan& scan) const {
+  return std::make_unique<LaserLikelihood>(*this, scan);
+}
+
+LaserScan LaserModel::expectedScan(const Pose2& x, int floor) const {
+  LaserScan scan = layout_;
+  scan.ranges = world_.floors.at(floor).raycaster->castScan(x, base_to_laser_, layout_);
+  return scan;
+}
+
+std::unique_ptr<ObservationLikelihood> LaserModel::simulate(const Eigen::VectorXd& x, int scene,
+                                                            std::mt19937_64& rng) const {
+  LaserScan scan = expectedScan(Pose2{x[0], x[1], x[2]}, world_.scenes.at(scene).floor);
+  std::normal_distribution<double> noise(0.0, options_.range_noise);
+  for (float& r : scan.ranges)
+    if (std::isfinite(r)) r = static_cast<float>(std::max(scan.range_min, r + noise(rng)));
+  return bind(scan);
+}
+
+}  // namespace da_bsp

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "da_bsp_planner/core/map_io.h"
+#include "laser_fixtures.h"
+
+namespace da_bsp {
+namespace {
+
+// A closed 10 x 6 m box at 0.05 m, walls one cell thick at its border.
+OccupancyMap boxMap() {
+  const int w = 200, h = 120;
+  std::vector<Cell> cells(w * h, Cell::kFree);
+  for (int x = 0; x < w; ++x) cells[x] = cells[(h - 1) * w + x] = Cell::kOccupied;
+  for (int y = 0; y < h; ++y) cells[y * w] = cells[y * w + w - 1] = Cell::kOccupied;
+  return OccupancyMap(w, h, 0.05, Eigen::Vector2d(0, 0), cells);
+}
+
+// Reference: march in 1 mm steps until an occupied cell.
+double bruteForce(const OccupancyMap& m, const Eigen::Vector2d& o, double angle, double max_range) {
+  for (double t = 0.0; t <= max_range; t += 0.001) {
+    const Eigen::Vector2i c = m.cellOf(o + t * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    if (!m.contains(c.x(), c.y())) return INFINITY;
+    if (m.at(c.x(), c.y()) == Cell::kOccupied) return t;
+  }
+  return INFINITY;
+}
+
+TEST(DistanceField, MatchesBruteForceAndIsCapped) {
+  const OccupancyMap m = boxMap();
+  const DistanceField f(m, 1.0);
+  EXPECT_NEAR(f.at({0.025, 3.0}), 0.0, 1e-12);
+  EXPECT_NEAR(f.at({0.525, 3.025}), 0.5, 1e-9);  // 10 cells from the wall's centres
+  EXPECT_NEAR(f.at({5.0, 3.0}), 1.0, 1e-12);      // capped
+  EXPECT_NEAR(f.at({-3.0, 3.0}), 1.0, 1e-12);     // outside
+  // Interpolated between the cells: exact at centres, close in between, flat along the wall.
+  EXPECT_NEAR(f.distance(0.525, 3.025), 0.5, 1e-9);
+  EXPECT_NEAR(f.distance(0.3, 3.01), 0.275, 1e-3);
+  EXPECT_NEAR(f.distance(0.3, 3.01), f.distance(0.3, 3.04), 1e-9);
+  EXPECT_NEAR(f.distance(0.025, 3.025), 0.0, 1e-9);
+  EXPECT_NEAR(f.distance(5.0, 3.0), 1.0, 1e-9);
+  EXPECT_NEAR(f.bilinear(0.55, 3.025), 0.525, 1e-9);
+}
+
+TEST(Raycaster, BoxDistancesWithinHalfACell) {
+  const OccupancyMap m = boxMap();
+  const DistanceField f(m, 2.0);
+  const Raycaster rc(m, f);
+  // From (2, 3): the left wall's inner face is at x = 0.05, its cells' centres at 0.025.
+  EXPECT_NEAR(rc.cast({2.0, 3.0}, M_PI, 8.0), 1.975, 0.002);
+  EXPECT_NEAR(rc.cast({2.0, 3.0}, 0.0, 9.0), 7.975, 0.002);
+  EXPECT_EQ(rc.cast({2.0, 3.0}, 0.0, 5.0), INFINITY);  // beyond max range
+}
+
+TEST(Raycaster, AgreesWithBruteForceOnWillow) {
+  const World w = loadWorld(sourcePath("config/worlds/willow.yaml"));
+  const Floor& floor = w.floors[0];
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  int agree = 0, total = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Pose2 p = sampleFreePose(w, 0, rng, 0.2);
+    const double a = angle(rng);
+    const double fast = floor.raycaster->cast({p.x, p.y}, a, 8.0);
+    const double ref = bruteForce(*floor.map, {p.x, p.y}, a, 8.0);
+    ++total;
+    // The caster returns half a cell past the face the reference finds.
+    if ((std::isinf(fast) && std::isinf(ref)) || std::abs(fast - 0.5 * floor.map->resolution() - ref) <= 0.01) ++agree;
+    else if (getenv("DA_BSP_DEBUG")) std::printf("ray %d: from %.17g %.17g at %.17g: fast %.4f ref %.4f\n", k, p.x, p.y, a, fast, ref);
+  }
+  EXPECT_GT(static_cast<double>(agree) / total, 0.99);
+}
+
+}  // namespace
+}  // namespace da_bsp

@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <fstream>
+
+#include "da_bsp_planner/core/map_io.h"
+#include "da_bsp_planner/core/scene_events.h"
+#include "laser_fixtures.h"
+
+namespace da_bsp {
+namespace {
+
+std::string tempDir() {
+  char tmpl[] = "/tmp/da_bsp_world_XXXXXX";
+  return mkdtemp(tmpl);
+}
+
+TEST(World, EveryShippedWorldLoads) {
+  DIR* dir = opendir(sourcePath("config/worlds").c_str());
+  ASSERT_NE(dir, nullptr);
+  int loaded = 0;
+  while (dirent* e = readdir(dir)) {
+    const std::string name = e->d_name;
+    if (name.size() < 6 || name.compare(name.size() - 5, 5, ".yaml") != 0) continue;
+    SCOPED_TRACE(name);
+    const World w = loadWorld(sourcePath("config/worlds/" + name));
+    EXPECT_FALSE(w.floors.empty());
+    EXPECT_FALSE(w.scenes.empty());
+    ++loaded;
+  }
+  closedir(dir);
+  EXPECT_GE(loaded, 2);
+}
+
+TEST(World, TwoRoomsScenesAndEvents) {
+  const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  ASSERT_EQ(w.floors.size(), 1u);
+  ASSERT_EQ(w.scenes.size(), 4u);
+  EXPECT_EQ(w.scenes[0].name, "office_a");
+  const SceneEvents events(w);
+  EXPECT_EQ(events.probability(0, Eigen::Vector3d(2.5, 5.0, 0.0)), 1.0);
+  EXPECT_EQ(events.probability(1, Eigen::Vector3d(2.5, 5.0, 0.0)), 0.0);
+  EXPECT_EQ(events.probability(0, Eigen::Vector3d(1.0, 5.0, 0.0)), 0.0);  // in the wall
+  Component c;
+  c.mean = Eigen::Vector3d(7.0, 5.0, 0.0);
+  c.cov = Eigen::Vector3d(4.0, 0.1, 0.1).asDiagonal();
+  const auto candidates = events.candidateScenes(c, 3.0);
+  EXPECT_NE(std::find(candidates.begin(), candidates.end(), 0), candidates.end());
+  EXPECT_NE(std::find(candidates.begin(), candidates.end(), 1), candidates.end());
+  // A component on a border shares its event probability between the scenes.
+  const Gaussian straddle{Eigen::Vector3d(6.0, 5.0, 0.0), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal()};
+  EXPECT_GT(events.expectedProbability(0, straddle), 0.1);
+  EXPECT_GT(events.expectedProbability(3, straddle), 0.1);
+}
+
+TEST(World, WillowIsPartitionedAutomatically) {
+  const World w = loadWorld(sourcePath("config/worlds/willow.yaml"));
+  ASSERT_EQ(w.floors.size(), 1u);
+  EXPECT_EQ(w.floors[0].map->width(), 584);
+  EXPECT_EQ(w.floors[0].map->height(), 526);
+  EXPECT_GT(w.scenes.size(), 50u);
+  for (const Scene& s : w.scenes) EXPECT_NEAR(s.region.area(), 16.0, 1e-9);
+}
+
+TEST(World, MultiFloorOctoMapWorld) {
+  const std::string dir = tempDir();
+  const OccupancyMap ground = loadMapServerMap(sourcePath("config/worlds/maps/two_rooms.yaml"));
+  writeExtrudedOctoMap({{&ground, 0.0}, {&ground, 3.0}}, 2.0, dir + "/b.bt");
+  std::ofstream(dir + "/w.yaml") << "laser_height: 0.3\nfloors:\n"
+                                    "  - {name: f1, elevation: 0.0, octomap: b.bt}\n"
+                                    "  - {name: f2, elevation: 3.0, octomap: b.bt}\n";
+  const World w = loadWorld(dir + "/w.yaml");
+  ASSERT_EQ(w.floors.size(), 2u);
+  EXPECT_TRUE(w.floors[1].map->isFree({2.5, 5.0}));
+  int per_floor[2] = {0, 0};
+  for (const Scene& s : w.scenes) ++per_floor[s.floor];
+  EXPECT_GT(per_floor[0], 0);
+  EXPECT_EQ(per_floor[0], per_floor[1]);
+}
+
+void expectWorldError(const std::string& yaml, const std::string& needle) {
+  const std::string dir = tempDir();
+  std::ofstream(dir + "/bad_world.yaml") << yaml;
+  try {
+    loadWorld(dir + "/bad_world.yaml");
+    ADD_FAILURE() << "accepted:\n" << yaml;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_world.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(World, BadWorldFilesNameTheFileAndField) {
+  const std::string map = sourcePath("config/worlds/maps/two_rooms.yaml");
+  expectWorldError("floors:\n  - {name: f1, map: /nonexistent/map.yaml}\n", "floors[0]");
+  expectWorldError("floors: []\n", "floors");
+  expectWorldError("floors:\n  - {name: f1}\n", "floors[0]");
+  expectWorldError("floors:\n  - {name: f1, map: " + map + "}\nscenes:\n  - {name: s, floor: f9, polygon: [[0,0],[1,0],[1,1]]}\n",
+                   "scenes[0].floor");
+  expectWorldError("floors:\n  - {name: f1, map: " + map +
+                       "}\nscenes:\n  - {name: s, floor: f1, polygon: [[0,0],[2,2],[2,0],[0,2]]}\n",
+                   "self-intersecting");
+  expectWorldError("floors:\n  - {name: f1, map: " + map + "}\nscene_size: 0\n", "scene_size");
+  const std::string dir = tempDir();
+  std::ofstream(dir + "/zero.yaml") << "image: " << sourcePath("config/worlds/maps/two_rooms.pgm")
+                                    << "\nresolution: 0\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n";
+  expectWorldError("floors:\n  - {name: f1, map: " + dir + "/zero.yaml}\n", "resolution");
+}
+
+}  // namespace
+}  // namespace da_bsp
