@@ -33,7 +33,7 @@ test: build
 	bash scripts/run_tests.sh $(WS)
 
 bench: build
-	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core
+	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core bench_laser
 	bash scripts/run_benchmarks.sh $(WS)
 
 clean:

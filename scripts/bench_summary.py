@@ -14,7 +14,17 @@ FIGURES = {
     "BM_AbstractPlan": ("abstract_plan_2x1000_ms", "ms"),
     "BM_RangeBearingSolve": ("range_bearing_solve_us", "us"),
     "BM_RangeBearingUpdate8": ("range_bearing_update_8c4s_ms", "ms"),
+    "BM_LikelihoodScan181": ("likelihood_scan181_us", "us"),
+    "BM_ScanMatch181": ("scan_match_181_ms", "ms"),
+    "BM_DaUpdate1cNoAlias": ("da_update_1c_no_alias_ms", "ms"),
+    "BM_DaUpdate8c181": ("da_update_8c_181_ms", "ms"),
+    "BM_GlobalHypothesesWillow005": ("global_hypotheses_willow005_s", "s"),
 }
+SCALE = {"s": 1e-3}  # benchmarks report ms; figures in s are divided
+
+
+def rays_per_second(b):
+    return b["items_per_second"] / 1e6 if "items_per_second" in b else None
 
 
 def main(out_dir, files):
@@ -26,9 +36,14 @@ def main(out_dir, files):
             if b.get("aggregate_name") != "median":
                 continue
             base = b["run_name"].split("/")[0]
-            if base in FIGURES:
-                name, _ = FIGURES[base]
-                results[name] = round(b["real_time"], 4)
+            if base == "BM_Raycast":
+                results["raycast_mrays_per_s"] = round(rays_per_second(b), 3)
+            elif base in FIGURES:
+                name, unit = FIGURES[base]
+                results[name] = round(b["real_time"] * SCALE.get(unit, 1.0), 4)
+    if "da_update_1c_no_alias_ms" in results and "scan_match_181_ms" in results:
+        results["da_no_alias_over_scan_match_ratio"] = round(
+            results["da_update_1c_no_alias_ms"] / results["scan_match_181_ms"], 3)
     cpu = platform.processor() or platform.machine()
     try:
         with open("/proc/cpuinfo") as f:

@@ -7,6 +7,8 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 OUT="$ROOT/build/bench"
 mkdir -p "$OUT"
 BIN="$WS/devel/lib/da_bsp_planner"
-"$BIN/bench_core" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-  --benchmark_out="$OUT/bench_core.json" --benchmark_out_format=json
-/usr/bin/python3 "$ROOT/scripts/bench_summary.py" "$OUT" "$OUT/bench_core.json"
+for b in bench_core bench_laser; do
+  "$BIN/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$OUT/$b.json" --benchmark_out_format=json
+done
+/usr/bin/python3 "$ROOT/scripts/bench_summary.py" "$OUT" "$OUT/bench_core.json" "$OUT/bench_laser.json"

@@ -83,11 +83,19 @@ LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
   const Floor& floor = world.floors[s.floor];
   const Pose2 start = s.region.contains(prior.mean.head<2>()) ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
                                                                : searchStart(prior, scene);
+  const LaserModelOptions& o = model_.options();
+  for (const Solved& done : solved_) {
+    if (done.floor != s.floor || done.prior.mean != prior.mean || done.prior.cov != prior.cov) continue;
+    const Eigen::VectorXd& m = done.local.posterior.mean;
+    if (std::hypot(m[0] - start.x, m[1] - start.y) <= o.search_step && std::abs(wrapAngle(m[2] - start.yaw)) <= 2.0 * o.search_yaw_step)
+      return done.local;
+  }
   const ScanMatch m = model_.matcher().match(beams_, *floor.field, prior, start);
   out.status = m.status;
   if (!out.usable()) return out;
   out.posterior = m.posterior;
   out.log_likelihood = logLikelihood(out.posterior.mean, scene);
+  solved_.push_back({prior, s.floor, out});
   return out;
 }
 

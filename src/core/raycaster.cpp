@@ -8,30 +8,58 @@ namespace da_bsp {
 Raycaster::Raycaster(const OccupancyMap& map, const DistanceField& field) : map_(map), field_(field) {}
 
 double Raycaster::cast(const Eigen::Vector2d& origin, double angle, double max_range) const {
+  return cast(origin, Eigen::Vector2d(std::cos(angle), std::sin(angle)), max_range);
+}
+
+double Raycaster::cast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, double max_range) const {
   const double inf = std::numeric_limits<double>::infinity();
-  const double res = map_.resolution();
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  const Eigen::Vector2d lo = map_.minCorner(), hi = map_.maxCorner();
+  const double res = map_.resolution(), inv_res = 1.0 / res;
+  const int width = map_.width(), height = map_.height();
+  // Everything in cell units from here on.
+  const double ox = (origin.x() - map_.origin().x()) * inv_res, oy = (origin.y() - map_.origin().y()) * inv_res;
+  const double dx = direction.x(), dy = direction.y();
+  const int step_x = dx > 0.0 ? 1 : -1, step_y = dy > 0.0 ? 1 : -1;
+  const double delta_x = dx != 0.0 ? std::abs(1.0 / dx) : inf, delta_y = dy != 0.0 ? std::abs(1.0 / dy) : inf;
+  const double t_max = max_range * inv_res;
+  // The return is half a cell past where the ray enters an occupied cell: a map built from returns
+  // marks the cells they fell in.
+  auto hit = [&](double t) { return t + 0.5 <= t_max ? (t + 0.5) * res : inf; };
   double t = 0.0;
-  while (t <= max_range) {
-    const double x = origin.x() + t * dx, y = origin.y() + t * dy;
-    if (x < lo.x() || y < lo.y() || x >= hi.x() || y >= hi.y()) return inf;
-    const Eigen::Vector2i c = map_.cellOf({x, y});
-    // Only a cell-by-cell step can enter an occupied cell, so t is where the ray entered it; the
-    // return is half a cell further, where a map built from returns puts them.
-    if (map_.at(c.x(), c.y()) == Cell::kOccupied) return t + 0.5 * res <= max_range ? t + 0.5 * res : inf;
-    const double d = field_.at({x, y});  // this cell's centre to the nearest occupied centre
-    if (d <= 2.0 * res) {
-      // Near a wall: step to the next cell boundary (Amanatides-Woo), so no corner is clipped.
-      const double bx = dx > 0 ? lo.x() + (c.x() + 1) * res : lo.x() + c.x() * res;
-      const double by = dy > 0 ? lo.y() + (c.y() + 1) * res : lo.y() + c.y() * res;
-      const double tx = dx != 0.0 ? (bx - x) / dx : inf;
-      const double ty = dy != 0.0 ? (by - y) / dy : inf;
-      t += std::min(tx, ty) + 1e-9;
-    } else {
-      // The point may sit res/sqrt(2) from its cell's centre and the occupied cell extends res/sqrt(2)
-      // from its own, so the nearest occupied cell is at least d - sqrt(2) res away.
-      t += d - 1.4143 * res;
+  while (t <= t_max) {
+    const double fx = ox + t * dx, fy = oy + t * dy;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < width && fy < height)) return inf;
+    int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+    if (map_.at(cx, cy) == Cell::kOccupied) return hit(t);
+    const double d = field_.atCell(cx, cy) * inv_res;  // this cell's centre to the nearest occupied centre
+    // Sphere steps far from walls; cell steps near them, where sphere steps would shrink at grazing
+    // angles (the thresholds, in cells, were tuned on willow-full-0.05).
+    if (d > 8.0) {
+      // Any occupied cell is at least d - |point - its cell's centre| - sqrt(2)/2 away.
+      const double ex = fx - cx - 0.5, ey = fy - cy - 0.5;
+      t += d - std::sqrt(ex * ex + ey * ey) - 0.7072;
+      continue;
+    }
+    // Next to a wall: walk cell by cell (Amanatides-Woo), so no corner is clipped, until clear again.
+    double next_x = dx > 0.0 ? (cx + 1 - fx) * delta_x : (dx < 0.0 ? (fx - cx) * delta_x : inf);
+    double next_y = dy > 0.0 ? (cy + 1 - fy) * delta_y : (dy < 0.0 ? (fy - cy) * delta_y : inf);
+    while (true) {
+      double dt;
+      if (next_x < next_y) {
+        cx += step_x;
+        dt = next_x;
+        next_x += delta_x;
+      } else {
+        cy += step_y;
+        dt = next_y;
+        next_y += delta_y;
+      }
+      const double t_cell = t + dt;  // where the ray enters cell (cx, cy)
+      if (t_cell > t_max || cx < 0 || cy < 0 || cx >= width || cy >= height) return inf;
+      if (map_.at(cx, cy) == Cell::kOccupied) return hit(t_cell);
+      if (field_.atCell(cx, cy) * inv_res > 12.0) {
+        t = t_cell + 1e-9;
+        break;
+      }
     }
   }
   return inf;
@@ -40,10 +68,14 @@ double Raycaster::cast(const Eigen::Vector2d& origin, double angle, double max_r
 std::vector<float> Raycaster::castScan(const Pose2& base, const Pose2& base_to_laser, const LaserScan& layout) const {
   const Pose2 laser = compose(base, base_to_laser);
   std::vector<float> ranges(layout.ranges.size());
+  // Beam directions by rotating the first one by the increment: two trigonometric calls per scan.
+  Eigen::Vector2d direction(std::cos(laser.yaw + layout.angle_min), std::sin(laser.yaw + layout.angle_min));
+  const double c = std::cos(layout.angle_increment), s = std::sin(layout.angle_increment);
   for (std::size_t k = 0; k < ranges.size(); ++k) {
-    const double r = cast({laser.x, laser.y}, laser.yaw + layout.angle(k), layout.range_max);
+    const double r = cast({laser.x, laser.y}, direction, layout.range_max);
     ranges[k] = (r >= layout.range_min && r <= layout.range_max) ? static_cast<float>(r)
                                                                    : std::numeric_limits<float>::infinity();
+    direction = Eigen::Vector2d(c * direction.x() - s * direction.y(), s * direction.x() + c * direction.y());
   }
   return ranges;
 }

@@ -16,6 +16,8 @@ void ScanMatcherOptions::validate() const {
   requireAtLeast("max_iterations", max_iterations, 1);
   requirePositive("degenerate_sigma", degenerate_sigma);
   requireAtLeast("min_returns", min_returns, 1);
+  requireOpenUnit("function_tolerance", function_tolerance);
+  requireOpenUnit("parameter_tolerance", parameter_tolerance);
 }
 
 ScanMatcher::ScanMatcher(const BeamModel& model, ScanMatcherOptions options) : model_(model), options_(options) {
@@ -34,14 +36,9 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   const Eigen::Matrix3d prior_sqrt_info = Eigen::Matrix3d(prior_cov.llt().matrixL()).inverse();
   Eigen::Vector3d x = initial.vector();
 
-  ceres::Problem::Options problem_options;
-  // The loss and cost functions are owned by the problem; one loss object serves every beam.
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  ceres::CauchyLoss loss(options_.robust_scale);
-  const double inv_sigma = 1.0 / model_.options().sigma_hit;
-  for (const Eigen::Vector2d& p : beams.points)
-    problem.AddResidualBlock(LikelihoodFieldResidual::create(field, p, inv_sigma), &loss, x.data());
+  ceres::Problem problem;
+  problem.AddResidualBlock(new ScanCost(field, beams.points, model_.options().sigma_hit, options_.robust_scale), nullptr,
+                           x.data());
   problem.AddResidualBlock(Se2PriorResidual::create(prior.mean, prior_sqrt_info), nullptr, x.data());
 
   ceres::Solver::Options solver;
@@ -49,11 +46,15 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   solver.max_num_iterations = options_.max_iterations;
   solver.logging_type = ceres::SILENT;
   solver.num_threads = 1;
+  // Scan matches need sub-millimetre, not Ceres' default 1e-8 relative, precision: the looser
+  // tolerances halve the iterations on a likelihood field's plateaus.
+  solver.function_tolerance = options_.function_tolerance;
+  solver.parameter_tolerance = options_.parameter_tolerance;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   out.iterations = static_cast<int>(summary.iterations.size());
 
-  // Laplace: J^T J of the robustified residuals at the optimum (the prior's block included).
+  // Laplace: J^T J of the (robustified) residuals at the optimum, the prior's block included.
   ceres::CRSMatrix jac;
   problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &jac);
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();

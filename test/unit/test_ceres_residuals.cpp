@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <cmath>
 #include <random>
 
 #include "da_bsp_planner/core/ceres_residuals.h"
@@ -11,13 +12,16 @@ namespace da_bsp {
 namespace {
 
 // Checks the autodiff Jacobian of `cost` against numeric differences at `x`.
-void expectJacobiansMatchNumeric(const ceres::CostFunction* cost, Eigen::Vector3d x) {
+void expectJacobiansMatchNumeric(const ceres::CostFunction* cost, Eigen::Vector3d x, double precision = 1e-7) {
   ceres::NumericDiffOptions numeric;
+  // GradientChecker differentiates with Ridders, from an initial step of 1% of the parameter: on a
+  // field only C1 between cells that spans several cells, so start it small.
+  numeric.ridders_relative_initial_step_size = 1e-5;
   const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
   ceres::GradientChecker checker(cost, no_manifolds, numeric);
   ceres::GradientChecker::ProbeResults results;
   std::vector<double*> params = {x.data()};
-  EXPECT_TRUE(checker.Probe(params.data(), 1e-7, &results)) << results.error_log;
+  EXPECT_TRUE(checker.Probe(params.data(), precision, &results)) << results.error_log;
 }
 
 TEST(CeresResiduals, Se2PriorMatchesNumericDerivatives) {
@@ -43,6 +47,30 @@ TEST(CeresResiduals, RangeBearingMatchesNumericDerivatives) {
     std::unique_ptr<ceres::CostFunction> cost(
         RangeBearingResidual::create(landmark, Eigen::Vector2d(4.0, 0.2 * u(rng)), sqrt_info));
     expectJacobiansMatchNumeric(cost.get(), Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng)));
+  }
+}
+
+TEST(CeresResiduals, ScanCostMatchesNumericDerivatives) {
+  // A ring of radius 2.5 m at 0.05 m cells, and scattered posts: no straight wall, along which the
+  // field's derivative would be exactly 0 (numeric differences give 1e-12 there, which GradientChecker
+  // scores as a relative error of 1).
+  const int n = 120;
+  std::vector<Cell> cells(n * n, Cell::kFree);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double r = std::hypot(x + 0.5 - 60.0, y + 0.5 - 60.0) * 0.05;
+      if (std::abs(r - 2.5) < 0.04 || (x * 7 + y * 13) % 97 == 0) cells[y * n + x] = Cell::kOccupied;
+    }
+  const OccupancyMap map(n, n, 0.05, Eigen::Vector2d(-3.0, -3.0), cells);
+  const DistanceField field(map, 5.0);  // no cap inside the room: no flat, zero-gradient patches
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    std::vector<Eigen::Vector2d> points;
+    for (int b = 0; b < 30; ++b) points.emplace_back(2.0 * u(rng), 2.0 * u(rng));
+    const ScanCost cost(field, points, 0.05, 2.0);
+    // The field is only C1 across cell borders: numeric differences agree to 1e-6 mostly, 1e-3 at worst.
+    expectJacobiansMatchNumeric(&cost, Eigen::Vector3d(0.5 * u(rng), 0.5 * u(rng), M_PI * u(rng)), 1e-3);
   }
 }
 

@@ -77,6 +77,7 @@ TEST(IntelLog, ConsecutiveScansMatchTheCorrectedRelativePoses) {
     const DistanceField field(map, 1.0);
     const Gaussian prior{b.odometry.vector(), Eigen::Vector3d(0.2 * 0.2, 0.2 * 0.2, 0.1 * 0.1).asDiagonal()};
     const ScanMatch m = matcher.match(extractBeams(b.scan, Pose2{}, 180), field, prior, b.odometry);
+    ASSERT_EQ(m.posterior.mean.size(), 3) << "scan " << k + 1 << ": " << toString(m.status);
     const Pose2 estimated = between(a.pose, Pose2::fromVector(m.posterior.mean));
     const Pose2 truth = between(a.pose, b.pose);
     t.values.push_back(std::hypot(estimated.x - truth.x, estimated.y - truth.y));
@@ -112,6 +113,7 @@ TEST(IntelLog, ScansMatchAMapOfTheOtherScans) {
     const Pose2 start{truth.x + 0.2 * n01(rng), truth.y + 0.2 * n01(rng), truth.yaw + 0.05 * n01(rng)};
     const Gaussian prior{start.vector(), Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.1 * 0.1).asDiagonal()};
     const ScanMatch m = matcher.match(extractBeams(log[k].scan, Pose2{}, 180), field, prior, start);
+    ASSERT_EQ(m.posterior.mean.size(), 3) << "scan " << k << ": " << toString(m.status);
     t.values.push_back(std::hypot(m.posterior.mean[0] - truth.x, m.posterior.mean[1] - truth.y));
     r.values.push_back(std::abs(wrapAngle(m.posterior.mean[2] - truth.yaw)));
   }

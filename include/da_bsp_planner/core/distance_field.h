@@ -29,6 +29,19 @@ class DistanceField {
   double bilinear(double x, double y) const;
   // Bicubic between cell centres, for doubles or Ceres Jets (scan matching, beam likelihoods). Outside
   // the map it is max_distance (the grid is padded with it).
+  // Bicubic value and gradient [m / m] at (x, y), for analytic Jacobians.
+  double distance(double x, double y, double* d_dx, double* d_dy) const {
+    const double col = (x - origin_.x()) / resolution_ - (0.5 - kPad);
+    const double row = (y - origin_.y()) / resolution_ - (0.5 - kPad);
+    double value, d_drow, d_dcol;
+    interpolator_->Evaluate(row, col, &value, &d_drow, &d_dcol);
+    *d_dx = d_dcol / resolution_;
+    *d_dy = d_drow / resolution_;
+    return value;
+  }
+  // The value of cell (cx, cy) of the map, which must be inside it (hot loops: the ray caster).
+  double atCell(int cx, int cy) const { return values_[static_cast<std::size_t>(cy + kPad) * width_ + cx + kPad]; }
+
   template <typename T>
   T distance(const T& x, const T& y) const {
     const T col = (x - T(origin_.x())) / T(resolution_) - T(0.5 - kPad);

@@ -2,7 +2,8 @@
 // the floor of scene A_i, and the per-hypothesis posterior is a Ceres scan match. A component whose
 // mean lies in scene i starts the match there (a plain scan match: no extra cost without aliasing);
 // for another scene, a coarse correlative search over that scene's region within the component's
-// gate finds the start, so a component spanning two aliased rooms splits into one mode per room.
+// gate finds the start, so a component spanning two aliased rooms splits into one mode per room;
+// a start that lands on an optimum already found is not solved again.
 #pragma once
 
 #include <memory>
@@ -39,6 +40,7 @@ class LaserLikelihood final : public ObservationLikelihood {
   double logLikelihood(const Eigen::VectorXd& x, int scene) const override;
   LocalPosterior solve(const Gaussian& prior, int scene) const override;
 
+  // Solves of one update, per likelihood: not for concurrent solves on one likelihood.
   const BeamSet& beams() const { return beams_; }
   const std::string& error() const { return error_; }  // why the scan was rejected, if it was
 
@@ -49,6 +51,14 @@ class LaserLikelihood final : public ObservationLikelihood {
   BeamSet beams_;
   BeamSet search_beams_;
   std::string error_;
+  // Earlier solves: a scene whose search starts at an optimum already found from the same prior
+  // would converge to it again, so it shares that posterior (its weight still takes its own E[P]).
+  struct Solved {
+    Gaussian prior;
+    int floor;
+    LocalPosterior local;
+  };
+  mutable std::vector<Solved> solved_;
 };
 
 class LaserModel final : public ObservationModel {

@@ -1,5 +1,6 @@
-// Expected ranges from a pose on a floor, by sphere tracing the distance field: each step advances by
-// the distance to the nearest obstacle, so open space costs few steps.
+// Expected ranges from a pose on a floor: sphere tracing the distance field far from walls (each step
+// advances by the distance to the nearest obstacle, so open space costs few steps), cell-by-cell
+// traversal near them (exact: no corner is clipped).
 #pragma once
 
 #include <vector>
@@ -18,6 +19,7 @@ class Raycaster {
   // Range [m] from the sensor at (x, y) along `angle` to the first occupied cell; infinity when no
   // obstacle lies within max_range or the ray leaves the map.
   double cast(const Eigen::Vector2d& origin, double angle, double max_range) const;
+  double cast(const Eigen::Vector2d& origin, const Eigen::Vector2d& unit_direction, double max_range) const;
   // A full scan from the laser at `base` (+) `base_to_laser` with the beams of `layout` (its angles and
   // range limits); no-return beams are +inf.
   std::vector<float> castScan(const Pose2& base, const Pose2& base_to_laser, const LaserScan& layout) const;

@@ -1,5 +1,5 @@
 // Ceres MAP of a pose given a scan and a Gaussian prior: likelihood-field residuals under a robust
-// (Cauchy) loss plus the prior residual. The covariance is Laplace's: the inverse Gauss-Newton Hessian
+// (Cauchy) loss (ScanCost) plus the prior residual. The covariance is Laplace's: the inverse Gauss-Newton Hessian
 // at the optimum. The status says whether the scan constrained every direction.
 #pragma once
 
@@ -13,7 +13,9 @@ namespace da_bsp {
 
 struct ScanMatcherOptions {
   double robust_scale = 2.0;      // Cauchy loss scale, in units of sigma_hit
-  int max_iterations = 25;
+  int max_iterations = 15;
+  double function_tolerance = 1e-5;   // relative cost change at which the solve stops
+  double parameter_tolerance = 1e-5;  // relative step at which the solve stops
   double degenerate_sigma = 0.5;  // [m] a scan leaving a direction looser than this is degenerate
   int min_returns = 10;           // fewer returns: no information
 

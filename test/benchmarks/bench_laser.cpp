@@ -1,0 +1,125 @@
+// Laser benchmarks on the real Willow Garage map at 0.05 m (make bench). They measure; nothing here
+// passes or fails on time. Single thread.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/global_search.h"
+#include "da_bsp_planner/core/scene_events.h"
+
+namespace da_bsp {
+namespace {
+
+std::string worldPath() { return std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/willow_005.yaml"; }
+
+struct Fixture {
+  World world = loadWorld(worldPath());
+  LaserModel sick;     // 181 beams over 180 degrees, 8 m, every beam used
+  LaserModel global;   // 360 beams over 360 degrees, 10 m
+  SceneEvents events{world};
+  std::vector<Pose2> poses;
+
+  static LaserModelOptions allBeams() {
+    LaserModelOptions o;
+    o.beams.max_beams = 181;
+    o.beams.sigma_hit = 0.06;
+    return o;
+  }
+
+  Fixture()
+      : sick(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0), allBeams()),
+        global(world, Pose2{}, makeScanLayout(360, -M_PI, M_PI - M_PI / 180, 0.05, 10.0), LaserModelOptions()) {
+    std::mt19937_64 rng(1);
+    const Floor& f = world.floors[0];
+    std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
+    std::uniform_real_distribution<double> uy(f.map->minCorner().y(), f.map->maxCorner().y());
+    std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
+    while (poses.size() < 64) {
+      const Eigen::Vector2d p(ux(rng), uy(rng));
+      if (f.map->isFree(p) && f.field->at(p) > 0.5) poses.push_back({p.x(), p.y(), uyaw(rng)});
+    }
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_LikelihoodScan181(benchmark::State& state) {
+  Fixture& f = fixture();
+  const auto z = f.sick.bind(f.sick.expectedScan(f.poses[0], 0));
+  const Eigen::Vector3d x = f.poses[0].vector() + Eigen::Vector3d(0.05, -0.03, 0.01);
+  for (auto _ : state) benchmark::DoNotOptimize(z->logLikelihood(x, 0));
+}
+BENCHMARK(BM_LikelihoodScan181)->Unit(benchmark::kMicrosecond);
+
+void BM_Raycast(benchmark::State& state) {
+  Fixture& f = fixture();
+  const LaserScan layout = makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(f.world.floors[0].raycaster->castScan(f.poses[k++ % f.poses.size()], Pose2{}, layout));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 181);
+}
+BENCHMARK(BM_Raycast)->Unit(benchmark::kMicrosecond);
+
+// A bound scan (beam extraction) is part of every update below: each iteration binds afresh.
+void BM_ScanMatch181(benchmark::State& state) {
+  Fixture& f = fixture();
+  const Pose2 truth = f.poses[1];
+  const auto z = f.sick.bind(f.sick.expectedScan(truth, 0));
+  const Pose2 start{truth.x + 0.1, truth.y - 0.08, truth.yaw + 0.03};
+  const Gaussian prior{start.vector(), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal()};
+  for (auto _ : state) benchmark::DoNotOptimize(f.sick.matcher().match(z->beams(), *f.world.floors[0].field, prior, start));
+}
+BENCHMARK(BM_ScanMatch181)->Unit(benchmark::kMillisecond);
+
+// The DA update of one component inside one place: what data association costs without aliasing.
+void BM_DaUpdate1cNoAlias(benchmark::State& state) {
+  Fixture& f = fixture();
+  const Pose2 truth = f.poses[1];
+  const LaserScan scan = f.sick.expectedScan(truth, 0);
+  Gmm prior;
+  Component c;
+  c.mean = Eigen::Vector3d(truth.x + 0.1, truth.y - 0.08, truth.yaw + 0.03);
+  c.cov = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
+  prior.components = {c};
+  const UpdateOptions o;
+  std::size_t hypotheses = 0;
+  for (auto _ : state) hypotheses = update(prior, *f.sick.bind(scan), f.events, StateSpace::se2(), o).hypotheses;
+  state.counters["hypotheses"] = static_cast<double>(hypotheses);
+}
+BENCHMARK(BM_DaUpdate1cNoAlias)->Unit(benchmark::kMillisecond);
+
+// An 8-component belief (8 places of the building) on a 181-beam scan.
+void BM_DaUpdate8c181(benchmark::State& state) {
+  Fixture& f = fixture();
+  const LaserScan scan = f.sick.expectedScan(f.poses[2], 0);
+  Gmm prior;
+  for (int k = 0; k < 8; ++k) {
+    Component c;
+    c.mean = f.poses[2 + k].vector();
+    c.cov = Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal();
+    c.weight = 1.0 / 8;
+    prior.components.push_back(c);
+  }
+  const UpdateOptions o;
+  std::size_t hypotheses = 0;
+  for (auto _ : state) hypotheses = update(prior, *f.sick.bind(scan), f.events, StateSpace::se2(), o).hypotheses;
+  state.counters["hypotheses"] = static_cast<double>(hypotheses);
+}
+BENCHMARK(BM_DaUpdate8c181)->Unit(benchmark::kMillisecond);
+
+void BM_GlobalHypothesesWillow005(benchmark::State& state) {
+  Fixture& f = fixture();
+  const LaserScan scan = f.global.expectedScan(f.poses[3], 0);
+  const GlobalSearchOptions o;
+  for (auto _ : state) benchmark::DoNotOptimize(globalHypotheses(f.global, scan, o));
+}
+BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+}  // namespace da_bsp
+
+BENCHMARK_MAIN();
