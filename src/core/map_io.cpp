@@ -171,7 +171,8 @@ void writeExtrudedOctoMap(const std::vector<ExtrudedFloor>& floors, double wall_
       }
   }
   tree.updateInnerOccupancy();
-  if (!tree.writeBinary(path)) throw std::runtime_error(path + ": cannot write OctoMap");
+  const bool full = path.size() > 3 && path.compare(path.size() - 3, 3, ".ot") == 0;  // with probabilities
+  if (!(full ? tree.write(path) : tree.writeBinary(path))) throw std::runtime_error(path + ": cannot write OctoMap");
 }
 
 void writeMapServerMap(const OccupancyMap& map, const std::string& yaml_path) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "da_bsp_planner/core/global_search.h"
 #include "laser_fixtures.h"
 
@@ -28,7 +30,8 @@ TEST(GlobalSearch, FindsTheTruePoseOnWillow) {
     ASSERT_FALSE(g.empty());
     found += holds(g, truth, 0, 0.3, 0.1);
   }
-  RecordProperty("found", found);
+  std::printf("[global] willow: true pose among the %d hypotheses in %d of %d trials\n",
+              GlobalSearchOptions().max_hypotheses, found, trials);
   EXPECT_GE(found, trials * 8 / 10) << found << " of " << trials;
 }
 

@@ -119,6 +119,14 @@ TEST(MapIo, ExtrudedOctoMapSlicesBackIntoEachFloor) {
     EXPECT_GT(static_cast<double>(agree) / total, 0.99) << "slice at " << z;
   }
   EXPECT_THROW(sliceOctoMap(path, 40.0), std::runtime_error);
+  // The full format (.ot) slices the same.
+  const std::string ot = tempDir() + "/two.ot";
+  writeExtrudedOctoMap({{&ground, 0.0}, {&upper, 3.0}}, 2.0, ot);
+  const OccupancyMap from_bt = sliceOctoMap(path, 3.3), from_ot = sliceOctoMap(ot, 3.3);
+  ASSERT_EQ(from_ot.width(), from_bt.width());
+  ASSERT_EQ(from_ot.height(), from_bt.height());
+  for (int cy = 0; cy < from_ot.height(); cy += 5)
+    for (int cx = 0; cx < from_ot.width(); cx += 5) ASSERT_EQ(from_ot.at(cx, cy), from_bt.at(cx, cy));
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ struct ExtrudedFloor {
   const OccupancyMap* map;
   double elevation;  // [m] of the floor
 };
-// Writes a binary OctoMap (.bt): each floor's occupied cells as walls from its elevation up to
-// elevation + wall_height, its free cells as free space over the same band.
+// Writes an OctoMap, binary (.bt) or full (.ot): each floor's occupied cells as walls from its
+// elevation up to elevation + wall_height, its free cells as free space over the same band.
 void writeExtrudedOctoMap(const std::vector<ExtrudedFloor>& floors, double wall_height, const std::string& path);
 
 // Writes map_server PGM + YAML (trinary; 0 occupied, 254 free, 205 unknown).
