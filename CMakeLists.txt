@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_msgs geometry_msgs nav_msgs roscpp rospy sensor_msgs std_msgs tf2 tf2_ros visualization_msgs)
+  diagnostic_msgs geometry_msgs message_generation nav_msgs roscpp rosgraph_msgs rospy sensor_msgs std_msgs tf2
+  tf2_ros visualization_msgs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
 find_package(octomap REQUIRED)
@@ -17,17 +18,23 @@ find_package(ZLIB REQUIRED)
 
 catkin_python_setup()
 
+add_message_files(FILES GroundTruth.msg)
+add_service_files(FILES Teleport.srv)
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES da_bsp_core
-  CATKIN_DEPENDS diagnostic_msgs geometry_msgs nav_msgs roscpp rospy sensor_msgs std_msgs tf2 tf2_ros
-                 visualization_msgs
+  LIBRARIES da_bsp_core da_bsp_ros
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs rospy sensor_msgs
+                 std_msgs tf2 tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 OCTOMAP YAML_CPP ZLIB)
 
 # The ROS layer's headers; the core's sources include none of them.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 set(DA_BSP_WARNINGS -Wall -Wextra -Werror)
+# The repository the workspace copy came from (make passes it); ../shared/data lies beside it.
+set(${PROJECT_NAME}_REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH "the repository of this package")
 
 # ---- da_bsp_core: ROS-free (Eigen, Ceres, OctoMap only) ----
 add_library(da_bsp_core
@@ -36,6 +43,7 @@ add_library(da_bsp_core
   src/core/beam_model.cpp
   src/core/carmen_log.cpp
   src/core/cost.cpp
+  src/core/diff_drive_sim.cpp
   src/core/distance_field.cpp
   src/core/event_likelihood.cpp
   src/core/gaussian.cpp
@@ -65,6 +73,21 @@ target_link_libraries(da_bsp_core PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ${OC
 target_compile_options(da_bsp_core PRIVATE ${DA_BSP_WARNINGS})
 set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# ---- da_bsp_ros: the ROS layer (conversions, params, node classes) ----
+add_library(da_bsp_ros
+  src/ros/msg_conversion.cpp
+  src/ros/params.cpp
+  src/ros/sim_node.cpp)
+target_include_directories(da_bsp_ros PUBLIC include)
+target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES})
+target_compile_options(da_bsp_ros PRIVATE ${DA_BSP_WARNINGS})
+add_dependencies(da_bsp_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+
+# ---- nodes: thin mains ----
+add_executable(aliased_world_sim src/nodes/aliased_world_sim_main.cpp)
+target_link_libraries(aliased_world_sim PRIVATE da_bsp_ros)
+target_compile_options(aliased_world_sim PRIVATE ${DA_BSP_WARNINGS})
+
 # ---- offline tools ----
 add_executable(abstract_example src/tools/abstract_example_main.cpp)
 target_link_libraries(abstract_example PRIVATE da_bsp_core)
@@ -75,12 +98,14 @@ target_link_libraries(make_octomap PRIVATE da_bsp_core)
 target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 
 # ---- install ----
-install(TARGETS da_bsp_core
+install(TARGETS da_bsp_core da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example aliased_world_sim make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/make_worlds scripts/plot_abstract_example
+catkin_install_python(PROGRAMS scripts/make_worlds scripts/plot_abstract_example scripts/record_bags
+  test/rostest/test_bags.py test/rostest/test_sim.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -92,6 +117,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_association.cpp
     test/unit/test_ceres_residuals.cpp
     test/unit/test_cost_planner.cpp
+    test/unit/test_diff_drive_sim.cpp
     test/unit/test_gaussian.cpp
     test/unit/test_global_search.cpp
     test/unit/test_gmm.cpp
@@ -107,14 +133,19 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_world.cpp)
   if(TARGET test_core)
     target_link_libraries(test_core da_bsp_core gtest_main)
-    # Tests read ../shared/data beside the repository (CI has the same folder); the workspace reaches
-    # the package through a link, so resolve it first.
-    get_filename_component(DA_BSP_REAL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
+    # Tests read ../shared/data beside the repository (CI has the same folder).
     target_compile_definitions(test_core PRIVATE
-      DA_BSP_SOURCE_DIR="${DA_BSP_REAL_SOURCE_DIR}"
-      DA_BSP_SHARED_DATA="${DA_BSP_REAL_SOURCE_DIR}/../shared/data")
+      DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      DA_BSP_SHARED_DATA="${${PROJECT_NAME}_REPO_ROOT}/../shared/data")
     target_compile_options(test_core PRIVATE ${DA_BSP_WARNINGS})
   endif()
+endif()
+
+# ---- rostests (a ROS master per test, started by rostest) ----
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/bags.test)
+  add_rostest(test/rostest/sim.test)
 endif()
 
 # ---- benchmarks (make bench; they measure and never fail on time) ----
@@ -126,7 +157,6 @@ if(CATKIN_ENABLE_TESTING)
   add_executable(bench_laser test/benchmarks/bench_laser.cpp)
   target_link_libraries(bench_laser PRIVATE da_bsp_core benchmark::benchmark)
   target_compile_options(bench_laser PRIVATE ${DA_BSP_WARNINGS})
-  get_filename_component(DA_BSP_REAL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
-  target_compile_definitions(bench_laser PRIVATE DA_BSP_SOURCE_DIR="${DA_BSP_REAL_SOURCE_DIR}")
+  target_compile_definitions(bench_laser PRIVATE DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   install(TARGETS bench_core bench_laser RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

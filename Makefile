@@ -3,20 +3,26 @@
 SHELL := /bin/bash
 WS := build/ws
 PKG := $(WS)/src/da_bsp_planner
-CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+  -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps build demo test bench clean
+.PHONY: all deps sync build demo test bench clean
 all: build
 
 deps:
 	bash scripts/install_deps.sh
 
-$(PKG):
-	mkdir -p $(WS)/src
-	ln -sfn ../../.. $(PKG)
+# The workspace holds a copy of the package, synced on every build: a link back to the repository
+# would put the workspace inside the package it builds, and ROS's resource lookup (roslaunch,
+# rostest, rosrun) walks such a loop until it finds every file many times over. config/ stays a
+# link, so that world files reach ../shared/data beside the repository.
+sync:
+	mkdir -p $(PKG)
+	rsync -a --delete --exclude /build --exclude /.git --exclude /config ./ $(PKG)/
+	ln -sfn $(CURDIR)/config $(PKG)/config
 
-build: deps $(PKG)
+build: deps sync
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 
 # The main job. Until the node exists it runs the paper's abstract example: Table 1 and Fig. 3.
@@ -30,7 +36,7 @@ demo: build
 
 # Every test; exits non-zero on any failure and ends with one line "N passed, N failed".
 test: build
-	bash scripts/run_tests.sh $(WS)
+	CATKIN_ARGS="$(CATKIN_ARGS)" bash scripts/run_tests.sh $(WS)
 
 bench: build
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core bench_laser

@@ -11,6 +11,8 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
 
   <depend>roscpp</depend>
   <depend>rospy</depend>
@@ -18,6 +20,7 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>tf2</depend>

@@ -5,7 +5,8 @@ set -uo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 RESULTS="$WS/build/test_results"
-CATKIN_ARGS=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release)
+# The Makefile passes its arguments; these are the same, for a direct call.
+read -r -a CATKIN_ARGS <<< "${CATKIN_ARGS:--DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -Dda_bsp_planner_REPO_ROOT=$ROOT}"
 
 rm -rf "$RESULTS"
 mkdir -p "$RESULTS/da_bsp_planner"

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/map_io.h"
@@ -14,10 +15,14 @@ namespace {
   throw std::runtime_error(file + ": " + field + ": " + what);
 }
 
+// A path in a world file, relative to the world file's real location (through links).
 std::string resolve(const std::string& file, const std::string& relative) {
   if (!relative.empty() && relative[0] == '/') return relative;
-  const auto slash = file.find_last_of('/');
-  return (slash == std::string::npos ? std::string(".") : file.substr(0, slash)) + "/" + relative;
+  char* real = ::realpath(file.c_str(), nullptr);
+  const std::string path = real ? std::string(real) : file;
+  std::free(real);
+  const auto slash = path.find_last_of('/');
+  return (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" + relative;
 }
 
 template <typename T>

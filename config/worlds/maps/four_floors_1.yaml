@@ -1,0 +1,7 @@
+image: four_floors_1.pgm
+resolution: 0.05
+origin: [-3.0, -4.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary
