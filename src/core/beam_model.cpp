@@ -17,6 +17,7 @@ void BeamModelOptions::validate() const {
   if (!(z_hit > 0.0)) throw std::invalid_argument("z_hit must be positive");
   requirePositive("range_max", range_max);
   requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
+  requireNonNegative("see_through_margin", see_through_margin);
 }
 
 BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
@@ -30,11 +31,26 @@ double BeamModel::logBeam(double d) const {
   return std::log(hit_norm_ * std::exp(-0.5 * u * u) + rand_);
 }
 
-double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field) const {
+double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
+                                 const Raycaster* raycaster) const {
   const double c = std::cos(x.yaw), s = std::sin(x.yaw);
+  const bool check = raycaster && options_.see_through_margin > 0.0;
+  const Eigen::Vector2d origin(x.x + c * beams.origin.x() - s * beams.origin.y(), x.y + s * beams.origin.x() + c * beams.origin.y());
+  const double random = std::log(rand_);
   double sum = 0.0;
-  for (const Eigen::Vector2d& p : beams.points)
-    sum += logBeam(field.distance(x.x + c * p.x() - s * p.y(), x.y + s * p.x() + c * p.y()));
+  for (const Eigen::Vector2d& p : beams.points) {
+    const Eigen::Vector2d end(x.x + c * p.x() - s * p.y(), x.y + s * p.x() + c * p.y());
+    if (check) {
+      const Eigen::Vector2d ray = end - origin;
+      const double range = ray.norm();
+      if (range > options_.see_through_margin &&
+          raycaster->cast(origin, ray / range, range - options_.see_through_margin) < range - options_.see_through_margin) {
+        sum += random;  // the beam went through an obstacle of this map
+        continue;
+      }
+    }
+    sum += logBeam(field.distance(end.x(), end.y()));
+  }
   return sum;
 }
 

@@ -136,7 +136,8 @@ Gmm globalHypotheses(const LaserModel& model, const LaserScan& scan, const Globa
     comp.mean = m.posterior.mean;
     comp.cov = m.posterior.cov;
     comp.floor = c.floor;
-    const double ll = fine.logLikelihood(fine_beams, Pose2::fromVector(comp.mean), *world.floors[c.floor].field);
+    const Floor& floor = world.floors[c.floor];
+    const double ll = fine.logLikelihood(fine_beams, Pose2::fromVector(comp.mean), *floor.field, floor.raycaster.get());
     log_weights.push_back(ll + 0.5 * logDet2Pi(comp.cov));  // Laplace evidence under a flat prior
     out.components.push_back(comp);
   }

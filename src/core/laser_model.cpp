@@ -12,6 +12,7 @@ namespace da_bsp {
 void LaserModelOptions::validate() const {
   beams.validate();
   matcher.validate();
+  requirePositive("match_basin", match_basin);
   requirePositive("search_step", search_step);
   requirePositive("search_yaw_step", search_yaw_step);
   requirePositive("search_sigma", search_sigma);
@@ -29,7 +30,7 @@ LaserLikelihood::LaserLikelihood(const LaserModel& model, const LaserScan& scan)
 
 double LaserLikelihood::logLikelihood(const Eigen::VectorXd& x, int scene) const {
   const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];
-  return model_.beamModel().logLikelihood(beams_, Pose2{x[0], x[1], x[2]}, *floor.field);
+  return model_.beamModel().logLikelihood(beams_, Pose2{x[0], x[1], x[2]}, *floor.field, floor.raycaster.get());
 }
 
 Pose2 LaserLikelihood::searchStart(const Gaussian& prior, int scene) const {
@@ -81,8 +82,12 @@ LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
   const World& world = model_.world();
   const Scene& s = world.scenes.at(scene);
   const Floor& floor = world.floors[s.floor];
-  const Pose2 start = s.region.contains(prior.mean.head<2>()) ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
-                                                               : searchStart(prior, scene);
+  // A plain scan match from the mean, when the mean is in this scene and the component is tight
+  // enough for the match's basin; otherwise the search finds where in the scene to start.
+  const double spread = std::sqrt(std::max(prior.cov(0, 0), prior.cov(1, 1)));
+  const Pose2 start = s.region.contains(prior.mean.head<2>()) && spread <= model_.options().match_basin
+                          ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
+                          : searchStart(prior, scene);
   const LaserModelOptions& o = model_.options();
   for (const Solved& done : solved_) {
     if (done.floor != s.floor || done.prior.mean != prior.mean || done.prior.cov != prior.cov) continue;

@@ -49,6 +49,7 @@ bool isReturn(const LaserScan& scan, std::size_t k) {
 
 BeamSet extractBeams(const LaserScan& scan, const Pose2& base_to_laser, std::size_t max_beams) {
   BeamSet out;
+  out.origin = Eigen::Vector2d(base_to_laser.x, base_to_laser.y);
   out.total_beams = scan.ranges.size();
   std::vector<std::size_t> valid;
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {

@@ -1,12 +1,17 @@
 // The likelihood-field beam model (Thrun et al., as AMCL's likelihood_field): each return's endpoint
 // is scored by the distance d to the nearest obstacle, p = z_hit N(d; 0, sigma_hit) + z_rand / range_max.
 // No-return readings contribute the constant max-range term and carry no information on the pose.
+// A likelihood field alone never sees that a beam went through an obstacle of the map, so a map with
+// more obstacles explains any scan as well as the right one (a floor with shelves explains the scan of
+// the floor without). With a ray caster, a return whose ray meets an obstacle more than
+// see_through_margin before its endpoint is scored as a random reading instead.
 #pragma once
 
 #include <cstddef>
 
 #include "da_bsp_planner/core/distance_field.h"
 #include "da_bsp_planner/core/laser_scan.h"
+#include "da_bsp_planner/core/raycaster.h"
 #include "da_bsp_planner/core/se2.h"
 
 namespace da_bsp {
@@ -18,6 +23,7 @@ struct BeamModelOptions {
   double z_max = 0.05;
   double range_max = 8.0;   // [m] range of the random part's uniform density
   std::size_t max_beams = 60;  // returns used per scan (evenly subsampled), >= 1
+  double see_through_margin = 0.3;  // [m]; 0 turns the free-space check off
 
   void validate() const;
 };
@@ -26,8 +32,10 @@ class BeamModel {
  public:
   explicit BeamModel(BeamModelOptions options);
   const BeamModelOptions& options() const { return options_; }
-  // log p(z | x) over the beams (endpoints in the base frame) on one floor.
-  double logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field) const;
+  // log p(z | x) over the beams (endpoints in the base frame) on one floor; with `raycaster`, the
+  // free-space check too.
+  double logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
+                       const Raycaster* raycaster = nullptr) const;
   // log p of one endpoint at distance d from the nearest obstacle.
   double logBeam(double d) const;
 

@@ -1,8 +1,8 @@
 // The laser as the DA update's measurement model, on a building: p(z | x, A_i) is the beam model on
-// the floor of scene A_i, and the per-hypothesis posterior is a Ceres scan match. A component whose
-// mean lies in scene i starts the match there (a plain scan match: no extra cost without aliasing);
-// for another scene, a coarse correlative search over that scene's region within the component's
-// gate finds the start, so a component spanning two aliased rooms splits into one mode per room;
+// the floor of scene A_i, and the per-hypothesis posterior is a Ceres scan match. A tight component
+// whose mean lies in scene i starts the match there (a plain scan match: no extra cost without
+// aliasing); for another scene, or a component wider than a match's basin, a coarse correlative
+// search over the scene's region within the component's gate finds the start, so a component spanning two aliased rooms splits into one mode per room;
 // a start that lands on an optimum already found is not solved again.
 #pragma once
 
@@ -21,6 +21,7 @@ namespace da_bsp {
 struct LaserModelOptions {
   BeamModelOptions beams;
   ScanMatcherOptions matcher;
+  double match_basin = 0.3;       // [m] position sigma up to which a scan match from the mean converges
   double search_step = 0.25;      // [m] translation step of the per-scene correlative search
   double search_yaw_step = 0.05;  // [rad]
   double search_sigma = 3.0;      // the search covers the scene within this many sigma of the prior

@@ -32,6 +32,7 @@ bool isReturn(const LaserScan& scan, std::size_t k);
 // The returns of a scan, subsampled to at most max_beams (evenly), in the base frame given the
 // base->laser offset.
 struct BeamSet {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // the laser in the base frame [m]
   std::vector<Eigen::Vector2d> points;  // beam endpoints in the base frame [m]
   std::size_t total_beams = 0;          // readings in the scan
   std::size_t no_return = 0;            // readings that were no return
