@@ -62,6 +62,7 @@ add_library(da_bsp_core
   src/core/scan_matcher.cpp
   src/core/scene_events.cpp
   src/core/se2.cpp
+  src/core/se2_motion_model.cpp
   src/core/state_space.cpp
   src/core/stripe_events.cpp
   src/core/validation.cpp

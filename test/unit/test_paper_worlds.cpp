@@ -2,8 +2,12 @@
 // fwd_1, and fwd_2 tells the floors apart; two_corridors is the counter-example of point hypotheses.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/planner.h"
 #include "da_bsp_planner/core/scene_events.h"
+#include "da_bsp_planner/core/se2_motion_model.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 
@@ -85,6 +89,41 @@ TEST(PaperWorlds, TwoCorridorsDefeatsPointHypotheses) {
   const Gmm point_post = update(prior, *z, events, StateSpace::se2(), point).posterior;
   EXPECT_GT(corridor2(da_post), 0.8);
   EXPECT_LT(corridor2(point_post), 0.2);
+}
+
+}  // namespace
+}  // namespace da_bsp
+
+namespace da_bsp {
+namespace {
+
+TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
+  // Algorithm 1 on the laser model, from the elevator with one component per floor: the action that
+  // disambiguates the floors wins, with eta_da = 1.
+  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  const SceneEvents events(w);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  const std::vector<Action> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
+  Gmm prior;
+  for (int f = 0; f < 4; ++f)
+    prior.components.push_back(makeComponent(0.25, Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal(), f));
+  PlannerOptions o;
+  o.samples = 12;
+  o.threads = 2;
+  o.cost.ambiguity_weight = 10.0;
+  const Planner planner(motion, model, events, StateSpace::se2(), o);
+  const PlanResult r = planner.plan(prior, primitives);
+  for (const ActionEvaluation& e : r.evaluations)
+    std::printf("[plan] %-10s J %.3f  c_u %.2f  tr %.4f  c_w %.3f  modes %.2f  eta_da %.2f\n", e.action.name.c_str(), e.J,
+                e.mean_terms.control, e.mean_terms.uncertainty, e.mean_terms.ambiguity, e.modes, e.eta_da);
+  ASSERT_GE(r.best, 0);
+  EXPECT_EQ(r.evaluations[r.best].action.name, "fwd_2");
+  EXPECT_GT(r.evaluations[r.best].eta_da, 0.9);
+  for (const ActionEvaluation& e : r.evaluations)
+    if (e.action.name == "fwd_1" || e.action.name == "bwd_1") {
+      EXPECT_GT(e.modes, 3.0) << e.action.name;  // still one mode per floor
+    }
 }
 
 }  // namespace
