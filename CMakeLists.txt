@@ -8,8 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_msgs geometry_msgs message_generation nav_msgs roscpp rosgraph_msgs rospy sensor_msgs std_msgs tf2
-  tf2_ros visualization_msgs)
+  diagnostic_msgs geometry_msgs message_generation nav_msgs roscpp rosgraph_msgs rospy sensor_msgs std_msgs std_srvs
+  tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
 find_package(octomap REQUIRED)
@@ -18,15 +18,15 @@ find_package(ZLIB REQUIRED)
 
 catkin_python_setup()
 
-add_message_files(FILES GroundTruth.msg)
-add_service_files(FILES Teleport.srv)
+add_message_files(FILES GaussianComponent.msg GmmBelief.msg GroundTruth.msg PrimitiveEvaluation.msg)
+add_service_files(FILES PlanAction.srv Teleport.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES da_bsp_core da_bsp_ros
   CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs rospy sensor_msgs
-                 std_msgs tf2 tf2_ros visualization_msgs
+                 std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 OCTOMAP YAML_CPP ZLIB)
 
 # The ROS layer's headers; the core's sources include none of them.
@@ -76,8 +76,11 @@ set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- da_bsp_ros: the ROS layer (conversions, params, node classes) ----
 add_library(da_bsp_ros
+  src/ros/belief_conversion.cpp
+  src/ros/marker_publisher.cpp
   src/ros/msg_conversion.cpp
   src/ros/params.cpp
+  src/ros/planner_node.cpp
   src/ros/sim_node.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)
 target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES})
@@ -88,6 +91,11 @@ add_dependencies(da_bsp_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPOR
 add_executable(aliased_world_sim src/nodes/aliased_world_sim_main.cpp)
 target_link_libraries(aliased_world_sim PRIVATE da_bsp_ros)
 target_compile_options(aliased_world_sim PRIVATE ${DA_BSP_WARNINGS})
+
+add_executable(da_bsp_planner_node src/nodes/da_bsp_planner_main.cpp)
+set_target_properties(da_bsp_planner_node PROPERTIES OUTPUT_NAME da_bsp_planner)
+target_link_libraries(da_bsp_planner_node PRIVATE da_bsp_ros)
+target_compile_options(da_bsp_planner_node PRIVATE ${DA_BSP_WARNINGS})
 
 # ---- offline tools ----
 add_executable(abstract_example src/tools/abstract_example_main.cpp)
@@ -102,11 +110,11 @@ target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 install(TARGETS da_bsp_core da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example aliased_world_sim make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example aliased_world_sim da_bsp_planner_node make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/make_worlds scripts/plot_abstract_example scripts/record_bags
-  test/rostest/test_bags.py test/rostest/test_sim.py
+  test/rostest/test_bags.py test/rostest/test_planner_bag.py test/rostest/test_sim.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -147,6 +155,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/bags.test)
+  add_rostest(test/rostest/planner_bag.test)
   add_rostest(test/rostest/sim.test)
 endif()
 

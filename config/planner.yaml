@@ -1,0 +1,46 @@
+# da_bsp_planner parameters (private namespace); the values are the code's defaults except where
+# marked. world and primitives are set by the launch file.
+odom_frame: odom
+base_frame: base_link
+update_min_d: 0.2          # [m] translation that triggers an update (as AMCL's update_min_d)
+update_min_a: 0.2          # [rad] rotation that triggers an update
+transform_tolerance: 0.1   # [s] map->odom is stamped this far ahead
+max_samples: 500           # plan_action refuses more simulated observations per primitive
+initialpose_floor: 0       # floor of components given on initialpose
+initial_sigma_xy: 0.3      # [m] std. dev. of initial components without one
+initial_sigma_yaw: 0.1     # [rad]
+policy: da                 # association policy, inference and planning alike: da, ml or point
+# laser model
+sigma_hit: 0.1             # [m] std. dev. of a return's distance to the nearest obstacle
+z_hit: 0.9                 # mixture weights of the beam model (hit, random, max); sum to 1
+z_rand: 0.05
+z_max: 0.05
+laser_range_max: 8.0       # [m] range of the random part
+max_beams: 60              # returns used per scan
+see_through_margin: 0.3    # [m] a return whose ray meets an obstacle this far before its end is random
+match_basin: 0.3           # [m] components tighter than this start their scan match at their mean
+search_step: 0.25          # [m] step of the per-scene correlative search
+robust_scale: 2.0          # Cauchy loss scale of the scan matcher, in sigma_hit
+max_iterations: 15         # of one scan match
+degenerate_sigma: 0.5      # [m] a scan leaving a direction looser than this is degenerate
+# data association
+candidate_sigma: 3.0       # scenes meeting this many sigma of a component are hypotheses
+prune_relative: 0.001      # components below this fraction of the heaviest are dropped
+merge_gate2: 1.0           # squared Mahalanobis distance under which components merge
+max_components: 32
+# planning (Algorithm 1)
+samples: 30                # simulated observations per primitive (code default: 50)
+seed: 1                    # same seed, same plan
+threads: 2                 # primitives evaluated in parallel (code default: 1)
+control_weight: 0.1        # M_u, per metre (and radian) of the primitive
+goal_weight: 1.0           # M_G, per metre of expected distance to the goal
+uncertainty_weight: 1.0    # M_Sigma, per unit of covariance trace
+ambiguity_weight: 10.0     # M_w (code default: 1): makes a 4-way aliasing cost more than 4 m of travel
+ambiguity_epsilon: 0.1     # eps of c_w = 1 / (KL_u + eps)
+covariance_cost: worst     # worst, max_weight or collapsed
+# motion model (odometry increments)
+alpha_rot_rot: 0.05        # [rad/rad]
+alpha_rot_trans: 0.02      # [rad/m]
+alpha_trans_trans: 0.05    # [m/m]
+alpha_trans_rot: 0.01      # [m/rad]
+global_hypotheses: 8       # K of global_localization

@@ -1,0 +1,114 @@
+// da_bsp_planner: DA-aware inference on laser scans and odometry, and DA-BSP planning over motion
+// primitives. The core does the work (association.h, planner.h, laser_model.h); this class wires it
+// to ROS.
+//
+// Parameters (private, ~): every one is in config/planner.yaml with its unit and default. Required:
+//   world (world YAML), primitives (primitives YAML). A bad value stops start-up naming it.
+// Subscribes: scan (sensor_msgs/LaserScan), odom (nav_msgs/Odometry), initialpose
+//   (geometry_msgs/PoseWithCovarianceStamped, on floor `initialpose_floor`). Malformed messages are
+//   dropped with a throttled warning, counted in the diagnostics.
+// Publishes: belief (da_bsp_planner/GmmBelief), pose (geometry_msgs/PoseWithCovarianceStamped, the
+//   heaviest component), belief_markers and plan_markers (visualization_msgs/MarkerArray),
+//   map/<floor> (nav_msgs/OccupancyGrid, latched), /diagnostics; tf map->odom for the heaviest
+//   component (REP-105). Looks up base->laser on tf.
+// Services: plan_action (da_bsp_planner/PlanAction), on its own queue and thread so scans keep
+//   flowing during a plan; global_localization (std_srvs/Empty): global hypotheses from the next scan.
+#pragma once
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "da_bsp_planner/PlanAction.h"
+#include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/global_search.h"
+#include "da_bsp_planner/core/laser_model.h"
+#include "da_bsp_planner/core/planner.h"
+#include "da_bsp_planner/core/scene_events.h"
+#include "da_bsp_planner/core/se2_motion_model.h"
+
+namespace da_bsp_ros {
+
+struct PlannerNodeOptions {
+  std::string world, primitives;
+  std::string odom_frame = "odom", base_frame = "base_link";
+  double update_min_d = 0.2;       // [m] translation since the last update that triggers one
+  double update_min_a = 0.2;       // [rad] rotation that triggers one
+  double transform_tolerance = 0.1;  // [s] map->odom is stamped this far ahead (as AMCL)
+  int max_samples = 500;           // plan_action refuses requests for more observations per primitive
+  int initialpose_floor = 0;
+  double initial_sigma_xy = 0.3;   // [m] of components given by initialpose without covariance
+  double initial_sigma_yaw = 0.1;  // [rad]
+  // initial_components (a list of {x, y, yaw, floor, sigma_xy, sigma_yaw, weight}) is read separately.
+  da_bsp::LaserModelOptions laser;
+  da_bsp::UpdateOptions update;
+  da_bsp::PlannerOptions planner;  // planner.update is set from `update`
+  da_bsp::Se2MotionOptions motion;
+  da_bsp::GlobalSearchOptions global;
+
+  static PlannerNodeOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
+  void validate() const;
+};
+
+class PlannerNode {
+ public:
+  PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOptions options);
+  ~PlannerNode();
+
+ private:
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
+  bool onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res);
+  bool onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void publish(const ros::Time& stamp);  // with belief_mutex_ held
+  void publishDiagnostics(const ros::WallTimerEvent&);
+  void drop(const std::string& why);
+  void loadInitialBelief(const ros::NodeHandle& pnh);
+
+  ros::NodeHandle nh_, pnh_;
+  PlannerNodeOptions options_;
+  da_bsp::World world_;
+  da_bsp::SceneEvents events_;
+  da_bsp::Se2MotionModel motion_;
+  std::vector<da_bsp::Action> primitives_;
+  std::unique_ptr<da_bsp::LaserModel> laser_;  // built at the first scan, once base->laser is known
+
+  std::mutex belief_mutex_;  // guards everything below
+  da_bsp::Gmm belief_;
+  std::optional<da_bsp::Pose2> odom_;          // the latest odometry pose
+  std::optional<da_bsp::Pose2> odom_at_update_;
+  ros::Time last_scan_stamp_;
+  bool global_pending_ = false;
+  std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
+  std::string last_drop_;
+  double last_update_ms_ = 0.0;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::Subscriber scan_sub_, odom_sub_, initialpose_sub_;
+  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, diagnostics_pub_;
+  std::vector<ros::Publisher> map_pubs_;
+  ros::ServiceServer global_srv_;
+  ros::WallTimer diagnostics_timer_;
+  // Planning runs on its own queue and thread.
+  ros::CallbackQueue plan_queue_;
+  ros::ServiceServer plan_srv_;
+  std::unique_ptr<ros::AsyncSpinner> plan_spinner_;
+};
+
+}  // namespace da_bsp_ros

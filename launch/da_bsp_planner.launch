@@ -1,0 +1,24 @@
+<!-- The DA-BSP node. Topics are relative: remap them, or push the node into a namespace. -->
+<launch>
+  <arg name="world" default="$(find da_bsp_planner)/config/worlds/four_floors.yaml"/>
+  <arg name="primitives" default="$(find da_bsp_planner)/config/primitives.yaml"/>
+  <arg name="params" default="$(find da_bsp_planner)/config/planner.yaml"/>
+  <arg name="initial_belief" default="$(find da_bsp_planner)/config/four_floors_start.yaml"/>
+  <arg name="policy" default="da"/>
+  <arg name="scan" default="scan"/>
+  <arg name="odom" default="odom"/>
+  <arg name="odom_frame" default="odom"/>
+  <arg name="base_frame" default="base_link"/>
+
+  <node pkg="da_bsp_planner" type="da_bsp_planner" name="da_bsp_planner" output="screen" required="true">
+    <rosparam command="load" file="$(arg params)"/>
+    <rosparam command="load" file="$(arg initial_belief)"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="primitives" value="$(arg primitives)"/>
+    <param name="policy" value="$(arg policy)"/>
+    <param name="odom_frame" value="$(arg odom_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+    <remap from="scan" to="$(arg scan)"/>
+    <remap from="odom" to="$(arg odom)"/>
+  </node>
+</launch>

@@ -1,0 +1,11 @@
+# How one candidate motion primitive scored (DA-BSP, Algorithm 1), averaged over simulated observations.
+string name
+float64 J                       # expected cost
+float64 control_cost            # c_u
+float64 goal_cost               # c_G (0 without a goal)
+float64 uncertainty_cost        # c_Sigma: trace of the worst-case (or collapsed) covariance
+float64 ambiguity_cost          # c_w = 1 / (KL_u + eps)
+float64 expected_kl_u           # E[KL_u of the posterior weights]
+float64 expected_modes          # E[number of posterior components]
+float64 eta_da                  # E[weight of the component holding the sampled true pose]
+geometry_msgs/Pose2D[] predicted_path  # the heaviest component's mean after each step

@@ -1,0 +1,416 @@
+#include "da_bsp_planner/ros/planner_node.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <tf2/LinearMath/Transform.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "da_bsp_planner/core/validation.h"
+#include "da_bsp_planner/ros/belief_conversion.h"
+#include "da_bsp_planner/ros/marker_publisher.h"
+#include "da_bsp_planner/ros/msg_conversion.h"
+#include "da_bsp_planner/ros/params.h"
+
+namespace da_bsp_ros {
+
+PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
+  PlannerNodeOptions o;
+  if (!pnh.getParam("world", o.world)) throw std::invalid_argument("world (the world YAML) is required");
+  if (!pnh.getParam("primitives", o.primitives)) throw std::invalid_argument("primitives (the primitives YAML) is required");
+  load(pnh, "odom_frame", o.odom_frame);
+  load(pnh, "base_frame", o.base_frame);
+  load(pnh, "update_min_d", o.update_min_d);
+  load(pnh, "update_min_a", o.update_min_a);
+  load(pnh, "transform_tolerance", o.transform_tolerance);
+  load(pnh, "max_samples", o.max_samples);
+  load(pnh, "initialpose_floor", o.initialpose_floor);
+  load(pnh, "initial_sigma_xy", o.initial_sigma_xy);
+  load(pnh, "initial_sigma_yaw", o.initial_sigma_yaw);
+  da_bsp::BeamModelOptions& b = o.laser.beams;
+  load(pnh, "sigma_hit", b.sigma_hit);
+  load(pnh, "z_hit", b.z_hit);
+  load(pnh, "z_rand", b.z_rand);
+  load(pnh, "z_max", b.z_max);
+  load(pnh, "laser_range_max", b.range_max);
+  load(pnh, "max_beams", b.max_beams);
+  load(pnh, "see_through_margin", b.see_through_margin);
+  load(pnh, "match_basin", o.laser.match_basin);
+  load(pnh, "search_step", o.laser.search_step);
+  load(pnh, "robust_scale", o.laser.matcher.robust_scale);
+  load(pnh, "max_iterations", o.laser.matcher.max_iterations);
+  load(pnh, "degenerate_sigma", o.laser.matcher.degenerate_sigma);
+  std::string policy = da_bsp::toString(o.update.policy);
+  load(pnh, "policy", policy);
+  o.update.policy = da_bsp::parsePolicy(policy);
+  load(pnh, "candidate_sigma", o.update.candidate_sigma);
+  load(pnh, "prune_relative", o.update.prune_relative);
+  load(pnh, "merge_gate2", o.update.merge_gate2);
+  load(pnh, "max_components", o.update.max_components);
+  load(pnh, "samples", o.planner.samples);
+  load(pnh, "seed", o.planner.seed);
+  load(pnh, "threads", o.planner.threads);
+  da_bsp::CostOptions& c = o.planner.cost;
+  load(pnh, "control_weight", c.control_weight);
+  load(pnh, "goal_weight", c.goal_weight);
+  load(pnh, "uncertainty_weight", c.uncertainty_weight);
+  load(pnh, "ambiguity_weight", c.ambiguity_weight);
+  load(pnh, "ambiguity_epsilon", c.ambiguity_epsilon);
+  std::string covariance = da_bsp::toString(c.covariance);
+  load(pnh, "covariance_cost", covariance);
+  c.covariance = da_bsp::parseCovarianceCost(covariance);
+  load(pnh, "alpha_rot_rot", o.motion.alpha_rot_rot);
+  load(pnh, "alpha_rot_trans", o.motion.alpha_rot_trans);
+  load(pnh, "alpha_trans_trans", o.motion.alpha_trans_trans);
+  load(pnh, "alpha_trans_rot", o.motion.alpha_trans_rot);
+  load(pnh, "global_hypotheses", o.global.max_hypotheses);
+  o.planner.update = o.update;
+  o.validate();
+  return o;
+}
+
+void PlannerNodeOptions::validate() const {
+  using namespace da_bsp;
+  requirePositive("update_min_d", update_min_d);
+  requirePositive("update_min_a", update_min_a);
+  requireNonNegative("transform_tolerance", transform_tolerance);
+  requireAtLeast("max_samples", max_samples, 1);
+  requireAtLeast("initialpose_floor", initialpose_floor, 0);
+  requirePositive("initial_sigma_xy", initial_sigma_xy);
+  requirePositive("initial_sigma_yaw", initial_sigma_yaw);
+  laser.validate();
+  update.validate();
+  planner.validate();
+  motion.validate();
+  global.validate();
+  if (odom_frame.empty() || base_frame.empty()) throw std::invalid_argument("odom_frame and base_frame must not be empty");
+}
+
+PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOptions options)
+    : nh_(nh),
+      pnh_(pnh),
+      options_(std::move(options)),
+      world_(da_bsp::loadWorld(options_.world)),
+      events_(world_),
+      motion_(options_.motion),
+      primitives_(da_bsp::loadPrimitives(options_.primitives)),
+      tf_listener_(tf_buffer_) {
+  if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
+    throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " + options_.world);
+  loadInitialBelief(pnh_);
+  belief_pub_ = nh_.advertise<da_bsp_planner::GmmBelief>("belief", 5);
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5);
+  belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);
+  plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
+  diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
+  for (const da_bsp::Floor& f : world_.floors) {
+    map_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("map/" + f.name, 1, true));
+    nav_msgs::OccupancyGrid grid;
+    grid.header.frame_id = world_.frame;
+    grid.header.stamp = ros::Time::now();
+    grid.info.resolution = static_cast<float>(f.map->resolution());
+    grid.info.width = f.map->width();
+    grid.info.height = f.map->height();
+    grid.info.origin.position.x = f.map->origin().x();
+    grid.info.origin.position.y = f.map->origin().y();
+    grid.info.origin.position.z = f.elevation;
+    grid.info.origin.orientation.w = 1.0;
+    grid.data.resize(static_cast<std::size_t>(f.map->width()) * f.map->height());
+    for (int cy = 0; cy < f.map->height(); ++cy)
+      for (int cx = 0; cx < f.map->width(); ++cx) {
+        const da_bsp::Cell c = f.map->at(cx, cy);
+        grid.data[static_cast<std::size_t>(cy) * f.map->width() + cx] =
+            c == da_bsp::Cell::kOccupied ? 100 : (c == da_bsp::Cell::kFree ? 0 : -1);
+      }
+    map_pubs_.back().publish(grid);
+  }
+  scan_sub_ = nh_.subscribe("scan", 5, &PlannerNode::onScan, this);
+  odom_sub_ = nh_.subscribe("odom", 50, &PlannerNode::onOdom, this);
+  initialpose_sub_ = nh_.subscribe("initialpose", 2, &PlannerNode::onInitialPose, this);
+  global_srv_ = nh_.advertiseService("global_localization", &PlannerNode::onGlobalLocalization, this);
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &PlannerNode::publishDiagnostics, this);
+
+  ros::AdvertiseServiceOptions plan_options = ros::AdvertiseServiceOptions::create<da_bsp_planner::PlanAction>(
+      "plan_action", [this](da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) { return onPlan(req, res); },
+      ros::VoidPtr(), &plan_queue_);
+  plan_srv_ = nh_.advertiseService(plan_options);
+  plan_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &plan_queue_);
+  plan_spinner_->start();
+  ROS_INFO("da_bsp_planner: %s (%zu floors, %zu scenes), %zu primitives, policy %s, %zu initial components",
+           options_.world.c_str(), world_.floors.size(), world_.scenes.size(), primitives_.size(),
+           da_bsp::toString(options_.update.policy), belief_.size());
+}
+
+PlannerNode::~PlannerNode() {
+  if (plan_spinner_) plan_spinner_->stop();
+}
+
+void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue list;
+  if (!pnh.getParam("initial_components", list)) return;
+  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::invalid_argument("initial_components must be a list");
+  auto number = [](XmlRpc::XmlRpcValue& v, const std::string& key, double fallback, const std::string& name) {
+    if (!v.hasMember(key)) return fallback;
+    XmlRpc::XmlRpcValue& x = v[key];
+    if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(x);
+    if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(x));
+    throw std::invalid_argument(name + "." + key + " must be a number");
+  };
+  for (int k = 0; k < list.size(); ++k) {
+    const std::string name = "initial_components[" + std::to_string(k) + "]";
+    XmlRpc::XmlRpcValue& v = list[k];
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) throw std::invalid_argument(name + " must be a map");
+    da_bsp::Component c;
+    c.mean = Eigen::Vector3d(number(v, "x", NAN, name), number(v, "y", NAN, name), number(v, "yaw", 0.0, name));
+    const double sxy = number(v, "sigma_xy", options_.initial_sigma_xy, name);
+    const double syaw = number(v, "sigma_yaw", options_.initial_sigma_yaw, name);
+    c.cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+    c.weight = number(v, "weight", 1.0, name);
+    c.floor = static_cast<int>(number(v, "floor", 0, name));
+    if (!c.mean.allFinite()) throw std::invalid_argument(name + " needs a finite x and y");
+    if (c.floor < 0 || c.floor >= static_cast<int>(world_.floors.size()))
+      throw std::invalid_argument(name + ".floor " + std::to_string(c.floor) + " is not a floor of the world");
+    belief_.components.push_back(c);
+  }
+  try {
+    da_bsp::checkGmm(belief_, 3);
+    da_bsp::normalize(belief_);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("initial_components: ") + e.what());
+  }
+}
+
+void PlannerNode::drop(const std::string& why) {
+  ++dropped_;
+  last_drop_ = why;
+  ROS_WARN_THROTTLE(2.0, "da_bsp_planner: dropped: %s", why.c_str());
+}
+
+void PlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  const auto& p = msg->pose.pose;
+  double yaw;
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) ||
+      !yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw)) {
+    drop("odometry with a non-finite position or a non-unit quaternion");
+    return;
+  }
+  odom_ = da_bsp::Pose2{p.position.x, p.position.y, yaw};
+}
+
+void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
+  const auto& p = msg->pose.pose;
+  double yaw;
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_.frame) {
+    drop("initialpose in frame '" + msg->header.frame_id + "', not " + world_.frame);
+    return;
+  }
+  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) ||
+      !yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw)) {
+    drop("initialpose with a non-finite position or a non-unit quaternion");
+    return;
+  }
+  da_bsp::Component c;
+  c.mean = Eigen::Vector3d(p.position.x, p.position.y, yaw);
+  const auto& m = msg->pose.covariance;
+  Eigen::Matrix3d cov;
+  cov << m[0], m[1], m[5], m[6], m[7], m[11], m[30], m[31], m[35];
+  if (!da_bsp::isCovariance(cov)) {
+    const double sxy = options_.initial_sigma_xy, syaw = options_.initial_sigma_yaw;
+    cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+  }
+  c.cov = cov;
+  c.floor = options_.initialpose_floor;
+  belief_.components = {c};
+  odom_at_update_.reset();
+  ROS_INFO("da_bsp_planner: belief set from initialpose (%.2f, %.2f, %.2f) on %s", c.mean[0], c.mean[1], c.mean[2],
+           world_.floors[c.floor].name.c_str());
+}
+
+bool PlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  global_pending_ = true;
+  ROS_INFO("da_bsp_planner: global localization at the next scan");
+  return true;
+}
+
+void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  const auto start = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  ++scans_;
+  const da_bsp::LaserScan scan = fromMsg(*msg);
+  const std::string why = da_bsp::checkScan(scan);
+  if (!why.empty()) return drop(why);
+  if (!last_scan_stamp_.isZero() && msg->header.stamp + ros::Duration(1.0) < last_scan_stamp_) {
+    // Time went back (a bag looped): forget the odometry chain, keep the belief.
+    ROS_WARN("da_bsp_planner: time jumped back by %.1f s; resetting the odometry reference",
+             (last_scan_stamp_ - msg->header.stamp).toSec());
+    odom_at_update_.reset();
+    odom_.reset();
+  }
+  last_scan_stamp_ = msg->header.stamp;
+  if (!laser_) {
+    geometry_msgs::TransformStamped mount;
+    try {
+      mount = tf_buffer_.lookupTransform(options_.base_frame, msg->header.frame_id, ros::Time(0));
+    } catch (const tf2::TransformException& e) {
+      return drop("no transform " + options_.base_frame + " -> " + msg->header.frame_id + " yet: " + e.what());
+    }
+    const auto& q = mount.transform.rotation;
+    double yaw;
+    if (!yawFromQuaternion(q.x, q.y, q.z, q.w, &yaw)) return drop("the laser mount has a non-unit quaternion");
+    laser_ = std::make_unique<da_bsp::LaserModel>(world_, da_bsp::Pose2{mount.transform.translation.x, mount.transform.translation.y, yaw},
+                                                  scan, options_.laser);
+  }
+  if (!odom_) return drop("no odometry yet");
+  const auto z = laser_->bind(scan);
+  if (global_pending_) {
+    global_pending_ = false;
+    da_bsp::Gmm found = da_bsp::globalHypotheses(*laser_, scan, options_.global);
+    if (found.empty()) {
+      ROS_WARN("da_bsp_planner: global localization found nothing in this scan");
+    } else {
+      belief_ = found;
+      odom_at_update_ = odom_;
+      ++updates_;
+      ROS_INFO("da_bsp_planner: global localization: %zu hypotheses", belief_.size());
+      publish(msg->header.stamp);
+      return;
+    }
+  }
+  if (belief_.empty()) return;  // not initialised: nothing to update
+  const da_bsp::Pose2 delta = odom_at_update_ ? da_bsp::between(*odom_at_update_, *odom_) : da_bsp::Pose2{};
+  if (odom_at_update_ && std::hypot(delta.x, delta.y) < options_.update_min_d && std::abs(delta.yaw) < options_.update_min_a) {
+    publish(msg->header.stamp);
+    return;
+  }
+  da_bsp::Gmm propagated = belief_;
+  for (da_bsp::Component& c : propagated.components) {
+    const da_bsp::Gaussian g = motion_.propagate(c.gaussian(), delta.vector());
+    c.mean = g.mean;
+    c.cov = g.cov;
+  }
+  const da_bsp::UpdateResult r = da_bsp::update(propagated, *z, events_, da_bsp::StateSpace::se2(), options_.update);
+  belief_ = r.posterior;  // the prior when the scan explained nothing: the belief stays valid
+  if (!r.informative) drop("scan explained by no hypothesis: " + r.message);
+  odom_at_update_ = odom_;
+  ++updates_;
+  last_update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  publish(msg->header.stamp);
+}
+
+void PlannerNode::publish(const ros::Time& stamp) {
+  if (belief_.empty()) return;
+  da_bsp_planner::GmmBelief belief = toBeliefMsg(belief_, world_);
+  belief.header.stamp = stamp;
+  belief_pub_.publish(belief);
+  const da_bsp::Component& h = da_bsp::heaviest(belief_);
+  geometry_msgs::PoseWithCovarianceStamped pose;
+  pose.header = belief.header;
+  pose.pose.pose = toPoseMsg(da_bsp::Pose2::fromVector(h.mean), world_.floors[h.floor].elevation);
+  const int index[3] = {0, 1, 5};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) pose.pose.covariance[index[i] * 6 + index[j]] = h.cov(i, j);
+  pose_pub_.publish(pose);
+  belief_markers_pub_.publish(beliefMarkers(belief_, world_, stamp));
+  if (odom_at_update_) {
+    // map->odom = map->base (the heaviest mode) * (odom->base)^-1, per REP-105.
+    const da_bsp::Pose2 map_to_odom = da_bsp::compose(da_bsp::Pose2::fromVector(h.mean), da_bsp::inverse(*odom_at_update_));
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp + ros::Duration(options_.transform_tolerance);
+    t.header.frame_id = world_.frame;
+    t.child_frame_id = options_.odom_frame;
+    t.transform = toTransformMsg(map_to_odom, world_.floors[h.floor].elevation);
+    tf_broadcaster_.sendTransform(t);
+  }
+}
+
+bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {
+  const auto start = std::chrono::steady_clock::now();
+  res.success = false;
+  std::vector<da_bsp::Action> candidates;
+  if (req.primitives.empty()) candidates = primitives_;
+  for (const std::string& name : req.primitives) {
+    const auto it = std::find_if(primitives_.begin(), primitives_.end(), [&](const da_bsp::Action& a) { return a.name == name; });
+    if (it == primitives_.end()) {
+      res.message = "unknown primitive '" + name + "'";
+      return true;
+    }
+    candidates.push_back(*it);
+  }
+  if (req.samples < 0 || req.samples > options_.max_samples) {
+    res.message = "samples must be 0 (the parameter) to " + std::to_string(options_.max_samples) + ", got " + std::to_string(req.samples);
+    return true;
+  }
+  std::optional<Eigen::VectorXd> goal;
+  if (req.has_goal) {
+    if (!req.goal_frame.empty() && req.goal_frame != world_.frame) {
+      res.message = "goal in unknown frame '" + req.goal_frame + "' (only " + world_.frame + ")";
+      return true;
+    }
+    if (!std::isfinite(req.goal.x) || !std::isfinite(req.goal.y)) {
+      res.message = "goal is not finite";
+      return true;
+    }
+    goal = Eigen::Vector2d(req.goal.x, req.goal.y);
+  }
+  da_bsp::Gmm belief;
+  {
+    std::lock_guard<std::mutex> lock(belief_mutex_);
+    if (belief_.empty() || !laser_) {
+      res.message = belief_.empty() ? "no belief yet (set initial_components, send initialpose or call global_localization)"
+                                    : "no scan yet: the laser model is not set up";
+      return true;
+    }
+    belief = belief_;
+  }
+  da_bsp::PlannerOptions po = options_.planner;
+  if (req.samples > 0) po.samples = req.samples;
+  try {
+    const da_bsp::Planner planner(motion_, *laser_, events_, da_bsp::StateSpace::se2(), po);
+    const da_bsp::PlanResult r = planner.plan(belief, candidates, goal);
+    for (const auto& e : r.evaluations) res.evaluations.push_back(toEvaluationMsg(e, belief));
+    res.best = r.evaluations[r.best].action.name;
+    res.success = true;
+    res.message = "planned over " + std::to_string(candidates.size()) + " primitives";
+  } catch (const std::exception& e) {
+    res.message = std::string("planning failed: ") + e.what();
+    return true;
+  }
+  res.belief = toBeliefMsg(belief, world_);
+  res.belief.header.stamp = ros::Time::now();
+  res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  plan_markers_pub_.publish(planMarkers(res.evaluations, res.best, belief, world_, ros::Time::now()));
+  ROS_INFO("da_bsp_planner: plan_action -> %s (%.0f ms)", res.best.c_str(), 1e3 * res.planning_time);
+  return true;
+}
+
+void PlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus s;
+  s.name = "da_bsp_planner: inference";
+  s.hardware_id = "da_bsp_planner";
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  s.level = belief_.empty() ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  s.message = belief_.empty() ? "no belief yet" : (dropped_ ? "running; some input dropped" : "running");
+  auto kv = [&](const std::string& k, const std::string& v) {
+    diagnostic_msgs::KeyValue p;
+    p.key = k;
+    p.value = v;
+    s.values.push_back(p);
+  };
+  kv("scans", std::to_string(scans_));
+  kv("updates", std::to_string(updates_));
+  kv("dropped", std::to_string(dropped_));
+  kv("last dropped", last_drop_);
+  kv("components", std::to_string(belief_.size()));
+  kv("last update [ms]", std::to_string(last_update_ms_));
+  array.status.push_back(s);
+  diagnostics_pub_.publish(array);
+}
+
+}  // namespace da_bsp_ros
