@@ -111,10 +111,11 @@ install(TARGETS da_bsp_core da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS abstract_example aliased_world_sim da_bsp_planner_node make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/make_worlds scripts/plot_abstract_example scripts/record_bags
-  test/rostest/test_bags.py test/rostest/test_planner_bag.py test/rostest/test_sim.py
+catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example scripts/record_bags
+  test/rostest/test_bags.py test/rostest/test_planner_bag.py
+  test/rostest/test_planner_live.py test/rostest/test_sim.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -156,6 +157,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/bags.test)
   add_rostest(test/rostest/planner_bag.test)
+  add_rostest(test/rostest/planner_live.test)
   add_rostest(test/rostest/sim.test)
 endif()
 

@@ -25,9 +25,14 @@ sync:
 build: deps sync
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 
-# The main job. Until the node exists it runs the paper's abstract example: Table 1 and Fig. 3.
+# The main job: the closed loop in the simulated four-floor building (simulator, DA-BSP planner,
+# executive; headless, on its own ROS master port), then the paper's abstract example (Table 1, Fig. 3).
+DEMO_PORT ?= 11611
 demo: build
 	mkdir -p build/demo
+	source $(WS)/devel/setup.bash && export ROS_MASTER_URI=http://localhost:$(DEMO_PORT) && \
+	  timeout 600 roslaunch -p $(DEMO_PORT) da_bsp_planner sim_demo.launch 2>&1 | tee build/demo/sim_demo.log | \
+	  grep --line-buffered -E "plan_and_execute:|FATAL|ERROR"
 	$(WS)/devel/lib/da_bsp_planner/abstract_example \
 	  --csv build/demo/table1.csv --figure-json build/demo/figure3.json
 	/usr/bin/python3 scripts/plot_abstract_example \

@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""rostest (planner_live.test): da_bsp_planner and aliased_world_sim at the four_floors start state
+(the robot at the elevator of floor3). Waits are on conditions, with wall-clock timeouts."""
+import math
+import subprocess
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from sensor_msgs.msg import LaserScan
+from da_bsp_planner.msg import GmmBelief
+from da_bsp_planner.srv import PlanAction, PlanActionRequest
+
+PKG = "da_bsp_planner"
+
+
+def wait_for(condition, timeout=60.0):
+    deadline = time.time() + timeout
+    while not condition() and time.time() < deadline:
+        time.sleep(0.05)
+    return condition()
+
+
+class TestPlannerLive(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_planner_live")
+        cls.beliefs = []
+        rospy.Subscriber("belief", GmmBelief, cls.beliefs.append)
+        rospy.wait_for_service("plan_action", 60.0)
+        cls.plan = rospy.ServiceProxy("plan_action", PlanAction)
+        assert wait_for(lambda: cls.beliefs, 60.0), "no belief"
+
+    def test_1_plan_from_the_start_state_is_fwd2(self):
+        res = self.plan(PlanActionRequest())
+        self.assertTrue(res.success, res.message)
+        self.assertEqual(res.best, "fwd_2")
+        names = {e.name for e in res.evaluations}
+        self.assertEqual(names, {"fwd_1", "fwd_2", "bwd_1", "turn_left", "turn_right"})
+        fwd2 = next(e for e in res.evaluations if e.name == "fwd_2")
+        self.assertEqual(len(fwd2.predicted_path), 2)
+        self.assertGreater(fwd2.eta_da, 0.9)
+        self.assertGreater(min(e.expected_modes for e in res.evaluations if e.name != "fwd_2"), 3.0)
+        self.assertEqual(len(res.belief.components), 4)
+        self.assertGreater(res.planning_time, 0.0)
+
+    def test_2_bad_requests_say_why(self):
+        cases = [(PlanActionRequest(primitives=["jump"]), "unknown primitive"),
+                 (PlanActionRequest(samples=100000), "samples"),
+                 (PlanActionRequest(samples=-1), "samples"),
+                 (PlanActionRequest(has_goal=True, goal_frame="moon"), "unknown frame")]
+        nan_goal = PlanActionRequest(has_goal=True)
+        nan_goal.goal.x = float("nan")
+        cases.append((nan_goal, "not finite"))
+        for req, needle in cases:
+            res = self.plan(req)
+            self.assertFalse(res.success, needle)
+            self.assertIn(needle, res.message)
+        self.assertTrue(self.plan(PlanActionRequest(primitives=["fwd_1"], samples=5)).success)
+
+    def test_3_bad_scans_are_dropped_and_the_belief_stays_valid(self):
+        pub = rospy.Publisher("scan", LaserScan, queue_size=10)
+        wait_for(lambda: pub.get_num_connections() > 0, 10.0)
+        bad = LaserScan()
+        bad.header.frame_id = "laser"
+        bad.angle_min, bad.angle_max, bad.angle_increment = -1.0, 1.0, 0.01
+        bad.range_min, bad.range_max = 0.1, 8.0
+        bad.ranges = [float("nan")] * 50  # count does not match the angles
+        for _ in range(10):
+            bad.header.stamp = rospy.Time.now()
+            pub.publish(bad)
+            time.sleep(0.02)
+        time.sleep(1.0)
+        b = self.beliefs[-1]
+        self.assertAlmostEqual(sum(c.weight for c in b.components), 1.0, places=6)
+        # The plan service answers while scans keep flowing.
+        self.assertTrue(self.plan(PlanActionRequest(samples=5)).success)
+
+    def test_4_a_bad_parameter_stops_startup_naming_it(self):
+        world = rospy.get_param("/da_bsp_planner/world")
+        prims = rospy.get_param("/da_bsp_planner/primitives")
+        for name, value in (("prune_relative", 2.0), ("sigma_hit", -0.1), ("policy", "greedy")):
+            proc = subprocess.run(["rosrun", PKG, "da_bsp_planner", "__name:=bad_%s" % name, "_world:=%s" % world,
+                                   "_primitives:=%s" % prims, "_%s:=%s" % (name, value)],
+                                  capture_output=True, text=True, timeout=60)
+            self.assertNotEqual(proc.returncode, 0, name)
+            self.assertTrue(name in proc.stdout + proc.stderr or "policy" in proc.stdout + proc.stderr, name)
+
+
+if __name__ == "__main__":
+    rostest.rosrun(PKG, "test_planner_live", TestPlannerLive, sys.argv)
