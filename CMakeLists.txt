@@ -92,10 +92,10 @@ add_executable(aliased_world_sim src/nodes/aliased_world_sim_main.cpp)
 target_link_libraries(aliased_world_sim PRIVATE da_bsp_ros)
 target_compile_options(aliased_world_sim PRIVATE ${DA_BSP_WARNINGS})
 
-add_executable(da_bsp_planner_node src/nodes/da_bsp_planner_main.cpp)
-set_target_properties(da_bsp_planner_node PROPERTIES OUTPUT_NAME da_bsp_planner)
-target_link_libraries(da_bsp_planner_node PRIVATE da_bsp_ros)
-target_compile_options(da_bsp_planner_node PRIVATE ${DA_BSP_WARNINGS})
+add_executable(${PROJECT_NAME}_node src/nodes/da_bsp_planner_main.cpp)
+set_target_properties(${PROJECT_NAME}_node PROPERTIES OUTPUT_NAME ${PROJECT_NAME})
+target_link_libraries(${PROJECT_NAME}_node PRIVATE da_bsp_ros)
+target_compile_options(${PROJECT_NAME}_node PRIVATE ${DA_BSP_WARNINGS})
 
 # ---- offline tools ----
 add_executable(abstract_example src/tools/abstract_example_main.cpp)
@@ -110,7 +110,7 @@ target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 install(TARGETS da_bsp_core da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example aliased_world_sim da_bsp_planner_node make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example aliased_world_sim ${PROJECT_NAME}_node make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example scripts/record_bags

@@ -36,7 +36,11 @@ def main(out_dir, files):
             if b.get("aggregate_name") != "median":
                 continue
             base = b["run_name"].split("/")[0]
-            if base == "BM_Raycast":
+            if base == "BM_Plan3x50x4c":
+                threads = b["run_name"].split("/")[1]  # 2 is config/planner.yaml's
+                name = "plan_3x50_4c_p50_ms" if threads == "2" else "plan_3x50_4c_1thread_p50_ms"
+                results[name] = round(b["real_time"], 2)
+            elif base == "BM_Raycast":
                 results["raycast_mrays_per_s"] = round(rays_per_second(b), 3)
             elif base in FIGURES:
                 name, unit = FIGURES[base]

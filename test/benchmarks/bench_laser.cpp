@@ -6,7 +6,9 @@
 
 #include "da_bsp_planner/core/association.h"
 #include "da_bsp_planner/core/global_search.h"
+#include "da_bsp_planner/core/planner.h"
 #include "da_bsp_planner/core/scene_events.h"
+#include "da_bsp_planner/core/se2_motion_model.h"
 
 namespace da_bsp {
 namespace {
@@ -118,6 +120,34 @@ void BM_GlobalHypothesesWillow005(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(globalHypotheses(f.global, scan, o));
 }
 BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Algorithm 1 on four_floors from the elevator: 3 primitives x 50 observations, 4 components, the
+// planner's threads (2) as configured in config/planner.yaml.
+void BM_Plan3x50x4c(benchmark::State& state) {
+  static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
+  static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
+                                LaserModelOptions());
+  static const SceneEvents events(world);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  std::vector<Action> primitives = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
+  primitives.resize(3);  // fwd_1, fwd_2, bwd_1
+  Gmm prior;
+  for (int f = 0; f < 4; ++f) {
+    Component c;
+    c.weight = 0.25;
+    c.mean = Eigen::Vector3d(2.0, 0.0, 0.0);
+    c.cov = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
+    c.floor = f;
+    prior.components.push_back(c);
+  }
+  PlannerOptions o;
+  o.samples = 50;
+  o.threads = static_cast<int>(state.range(0));
+  o.cost.ambiguity_weight = 10.0;
+  const Planner planner(motion, model, events, StateSpace::se2(), o);
+  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, primitives));
+}
+BENCHMARK(BM_Plan3x50x4c)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace da_bsp
