@@ -116,7 +116,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example scripts/record_bags
   test/rostest/test_bags.py test/rostest/test_planner_bag.py
   test/rostest/test_closed_loop.py test/rostest/test_planner_live.py test/rostest/test_sim.py
-  test/rostest/test_two_corridors.py
+  test/rostest/test_real_bag.py test/rostest/test_two_corridors.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -160,6 +160,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/closed_loop.test)
   add_rostest(test/rostest/planner_bag.test)
   add_rostest(test/rostest/planner_live.test)
+  add_rostest(test/rostest/real_bag.test)
   add_rostest(test/rostest/sim.test)
   add_rostest(test/rostest/two_corridors_da.test)
   add_rostest(test/rostest/two_corridors_point.test)

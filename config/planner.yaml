@@ -6,6 +6,7 @@ update_min_d: 0.2          # [m] translation that triggers an update (as AMCL's 
 update_min_a: 0.2          # [rad] rotation that triggers an update
 transform_tolerance: 0.1   # [s] map->odom is stamped this far ahead
 max_samples: 500           # plan_action refuses more simulated observations per primitive
+fit_distance: 0.2          # [m] scan_fit counts the returns this close to the map's obstacles
 initialpose_floor: 0       # floor of components given on initialpose
 initial_sigma_xy: 0.3      # [m] std. dev. of initial components without one
 initial_sigma_yaw: 0.1     # [rad]

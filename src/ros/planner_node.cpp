@@ -2,8 +2,10 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <std_msgs/Float64.h>
 #include <tf2/LinearMath/Transform.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -26,6 +28,7 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   load(pnh, "update_min_a", o.update_min_a);
   load(pnh, "transform_tolerance", o.transform_tolerance);
   load(pnh, "max_samples", o.max_samples);
+  load(pnh, "fit_distance", o.fit_distance);
   load(pnh, "initialpose_floor", o.initialpose_floor);
   load(pnh, "initial_sigma_xy", o.initial_sigma_xy);
   load(pnh, "initial_sigma_yaw", o.initial_sigma_yaw);
@@ -77,6 +80,7 @@ void PlannerNodeOptions::validate() const {
   requirePositive("update_min_a", update_min_a);
   requireNonNegative("transform_tolerance", transform_tolerance);
   requireAtLeast("max_samples", max_samples, 1);
+  requirePositive("fit_distance", fit_distance);
   requireAtLeast("initialpose_floor", initialpose_floor, 0);
   requirePositive("initial_sigma_xy", initial_sigma_xy);
   requirePositive("initial_sigma_yaw", initial_sigma_yaw);
@@ -119,6 +123,7 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
   belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);
   plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
   diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
+  fit_pub_ = nh_.advertise<std_msgs::Float64>("scan_fit", 5);
   for (const da_bsp::Floor& f : world_.floors) {
     map_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("map/" + f.name, 1, true));
     nav_msgs::OccupancyGrid grid;
@@ -165,6 +170,7 @@ void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
   XmlRpc::XmlRpcValue list;
   if (!pnh.getParam("initial_components", list)) return;
   if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::invalid_argument("initial_components must be a list");
+  if (list.size() == 0) return;  // no initial belief: initialpose or global_localization will give one
   auto number = [](XmlRpc::XmlRpcValue& v, const std::string& key, double fallback, const std::string& name) {
     if (!v.hasMember(key)) return fallback;
     XmlRpc::XmlRpcValue& x = v[key];
@@ -313,6 +319,20 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   odom_at_update_ = odom_;
   ++updates_;
   last_update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (update_ms_.size() >= 2000) update_ms_.erase(update_ms_.begin(), update_ms_.begin() + 1000);
+  update_ms_.push_back(last_update_ms_);
+  // How well the scan fits the map at the heaviest mode: the share of returns near an obstacle.
+  const da_bsp::Component& h = da_bsp::heaviest(belief_);
+  const da_bsp::Pose2 x = da_bsp::Pose2::fromVector(h.mean);
+  const da_bsp::DistanceField& field = *world_.floors[h.floor].field;
+  std::size_t near = 0;
+  for (const Eigen::Vector2d& p : z->beams().points) {
+    const da_bsp::Pose2 end = da_bsp::compose(x, da_bsp::Pose2{p.x(), p.y(), 0.0});
+    near += field.bilinear(end.x, end.y) <= options_.fit_distance;
+  }
+  std_msgs::Float64 fit;
+  fit.data = z->beams().points.empty() ? 0.0 : static_cast<double>(near) / z->beams().points.size();
+  fit_pub_.publish(fit);
   publish(msg->header.stamp);
 }
 
@@ -423,6 +443,12 @@ void PlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("last dropped", last_drop_);
   kv("components", std::to_string(belief_.size()));
   kv("last update [ms]", std::to_string(last_update_ms_));
+  if (!update_ms_.empty()) {
+    std::vector<double> sorted = update_ms_;
+    std::sort(sorted.begin(), sorted.end());
+    kv("update p50 [ms]", std::to_string(sorted[sorted.size() / 2]));
+    kv("update p99 [ms]", std::to_string(sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]));
+  }
   array.status.push_back(s);
   diagnostics_pub_.publish(array);
 }

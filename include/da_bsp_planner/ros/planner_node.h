@@ -9,7 +9,9 @@
 //   dropped with a throttled warning, counted in the diagnostics.
 // Publishes: belief (da_bsp_planner/GmmBelief), pose (geometry_msgs/PoseWithCovarianceStamped, the
 //   heaviest component), belief_markers and plan_markers (visualization_msgs/MarkerArray),
-//   map/<floor> (nav_msgs/OccupancyGrid, latched), /diagnostics; tf map->odom for the heaviest
+//   map/<floor> (nav_msgs/OccupancyGrid, latched), scan_fit (std_msgs/Float64: the fraction of the
+//   last scan's returns within fit_distance of the map's obstacles at the heaviest component),
+//   /diagnostics; tf map->odom for the heaviest
 //   component (REP-105). Looks up base->laser on tf.
 // Services: plan_action (da_bsp_planner/PlanAction), on its own queue and thread so scans keep
 //   flowing during a plan; global_localization (std_srvs/Empty): global hypotheses from the next scan.
@@ -49,6 +51,7 @@ struct PlannerNodeOptions {
   double update_min_a = 0.2;       // [rad] rotation that triggers one
   double transform_tolerance = 0.1;  // [s] map->odom is stamped this far ahead (as AMCL)
   int max_samples = 500;           // plan_action refuses requests for more observations per primitive
+  double fit_distance = 0.2;       // [m] a return this close to an obstacle counts as fitting the map
   int initialpose_floor = 0;
   double initial_sigma_xy = 0.3;   // [m] of components given by initialpose without covariance
   double initial_sigma_yaw = 0.1;  // [rad]
@@ -96,12 +99,13 @@ class PlannerNode {
   std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
   std::string last_drop_;
   double last_update_ms_ = 0.0;
+  std::vector<double> update_ms_;  // the last updates' durations, for the diagnostics' percentiles
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber scan_sub_, odom_sub_, initialpose_sub_;
-  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, diagnostics_pub_;
+  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, diagnostics_pub_, fit_pub_;
   std::vector<ros::Publisher> map_pubs_;
   ros::ServiceServer global_srv_;
   ros::WallTimer diagnostics_timer_;
