@@ -156,6 +156,8 @@ endif()
 # ---- rostests (a ROS master per test, started by rostest) ----
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
   add_rostest(test/rostest/bags.test)
   add_rostest(test/rostest/closed_loop.test)
   add_rostest(test/rostest/planner_bag.test)

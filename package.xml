@@ -38,6 +38,8 @@
 
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <exec_depend>rosbag</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
 </package>

@@ -8,6 +8,9 @@ RESULTS="$WS/build/test_results"
 # The Makefile passes its arguments; these are the same, for a direct call.
 read -r -a CATKIN_ARGS <<< "${CATKIN_ARGS:--DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -Dda_bsp_planner_REPO_ROOT=$ROOT}"
 
+# ROS's own test scripts (roslaunch-check) run "python3" from PATH: make it Debian's, which has rospkg.
+export PATH=/usr/bin:$PATH
+
 rm -rf "$RESULTS"
 mkdir -p "$RESULTS/da_bsp_planner"
 status=0
