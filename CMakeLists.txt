@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_msgs geometry_msgs message_generation nav_msgs roscpp rosgraph_msgs rospy sensor_msgs std_msgs std_srvs
+  diagnostic_msgs geometry_msgs message_filters message_generation nav_msgs roscpp rosgraph_msgs rospy sensor_msgs std_msgs std_srvs
   tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
@@ -25,7 +25,7 @@ generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES da_bsp_core da_bsp_ros
-  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs rospy sensor_msgs
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_filters message_runtime nav_msgs roscpp rosgraph_msgs rospy sensor_msgs
                  std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 OCTOMAP YAML_CPP ZLIB)
 

@@ -20,6 +20,7 @@
   <depend>std_srvs</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>message_filters</depend>
   <depend>nav_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>visualization_msgs</depend>

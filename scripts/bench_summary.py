@@ -48,6 +48,14 @@ def main(out_dir, files):
     if "da_update_1c_no_alias_ms" in results and "scan_match_181_ms" in results:
         results["da_no_alias_over_scan_match_ratio"] = round(
             results["da_update_1c_no_alias_ms"] / results["scan_match_181_ms"], 3)
+    node = os.path.join(out_dir, "node.json")  # from scripts/bench_node.sh
+    if os.path.exists(node):
+        with open(node) as f:
+            results.update(json.load(f))
+        # The names: the 75 Hz run.
+        for k in ("p50", "p99"):
+            results["node_update_%s_ms" % k] = results["node_update_75hz_%s_ms" % k]
+        results["node_rss_willow005_mb"] = results["node_rss_willow005_75hz_mb"]
     cpu = platform.processor() or platform.machine()
     try:
         with open("/proc/cpuinfo") as f:

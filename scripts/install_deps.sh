@@ -7,7 +7,7 @@ PKGS=(
   # build tools and the ROS 1 core from Debian
   build-essential cmake rsync catkin python3-catkin-pkg catkin-lint
   ros-core ros-base-dev rosbash ros-message-generation ros-message-runtime
-  libroscpp-dev librosbag-dev librostest-dev python3-rostest python3-rospy python3-rosbag
+  libroscpp-dev libmessage-filters-dev librosbag-dev librostest-dev python3-rostest python3-rospy python3-rosbag
   libstd-msgs-dev libstd-srvs-dev python3-std-srvs libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
   libvisualization-msgs-dev libdiagnostic-msgs-dev libdiagnostic-updater-dev
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev python3-tf2-ros

@@ -11,4 +11,5 @@ for b in bench_core bench_laser; do
   "$BIN/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_out="$OUT/$b.json" --benchmark_out_format=json
 done
+bash "$ROOT/scripts/bench_node.sh" "$WS"
 /usr/bin/python3 "$ROOT/scripts/bench_summary.py" "$OUT" "$OUT/bench_core.json" "$OUT/bench_laser.json"

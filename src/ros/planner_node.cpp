@@ -145,7 +145,13 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
       }
     map_pubs_.back().publish(grid);
   }
-  scan_sub_ = nh_.subscribe("scan", 5, &PlannerNode::onScan, this);
+  scan_sub_.subscribe(nh_, "scan", 5);
+  scan_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame, 10, nh_);
+  scan_filter_->registerCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(m); });
+  scan_filter_->registerFailureCallback([this](const sensor_msgs::LaserScan::ConstPtr& m, tf2_ros::filter_failure_reasons::FilterFailureReason) {
+    std::lock_guard<std::mutex> lock(belief_mutex_);
+    drop("no transform " + options_.base_frame + " -> '" + m->header.frame_id + "' at the scan's stamp");
+  });
   odom_sub_ = nh_.subscribe("odom", 50, &PlannerNode::onOdom, this);
   initialpose_sub_ = nh_.subscribe("initialpose", 2, &PlannerNode::onInitialPose, this);
   global_srv_ = nh_.advertiseService("global_localization", &PlannerNode::onGlobalLocalization, this);
@@ -275,7 +281,7 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   if (!laser_) {
     geometry_msgs::TransformStamped mount;
     try {
-      mount = tf_buffer_.lookupTransform(options_.base_frame, msg->header.frame_id, ros::Time(0));
+      mount = tf_buffer_.lookupTransform(options_.base_frame, msg->header.frame_id, msg->header.stamp);
     } catch (const tf2::TransformException& e) {
       return drop("no transform " + options_.base_frame + " -> " + msg->header.frame_id + " yet: " + e.what());
     }

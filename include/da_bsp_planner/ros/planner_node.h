@@ -24,7 +24,9 @@
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Empty.h>
+#include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -104,7 +106,10 @@ class PlannerNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  ros::Subscriber scan_sub_, odom_sub_, initialpose_sub_;
+  // Scans wait in a tf2 MessageFilter until base->laser is known at their stamp.
+  message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
+  ros::Subscriber odom_sub_, initialpose_sub_;
   ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, diagnostics_pub_, fit_pub_;
   std::vector<ros::Publisher> map_pubs_;
   ros::ServiceServer global_srv_;

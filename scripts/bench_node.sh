@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Node benchmarks (make bench): da_bsp_planner on willow-full-0.05 fed by aliased_world_sim with the
+# robot circling, every scan updating the belief (update_min_d/a tiny), at 10 Hz and at 75 Hz scans.
+# Reads the node's own update-latency percentiles from /diagnostics and its resident memory from
+# /proc. Writes build/bench/node.json. Starts its own roscore on a free port and stops what it started.
+set -eo pipefail  # the ROS setup scripts read unset variables
+WS=${1:-build/ws}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+OUT="$ROOT/build/bench"
+mkdir -p "$OUT"
+source "$WS/devel/setup.bash"
+PORT=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$PORT
+WORLD="$ROOT/config/worlds/willow_005.yaml"
+X=46.5; Y=37.2  # a free pose with 1 m clearance
+PIDS=()
+cleanup() { for p in "${PIDS[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+trap cleanup EXIT
+roscore -p "$PORT" > /dev/null 2>&1 & PIDS+=($!)
+for _ in $(seq 100); do rostopic list > /dev/null 2>&1 && break; sleep 0.2; done
+echo "{" > "$OUT/node.json.tmp"
+for RATE in 10 75; do
+  rosrun da_bsp_planner aliased_world_sim __name:=sim _world:="$WORLD" _start_x:=$X _start_y:=$Y \
+    _scan_rate:=$RATE _sim_step:=0.005 > /dev/null 2>&1 & SIM=$!
+  rosparam set /da_bsp_planner/initial_components "[{x: $X, y: $Y, yaw: 0.0, floor: 0, sigma_xy: 0.1, sigma_yaw: 0.05}]"
+  rosrun da_bsp_planner da_bsp_planner __name:=da_bsp_planner _world:="$WORLD" \
+    _primitives:="$ROOT/config/primitives.yaml" _update_min_d:=0.001 _update_min_a:=0.001 > /dev/null 2>&1 & NODE=$!
+  rostopic pub -r 20 /cmd_vel geometry_msgs/Twist '{linear: {x: 0.3}, angular: {z: 0.4}}' > /dev/null 2>&1 & PUB=$!
+  PIDS+=($SIM $NODE $PUB)
+  sleep 25
+  DIAG=$(timeout 10 rostopic echo -n 1 /diagnostics 2>/dev/null || true)
+  value() { echo "$DIAG" | grep -A1 "key: \"$1\"" | grep value | sed 's/.*value: "\(.*\)"/\1/'; }
+  NODE_PID=$(pgrep -f "__name:=da_bsp_planner" | head -1)
+  RSS=$(awk '/VmRSS/ {print $2 / 1024}' /proc/$NODE_PID/status)
+  echo "  \"node_update_${RATE}hz_p50_ms\": $(value 'update p50 \[ms\]'), \"node_update_${RATE}hz_p99_ms\": $(value 'update p99 \[ms\]')," >> "$OUT/node.json.tmp"
+  echo "  \"node_scans_${RATE}hz\": $(value scans), \"node_updates_${RATE}hz\": $(value updates), \"node_rss_willow005_${RATE}hz_mb\": $RSS," >> "$OUT/node.json.tmp"
+  kill -INT $PUB $NODE $SIM 2>/dev/null || true
+  wait $PUB $NODE $SIM 2>/dev/null || true
+done
+echo "  \"node_bench_seconds\": 25" >> "$OUT/node.json.tmp"
+echo "}" >> "$OUT/node.json.tmp"
+mv "$OUT/node.json.tmp" "$OUT/node.json"
+cat "$OUT/node.json"
