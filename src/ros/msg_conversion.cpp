@@ -37,12 +37,12 @@ geometry_msgs::Pose toPoseMsg(const da_bsp::Pose2& pose, double z) {
 }
 
 geometry_msgs::Transform toTransformMsg(const da_bsp::Pose2& pose, double z) {
+  const geometry_msgs::Pose p = toPoseMsg(pose, z);
   geometry_msgs::Transform t;
-  t.translation.x = pose.x;
-  t.translation.y = pose.y;
-  t.translation.z = z;
-  t.rotation.z = std::sin(0.5 * pose.yaw);
-  t.rotation.w = std::cos(0.5 * pose.yaw);
+  t.translation.x = p.position.x;
+  t.translation.y = p.position.y;
+  t.translation.z = p.position.z;
+  t.rotation = p.orientation;
   return t;
 }
 
