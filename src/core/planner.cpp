@@ -33,11 +33,11 @@ Eigen::VectorXd sampleFrom(const Gmm& gmm, const StateSpace& space, std::mt19937
   return space.normalized(c.mean + L * e);
 }
 
-double weightHolding(const Gmm& gmm, const Eigen::VectorXd& x, const StateSpace& space, double gate2) {
+double weightHolding(const Gmm& gmm, const Eigen::VectorXd& x, int floor, const StateSpace& space, double gate2) {
   double best_density = -std::numeric_limits<double>::infinity();
   double weight = 0.0;
   for (const Component& c : gmm.components) {
-    if (mahalanobis2(c.gaussian(), x, space) > gate2) continue;
+    if (c.floor != floor || mahalanobis2(c.gaussian(), x, space) > gate2) continue;
     const double d = logDensity(c.gaussian(), x, space);
     if (d > best_density) {
       best_density = d;
@@ -70,7 +70,8 @@ ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
     SampleOutcome out;
     int component = 0;
     out.true_pose = sampleFrom(eval.propagated, space_, rng, &component);
-    out.true_scene = events_.sampleScene(out.true_pose, eval.propagated.components[component].floor, rng);
+    out.true_floor = eval.propagated.components[component].floor;
+    out.true_scene = events_.sampleScene(out.true_pose, out.true_floor, rng);
     if (out.true_scene >= 0) {
       const auto z = observations_.simulate(out.true_pose, out.true_scene, rng);
       UpdateResult r = update(eval.propagated, *z, events_, space_, options_.update);
@@ -84,7 +85,7 @@ ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
                               options_.cost);
     }
     out.modes = out.posterior.size();
-    out.eta_da = weightHolding(out.posterior, out.true_pose, space_, options_.truth_gate2);
+    out.eta_da = weightHolding(out.posterior, out.true_pose, out.true_floor, space_, options_.truth_gate2);
     // Algorithm 1 line 22 adds w_s * c per sample. Our z are drawn from P(z | H, u) itself, so the
     // Monte Carlo estimate of eq:cost_function is the plain mean; weighting by w_s again would count
     // p(z) twice.

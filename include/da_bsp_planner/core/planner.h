@@ -32,6 +32,7 @@ struct PlannerOptions {
 // One simulated observation and what the update made of it.
 struct SampleOutcome {
   Eigen::VectorXd true_pose;
+  int true_floor = 0;   // the floor of the component the true pose was drawn from
   int true_scene = -1;  // -1: no scene observable from the true pose
   Gmm posterior;
   CostTerms cost;
@@ -80,7 +81,8 @@ class Planner {
 
 // Draws x ~ gmm (component by weight, then the Gaussian); returns the component index too.
 Eigen::VectorXd sampleFrom(const Gmm& gmm, const StateSpace& space, std::mt19937_64& rng, int* component = nullptr);
-// The weight of the component holding x (within gate2, the densest such), or 0.
-double weightHolding(const Gmm& gmm, const Eigen::VectorXd& x, const StateSpace& space, double gate2);
+// The weight of the component holding x on `floor` (within gate2, the densest such), or 0. A
+// component at the same place on another floor does not hold it.
+double weightHolding(const Gmm& gmm, const Eigen::VectorXd& x, int floor, const StateSpace& space, double gate2);
 
 }  // namespace da_bsp
