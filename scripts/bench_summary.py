@@ -36,6 +36,17 @@ def main(out_dir, files):
             if b.get("aggregate_name") != "median":
                 continue
             base = b["run_name"].split("/")[0]
+            args = b["run_name"].split("/")[1:]
+            if base == "BM_UpdateScaling":
+                n, wide, ml = args
+                if ml == "1":
+                    results["update_%sc_no_alias_ml_ms" % n] = round(b["real_time"], 3)
+                else:
+                    results["update_%sc_%s_ms" % (n, "wide" if wide == "1" else "no_alias")] = round(b["real_time"], 3)
+                continue
+            if base == "BM_PlanScaling":
+                results["plan_%sp_%sobs_1t_ms" % tuple(args)] = round(b["real_time"], 1)
+                continue
             if base == "BM_Plan3x50x4c":
                 threads = b["run_name"].split("/")[1]  # 2 is config/planner.yaml's
                 name = "plan_3x50_4c_p50_ms" if threads == "2" else "plan_3x50_4c_1thread_p50_ms"
@@ -45,6 +56,9 @@ def main(out_dir, files):
             elif base in FIGURES:
                 name, unit = FIGURES[base]
                 results[name] = round(b["real_time"] * SCALE.get(unit, 1.0), 4)
+    if "update_8c_no_alias_ms" in results and "update_8c_no_alias_ml_ms" in results:
+        results["da_over_ml_cost_ratio_no_alias"] = round(
+            results["update_8c_no_alias_ms"] / results["update_8c_no_alias_ml_ms"], 3)
     if "da_update_1c_no_alias_ms" in results and "scan_match_181_ms" in results:
         results["da_no_alias_over_scan_match_ratio"] = round(
             results["da_update_1c_no_alias_ms"] / results["scan_match_181_ms"], 3)

@@ -149,6 +149,61 @@ void BM_Plan3x50x4c(benchmark::State& state) {
 }
 BENCHMARK(BM_Plan3x50x4c)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Scaling of the update with the number of components (range(0)) on willow-0.05, each at one of the
+// fixture's free poses, and the scan from the first. range(1) = 0: tight components (sigma 0.1 m),
+// inside one place each, no aliasing; 1: wide ones (sigma 1.5 m) that meet several places each, so
+// every component solves several hypotheses, searches included. range(2): the policy (0 da, 1 ml).
+void BM_UpdateScaling(benchmark::State& state) {
+  Fixture& f = fixture();
+  const int n = static_cast<int>(state.range(0));
+  const bool wide = state.range(1) != 0;
+  const double sigma = wide ? 1.5 : 0.1;
+  const LaserScan scan = f.sick.expectedScan(f.poses[0], 0);
+  Gmm prior;
+  for (int k = 0; k < n; ++k) {
+    Component c;
+    c.weight = 1.0 / n;
+    c.mean = f.poses[k % f.poses.size()].vector();
+    c.cov = Eigen::Vector3d(sigma * sigma, sigma * sigma, 0.01).asDiagonal();
+    prior.components.push_back(c);
+  }
+  UpdateOptions o;
+  o.policy = state.range(2) == 0 ? AssociationPolicy::kDa : AssociationPolicy::kMl;
+  std::size_t hypotheses = 0;
+  for (auto _ : state) hypotheses = update(prior, *f.sick.bind(scan), f.events, StateSpace::se2(), o).hypotheses;
+  state.counters["hypotheses"] = static_cast<double>(hypotheses);
+}
+BENCHMARK(BM_UpdateScaling)
+    ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {0, 1}, {0}})
+    ->ArgsProduct({{8}, {0}, {1}})
+    ->Unit(benchmark::kMillisecond);
+
+// Scaling of planning with the number of primitives (range(0)) and of observations (range(1)), on
+// four_floors from the elevator (4 components), one thread.
+void BM_PlanScaling(benchmark::State& state) {
+  static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
+  static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
+                                LaserModelOptions());
+  static const SceneEvents events(world);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  std::vector<Action> primitives = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
+  primitives.resize(static_cast<std::size_t>(state.range(0)));
+  Gmm prior;
+  for (int f = 0; f < 4; ++f) {
+    Component c;
+    c.weight = 0.25;
+    c.mean = Eigen::Vector3d(2.0, 0.0, 0.0);
+    c.cov = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
+    c.floor = f;
+    prior.components.push_back(c);
+  }
+  PlannerOptions o;
+  o.samples = static_cast<int>(state.range(1));
+  const Planner planner(motion, model, events, StateSpace::se2(), o);
+  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, primitives));
+}
+BENCHMARK(BM_PlanScaling)->ArgsProduct({{1, 3, 5}, {10, 50}})->ArgsProduct({{3}, {25, 100}})->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace da_bsp
 
