@@ -127,6 +127,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_abstract_example.cpp
     test/unit/test_association.cpp
     test/unit/test_ceres_residuals.cpp
+    test/unit/test_config_defaults.cpp
     test/unit/test_cost_planner.cpp
     test/unit/test_diff_drive_sim.cpp
     test/unit/test_gaussian.cpp
@@ -144,7 +145,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_se2.cpp
     test/unit/test_world.cpp)
   if(TARGET test_core)
-    target_link_libraries(test_core da_bsp_core gtest_main)
+    target_link_libraries(test_core da_bsp_core gtest_main yaml-cpp)
     # Tests read ../shared/data beside the repository (CI has the same folder).
     target_compile_definitions(test_core PRIVATE
       DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

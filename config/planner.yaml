@@ -1,5 +1,5 @@
 # da_bsp_planner parameters (private namespace); the values are the code's defaults except where
-# marked. world and primitives are set by the launch file.
+# marked (test_config_defaults.cpp checks the core's). world and primitives are set by the launch file.
 odom_frame: odom
 base_frame: base_link
 update_min_d: 0.2          # [m] translation that triggers an update (as AMCL's update_min_d)

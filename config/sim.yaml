@@ -1,5 +1,5 @@
 # aliased_world_sim parameters (private namespace). Values are the defaults of SimNodeOptions and
-# DiffDriveSimOptions (test/rostest/test_sim.py checks they agree). `world` has no default.
+# DiffDriveSimOptions (test_config_defaults.cpp checks the robot's). `world` has no default.
 start_x: 2.0              # [m] start pose of the base in the world frame
 start_y: 0.0              # [m]
 start_yaw: 0.0            # [rad]

@@ -134,9 +134,9 @@ class TestSim(unittest.TestCase):
         self.assertTrue(truth.wait(10))
         self.assertLess(max(m.pose.position.y for m in truth.msgs), 1.5 - 0.25 + 0.05)
 
-    def test_6_shipped_config_matches_the_defaults_and_bad_parameters_stop_startup(self):
-        # The documented config must hold the code's defaults: the node started with it, and its
-        # values are what it reports for a node started without it.
+    def test_6_shipped_config_starts_and_bad_parameters_stop_startup(self):
+        # The node started with the shipped config (its values are checked against the code's defaults
+        # by test_config_defaults.cpp); a bad value stops start-up with a message naming it.
         path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config", "sim.yaml")
         with open(path) as f:
             config = yaml.safe_load(f)

@@ -1,0 +1,71 @@
+// The shipped configs document the code's defaults: every value of config/sim.yaml and
+// config/planner.yaml that maps to a core Options field equals that field's default, except the
+// overrides the file marks. So the defaults live in one place, and the docs cannot drift from it.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <set>
+
+#include "da_bsp_planner/core/diff_drive_sim.h"
+#include "da_bsp_planner/core/global_search.h"
+#include "da_bsp_planner/core/laser_model.h"
+#include "da_bsp_planner/core/planner.h"
+#include "da_bsp_planner/core/se2_motion_model.h"
+#include "laser_fixtures.h"
+
+namespace da_bsp {
+namespace {
+
+void expectDefaults(const std::string& file, const std::map<std::string, double>& defaults,
+                    const std::set<std::string>& overrides) {
+  const YAML::Node doc = YAML::LoadFile(sourcePath(file));
+  int checked = 0;
+  for (const auto& [name, value] : defaults) {
+    ASSERT_TRUE(doc[name]) << file << " does not document " << name;
+    if (overrides.count(name)) continue;
+    EXPECT_DOUBLE_EQ(doc[name].as<double>(), value) << file << ": " << name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5);
+}
+
+TEST(ConfigDefaults, SimYamlHoldsTheSimulatorDefaults) {
+  const DiffDriveSimOptions o;
+  expectDefaults("config/sim.yaml",
+                 {{"max_linear_speed", o.max_linear_speed}, {"max_angular_speed", o.max_angular_speed},
+                  {"max_linear_accel", o.max_linear_accel}, {"max_angular_accel", o.max_angular_accel},
+                  {"robot_radius", o.robot_radius}, {"command_timeout", o.command_timeout},
+                  {"odom_alpha_rot_rot", o.odom_alpha_rot_rot}, {"odom_alpha_rot_trans", o.odom_alpha_rot_trans},
+                  {"odom_alpha_trans_trans", o.odom_alpha_trans_trans}, {"odom_alpha_trans_rot", o.odom_alpha_trans_rot},
+                  {"odom_scale_error", o.odom_scale_error}, {"odom_yaw_bias", o.odom_yaw_bias},
+                  {"range_noise", o.range_noise}, {"seed", static_cast<double>(o.seed)}},
+                 {});
+}
+
+TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
+  const LaserModelOptions l;
+  const UpdateOptions u;
+  const PlannerOptions p;
+  const Se2MotionOptions m;
+  const GlobalSearchOptions g;
+  expectDefaults("config/planner.yaml",
+                 {{"sigma_hit", l.beams.sigma_hit}, {"z_hit", l.beams.z_hit}, {"z_rand", l.beams.z_rand},
+                  {"z_max", l.beams.z_max}, {"laser_range_max", l.beams.range_max},
+                  {"max_beams", static_cast<double>(l.beams.max_beams)}, {"see_through_margin", l.beams.see_through_margin},
+                  {"match_basin", l.match_basin}, {"search_step", l.search_step}, {"robust_scale", l.matcher.robust_scale},
+                  {"max_iterations", l.matcher.max_iterations}, {"degenerate_sigma", l.matcher.degenerate_sigma},
+                  {"candidate_sigma", u.candidate_sigma}, {"prune_relative", u.prune_relative},
+                  {"merge_gate2", u.merge_gate2}, {"max_components", u.max_components},
+                  {"samples", p.samples}, {"seed", static_cast<double>(p.seed)}, {"threads", p.threads},
+                  {"control_weight", p.cost.control_weight}, {"goal_weight", p.cost.goal_weight},
+                  {"uncertainty_weight", p.cost.uncertainty_weight}, {"ambiguity_weight", p.cost.ambiguity_weight},
+                  {"ambiguity_epsilon", p.cost.ambiguity_epsilon}, {"alpha_rot_rot", m.alpha_rot_rot},
+                  {"alpha_rot_trans", m.alpha_rot_trans}, {"alpha_trans_trans", m.alpha_trans_trans},
+                  {"alpha_trans_rot", m.alpha_trans_rot}, {"global_hypotheses", g.max_hypotheses}},
+                 {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
+}
+
+}  // namespace
+}  // namespace da_bsp
