@@ -45,6 +45,7 @@ add_library(da_bsp_core
   src/core/cost.cpp
   src/core/diff_drive_sim.cpp
   src/core/distance_field.cpp
+  src/core/evaluation.cpp
   src/core/event_likelihood.cpp
   src/core/gaussian.cpp
   src/core/global_search.cpp
@@ -102,6 +103,10 @@ add_executable(abstract_example src/tools/abstract_example_main.cpp)
 target_link_libraries(abstract_example PRIVATE da_bsp_core)
 target_compile_options(abstract_example PRIVATE ${DA_BSP_WARNINGS})
 
+add_executable(evaluate src/tools/evaluate_main.cpp)
+target_link_libraries(evaluate PRIVATE da_bsp_core)
+target_compile_options(evaluate PRIVATE ${DA_BSP_WARNINGS})
+
 add_executable(make_octomap src/tools/make_octomap_main.cpp)
 target_link_libraries(make_octomap PRIVATE da_bsp_core)
 target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
@@ -110,7 +115,7 @@ target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 install(TARGETS da_bsp_core da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example aliased_world_sim ${PROJECT_NAME}_node make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example aliased_world_sim ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example scripts/record_bags
@@ -130,6 +135,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_config_defaults.cpp
     test/unit/test_cost_planner.cpp
     test/unit/test_diff_drive_sim.cpp
+    test/unit/test_evaluation.cpp
     test/unit/test_gaussian.cpp
     test/unit/test_global_search.cpp
     test/unit/test_gmm.cpp
