@@ -41,6 +41,7 @@ add_library(da_bsp_core
   src/core/abstract_example.cpp
   src/core/association.cpp
   src/core/beam_model.cpp
+  src/core/belief_io.cpp
   src/core/carmen_log.cpp
   src/core/cost.cpp
   src/core/diff_drive_sim.cpp

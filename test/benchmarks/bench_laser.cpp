@@ -5,6 +5,7 @@
 #include <random>
 
 #include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/belief_io.h"
 #include "da_bsp_planner/core/global_search.h"
 #include "da_bsp_planner/core/planner.h"
 #include "da_bsp_planner/core/scene_events.h"
@@ -131,15 +132,7 @@ void BM_Plan3x50x4c(benchmark::State& state) {
   const Se2MotionModel motion{Se2MotionOptions()};
   std::vector<Action> primitives = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
   primitives.resize(3);  // fwd_1, fwd_2, bwd_1
-  Gmm prior;
-  for (int f = 0; f < 4; ++f) {
-    Component c;
-    c.weight = 0.25;
-    c.mean = Eigen::Vector3d(2.0, 0.0, 0.0);
-    c.cov = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
-    c.floor = f;
-    prior.components.push_back(c);
-  }
+  const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
   PlannerOptions o;
   o.samples = 50;
   o.threads = static_cast<int>(state.range(0));
@@ -188,15 +181,7 @@ void BM_PlanScaling(benchmark::State& state) {
   const Se2MotionModel motion{Se2MotionOptions()};
   std::vector<Action> primitives = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
   primitives.resize(static_cast<std::size_t>(state.range(0)));
-  Gmm prior;
-  for (int f = 0; f < 4; ++f) {
-    Component c;
-    c.weight = 0.25;
-    c.mean = Eigen::Vector3d(2.0, 0.0, 0.0);
-    c.cov = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
-    c.floor = f;
-    prior.components.push_back(c);
-  }
+  const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
   PlannerOptions o;
   o.samples = static_cast<int>(state.range(1));
   const Planner planner(motion, model, events, StateSpace::se2(), o);

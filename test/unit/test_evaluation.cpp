@@ -1,6 +1,7 @@
 // The paper's evaluation claims that hold in our worlds (docs/evaluation.md has the full tables).
 #include <gtest/gtest.h>
 
+#include "da_bsp_planner/core/belief_io.h"
 #include "da_bsp_planner/core/evaluation.h"
 #include "laser_fixtures.h"
 
@@ -28,16 +29,8 @@ class Evaluation : public ::testing::Test {
   }();
 
   EvalScenario fourFloors(int true_floor) {
-    EvalScenario sc{&four_model, &four_events, Gmm(), Pose2{2.0, 0.0, 0.0}, true_floor};
-    for (int f = 0; f < 4; ++f) {
-      Component c;
-      c.weight = 0.25;
-      c.mean = Eigen::Vector3d(2.0, 0.0, 0.0);
-      c.cov = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
-      c.floor = f;
-      sc.prior.components.push_back(c);
-    }
-    return sc;
+    return {&four_model, &four_events, loadBelief(sourcePath("config/four_floors_start.yaml"), 4), Pose2{2.0, 0.0, 0.0},
+            true_floor};
   }
 
   static const EvalRow& row(const std::vector<EvalRow>& rows, const std::string& policy, const std::string& mode,
@@ -63,14 +56,8 @@ TEST_F(Evaluation, DaBeatsPointInPlanning) {
 }
 
 TEST_F(Evaluation, PointFailsTheCounterExampleDaDoesNot) {
-  EvalScenario sc{&two_model, &two_events, Gmm(), Pose2{10.0, 8.5, 0.0}, 0};
-  Component p1, p2;
-  p1.weight = p2.weight = 0.5;
-  p1.mean = Eigen::Vector3d(10.7, 2.5, 0.0);
-  p1.cov = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.01 * 0.01).asDiagonal();
-  p2.mean = Eigen::Vector3d(11.5, 8.5, 0.0);
-  p2.cov = Eigen::Vector3d(1.0, 1.0, 0.0025).asDiagonal();
-  sc.prior.components = {p1, p2};
+  const EvalScenario sc{&two_model, &two_events, loadBelief(sourcePath("config/two_corridors_start.yaml"), 1),
+                        Pose2{10.0, 8.5, 0.0}, 0};
   const Action stay{"stay", {Eigen::Vector3d::Zero()}};
   const auto rows = evaluatePolicies(sc, {stay}, {AssociationPolicy::kDa, AssociationPolicy::kPoint}, motion, 4, 8, cost);
   EXPECT_GT(row(rows, "da", "infer", "stay").eta_da.mean, 0.8);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/belief_io.h"
 #include "da_bsp_planner/core/planner.h"
 #include "da_bsp_planner/core/scene_events.h"
 #include "da_bsp_planner/core/se2_motion_model.h"
@@ -105,9 +106,7 @@ TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
   const SceneEvents events(w);
   const Se2MotionModel motion{Se2MotionOptions()};
   const std::vector<Action> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
-  Gmm prior;
-  for (int f = 0; f < 4; ++f)
-    prior.components.push_back(makeComponent(0.25, Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal(), f));
+  const Gmm prior = loadBelief(sourcePath("config/four_floors_start.yaml"), 4);
   PlannerOptions o;
   o.samples = 12;
   o.threads = 2;

@@ -110,3 +110,36 @@ TEST(World, BadWorldFilesNameTheFileAndField) {
 
 }  // namespace
 }  // namespace da_bsp
+
+#include "da_bsp_planner/core/belief_io.h"
+
+namespace da_bsp {
+namespace {
+
+TEST(BeliefIo, ShippedStartBeliefsLoadAndBadOnesNameTheField) {
+  const Gmm four = loadBelief(sourcePath("config/four_floors_start.yaml"), 4);
+  ASSERT_EQ(four.size(), 4u);
+  EXPECT_NEAR(four.components[2].weight, 0.25, 1e-12);
+  EXPECT_EQ(four.components[2].floor, 2);
+  EXPECT_NEAR(four.components[0].cov(0, 0), 0.01, 1e-12);
+  EXPECT_EQ(loadBelief(sourcePath("config/mac_first_floor_start.yaml"), 1).size(), 1u);
+  EXPECT_TRUE(loadBelief(sourcePath("config/no_initial_belief.yaml"), 1).empty());
+  const std::string dir = tempDir();
+  auto expectError = [&](const std::string& yaml, const std::string& needle) {
+    std::ofstream(dir + "/b.yaml") << yaml;
+    try {
+      loadBelief(dir + "/b.yaml", 2);
+      ADD_FAILURE() << "accepted " << yaml;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError("initial_components:\n  - {y: 1.0}\n", "initial_components[0]: needs x and y");
+  expectError("initial_components:\n  - {x: 0, y: 0, floor: 5}\n", ".floor 5");
+  expectError("initial_components:\n  - {x: 0, y: 0, sigma_xy: -1}\n", "sigma_xy");
+  expectError("initial_components:\n  - {x: 0, y: 0, weight: 0}\n", "weight");
+  expectError("initial_components: 3\n", "needs a list");
+}
+
+}  // namespace
+}  // namespace da_bsp
