@@ -4,11 +4,13 @@
 import math
 import subprocess
 import sys
+import threading
 import time
 import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray
 from sensor_msgs.msg import LaserScan
 from da_bsp_planner.msg import GmmBelief
 from da_bsp_planner.srv import PlanAction, PlanActionRequest
@@ -75,8 +77,39 @@ class TestPlannerLive(unittest.TestCase):
         time.sleep(1.0)
         b = self.beliefs[-1]
         self.assertAlmostEqual(sum(c.weight for c in b.components), 1.0, places=6)
-        # The plan service answers while scans keep flowing.
-        self.assertTrue(self.plan(PlanActionRequest(samples=5)).success)
+
+    def test_3b_plan_action_answers_during_100hz_scans(self):
+        # Copies of a real scan at 100 Hz while a plan runs: the scans keep being handled (planning is
+        # on its own queue and thread) and the plan succeeds.
+        real = rospy.wait_for_message("scan", LaserScan, 30.0)
+        diagnostics = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, diagnostics.append)
+        pub = rospy.Publisher("scan", LaserScan, queue_size=100)
+        wait_for(lambda: pub.get_num_connections() > 0 and diagnostics, 10.0)
+        handled = lambda: int({v.key: v.value for v in diagnostics[-1].status[0].values}["scans"])
+        before = handled()
+        stop = threading.Event()
+
+        def flood():
+            while not stop.is_set():
+                real.header.stamp = rospy.Time.now()
+                pub.publish(real)
+                time.sleep(0.01)
+
+        t = threading.Thread(target=flood)
+        t.start()
+        try:
+            start = time.time()
+            res = self.plan(PlanActionRequest(samples=50))
+            took = time.time() - start
+            time.sleep(2.5)  # the flood goes on, and a diagnostics message comes
+        finally:
+            stop.set()
+            t.join()
+        self.assertTrue(res.success, res.message)
+        flood_seconds = took + 2.5
+        self.assertGreater(handled() - before, 0.5 * 100 * flood_seconds,
+                           "scans handled during the plan: %d in %.1f s" % (handled() - before, flood_seconds))
 
     def test_4_a_bad_parameter_stops_startup_naming_it(self):
         world = rospy.get_param("/da_bsp_planner/world")
