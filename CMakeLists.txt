@@ -119,7 +119,8 @@ install(TARGETS da_bsp_core da_bsp_ros
 install(TARGETS abstract_example aliased_world_sim ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example scripts/record_bags
+catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
+  scripts/plot_evaluation scripts/record_bags
   test/rostest/test_bags.py test/rostest/test_planner_bag.py
   test/rostest/test_closed_loop.py test/rostest/test_planner_live.py test/rostest/test_sim.py
   test/rostest/test_real_bag.py test/rostest/test_two_corridors.py

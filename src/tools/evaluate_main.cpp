@@ -29,7 +29,7 @@ void table(std::ostream& out, const std::vector<da_bsp::EvalRow>& rows) {
 int main(int argc, char** argv) {
   using namespace da_bsp;
   int seeds = 10, samples = 10, trials = 8;
-  std::string out_path = "docs/evaluation.md", root = ".";
+  std::string out_path = "docs/evaluation.md", root = ".", weights_path;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
     if (k == "--seeds") seeds = std::stoi(v);
@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
     else if (k == "--trials") trials = std::stoi(v);
     else if (k == "--out") out_path = v;
     else if (k == "--root") root = v;
+    else if (k == "--weights-csv") weights_path = v;
     else {
-      std::cerr << "usage: evaluate [--seeds N] [--samples M] [--trials T] [--out FILE] [--root REPO]\n";
+      std::cerr << "usage: evaluate [--seeds N] [--samples M] [--trials T] [--out FILE] [--root REPO] [--weights-csv FILE]\n";
       return 2;
     }
   }
@@ -77,6 +78,11 @@ int main(int argc, char** argv) {
 
   out << "\n## Closed loop, four_floors: plan -> execute -> infer from the elevator, the true floor by trial\n\n"
          "| policy | trials | success | confident wrong | steps | distance [m] |\n|---|---|---|---|---|---|\n";
+  std::ofstream csv;
+  if (!weights_path.empty()) {
+    csv.open(weights_path);
+    csv << "policy,trial,step,true_floor_weight\n";
+  }
   for (AssociationPolicy policy : all) {
     int ok = 0, wrong = 0;
     std::vector<double> steps, dist;
@@ -86,6 +92,12 @@ int main(int argc, char** argv) {
       const TrialOutcome o = closedLoopTrial(sc, prims, policy, motion, 4, samples, cost, static_cast<std::uint64_t>(t + 1));
       ok += o.success;
       wrong += o.confident_wrong;
+      if (csv.is_open())
+        for (std::size_t k = 0; k < o.weights.size(); ++k) {
+          double w = 0.0;
+          for (double x : o.weights[k]) w += x;
+          csv << toString(policy) << ',' << t << ',' << k << ',' << w << '\n';
+        }
       steps.push_back(o.steps);
       dist.push_back(o.distance);
     }
