@@ -44,6 +44,12 @@ def main(out_dir, files):
                 else:
                     results["update_%sc_%s_ms" % (n, "wide" if wide == "1" else "no_alias")] = round(b["real_time"], 3)
                 continue
+            if base == "BM_UpdateScenes":
+                size = int(args[0]) / 2.0
+                results["update_8c_scenes_%gm_ms" % size] = round(b["real_time"], 2)
+                results["update_8c_scenes_%gm_count" % size] = int(b.get("scenes", 0))
+                results["update_8c_scenes_%gm_hypotheses" % size] = int(b.get("hypotheses", 0))
+                continue
             if base == "BM_PlanScaling":
                 results["plan_%sp_%sobs_1t_ms" % tuple(args)] = round(b["real_time"], 1)
                 continue

@@ -2,6 +2,8 @@
 // passes or fails on time. Single thread.
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
 #include <random>
 
 #include "da_bsp_planner/core/association.h"
@@ -170,6 +172,36 @@ BENCHMARK(BM_UpdateScaling)
     ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {0, 1}, {0}})
     ->ArgsProduct({{8}, {0}, {1}})
     ->Unit(benchmark::kMillisecond);
+
+// Scaling of the update with the number of scenes: willow-0.05 partitioned into places of
+// range(0) / 2 metres (8 m: few scenes, 2 m: many), 8 wide components (sigma 1 m).
+void BM_UpdateScenes(benchmark::State& state) {
+  Fixture& f = fixture();
+  static std::map<int, std::unique_ptr<World>> worlds;
+  const int half_metres = static_cast<int>(state.range(0));
+  auto& w = worlds[half_metres];
+  if (!w) {
+    w = std::make_unique<World>(loadWorld(worldPath()));
+    w->scenes.clear();
+    partitionScenes(*w, 0.5 * half_metres);
+  }
+  const SceneEvents events(*w);
+  const LaserModel model(*w, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0), Fixture::allBeams());
+  const LaserScan scan = model.expectedScan(f.poses[0], 0);
+  Gmm prior;
+  for (int k = 0; k < 8; ++k) {
+    Component c;
+    c.weight = 1.0 / 8;
+    c.mean = f.poses[k].vector();
+    c.cov = Eigen::Vector3d(1.0, 1.0, 0.01).asDiagonal();
+    prior.components.push_back(c);
+  }
+  std::size_t hypotheses = 0;
+  for (auto _ : state) hypotheses = update(prior, *model.bind(scan), events, StateSpace::se2(), UpdateOptions()).hypotheses;
+  state.counters["hypotheses"] = static_cast<double>(hypotheses);
+  state.counters["scenes"] = static_cast<double>(w->scenes.size());
+}
+BENCHMARK(BM_UpdateScenes)->Arg(16)->Arg(8)->Arg(4)->Unit(benchmark::kMillisecond);
 
 // Scaling of planning with the number of primitives (range(0)) and of observations (range(1)), on
 // four_floors from the elevator (4 components), one thread.
