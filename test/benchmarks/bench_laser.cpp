@@ -124,24 +124,27 @@ void BM_GlobalHypothesesWillow005(benchmark::State& state) {
 }
 BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Algorithm 1 on four_floors from the elevator: 3 primitives x 50 observations, 4 components, the
-// planner's threads (2) as configured in config/planner.yaml.
-void BM_Plan3x50x4c(benchmark::State& state) {
+// Algorithm 1 on four_floors from the elevator (config/four_floors_start.yaml: 4 components), over
+// the first `primitives` of config/primitives.yaml, with config/planner.yaml's ambiguity weight.
+void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
                                 LaserModelOptions());
   static const SceneEvents events(world);
+  static const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
   const Se2MotionModel motion{Se2MotionOptions()};
-  std::vector<Action> primitives = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
-  primitives.resize(3);  // fwd_1, fwd_2, bwd_1
-  const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
+  std::vector<Action> candidates = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
+  candidates.resize(primitives);
   PlannerOptions o;
-  o.samples = 50;
-  o.threads = static_cast<int>(state.range(0));
+  o.samples = samples;
+  o.threads = threads;
   o.cost.ambiguity_weight = 10.0;
   const Planner planner(motion, model, events, StateSpace::se2(), o);
-  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, primitives));
+  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, candidates));
 }
+
+// 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/planner.yaml: 2).
+void BM_Plan3x50x4c(benchmark::State& state) { planFourFloors(state, 3, 50, static_cast<int>(state.range(0))); }
 BENCHMARK(BM_Plan3x50x4c)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Scaling of the update with the number of components (range(0)) on willow-0.05, each at one of the
@@ -203,21 +206,9 @@ void BM_UpdateScenes(benchmark::State& state) {
 }
 BENCHMARK(BM_UpdateScenes)->Arg(16)->Arg(8)->Arg(4)->Unit(benchmark::kMillisecond);
 
-// Scaling of planning with the number of primitives (range(0)) and of observations (range(1)), on
-// four_floors from the elevator (4 components), one thread.
+// Scaling of planning with the number of primitives (range(0)) and of observations (range(1)), one thread.
 void BM_PlanScaling(benchmark::State& state) {
-  static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
-  static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
-                                LaserModelOptions());
-  static const SceneEvents events(world);
-  const Se2MotionModel motion{Se2MotionOptions()};
-  std::vector<Action> primitives = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
-  primitives.resize(static_cast<std::size_t>(state.range(0)));
-  const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
-  PlannerOptions o;
-  o.samples = static_cast<int>(state.range(1));
-  const Planner planner(motion, model, events, StateSpace::se2(), o);
-  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, primitives));
+  planFourFloors(state, static_cast<std::size_t>(state.range(0)), static_cast<int>(state.range(1)), 1);
 }
 BENCHMARK(BM_PlanScaling)->ArgsProduct({{1, 3, 5}, {10, 50}})->ArgsProduct({{3}, {25, 100}})->Unit(benchmark::kMillisecond);
 
