@@ -1,4 +1,4 @@
-# The two commands of the README (`make demo`, `make test`) and `make bench`. Each installs the Debian
+# The two commands of the README (`make demo`, `make test`), `make bench` and `make evaluation`. Each installs the Debian
 # packages it needs (scripts/install_deps.sh) and builds in the catkin workspace build/ws.
 SHELL := /bin/bash
 WS := build/ws
@@ -7,7 +7,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bi
   -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps sync build demo test bench clean
+.PHONY: all deps sync build demo test bench evaluation clean
 all: build
 
 deps:
@@ -46,6 +46,14 @@ test: build
 bench: build
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core bench_laser
 	bash scripts/run_benchmarks.sh $(WS)
+
+# The paper's evaluation over seeds (docs/evaluation.md) and its plots (docs/evaluation_*.png).
+evaluation: build
+	mkdir -p build/evaluation
+	$(WS)/devel/lib/da_bsp_planner/evaluate --seeds 10 --samples 10 --trials 8 --out docs/evaluation.md \
+	  --weights-csv build/evaluation/weights.csv --mixture-csv build/evaluation/mixture.csv
+	/usr/bin/python3 scripts/plot_evaluation build/evaluation/weights.csv docs/evaluation_weights.png
+	/usr/bin/python3 scripts/plot_mixture build/evaluation/mixture.csv docs/evaluation_mixture.png
 
 clean:
 	rm -rf build

@@ -24,13 +24,16 @@ Gmm loadBelief(const std::string& path, int num_floors) {
     try {
       const double sxy = n["sigma_xy"] ? n["sigma_xy"].as<double>() : 0.3;
       const double syaw = n["sigma_yaw"] ? n["sigma_yaw"].as<double>() : 0.1;
+      const double sx = n["sigma_x"] ? n["sigma_x"].as<double>() : sxy;  // along-x drift, e.g. after a corridor
+      const double sy = n["sigma_y"] ? n["sigma_y"].as<double>() : sxy;
       Component c;
       c.mean = Eigen::Vector3d(n["x"].as<double>(), n["y"].as<double>(), n["yaw"] ? n["yaw"].as<double>() : 0.0);
-      c.cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+      c.cov = Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
       c.weight = n["weight"] ? n["weight"].as<double>() : 1.0;
       c.floor = n["floor"] ? n["floor"].as<int>() : 0;
       if (!c.mean.allFinite()) throw std::runtime_error(field + ": x, y and yaw must be finite");
-      if (!(sxy > 0.0) || !(syaw > 0.0)) throw std::runtime_error(field + ": sigma_xy and sigma_yaw must be > 0");
+      if (!(sx > 0.0) || !(sy > 0.0) || !(syaw > 0.0))
+        throw std::runtime_error(field + ": sigma_xy (sigma_x, sigma_y) and sigma_yaw must be > 0");
       if (!(c.weight > 0.0) || !std::isfinite(c.weight)) throw std::runtime_error(field + ".weight must be > 0");
       if (c.floor < 0 || c.floor >= num_floors) throw std::runtime_error(field + ".floor " + std::to_string(c.floor) + " is not a floor");
       out.components.push_back(c);

@@ -1,5 +1,7 @@
 #include "da_bsp_planner/core/evaluation.h"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -19,7 +21,16 @@ Metric summarize(const std::vector<double>& v) {
 
 namespace {
 
-constexpr double kTruthGate2 = 11.34;  // 3 dof, 99%
+// The planner's own definitions of "holds the true pose" and "lost", so that plan and infer agree.
+const double kTruthGate2 = PlannerOptions().truth_gate2;
+const double kLost = PlannerOptions().lost_eta;
+
+// Localised: the heaviest mode holds > 0.9 and is tight (position sigma < 0.5 m); one wide
+// component is not a localisation. scripts/plan_and_execute stops on the same rule.
+bool localized(const Component& c) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(c.cov.topLeftCorner<2, 2>());
+  return c.weight > 0.9 && std::sqrt(std::max(xy.eigenvalues()[1], 0.0)) < 0.5;
+}
 
 Pose2 execute(const Pose2& start, const Action& a) {
   Pose2 p = start;
@@ -48,7 +59,7 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<
   std::vector<EvalRow> rows;
   for (AssociationPolicy policy : policies)
     for (const Action& a : primitives) {
-      std::vector<double> kl[2], cov[2], modes[2], eta[2];  // [0] plan, [1] infer
+      std::vector<double> kl[2], cov[2], modes[2], eta[2], lost[2];  // [0] plan, [1] infer
       for (int s = 0; s < seeds; ++s) {
         PlannerOptions po;
         po.samples = samples;
@@ -61,6 +72,7 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<
         cov[0].push_back(e.mean_terms.uncertainty);
         modes[0].push_back(e.modes);
         eta[0].push_back(e.eta_da);
+        lost[0].push_back(e.truth_lost);
         std::mt19937_64 rng(static_cast<std::uint64_t>(1000 + s));
         Pose2 moved;
         const UpdateResult r = inferAfter(sc, sc.prior, sc.truth, a, policy, motion, rng, &moved);
@@ -68,10 +80,11 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<
         cov[1].push_back(worstCovariance(r.posterior).cov.trace());
         modes[1].push_back(static_cast<double>(r.posterior.size()));
         eta[1].push_back(weightHolding(r.posterior, moved.vector(), sc.true_floor, StateSpace::se2(), kTruthGate2));
+        lost[1].push_back(eta[1].back() < kLost ? 1.0 : 0.0);
       }
       for (int m = 0; m < 2; ++m)
         rows.push_back({toString(policy), m == 0 ? "plan" : "infer", a.name, summarize(kl[m]), summarize(cov[m]),
-                        summarize(modes[m]), summarize(eta[m])});
+                        summarize(modes[m]), summarize(eta[m]), summarize(lost[m])});
     }
   return rows;
 }
@@ -83,13 +96,17 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Action>& 
   Gmm belief = sc.prior;
   Pose2 truth = sc.truth;
   std::mt19937_64 rng(seed);
-  auto record = [&] {
-    std::vector<double> w;
-    for (const Component& c : belief.components) w.push_back(c.floor == sc.true_floor ? c.weight : 0.0);
-    out.weights.push_back(w);
+  auto record = [&](const std::string& action) {
+    out.true_weight.push_back(weightHolding(belief, truth.vector(), sc.true_floor, StateSpace::se2(), kTruthGate2));
+    out.beliefs.push_back(belief);
+    out.truths.push_back(truth);
+    out.actions.push_back(action);
   };
-  record();
-  for (int step = 0; step < max_steps && heaviest(belief).weight <= 0.9; ++step) {
+  // The robot scans before it plans, as the node does: the first update is at the start pose.
+  Pose2 moved;
+  belief = inferAfter(sc, belief, truth, Action{"stay", {Eigen::Vector3d::Zero()}}, policy, motion, rng, &moved).posterior;
+  record("scan at start");
+  for (int step = 0; step < max_steps && !localized(heaviest(belief)); ++step) {
     PlannerOptions po;
     po.samples = samples;
     po.seed = seed * 100 + static_cast<std::uint64_t>(step);
@@ -99,17 +116,16 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Action>& 
     const PlanResult plan = planner.plan(belief, primitives);
     const Action& a = plan.evaluations[plan.best].action;
     for (const Eigen::VectorXd& s : a.steps) out.distance += std::hypot(s[0], s[1]);
-    Pose2 moved;
     belief = inferAfter(sc, belief, truth, a, policy, motion, rng, &moved).posterior;
     truth = moved;
     ++out.steps;
-    record();
+    record(a.name);
   }
   const Component& h = heaviest(belief);
   const bool right = h.floor == sc.true_floor && std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) < 0.5;
   const bool far = h.floor != sc.true_floor || std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) > 1.0;
-  out.success = right && h.weight > 0.9;
-  out.confident_wrong = far && h.weight > 0.9;
+  out.success = right && localized(h);
+  out.confident_wrong = far && localized(h);
   return out;
 }
 

@@ -13,6 +13,7 @@ void PlannerOptions::validate() const {
   requireAtLeast("samples", samples, 1);
   requireAtLeast("threads", threads, 1);
   requirePositive("truth_gate2", truth_gate2);
+  if (!(lost_eta >= 0.0 && lost_eta < 1.0)) throw std::invalid_argument("lost_eta must be in [0, 1)");
   update.validate();
   cost.validate();
 }
@@ -99,6 +100,7 @@ ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
     eval.kl_u += klFromUniform(out.posterior) / n;
     eval.modes += static_cast<double>(out.modes) / n;
     eval.eta_da += out.eta_da / n;
+    if (out.eta_da < options_.lost_eta) eval.truth_lost += 1.0 / n;
     if (options_.keep_samples) eval.samples.push_back(std::move(out));
   }
   return eval;

@@ -34,6 +34,7 @@ da_bsp_planner::PrimitiveEvaluation toEvaluationMsg(const da_bsp::ActionEvaluati
   m.expected_kl_u = e.kl_u;
   m.expected_modes = e.modes;
   m.eta_da = e.eta_da;
+  m.truth_lost = e.truth_lost;
   if (!belief.empty()) {
     da_bsp::Pose2 p = da_bsp::Pose2::fromVector(da_bsp::heaviest(belief).mean);
     for (const Eigen::VectorXd& step : e.action.steps) {

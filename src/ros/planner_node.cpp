@@ -192,7 +192,8 @@ void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
     c.mean = Eigen::Vector3d(number(v, "x", NAN, name), number(v, "y", NAN, name), number(v, "yaw", 0.0, name));
     const double sxy = number(v, "sigma_xy", options_.initial_sigma_xy, name);
     const double syaw = number(v, "sigma_yaw", options_.initial_sigma_yaw, name);
-    c.cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+    const double sx = number(v, "sigma_x", sxy, name), sy = number(v, "sigma_y", sxy, name);
+    c.cov = Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
     c.weight = number(v, "weight", 1.0, name);
     c.floor = static_cast<int>(number(v, "floor", 0, name));
     if (!c.mean.allFinite()) throw std::invalid_argument(name + " needs a finite x and y");

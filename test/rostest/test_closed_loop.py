@@ -1,5 +1,8 @@
 #!/usr/bin/python3
-"""rostest (closed_loop.test): plan -> execute -> infer disambiguates the floor within 2 steps."""
+"""rostest (closed_loop.test, two_rooms_da.test, two_rooms_ml.test): the live closed loop (simulator,
+planner, executive) ends as ~expect says, within ~max_steps primitives:
+  found            localised on the true floor within 0.5 m of the truth;
+  confident_wrong  localised on a wrong mode: the catastrophic case of a hard data association."""
 import sys
 import time
 import unittest
@@ -11,16 +14,22 @@ PKG = "da_bsp_planner"
 
 
 class TestClosedLoop(unittest.TestCase):
-    def test_finds_the_true_floor(self):
+    def test_outcome(self):
         rospy.init_node("test_closed_loop")
-        deadline = time.time() + 120.0
+        expect = rospy.get_param("~expect", "found")
+        max_steps = rospy.get_param("~max_steps", 2)
+        deadline = time.time() + rospy.get_param("~timeout", 120.0)
         while time.time() < deadline and not rospy.has_param("/plan_and_execute/outcome"):
             time.sleep(0.2)
+        self.assertTrue(rospy.has_param("/plan_and_execute/outcome"), "the executive did not finish")
         outcome = rospy.get_param("/plan_and_execute/outcome")
-        self.assertEqual(outcome["true_floor"], 2)
-        self.assertEqual(outcome["floor"], 2)
+        rospy.loginfo("outcome: %s", outcome)
+        self.assertIn(expect, ("found", "confident_wrong"))
+        self.assertTrue(outcome[expect], "expected %s, got %s" % (expect, outcome))
         self.assertGreater(outcome["weight"], 0.9)
-        self.assertLessEqual(outcome["steps"], 2)
+        self.assertLessEqual(outcome["steps"], max_steps)
+        if rospy.has_param("~true_floor"):
+            self.assertEqual(outcome["true_floor"], rospy.get_param("~true_floor"))
 
 
 if __name__ == "__main__":

@@ -16,6 +16,9 @@ class Evaluation : public ::testing::Test {
   World two = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
   LaserModel two_model{two, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions()};
   SceneEvents two_events{two};
+  World rooms = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  LaserModel rooms_model{rooms, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions()};
+  SceneEvents rooms_events{rooms};
   Se2MotionModel motion{Se2MotionOptions()};
   std::vector<Action> prims = [this] {
     auto p = loadPrimitives(sourcePath("config/primitives.yaml"));
@@ -31,6 +34,13 @@ class Evaluation : public ::testing::Test {
   EvalScenario fourFloors(int true_floor) {
     return {&four_model, &four_events, loadBelief(sourcePath("config/four_floors_start.yaml"), 4), Pose2{2.0, 0.0, 0.0},
             true_floor};
+  }
+
+  // One component spanning both offices; the robot in the middle of office_a (x 2.5, the less likely
+  // by the prior) or office_b (x 9.5), facing the door.
+  EvalScenario twoRooms(bool in_office_a) {
+    return {&rooms_model, &rooms_events, loadBelief(sourcePath("config/two_rooms_start.yaml"), 1),
+            Pose2{in_office_a ? 2.5 : 9.5, 5.5, -M_PI / 2}, 0};
   }
 
   static const EvalRow& row(const std::vector<EvalRow>& rows, const std::string& policy, const std::string& mode,
@@ -71,6 +81,36 @@ TEST_F(Evaluation, DaClosedLoopFindsEveryFloorWithoutConfidentWrongBeliefs) {
     EXPECT_FALSE(o.confident_wrong) << "floor " << floor;
     EXPECT_LE(o.steps, 2);
   }
+}
+
+// The paper's catastrophic case. A component spanning two identical offices meets a scan that fits
+// both: da splits it by the prior (0.35 / 0.65), ml keeps the likelier office only. In office_a that
+// throws the truth away, with weight 1 on the wrong office.
+TEST_F(Evaluation, AScanFittingTwoOfficesSplitsUnderDaAndLosesTheTruthUnderMl) {
+  const Action stay{"stay", {Eigen::Vector3d::Zero()}};
+  const auto rows =
+      evaluatePolicies(twoRooms(true), {stay}, {AssociationPolicy::kDa, AssociationPolicy::kMl}, motion, 3, 4, cost);
+  const EvalRow& da = row(rows, "da", "infer", "stay");
+  EXPECT_NEAR(da.modes.mean, 2.0, 1e-9);
+  EXPECT_NEAR(da.eta_da.mean, 0.35, 0.1);  // the prior's odds of x = 2.5 against 9.5
+  EXPECT_EQ(da.truth_lost.mean, 0.0);
+  const EvalRow& ml = row(rows, "ml", "infer", "stay");
+  EXPECT_NEAR(ml.modes.mean, 1.0, 1e-9);
+  EXPECT_EQ(ml.truth_lost.mean, 1.0);
+}
+
+TEST_F(Evaluation, ClosedLoopInTwoRoomsDaDisambiguatesMlAndPointAreConfidentlyWrong) {
+  for (bool in_a : {true, false}) {
+    const TrialOutcome o = closedLoopTrial(twoRooms(in_a), prims, AssociationPolicy::kDa, motion, 4, 8, cost, 1);
+    EXPECT_TRUE(o.success) << (in_a ? "office_a" : "office_b");
+    EXPECT_FALSE(o.confident_wrong);
+    EXPECT_EQ(o.steps, 1);  // out of the door, where the corridor tells the offices apart
+  }
+  const TrialOutcome ml = closedLoopTrial(twoRooms(true), prims, AssociationPolicy::kMl, motion, 4, 8, cost, 1);
+  EXPECT_TRUE(ml.confident_wrong);
+  EXPECT_EQ(ml.steps, 0);  // certain after the first scan, it has nothing to plan for
+  const TrialOutcome point = closedLoopTrial(twoRooms(true), prims, AssociationPolicy::kPoint, motion, 4, 8, cost, 1);
+  EXPECT_TRUE(point.confident_wrong);
 }
 
 }  // namespace

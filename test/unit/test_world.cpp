@@ -124,6 +124,10 @@ TEST(BeliefIo, ShippedStartBeliefsLoadAndBadOnesNameTheField) {
   EXPECT_NEAR(four.components[0].cov(0, 0), 0.01, 1e-12);
   EXPECT_EQ(loadBelief(sourcePath("config/mac_first_floor_start.yaml"), 1).size(), 1u);
   EXPECT_TRUE(loadBelief(sourcePath("config/no_initial_belief.yaml"), 1).empty());
+  const Gmm rooms = loadBelief(sourcePath("config/two_rooms_start.yaml"), 1);  // sigma_x, sigma_y per axis
+  ASSERT_EQ(rooms.size(), 1u);
+  EXPECT_NEAR(rooms.components[0].cov(0, 0), 3.5 * 3.5, 1e-12);
+  EXPECT_NEAR(rooms.components[0].cov(1, 1), 0.3 * 0.3, 1e-12);
   const std::string dir = tempDir();
   auto expectError = [&](const std::string& yaml, const std::string& needle) {
     std::ofstream(dir + "/b.yaml") << yaml;
@@ -138,6 +142,7 @@ TEST(BeliefIo, ShippedStartBeliefsLoadAndBadOnesNameTheField) {
   expectError("initial_components:\n  - {x: 0, y: 0, floor: 5}\n", ".floor 5");
   expectError("initial_components:\n  - {x: 0, y: 0, sigma_xy: -1}\n", "sigma_xy");
   expectError("initial_components:\n  - {x: 0, y: 0, weight: 0}\n", "weight");
+  expectError("initial_components:\n  - {x: 0, y: 0, sigma_x: 0}\n", "sigma_x");
   expectError("initial_components: 3\n", "needs a list");
 }
 

@@ -1,6 +1,7 @@
 // A belief from YAML, the format of config/*_start.yaml (and of the node's initial_components):
 //   initial_components:
 //     - {x: 2.0, y: 0.0, yaw: 0.0, floor: 1, sigma_xy: 0.1, sigma_yaw: 0.05, weight: 0.25}
+// sigma_x and sigma_y, when given, override sigma_xy per axis (a belief stretched along a corridor).
 // So the scenarios' start beliefs live in one place for the node, the tools, the tests and benchmarks.
 #pragma once
 

@@ -31,6 +31,7 @@ struct EvalScenario {
 struct EvalRow {
   std::string policy, mode, primitive;  // mode: "plan" or "infer"
   Metric kl_u, worst_cov, modes, eta_da;
+  Metric truth_lost;  // the fraction of seeds (in planning, of simulated observations) with eta_da < 0.01
 };
 
 // Rows for every policy x primitive x mode, over `seeds` seeds (planning with `samples` observations).
@@ -39,15 +40,21 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& scenario, const std::v
                                       int seeds, int samples, const CostOptions& cost);
 
 struct TrialOutcome {
-  bool success = false;          // the true floor found with weight > 0.9, within 0.5 m
-  bool confident_wrong = false;  // weight > 0.9 on a wrong mode (another floor or > 1 m off)
+  // Localised: the heaviest mode has weight > 0.9 and position sigma < 0.5 m.
+  bool success = false;          // localised on the true floor, within 0.5 m of the truth
+  bool confident_wrong = false;  // localised on a wrong mode (another floor or > 1 m off)
   int steps = 0;
   double distance = 0.0;         // [m] travelled
-  std::vector<std::vector<double>> weights;  // per step, the weight on the true floor's modes (for plots)
+  // Per step (0: after the scan at the start), for plots: the weight of the modes holding the true
+  // pose, the belief, the true pose and the primitive executed.
+  std::vector<double> true_weight;
+  std::vector<Gmm> beliefs;
+  std::vector<Pose2> truths;
+  std::vector<std::string> actions;
 };
 
-// plan -> execute (the truth moves by the primitive exactly) -> infer, from the scenario's start with
-// the true floor given per trial, until the heaviest weight passes 0.9 or max_steps.
+// scan at the start, then plan -> execute (the truth moves by the primitive exactly) -> infer, until the
+// belief is localised or max_steps.
 TrialOutcome closedLoopTrial(const EvalScenario& scenario, const std::vector<Action>& primitives, AssociationPolicy policy,
                              const Se2MotionModel& motion, int max_steps, int samples, const CostOptions& cost,
                              std::uint64_t seed);

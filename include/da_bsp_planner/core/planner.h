@@ -22,6 +22,7 @@ struct PlannerOptions {
   std::uint64_t seed = 1;    // same seed, same plan
   int threads = 1;           // actions evaluated in parallel, >= 1
   double truth_gate2 = 11.34;  // squared Mahalanobis radius within which a component holds the true pose
+  double lost_eta = 0.01;      // eta_da below this counts as the true mode lost (truth_lost)
   bool keep_samples = false;   // keep every sample's posterior in the result
   UpdateOptions update;
   CostOptions cost;
@@ -48,6 +49,7 @@ struct ActionEvaluation {
   double kl_u = 0.0;     // E[KL_u of the posterior's own weights] (0 for one component)
   double modes = 0.0;    // E[number of posterior components]
   double eta_da = 0.0;   // E[eta_da]
+  double truth_lost = 0.0;  // P(eta_da < lost_eta): the true mode pruned or negligible (the catastrophic case)
   Gmm propagated;        // b[X_{k+1}^-]
   std::vector<SampleOutcome> samples;  // only with keep_samples
 };
