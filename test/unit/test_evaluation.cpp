@@ -99,6 +99,17 @@ TEST_F(Evaluation, AScanFittingTwoOfficesSplitsUnderDaAndLosesTheTruthUnderMl) {
   EXPECT_EQ(ml.truth_lost.mean, 1.0);
 }
 
+// In planning too: over observations simulated from the spanning component, ml expects to drop the
+// truth's office far more often than da.
+TEST_F(Evaluation, InPlanningMlLosesTheTruthFarMoreOftenThanDa) {
+  const Action stay{"stay", {Eigen::Vector3d::Zero()}};
+  const auto rows =
+      evaluatePolicies(twoRooms(true), {stay}, {AssociationPolicy::kDa, AssociationPolicy::kMl}, motion, 4, 10, cost);
+  const double da = row(rows, "da", "plan", "stay").truth_lost.mean, ml = row(rows, "ml", "plan", "stay").truth_lost.mean;
+  EXPECT_LT(da, 0.1);
+  EXPECT_GT(ml, da + 0.08);
+}
+
 TEST_F(Evaluation, ClosedLoopInTwoRoomsDaDisambiguatesMlAndPointAreConfidentlyWrong) {
   for (bool in_a : {true, false}) {
     const TrialOutcome o = closedLoopTrial(twoRooms(in_a), prims, AssociationPolicy::kDa, motion, 4, 8, cost, 1);
