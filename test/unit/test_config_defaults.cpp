@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -65,6 +67,21 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"alpha_rot_trans", m.alpha_rot_trans}, {"alpha_trans_trans", m.alpha_trans_trans},
                   {"alpha_trans_rot", m.alpha_trans_rot}, {"global_hypotheses", g.max_hypotheses}},
                  {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
+}
+
+// The README's parameter table names every parameter of config/planner.yaml.
+TEST(ConfigDefaults, ReadmeListsEveryPlannerParameter) {
+  std::ifstream in(sourcePath("README.md"));
+  ASSERT_TRUE(in) << "README.md";
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const YAML::Node doc = YAML::LoadFile(sourcePath("config/planner.yaml"));
+  int listed = 0;
+  for (const auto& kv : doc) {
+    const std::string name = kv.first.as<std::string>();
+    EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << "README.md does not list the parameter " << name;
+    ++listed;
+  }
+  EXPECT_GT(listed, 30);
 }
 
 }  // namespace
