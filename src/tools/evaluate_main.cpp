@@ -84,12 +84,13 @@ int main(int argc, char** argv) {
          "fraction with eta_da < 0.01, the true mode pruned (the paper's catastrophic case).\n\n";
   out << "## Table 3 analogue: DA-BSP per primitive, four_floors (true floor: floor2)\n\n";
   table(out, evaluatePolicies(ff, prims, {AssociationPolicy::kDa}, motion, seeds, samples, cost));
-  out << "\n## Table 2 analogue: the policies on fwd_2, four_floors\n\n";
-  table(out, evaluatePolicies(ff, {prims[1]}, all, motion, seeds, samples, cost));
+  out << "\n## Table 2 analogue: the policies on every primitive, four_floors\n\n";
+  table(out, evaluatePolicies(ff, prims, all, motion, seeds, samples, cost));
   out << "\n## Table 2 analogue: the counter-example, two_corridors (p1 tight in corridor 1, p2 wide in corridor 2; "
-         "the robot in corridor 2), standing still (the paper's inference at the start) and fwd_1\n\n";
+         "the robot in corridor 2), standing still (the paper's inference at the start) and every primitive\n\n";
   const Action stay{"stay", {Eigen::Vector3d::Zero()}};
-  table(out, evaluatePolicies(tc, {stay, prims[0]}, all, motion, seeds, samples, cost));
+  const std::vector<Action> stay_and_prims = {stay, prims[0], prims[1], prims[2]};
+  table(out, evaluatePolicies(tc, stay_and_prims, all, motion, seeds, samples, cost));
 
   std::ofstream weights_csv, mixture_csv;
   if (!weights_path.empty()) {
@@ -139,9 +140,10 @@ int main(int argc, char** argv) {
 
   out << "\n## two_rooms: one component spanning two identical offices (config/two_rooms_start.yaml); the robot in "
          "office_b (even seeds) or office_a (odd), facing the door\n\n";
-  table(out, evaluatePolicies(tr_at(0), {stay, prims[0], prims[1]}, all, motion, seeds, samples, cost));
-  out << "\nThe same seeds with the robot in office_a:\n\n";
-  table(out, evaluatePolicies(tr_at(1), {stay, prims[0], prims[1]}, all, motion, seeds, samples, cost));
+  table(out, evaluatePolicies(tr_at(0), stay_and_prims, all, motion, seeds, samples, cost));
+  out << "\nThe same seeds with the robot in office_a (the plan rows are the same: planning does not know the "
+         "truth):\n\n";
+  table(out, evaluatePolicies(tr_at(1), stay_and_prims, all, motion, seeds, samples, cost));
   out << "\n### Closed loop, two_rooms: the office by trial\n\n";
   closedLoop("two_rooms", tr_at);
   std::cout << "wrote " << out_path << "\n";
