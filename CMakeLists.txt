@@ -120,7 +120,7 @@ install(TARGETS abstract_example aliased_world_sim ${PROJECT_NAME}_node evaluate
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
-  scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
+  scripts/evaluate_live scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
   test/rostest/test_bags.py test/rostest/test_planner_bag.py
   test/rostest/test_closed_loop.py test/rostest/test_planner_live.py test/rostest/test_sim.py
   test/rostest/test_real_bag.py test/rostest/test_two_corridors.py

@@ -7,7 +7,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bi
   -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps sync build demo test bench evaluation clean
+.PHONY: all deps sync build demo test bench evaluation evaluation-live clean
 all: build
 
 deps:
@@ -54,6 +54,11 @@ evaluation: build
 	  --weights-csv build/evaluation/weights.csv --mixture-csv build/evaluation/mixture.csv
 	/usr/bin/python3 scripts/plot_evaluation build/evaluation/weights.csv docs/evaluation_weights.png
 	/usr/bin/python3 scripts/plot_mixture build/evaluation/mixture.csv docs/evaluation_mixture.png
+
+# The same closed loop live: simulator, node and executive per run (about 5 min: 36 runs; docs/evaluation_live.md).
+evaluation-live: build
+	source $(WS)/devel/setup.bash && export PATH=/usr/bin:$$PATH && \
+	  /usr/bin/python3 scripts/evaluate_live --trials 2 --out docs/evaluation_live.md
 
 clean:
 	rm -rf build

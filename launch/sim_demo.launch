@@ -1,9 +1,15 @@
-<!-- The closed loop in the simulated four-floor building: simulator, DA-BSP planner and executive.
+<!-- The closed loop in a simulated building (four_floors by default): simulator, DA-BSP planner and executive.
      Headless by default (rviz:=true for the view); prints the true floor, the belief at each step and
      the steps taken. -->
 <launch>
   <arg name="world" default="$(find da_bsp_planner)/config/worlds/four_floors.yaml"/>
   <arg name="true_floor" default="1"/>
+  <arg name="start_x" default="2.0"/>
+  <arg name="start_y" default="0.0"/>
+  <arg name="start_yaw" default="0.0"/>
+  <arg name="initial_belief" default="$(find da_bsp_planner)/config/four_floors_start.yaml"/>
+  <arg name="seed" default="1"/>
+  <arg name="outcome_file" default=""/>
   <arg name="policy" default="da"/>
   <arg name="rviz" default="false"/>
   <arg name="real_time_factor" default="3.0"/>
@@ -12,13 +18,20 @@
   <include file="$(find da_bsp_planner)/launch/aliased_world_sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="start_floor" value="$(arg true_floor)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="seed" value="$(arg seed)"/>
     <arg name="publish_clock" value="true"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
   <include file="$(find da_bsp_planner)/launch/da_bsp_planner.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="policy" value="$(arg policy)"/>
+    <arg name="initial_belief" value="$(arg initial_belief)"/>
   </include>
-  <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen" required="true"/>
+  <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen" required="true">
+    <param name="outcome_file" value="$(arg outcome_file)"/>
+  </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find da_bsp_planner)/rviz/da_bsp.rviz"/>
 </launch>
