@@ -1,11 +1,21 @@
 #include "da_bsp_planner/core/raycaster.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace da_bsp {
 
-Raycaster::Raycaster(const OccupancyMap& map, const DistanceField& field) : map_(map), field_(field) {}
+Raycaster::Raycaster(const OccupancyMap& map, const DistanceField& field)
+    : width_(map.width()), height_(map.height()), resolution_(map.resolution()), origin_(map.origin()),
+      clearance_(static_cast<std::size_t>(map.width()) * map.height()) {
+  for (int cy = 0; cy < height_; ++cy)
+    for (int cx = 0; cx < width_; ++cx) {
+      // Rounded down, so every sphere step below stays conservative; an occupied cell is 0, a free one >= 1.
+      const double cells = map.at(cx, cy) == Cell::kOccupied ? 0.0 : std::max(1.0, field.atCell(cx, cy) / resolution_);
+      clearance_[static_cast<std::size_t>(cy) * width_ + cx] = static_cast<std::uint8_t>(std::min(255.0, std::floor(cells)));
+    }
+}
 
 double Raycaster::cast(const Eigen::Vector2d& origin, double angle, double max_range) const {
   return cast(origin, Eigen::Vector2d(std::cos(angle), std::sin(angle)), max_range);
@@ -13,10 +23,11 @@ double Raycaster::cast(const Eigen::Vector2d& origin, double angle, double max_r
 
 double Raycaster::cast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, double max_range) const {
   const double inf = std::numeric_limits<double>::infinity();
-  const double res = map_.resolution(), inv_res = 1.0 / res;
-  const int width = map_.width(), height = map_.height();
+  const double res = resolution_, inv_res = 1.0 / res;
+  const int width = width_, height = height_;
+  const std::uint8_t* clearance = clearance_.data();
   // Everything in cell units from here on.
-  const double ox = (origin.x() - map_.origin().x()) * inv_res, oy = (origin.y() - map_.origin().y()) * inv_res;
+  const double ox = (origin.x() - origin_.x()) * inv_res, oy = (origin.y() - origin_.y()) * inv_res;
   const double dx = direction.x(), dy = direction.y();
   const int step_x = dx > 0.0 ? 1 : -1, step_y = dy > 0.0 ? 1 : -1;
   const double delta_x = dx != 0.0 ? std::abs(1.0 / dx) : inf, delta_y = dy != 0.0 ? std::abs(1.0 / dy) : inf;
@@ -29,11 +40,11 @@ double Raycaster::cast(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir
     const double fx = ox + t * dx, fy = oy + t * dy;
     if (!(fx >= 0.0 && fy >= 0.0 && fx < width && fy < height)) return inf;
     int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
-    if (map_.at(cx, cy) == Cell::kOccupied) return hit(t);
-    const double d = field_.atCell(cx, cy) * inv_res;  // this cell's centre to the nearest occupied centre
+    const int d = clearance[static_cast<std::size_t>(cy) * width + cx];  // cells to the nearest occupied centre
+    if (d == 0) return hit(t);
     // Sphere steps far from walls; cell steps near them, where sphere steps would shrink at grazing
     // angles (the thresholds, in cells, were tuned on willow-full-0.05).
-    if (d > 8.0) {
+    if (d >= 8) {
       // Any occupied cell is at least d - |point - its cell's centre| - sqrt(2)/2 away.
       const double ex = fx - cx - 0.5, ey = fy - cy - 0.5;
       t += d - std::sqrt(ex * ex + ey * ey) - 0.7072;
@@ -55,8 +66,9 @@ double Raycaster::cast(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir
       }
       const double t_cell = t + dt;  // where the ray enters cell (cx, cy)
       if (t_cell > t_max || cx < 0 || cy < 0 || cx >= width || cy >= height) return inf;
-      if (map_.at(cx, cy) == Cell::kOccupied) return hit(t_cell);
-      if (field_.atCell(cx, cy) * inv_res > 12.0) {
+      const int c = clearance[static_cast<std::size_t>(cy) * width + cx];
+      if (c == 0) return hit(t_cell);
+      if (c >= 12) {
         t = t_cell + 1e-9;
         break;
       }

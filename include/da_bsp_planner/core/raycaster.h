@@ -1,8 +1,10 @@
 // Expected ranges from a pose on a floor: sphere tracing the distance field far from walls (each step
 // advances by the distance to the nearest obstacle, so open space costs few steps), cell-by-cell
-// traversal near them (exact: no corner is clipped).
+// traversal near them (exact: no corner is clipped). Both read one byte per cell: the clearance to the
+// nearest occupied cell in whole cells (0: occupied), a map 8x smaller than the distance field.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "da_bsp_planner/core/distance_field.h"
@@ -14,7 +16,6 @@ namespace da_bsp {
 
 class Raycaster {
  public:
-  // Both are borrowed and must outlive the ray caster.
   Raycaster(const OccupancyMap& map, const DistanceField& field);
   // Range [m] from the sensor at (x, y) along `angle` to the first occupied cell; infinity when no
   // obstacle lies within max_range or the ray leaves the map.
@@ -25,8 +26,10 @@ class Raycaster {
   std::vector<float> castScan(const Pose2& base, const Pose2& base_to_laser, const LaserScan& layout) const;
 
  private:
-  const OccupancyMap& map_;
-  const DistanceField& field_;
+  int width_, height_;
+  double resolution_;
+  Eigen::Vector2d origin_;
+  std::vector<std::uint8_t> clearance_;  // row-major; floor(distance field / resolution), capped at 255
 };
 
 }  // namespace da_bsp
