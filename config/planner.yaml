@@ -24,6 +24,7 @@ search_step: 0.25          # [m] step of the per-scene correlative search
 robust_scale: 2.0          # Cauchy loss scale of the scan matcher, in sigma_hit
 max_iterations: 15         # of one scan match
 degenerate_sigma: 0.5      # [m] a scan leaving a direction looser than this is degenerate
+min_clearance: 0.15        # [m] planning simulates the robot only this far from the map's obstacles
 # data association
 candidate_sigma: 3.0       # scenes meeting this many sigma of a component are hypotheses
 prune_relative: 0.001      # components below this fraction of the heaviest are dropped

@@ -19,6 +19,7 @@ void LaserModelOptions::validate() const {
   requireAtLeast("search_beams", search_beams, 1);
   requireAtLeast("max_search_poses", max_search_poses, 1);
   requireNonNegative("range_noise", range_noise);
+  requireNonNegative("min_clearance", min_clearance);
 }
 
 LaserLikelihood::LaserLikelihood(const LaserModel& model, const LaserScan& scan) : model_(model) {
@@ -124,6 +125,14 @@ LaserScan LaserModel::expectedScan(const Pose2& x, int floor) const {
   LaserScan scan = layout_;
   scan.ranges = world_.floors.at(floor).raycaster->castScan(x, base_to_laser_, layout_);
   return scan;
+}
+
+bool LaserModel::admissible(const Eigen::VectorXd& x, int floor) const {
+  if (floor < 0 || floor >= static_cast<int>(world_.floors.size()) || !x.allFinite()) return false;
+  const Floor& f = world_.floors[floor];
+  const Eigen::Vector2i c = f.map->cellOf(Eigen::Vector2d(x[0], x[1]));
+  return f.map->contains(c.x(), c.y()) && f.map->at(c.x(), c.y()) == Cell::kFree &&
+         f.field->atCell(c.x(), c.y()) >= options_.min_clearance;
 }
 
 std::unique_ptr<ObservationLikelihood> LaserModel::simulate(const Eigen::VectorXd& x, int scene,

@@ -14,6 +14,7 @@ void PlannerOptions::validate() const {
   requireAtLeast("threads", threads, 1);
   requirePositive("truth_gate2", truth_gate2);
   if (!(lost_eta >= 0.0 && lost_eta < 1.0)) throw std::invalid_argument("lost_eta must be in [0, 1)");
+  requireAtLeast("max_draws", max_draws, 1);
   update.validate();
   cost.validate();
 }
@@ -70,8 +71,12 @@ ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
     std::mt19937_64 rng(seq);
     SampleOutcome out;
     int component = 0;
-    out.true_pose = sampleFrom(eval.propagated, space_, rng, &component);
-    out.true_floor = eval.propagated.components[component].floor;
+    // The robot is not inside a wall: the belief restricted to the free space, by rejection.
+    for (int draw = 0; draw < options_.max_draws; ++draw) {
+      out.true_pose = sampleFrom(eval.propagated, space_, rng, &component);
+      out.true_floor = eval.propagated.components[component].floor;
+      if (observations_.admissible(out.true_pose, out.true_floor)) break;
+    }
     out.true_scene = events_.sampleScene(out.true_pose, out.true_floor, rng);
     if (out.true_scene >= 0) {
       const auto z = observations_.simulate(out.true_pose, out.true_scene, rng);

@@ -45,6 +45,7 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   load(pnh, "robust_scale", o.laser.matcher.robust_scale);
   load(pnh, "max_iterations", o.laser.matcher.max_iterations);
   load(pnh, "degenerate_sigma", o.laser.matcher.degenerate_sigma);
+  load(pnh, "min_clearance", o.laser.min_clearance);
   std::string policy = da_bsp::toString(o.update.policy);
   load(pnh, "policy", policy);
   o.update.policy = da_bsp::parsePolicy(policy);

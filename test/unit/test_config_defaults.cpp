@@ -58,6 +58,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"max_beams", static_cast<double>(l.beams.max_beams)}, {"see_through_margin", l.beams.see_through_margin},
                   {"match_basin", l.match_basin}, {"search_step", l.search_step}, {"robust_scale", l.matcher.robust_scale},
                   {"max_iterations", l.matcher.max_iterations}, {"degenerate_sigma", l.matcher.degenerate_sigma},
+                  {"min_clearance", l.min_clearance},
                   {"candidate_sigma", u.candidate_sigma}, {"prune_relative", u.prune_relative},
                   {"merge_gate2", u.merge_gate2}, {"max_components", u.max_components},
                   {"samples", p.samples}, {"seed", static_cast<double>(p.seed)}, {"threads", p.threads},

@@ -57,11 +57,7 @@ TEST_F(Evaluation, Fwd2DisambiguatesInPlanningAndInference) {
   EXPECT_GT(row(rows, "da", "infer", "fwd_2").eta_da.mean, 0.95);
   EXPECT_LT(row(rows, "da", "plan", "fwd_1").eta_da.mean, 0.5);
   EXPECT_LT(row(rows, "da", "infer", "bwd_1").eta_da.mean, 0.5);
-  PlannerOptions po;
-  po.cost = cost;
-  const PlanResult plan = Planner(motion, four_model, four_events, StateSpace::se2(), po).plan(fourFloors(1).prior, prims);
-  EXPECT_EQ(plan.evaluations[plan.best].action.name, "fwd_2");  // and it is chosen
-}
+}  // that the planner chooses it: PaperWorlds.FourFloorsPlannerChoosesFwd2
 
 TEST_F(Evaluation, DaBeatsPointInPlanning) {
   const auto rows =

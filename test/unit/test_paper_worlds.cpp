@@ -125,5 +125,27 @@ TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
     }
 }
 
+// A component 3.5 m wide spans walls and the space outside the building; the robot cannot be there,
+// so planning draws its simulated poses from the free space only.
+TEST(PaperWorlds, PlanningSimulatesTheRobotOnlyInFreeSpace) {
+  const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  EXPECT_TRUE(model.admissible(Eigen::Vector3d(2.5, 5.5, 0.0), 0));    // the middle of office_a
+  EXPECT_FALSE(model.admissible(Eigen::Vector3d(6.0, 5.5, 0.0), 0));   // in office_a's right wall
+  EXPECT_FALSE(model.admissible(Eigen::Vector3d(6.05, 5.5, 0.0), 0));  // touching it
+  EXPECT_FALSE(model.admissible(Eigen::Vector3d(0.2, 5.5, 0.0), 0));   // outside the building
+  EXPECT_FALSE(model.admissible(Eigen::Vector3d(-5.0, 5.5, 0.0), 0));  // off the map
+  const SceneEvents events(w);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  PlannerOptions o;
+  o.samples = 40;
+  o.keep_samples = true;
+  const Planner planner(motion, model, events, StateSpace::se2(), o);
+  const Gmm prior = loadBelief(sourcePath("config/two_rooms_start.yaml"), 1);
+  const ActionEvaluation e = planner.evaluate(prior, Action{"stay", {Eigen::Vector3d::Zero()}});
+  ASSERT_EQ(e.samples.size(), 40u);
+  for (const SampleOutcome& s : e.samples) EXPECT_TRUE(model.admissible(s.true_pose, 0)) << s.true_pose.transpose();
+}
+
 }  // namespace
 }  // namespace da_bsp

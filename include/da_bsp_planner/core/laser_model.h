@@ -28,6 +28,7 @@ struct LaserModelOptions {
   int search_beams = 30;          // returns scored in the search
   int max_search_poses = 20000;   // the step grows to stay under this
   double range_noise = 0.01;      // [m] std. dev. of simulated range noise
+  double min_clearance = 0.15;    // [m] planning's simulated poses keep the base this far from obstacles
 
   void validate() const;
 };
@@ -70,6 +71,8 @@ class LaserModel final : public ObservationModel {
   std::unique_ptr<LaserLikelihood> bind(const LaserScan& scan) const;
   std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene,
                                                   std::mt19937_64& rng) const override;
+  // The base on a known free cell of its floor, at least min_clearance from the nearest obstacle.
+  bool admissible(const Eigen::VectorXd& x, int floor) const override;
   // The noise-free scan from base pose x on a floor.
   LaserScan expectedScan(const Pose2& x, int floor) const;
 

@@ -23,6 +23,7 @@ struct PlannerOptions {
   int threads = 1;           // actions evaluated in parallel, >= 1
   double truth_gate2 = 11.34;  // squared Mahalanobis radius within which a component holds the true pose
   double lost_eta = 0.01;      // eta_da below this counts as the true mode lost (truth_lost)
+  int max_draws = 20;          // draws of a simulated true pose until one is admissible (then the last)
   bool keep_samples = false;   // keep every sample's posterior in the result
   UpdateOptions update;
   CostOptions cost;
