@@ -12,6 +12,8 @@
   <arg name="outcome_file" default=""/>
   <arg name="policy" default="da"/>
   <arg name="rviz" default="false"/>
+  <!-- four_floors.rviz stacks the four floors (map/floor1..4); da_bsp.rviz shows `map`, any world's. -->
+  <arg name="rviz_config" default="$(eval find('da_bsp_planner') + '/rviz/' + ('four_floors.rviz' if arg('world').endswith('four_floors.yaml') else 'da_bsp.rviz'))"/>
   <arg name="real_time_factor" default="3.0"/>
   <param name="/use_sim_time" value="true"/>
 
@@ -33,5 +35,5 @@
   <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen" required="true">
     <param name="outcome_file" value="$(arg outcome_file)"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find da_bsp_planner)/rviz/da_bsp.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

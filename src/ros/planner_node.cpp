@@ -145,7 +145,9 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
             c == da_bsp::Cell::kOccupied ? 100 : (c == da_bsp::Cell::kFree ? 0 : -1);
       }
     map_pubs_.back().publish(grid);
+    floor_grids_.push_back(std::move(grid));
   }
+  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   scan_sub_.subscribe(nh_, "scan", 5);
   scan_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame, 10, nh_);
   scan_filter_->registerCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(m); });
@@ -358,6 +360,14 @@ void PlannerNode::publish(const ros::Time& stamp) {
     for (int j = 0; j < 3; ++j) pose.pose.covariance[index[i] * 6 + index[j]] = h.cov(i, j);
   pose_pub_.publish(pose);
   belief_markers_pub_.publish(beliefMarkers(belief_, world_, stamp));
+  // `map` follows the floor holding the most weight, with a margin so that a tie does not flip it.
+  std::vector<double> on_floor(world_.floors.size(), 0.0);
+  for (const da_bsp::Component& c : belief_.components) on_floor[c.floor] += c.weight;
+  const int best = static_cast<int>(std::max_element(on_floor.begin(), on_floor.end()) - on_floor.begin());
+  if (map_floor_ < 0 || on_floor[best] > on_floor[map_floor_] + 0.1) {
+    map_floor_ = best;
+    map_pub_.publish(floor_grids_[best]);
+  }
   if (odom_at_update_) {
     // map->odom = map->base (the heaviest mode) * (odom->base)^-1, per REP-105.
     const da_bsp::Pose2 map_to_odom = da_bsp::compose(da_bsp::Pose2::fromVector(h.mean), da_bsp::inverse(*odom_at_update_));

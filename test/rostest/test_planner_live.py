@@ -11,6 +11,7 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 from da_bsp_planner.msg import GmmBelief
 from da_bsp_planner.srv import PlanAction, PlanActionRequest
@@ -35,6 +36,15 @@ class TestPlannerLive(unittest.TestCase):
         cls.plan = rospy.ServiceProxy("plan_action", PlanAction)
         assert wait_for(lambda: cls.beliefs, 60.0), "no belief"
 
+    def test_0_map_is_one_of_the_floors(self):
+        grids = {}
+        for name in ("map", "map/floor1", "map/floor2", "map/floor3", "map/floor4"):
+            rospy.Subscriber(name, OccupancyGrid, lambda m, n=name: grids.__setitem__(n, m))  # latched
+        self.assertTrue(wait_for(lambda: len(grids) == 5, 30.0), "maps received: %s" % sorted(grids))
+        same = [n for n in grids if n != "map" and grids[n].data == grids["map"].data and
+                grids[n].info.origin.position.z == grids["map"].info.origin.position.z]
+        self.assertEqual(len(same), 1, "map matches %s" % same)
+
     def test_1_plan_from_the_start_state_is_fwd2(self):
         res = self.plan(PlanActionRequest())
         self.assertTrue(res.success, res.message)
@@ -44,6 +54,8 @@ class TestPlannerLive(unittest.TestCase):
         fwd2 = next(e for e in res.evaluations if e.name == "fwd_2")
         self.assertEqual(len(fwd2.predicted_path), 2)
         self.assertGreater(fwd2.eta_da, 0.9)
+        self.assertLess(fwd2.truth_lost, 0.1)
+        self.assertTrue(all(0.0 <= e.truth_lost <= 1.0 for e in res.evaluations))
         self.assertGreater(min(e.expected_modes for e in res.evaluations if e.name != "fwd_2"), 3.0)
         self.assertEqual(len(res.belief.components), 4)
         self.assertGreater(res.planning_time, 0.0)

@@ -19,6 +19,7 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -112,6 +113,9 @@ class PlannerNode {
   ros::Subscriber odom_sub_, initialpose_sub_;
   ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, diagnostics_pub_, fit_pub_;
   std::vector<ros::Publisher> map_pubs_;
+  std::vector<nav_msgs::OccupancyGrid> floor_grids_;
+  ros::Publisher map_pub_;  // `map`: the floor the belief is most on, for RViz and map users
+  int map_floor_ = -1;
   ros::ServiceServer global_srv_;
   ros::WallTimer diagnostics_timer_;
   // Planning runs on its own queue and thread.
