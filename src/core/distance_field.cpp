@@ -62,12 +62,13 @@ DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
   }
   f.resize(w);
   d.resize(w);
-  values_.assign(static_cast<std::size_t>(width_) * height_, max_distance_);
+  values_.assign(static_cast<std::size_t>(width_) * height_, static_cast<float>(max_distance_));
   for (int cy = 0; cy < h; ++cy) {
     std::copy(sq.begin() + static_cast<std::ptrdiff_t>(cy) * w, sq.begin() + static_cast<std::ptrdiff_t>(cy + 1) * w, f.begin());
     transform1d(f, d, v, z);
     for (int cx = 0; cx < w; ++cx)
-      values_[static_cast<std::size_t>(cy + kPad) * width_ + cx + kPad] = std::min(max_distance_, std::sqrt(d[cx]) * resolution_);
+      values_[static_cast<std::size_t>(cy + kPad) * width_ + cx + kPad] =
+          static_cast<float>(std::min(max_distance_, std::sqrt(d[cx]) * resolution_));
   }
   grid_ = std::make_unique<Grid>(values_.data(), 0, height_, 0, width_);
   interpolator_ = std::make_unique<ceres::BiCubicInterpolator<Grid>>(*grid_);
@@ -86,8 +87,8 @@ double DistanceField::bilinear(double x, double y) const {
   if (!(c >= 0.0 && r >= 0.0 && c < width_ - 1 && r < height_ - 1)) return max_distance_;
   const int c0 = static_cast<int>(c), r0 = static_cast<int>(r);
   const double fc = c - c0, fr = r - r0;
-  const double* row0 = &values_[static_cast<std::size_t>(r0) * width_ + c0];
-  const double* row1 = row0 + width_;
+  const float* row0 = &values_[static_cast<std::size_t>(r0) * width_ + c0];
+  const float* row1 = row0 + width_;
   return (1 - fr) * ((1 - fc) * row0[0] + fc * row0[1]) + fr * ((1 - fc) * row1[0] + fc * row1[1]);
 }
 

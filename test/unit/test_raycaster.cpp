@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <ceres/jet.h>
+
 #include "da_bsp_planner/core/map_io.h"
 #include "laser_fixtures.h"
 
@@ -33,17 +35,36 @@ double bruteForce(const OccupancyMap& m, const Eigen::Vector2d& o, double angle,
 TEST(DistanceField, MatchesBruteForceAndIsCapped) {
   const OccupancyMap m = boxMap();
   const DistanceField f(m, 1.0);
-  EXPECT_NEAR(f.at({0.025, 3.0}), 0.0, 1e-12);
-  EXPECT_NEAR(f.at({0.525, 3.025}), 0.5, 1e-9);  // 10 cells from the wall's centres
-  EXPECT_NEAR(f.at({5.0, 3.0}), 1.0, 1e-12);      // capped
-  EXPECT_NEAR(f.at({-3.0, 3.0}), 1.0, 1e-12);     // outside
+  // The field is stored as float: a micrometre is its precision here.
+  EXPECT_NEAR(f.at({0.025, 3.0}), 0.0, 1e-6);
+  EXPECT_NEAR(f.at({0.525, 3.025}), 0.5, 1e-6);  // 10 cells from the wall's centres
+  EXPECT_NEAR(f.at({5.0, 3.0}), 1.0, 1e-6);      // capped
+  EXPECT_NEAR(f.at({-3.0, 3.0}), 1.0, 1e-6);     // outside
   // Interpolated between the cells: exact at centres, close in between, flat along the wall.
-  EXPECT_NEAR(f.distance(0.525, 3.025), 0.5, 1e-9);
+  EXPECT_NEAR(f.distance(0.525, 3.025), 0.5, 1e-6);
   EXPECT_NEAR(f.distance(0.3, 3.01), 0.275, 1e-3);
-  EXPECT_NEAR(f.distance(0.3, 3.01), f.distance(0.3, 3.04), 1e-9);
-  EXPECT_NEAR(f.distance(0.025, 3.025), 0.0, 1e-9);
-  EXPECT_NEAR(f.distance(5.0, 3.0), 1.0, 1e-9);
-  EXPECT_NEAR(f.bilinear(0.55, 3.025), 0.525, 1e-9);
+  EXPECT_NEAR(f.distance(0.3, 3.01), f.distance(0.3, 3.04), 1e-6);
+  EXPECT_NEAR(f.distance(0.025, 3.025), 0.0, 1e-6);
+  EXPECT_NEAR(f.distance(5.0, 3.0), 1.0, 1e-6);
+  EXPECT_NEAR(f.bilinear(0.55, 3.025), 0.525, 1e-6);
+}
+
+// The inlined bicubic is Ceres' BiCubicInterpolator, value and gradient, inside and outside the map.
+TEST(DistanceField, InlinedBicubicIsCeresInterpolator) {
+  const OccupancyMap m = boxMap();
+  const DistanceField f(m, 1.0);
+  std::srand(3);
+  for (int k = 0; k < 2000; ++k) {
+    const double x = -1.0 + 12.0 * std::rand() / RAND_MAX, y = -1.0 + 8.0 * std::rand() / RAND_MAX;
+    using Jet = ceres::Jet<double, 2>;
+    const Jet ceres_d = f.distance(Jet(x, 0), Jet(y, 1));  // through ceres::BiCubicInterpolator
+    double gx, gy;
+    const double d = f.distance(x, y, &gx, &gy);
+    EXPECT_NEAR(d, ceres_d.a, 1e-12) << x << ", " << y;
+    EXPECT_NEAR(gx, ceres_d.v[0], 1e-9) << x << ", " << y;
+    EXPECT_NEAR(gy, ceres_d.v[1], 1e-9) << x << ", " << y;
+    EXPECT_EQ(f.distance(x, y), d);
+  }
 }
 
 TEST(Raycaster, BoxDistancesWithinHalfACell) {
