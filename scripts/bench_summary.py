@@ -46,9 +46,10 @@ def main(out_dir, files):
                 continue
             if base == "BM_UpdateScenes":
                 size = int(args[0]) / 2.0
-                results["update_8c_scenes_%gm_ms" % size] = round(b["real_time"], 2)
-                results["update_8c_scenes_%gm_count" % size] = int(b.get("scenes", 0))
-                results["update_8c_scenes_%gm_hypotheses" % size] = int(b.get("hypotheses", 0))
+                kind = "scenes" if args[1] == "1" else "tight_scenes"  # wide components, or tight ones
+                results["update_8c_%s_%gm_ms" % (kind, size)] = round(b["real_time"], 2)
+                results["update_8c_%s_%gm_count" % (kind, size)] = int(b.get("scenes", 0))
+                results["update_8c_%s_%gm_hypotheses" % (kind, size)] = int(b.get("hypotheses", 0))
                 continue
             if base == "BM_PlanScaling":
                 results["plan_%sp_%sobs_1t_ms" % tuple(args)] = round(b["real_time"], 1)

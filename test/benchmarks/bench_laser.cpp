@@ -177,7 +177,8 @@ BENCHMARK(BM_UpdateScaling)
     ->Unit(benchmark::kMillisecond);
 
 // Scaling of the update with the number of scenes: willow-0.05 partitioned into places of
-// range(0) / 2 metres (8 m: few scenes, 2 m: many), 8 wide components (sigma 1 m).
+// range(0) / 2 metres (8 m: few scenes, 2 m: many), 8 components, wide (range(1) = 1: sigma 1 m,
+// each meets several scenes) or tight (0: sigma 0.1 m, no aliasing).
 void BM_UpdateScenes(benchmark::State& state) {
   Fixture& f = fixture();
   static std::map<int, std::unique_ptr<World>> worlds;
@@ -196,7 +197,8 @@ void BM_UpdateScenes(benchmark::State& state) {
     Component c;
     c.weight = 1.0 / 8;
     c.mean = f.poses[k].vector();
-    c.cov = Eigen::Vector3d(1.0, 1.0, 0.01).asDiagonal();
+    const double sigma = state.range(1) != 0 ? 1.0 : 0.1;
+    c.cov = Eigen::Vector3d(sigma * sigma, sigma * sigma, 0.01).asDiagonal();
     prior.components.push_back(c);
   }
   std::size_t hypotheses = 0;
@@ -204,7 +206,7 @@ void BM_UpdateScenes(benchmark::State& state) {
   state.counters["hypotheses"] = static_cast<double>(hypotheses);
   state.counters["scenes"] = static_cast<double>(w->scenes.size());
 }
-BENCHMARK(BM_UpdateScenes)->Arg(16)->Arg(8)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateScenes)->ArgsProduct({{16, 8, 4}, {1, 0}})->Unit(benchmark::kMillisecond);
 
 // Scaling of planning with the number of primitives (range(0)) and of observations (range(1)), one thread.
 void BM_PlanScaling(benchmark::State& state) {
