@@ -175,8 +175,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/sim.test)
   add_rostest(test/rostest/two_corridors_da.test)
   add_rostest(test/rostest/two_corridors_point.test)
-  add_rostest(test/rostest/two_rooms_da.test)
-  add_rostest(test/rostest/two_rooms_ml.test)
+  add_rostest(test/rostest/two_rooms.test ARGS policy:=da expect:=found max_steps:=2)
+  add_rostest(test/rostest/two_rooms.test ARGS policy:=ml expect:=confident_wrong max_steps:=0)
 endif()
 
 # ---- benchmarks (make bench; they measure and never fail on time) ----

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest (closed_loop.test, two_rooms_da.test, two_rooms_ml.test): the live closed loop (simulator,
+"""rostest (closed_loop.test, two_rooms.test): the live closed loop (simulator,
 planner, executive) ends as ~expect says, within ~max_steps primitives:
   found            localised on the true floor within 0.5 m of the truth;
   confident_wrong  localised on a wrong mode: the catastrophic case of a hard data association."""

@@ -43,10 +43,8 @@ class DistanceField {
     return value;
   }
   double distance(double x, double y) const {
-    double value, d_drow, d_dcol;
-    evaluate((y - origin_.y()) / resolution_ - (0.5 - kPad), (x - origin_.x()) / resolution_ - (0.5 - kPad), &value,
-             &d_drow, &d_dcol);
-    return value;
+    double d_dx, d_dy;
+    return distance(x, y, &d_dx, &d_dy);
   }
   // The value of cell (cx, cy) of the map, which must be inside it (hot loops: the ray caster).
   double atCell(int cx, int cy) const { return values_[static_cast<std::size_t>(cy + kPad) * width_ + cx + kPad]; }
