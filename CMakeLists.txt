@@ -42,6 +42,9 @@ add_library(da_bsp_core
   src/core/association.cpp
   src/core/beam_model.cpp
   src/core/belief_io.cpp
+  src/core/belief_tracker.cpp
+  src/core/calibration.cpp
+  src/core/calibration_trials.cpp
   src/core/carmen_log.cpp
   src/core/cost.cpp
   src/core/diff_drive_sim.cpp
@@ -59,8 +62,10 @@ add_library(da_bsp_core
   src/core/occupancy_map.cpp
   src/core/planner.cpp
   src/core/polygon.cpp
+  src/core/pose_report.cpp
   src/core/range_bearing_model.cpp
   src/core/raycaster.cpp
+  src/core/scan_map_builder.cpp
   src/core/scan_matcher.cpp
   src/core/scene_events.cpp
   src/core/se2.cpp
@@ -108,6 +113,10 @@ add_executable(evaluate src/tools/evaluate_main.cpp)
 target_link_libraries(evaluate PRIVATE da_bsp_core)
 target_compile_options(evaluate PRIVATE ${DA_BSP_WARNINGS})
 
+add_executable(calibrate src/tools/calibrate_main.cpp)
+target_link_libraries(calibrate PRIVATE da_bsp_core)
+target_compile_options(calibrate PRIVATE ${DA_BSP_WARNINGS})
+
 add_executable(make_octomap src/tools/make_octomap_main.cpp)
 target_link_libraries(make_octomap PRIVATE da_bsp_core)
 target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
@@ -116,7 +125,7 @@ target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 install(TARGETS da_bsp_core da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example aliased_world_sim ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example aliased_world_sim calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example

@@ -7,6 +7,16 @@ update_min_a: 0.2          # [rad] rotation that triggers an update
 transform_tolerance: 0.1   # [s] map->odom is stamped this far ahead
 max_samples: 500           # plan_action refuses more simulated observations per primitive
 fit_distance: 0.2          # [m] scan_fit counts the returns this close to the map's obstacles
+# lost detection and recovery (BeliefTracker)
+explained_smoothing: 0.3   # weight of the newest scan in the smoothed `explained` (0 noise .. 1 right pose)
+lost_explained: 0.45       # the belief is lost below this smoothed `explained`
+recover: true              # when lost, the scan's global hypotheses join the mixture
+recovery_share: 0.5        # the weight they get
+recovery_cooldown: 5       # updates between two recoveries
+# what pose, map->odom and localization_state report
+mode_switch_margin: 0.1    # another mode must outweigh the reported one by this to take over (hysteresis)
+localized_weight: 0.9      # localization_state is `localized` above this mode weight ...
+localized_sigma_xy: 0.5    # [m] ... and below this position sigma of pose's covariance
 initialpose_floor: 0       # floor of components given on initialpose
 initial_sigma_xy: 0.3      # [m] std. dev. of initial components without one
 initial_sigma_yaw: 0.1     # [rad]
@@ -19,6 +29,9 @@ z_max: 0.05
 laser_range_max: 8.0       # [m] range of the random part
 max_beams: 60              # returns used per scan
 see_through_margin: 0.3    # [m] a return whose ray meets an obstacle this far before its end is random
+effective_beams: 8.0       # independent returns a scan is worth (tempers the evidence; 0: every return)
+unknown_prior: 0.1         # presence prior of an unknown (grey) map cell, relative to a free one
+occupied_prior: 0.01       # presence prior of an occupied map cell
 match_basin: 0.3           # [m] components tighter than this start their scan match at their mean
 search_step: 0.25          # [m] step of the per-scene correlative search
 robust_scale: 2.0          # Cauchy loss scale of the scan matcher, in sigma_hit
@@ -45,4 +58,5 @@ alpha_rot_rot: 0.05        # [rad/rad]
 alpha_rot_trans: 0.02      # [rad/m]
 alpha_trans_trans: 0.05    # [m/m]
 alpha_trans_rot: 0.01      # [m/rad]
-global_hypotheses: 8       # K of global_localization
+global_hypotheses: 32      # cap on global_localization's hypotheses (the mass beyond it is reported)
+global_evidence_ratio: 10000.0  # global_localization keeps every place within this evidence ratio of the best

@@ -9,9 +9,12 @@
   <arg name="odom" default="odom"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_link"/>
+  <!-- true with the package's simulator (or its bags): config/simulated_laser.yaml on top of params -->
+  <arg name="simulated_laser" default="false"/>
 
   <node pkg="da_bsp_planner" type="da_bsp_planner" name="da_bsp_planner" output="screen" required="true">
     <rosparam command="load" file="$(arg params)"/>
+    <rosparam if="$(arg simulated_laser)" command="load" file="$(find da_bsp_planner)/config/simulated_laser.yaml"/>
     <rosparam command="load" file="$(arg initial_belief)"/>
     <param name="world" value="$(arg world)"/>
     <param name="primitives" value="$(arg primitives)"/>

@@ -28,6 +28,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
   <include file="$(find da_bsp_planner)/launch/da_bsp_planner.launch">
+    <arg name="simulated_laser" value="true"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="policy" value="$(arg policy)"/>
     <arg name="initial_belief" value="$(arg initial_belief)"/>

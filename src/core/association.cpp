@@ -128,7 +128,7 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
     result.posterior.components.push_back(std::move(c));
   }
   normalize(result.posterior);
-  pruneRelative(result.posterior, options.prune_relative);
+  result.pruned_mass = pruneRelative(result.posterior, options.prune_relative);
   mergeWithin(result.posterior, space, options.merge_gate2);
   capComponents(result.posterior, static_cast<std::size_t>(options.max_components));
   result.informative = true;

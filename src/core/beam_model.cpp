@@ -18,6 +18,7 @@ void BeamModelOptions::validate() const {
   requirePositive("range_max", range_max);
   requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
   requireNonNegative("see_through_margin", see_through_margin);
+  requireNonNegative("effective_beams", effective_beams);
 }
 
 BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
@@ -29,6 +30,11 @@ BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
 double BeamModel::logBeam(double d) const {
   const double u = d / options_.sigma_hit;
   return std::log(hit_norm_ * std::exp(-0.5 * u * u) + rand_);
+}
+
+double BeamModel::tempering(std::size_t n) const {
+  const double e = options_.effective_beams;
+  return (e > 0.0 && static_cast<double>(n) > e) ? e / static_cast<double>(n) : 1.0;
 }
 
 double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
@@ -51,7 +57,7 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
     }
     sum += logBeam(field.distance(end.x(), end.y()));
   }
-  return sum;
+  return tempering(beams.points.size()) * sum;
 }
 
 }  // namespace da_bsp

@@ -33,13 +33,19 @@ void normalize(Gmm& gmm) {
   for (Component& c : gmm.components) c.weight /= sum;
 }
 
-void pruneRelative(Gmm& gmm, double relative) {
-  if (gmm.empty()) return;
+double pruneRelative(Gmm& gmm, double relative) {
+  if (gmm.empty()) return 0.0;
   const double top = heaviest(gmm).weight;
   auto& cs = gmm.components;
+  double total = 0.0, dropped = 0.0;
+  for (const Component& c : cs) {
+    total += c.weight;
+    if (c.weight < relative * top) dropped += c.weight;
+  }
   cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const Component& c) { return c.weight < relative * top; }),
            cs.end());
   normalize(gmm);
+  return dropped / total;
 }
 
 void mergeWithin(Gmm& gmm, const StateSpace& space, double gate2) {

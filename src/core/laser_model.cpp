@@ -22,6 +22,12 @@ void LaserModelOptions::validate() const {
   requireNonNegative("min_clearance", min_clearance);
 }
 
+LaserModelOptions simulatedLaserOptions() {
+  LaserModelOptions o;
+  o.beams.effective_beams = 0.0;
+  return o;
+}
+
 LaserLikelihood::LaserLikelihood(const LaserModel& model, const LaserScan& scan) : model_(model) {
   error_ = checkScan(scan);
   if (!error_.empty()) return;
@@ -53,6 +59,8 @@ Pose2 LaserLikelihood::searchStart(const Gaussian& prior, int scene) const {
 
   const BeamModel& bm = model_.beamModel();
   const Eigen::Matrix3d info = Eigen::Matrix3d(prior.cov).inverse();
+  const double scale = bm.tempering(beams_.points.size()) * static_cast<double>(beams_.points.size()) /
+                       static_cast<double>(std::max<std::size_t>(1, search_beams_.points.size()));
   double best_score = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < n_yaw; ++k) {
     const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
@@ -64,8 +72,8 @@ Pose2 LaserLikelihood::searchStart(const Gaussian& prior, int scene) const {
         double score = 0.0;
         for (const Eigen::Vector2d& b : search_beams_.points)
           score += bm.logBeam(floor.field->bilinear(x + c * b.x() - sn * b.y(), y + sn * b.x() + c * b.y()));
-        // Scale to the full beam count, so the prior weighs as it will in the match.
-        score *= static_cast<double>(beams_.points.size()) / std::max<std::size_t>(1, search_beams_.points.size());
+        // Scale to the full (tempered) beam count, so the prior weighs as it will in the match.
+        score *= scale;
         const Eigen::Vector3d d(x - prior.mean[0], y - prior.mean[1], wrapAngle(yaw - prior.mean[2]));
         score -= 0.5 * d.dot(info * d);
         if (score > best_score) {

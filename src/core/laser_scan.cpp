@@ -42,6 +42,22 @@ LaserScan makeScanLayout(std::size_t n, double angle_min, double angle_max, doub
   return s;
 }
 
+LaserScan cropScan(const LaserScan& scan, double fov, double range_max) {
+  LaserScan out = scan;
+  out.ranges.clear();
+  bool first = true;
+  for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
+    const double a = scan.angle(k);
+    if (std::abs(a) > 0.5 * fov + 1e-9) continue;
+    if (first) out.angle_min = a;
+    first = false;
+    out.angle_max = a;
+    out.ranges.push_back(scan.ranges[k]);
+  }
+  out.range_max = std::min(scan.range_max, range_max);
+  return out;
+}
+
 bool isReturn(const LaserScan& scan, std::size_t k) {
   const float r = scan.ranges[k];
   return std::isfinite(r) && r >= scan.range_min && r <= scan.range_max;

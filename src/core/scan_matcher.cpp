@@ -37,7 +37,8 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   Eigen::Vector3d x = initial.vector();
 
   ceres::Problem problem;
-  problem.AddResidualBlock(new ScanCost(field, beams.points, model_.options().sigma_hit, options_.robust_scale), nullptr,
+  problem.AddResidualBlock(new ScanCost(field, beams.points, model_.options().sigma_hit, options_.robust_scale,
+                                        model_.tempering(beams.points.size())), nullptr,
                            x.data());
   problem.AddResidualBlock(Se2PriorResidual::create(prior.mean, prior_sqrt_info), nullptr, x.data());
 

@@ -2,15 +2,46 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <stdexcept>
+
+#include "da_bsp_planner/core/validation.h"
 
 namespace da_bsp {
 
-SceneEvents::SceneEvents(const World& world) : world_(world) {}
+void SceneEventsOptions::validate() const {
+  requirePositive("unknown_prior", unknown_prior);
+  requirePositive("occupied_prior", occupied_prior);
+  if (unknown_prior > 1.0) throw std::invalid_argument("unknown_prior must be at most 1");
+  if (occupied_prior > 1.0) throw std::invalid_argument("occupied_prior must be at most 1");
+}
+
+SceneEvents::SceneEvents(const World& world, SceneEventsOptions options) : world_(world), options_(options) {
+  options_.validate();
+}
+
+double SceneEvents::presence(int floor, const Eigen::Vector2d& p) const {
+  if (!p.allFinite()) return 0.0;
+  const OccupancyMap& map = *world_.floors.at(floor).map;
+  const Eigen::Vector2i c = map.cellOf(p);
+  if (!map.contains(c.x(), c.y())) return 0.0;
+  switch (map.at(c.x(), c.y())) {
+    case Cell::kFree: return 1.0;
+    case Cell::kUnknown: return options_.unknown_prior;
+    case Cell::kOccupied: return options_.occupied_prior;
+  }
+  return 0.0;
+}
+
+int SceneEvents::sceneAt(int floor, const Eigen::Vector2d& p) const {
+  for (int i = 0; i < numScenes(); ++i)
+    if (world_.scenes[i].floor == floor && world_.scenes[i].region.contains(p)) return i;
+  return -1;
+}
 
 double SceneEvents::probability(int scene, const Eigen::VectorXd& x) const {
   const Scene& s = world_.scenes.at(scene);
   const Eigen::Vector2d p = x.head<2>();
-  return (s.region.contains(p) && world_.floors[s.floor].map->isFree(p)) ? 1.0 : 0.0;
+  return s.region.contains(p) ? presence(s.floor, p) : 0.0;
 }
 
 double SceneEvents::expectedProbability(int scene, const Gaussian& g) const {

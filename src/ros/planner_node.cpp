@@ -3,6 +3,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
 #include <tf2/LinearMath/Transform.h>
 
 #include <algorithm>
@@ -24,11 +25,17 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   if (!pnh.getParam("primitives", o.primitives)) throw std::invalid_argument("primitives (the primitives YAML) is required");
   load(pnh, "odom_frame", o.odom_frame);
   load(pnh, "base_frame", o.base_frame);
-  load(pnh, "update_min_d", o.update_min_d);
-  load(pnh, "update_min_a", o.update_min_a);
+  da_bsp::BeliefTrackerOptions& t = o.tracker;
+  load(pnh, "update_min_d", t.update_min_d);
+  load(pnh, "update_min_a", t.update_min_a);
   load(pnh, "transform_tolerance", o.transform_tolerance);
   load(pnh, "max_samples", o.max_samples);
-  load(pnh, "fit_distance", o.fit_distance);
+  load(pnh, "fit_distance", t.fit_distance);
+  load(pnh, "explained_smoothing", t.explained_smoothing);
+  load(pnh, "lost_explained", t.lost_explained);
+  load(pnh, "recover", t.recover);
+  load(pnh, "recovery_share", t.recovery_share);
+  load(pnh, "recovery_cooldown", t.recovery_cooldown);
   load(pnh, "initialpose_floor", o.initialpose_floor);
   load(pnh, "initial_sigma_xy", o.initial_sigma_xy);
   load(pnh, "initial_sigma_yaw", o.initial_sigma_yaw);
@@ -40,19 +47,22 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   load(pnh, "laser_range_max", b.range_max);
   load(pnh, "max_beams", b.max_beams);
   load(pnh, "see_through_margin", b.see_through_margin);
+  load(pnh, "effective_beams", b.effective_beams);
+  load(pnh, "unknown_prior", o.events.unknown_prior);
+  load(pnh, "occupied_prior", o.events.occupied_prior);
   load(pnh, "match_basin", o.laser.match_basin);
   load(pnh, "search_step", o.laser.search_step);
   load(pnh, "robust_scale", o.laser.matcher.robust_scale);
   load(pnh, "max_iterations", o.laser.matcher.max_iterations);
   load(pnh, "degenerate_sigma", o.laser.matcher.degenerate_sigma);
   load(pnh, "min_clearance", o.laser.min_clearance);
-  std::string policy = da_bsp::toString(o.update.policy);
+  std::string policy = da_bsp::toString(t.update.policy);
   load(pnh, "policy", policy);
-  o.update.policy = da_bsp::parsePolicy(policy);
-  load(pnh, "candidate_sigma", o.update.candidate_sigma);
-  load(pnh, "prune_relative", o.update.prune_relative);
-  load(pnh, "merge_gate2", o.update.merge_gate2);
-  load(pnh, "max_components", o.update.max_components);
+  t.update.policy = da_bsp::parsePolicy(policy);
+  load(pnh, "candidate_sigma", t.update.candidate_sigma);
+  load(pnh, "prune_relative", t.update.prune_relative);
+  load(pnh, "merge_gate2", t.update.merge_gate2);
+  load(pnh, "max_components", t.update.max_components);
   load(pnh, "samples", o.planner.samples);
   load(pnh, "seed", o.planner.seed);
   load(pnh, "threads", o.planner.threads);
@@ -69,27 +79,29 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   load(pnh, "alpha_rot_trans", o.motion.alpha_rot_trans);
   load(pnh, "alpha_trans_trans", o.motion.alpha_trans_trans);
   load(pnh, "alpha_trans_rot", o.motion.alpha_trans_rot);
-  load(pnh, "global_hypotheses", o.global.max_hypotheses);
-  o.planner.update = o.update;
+  load(pnh, "global_hypotheses", t.global.max_hypotheses);
+  load(pnh, "global_evidence_ratio", t.global.evidence_ratio);
+  load(pnh, "mode_switch_margin", o.report.switch_margin);
+  load(pnh, "localized_weight", o.report.localized_weight);
+  load(pnh, "localized_sigma_xy", o.report.localized_sigma_xy);
+  o.planner.update = t.update;
   o.validate();
   return o;
 }
 
 void PlannerNodeOptions::validate() const {
   using namespace da_bsp;
-  requirePositive("update_min_d", update_min_d);
-  requirePositive("update_min_a", update_min_a);
   requireNonNegative("transform_tolerance", transform_tolerance);
   requireAtLeast("max_samples", max_samples, 1);
-  requirePositive("fit_distance", fit_distance);
   requireAtLeast("initialpose_floor", initialpose_floor, 0);
   requirePositive("initial_sigma_xy", initial_sigma_xy);
   requirePositive("initial_sigma_yaw", initial_sigma_yaw);
   laser.validate();
-  update.validate();
+  tracker.validate();
   planner.validate();
   motion.validate();
-  global.validate();
+  events.validate();
+  report.validate();
   if (odom_frame.empty() || base_frame.empty()) throw std::invalid_argument("odom_frame and base_frame must not be empty");
 }
 
@@ -98,10 +110,12 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
       pnh_(pnh),
       options_(std::move(options)),
       world_(da_bsp::loadWorld(options_.world)),
-      events_(world_),
+      events_(world_, options_.events),
       motion_(options_.motion),
       primitives_(da_bsp::loadPrimitives(options_.primitives)),
-      tf_listener_(tf_buffer_) {
+      tracker_(events_, motion_, options_.tracker),
+      tf_listener_(tf_buffer_),
+      reporter_(options_.report) {
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " + options_.world);
   loadInitialBelief(pnh_);
@@ -125,6 +139,10 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
   plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
   diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
   fit_pub_ = nh_.advertise<std_msgs::Float64>("scan_fit", 5);
+  state_pub_ = nh_.advertise<std_msgs::String>("localization_state", 1, true);
+  std_msgs::String state;
+  state.data = da_bsp::toString(state_);
+  state_pub_.publish(state);
   for (const da_bsp::Floor& f : world_.floors) {
     map_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("map/" + f.name, 1, true));
     nav_msgs::OccupancyGrid grid;
@@ -168,7 +186,7 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
   plan_spinner_->start();
   ROS_INFO("da_bsp_planner: %s (%zu floors, %zu scenes), %zu primitives, policy %s, %zu initial components",
            options_.world.c_str(), world_.floors.size(), world_.scenes.size(), primitives_.size(),
-           da_bsp::toString(options_.update.policy), belief_.size());
+           da_bsp::toString(options_.tracker.update.policy), tracker_.belief().size());
 }
 
 PlannerNode::~PlannerNode() {
@@ -187,6 +205,7 @@ void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
     if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(x));
     throw std::invalid_argument(name + "." + key + " must be a number");
   };
+  da_bsp::Gmm belief;
   for (int k = 0; k < list.size(); ++k) {
     const std::string name = "initial_components[" + std::to_string(k) + "]";
     XmlRpc::XmlRpcValue& v = list[k];
@@ -202,11 +221,10 @@ void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
     if (!c.mean.allFinite()) throw std::invalid_argument(name + " needs a finite x and y");
     if (c.floor < 0 || c.floor >= static_cast<int>(world_.floors.size()))
       throw std::invalid_argument(name + ".floor " + std::to_string(c.floor) + " is not a floor of the world");
-    belief_.components.push_back(c);
+    belief.components.push_back(c);
   }
   try {
-    da_bsp::checkGmm(belief_, 3);
-    da_bsp::normalize(belief_);
+    tracker_.setBelief(belief);
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("initial_components: ") + e.what());
   }
@@ -254,15 +272,17 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
   }
   c.cov = cov;
   c.floor = options_.initialpose_floor;
-  belief_.components = {c};
-  odom_at_update_.reset();
+  da_bsp::Gmm belief;
+  belief.components = {c};
+  tracker_.setBelief(belief);
+  map_to_odom_.reset();
   ROS_INFO("da_bsp_planner: belief set from initialpose (%.2f, %.2f, %.2f) on %s", c.mean[0], c.mean[1], c.mean[2],
            world_.floors[c.floor].name.c_str());
 }
 
 bool PlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  global_pending_ = true;
+  tracker_.requestGlobalLocalization();
   ROS_INFO("da_bsp_planner: global localization at the next scan");
   return true;
 }
@@ -278,7 +298,7 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     // Time went back (a bag looped): forget the odometry chain, keep the belief.
     ROS_WARN("da_bsp_planner: time jumped back by %.1f s; resetting the odometry reference",
              (last_scan_stamp_ - msg->header.stamp).toSec());
-    odom_at_update_.reset();
+    tracker_.resetOdometry();
     odom_.reset();
   }
   last_scan_stamp_ = msg->header.stamp;
@@ -296,86 +316,85 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
                                                   scan, options_.laser);
   }
   if (!odom_) return drop("no odometry yet");
-  const auto z = laser_->bind(scan);
-  if (global_pending_) {
-    global_pending_ = false;
-    da_bsp::Gmm found = da_bsp::globalHypotheses(*laser_, scan, options_.global);
-    if (found.empty()) {
-      ROS_WARN("da_bsp_planner: global localization found nothing in this scan");
-    } else {
-      belief_ = found;
-      odom_at_update_ = odom_;
-      ++updates_;
-      ROS_INFO("da_bsp_planner: global localization: %zu hypotheses", belief_.size());
-      publish(msg->header.stamp);
-      return;
-    }
+  if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update
+  const da_bsp::TrackStep step = tracker_.onScan(*laser_, scan, *odom_);
+  global_dropped_mass_ = step.global ? step.global_dropped_mass : global_dropped_mass_;
+  if (step.global) {
+    map_to_odom_.reset();  // a new belief: no incumbent mode
+    ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(), da_bsp::heaviest(tracker_.belief()).weight);
+  } else if (tracker_.globalPending() || (!step.updated && !step.message.empty())) {
+    ROS_WARN("da_bsp_planner: %s", step.message.c_str());
   }
-  if (belief_.empty()) return;  // not initialised: nothing to update
-  const da_bsp::Pose2 delta = odom_at_update_ ? da_bsp::between(*odom_at_update_, *odom_) : da_bsp::Pose2{};
-  if (odom_at_update_ && std::hypot(delta.x, delta.y) < options_.update_min_d && std::abs(delta.yaw) < options_.update_min_a) {
+  if (step.global_dropped_mass > 0.0)
+    ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass",
+             options_.tracker.global.max_hypotheses, step.global_dropped_mass);
+  if (step.recovered) {
+    ++recoveries_;
+    ROS_WARN("da_bsp_planner: %s", step.message.c_str());
+  }
+  if (!step.updated) {
     publish(msg->header.stamp);
     return;
   }
-  da_bsp::Gmm propagated = belief_;
-  for (da_bsp::Component& c : propagated.components) {
-    const da_bsp::Gaussian g = motion_.propagate(c.gaussian(), delta.vector());
-    c.mean = g.mean;
-    c.cov = g.cov;
-  }
-  const da_bsp::UpdateResult r = da_bsp::update(propagated, *z, events_, da_bsp::StateSpace::se2(), options_.update);
-  belief_ = r.posterior;  // the prior when the scan explained nothing: the belief stays valid
-  if (!r.informative) drop("scan explained by no hypothesis: " + r.message);
-  odom_at_update_ = odom_;
+  if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
+  pruned_mass_ = step.pruned_mass;
+  explained_ = step.explained;
   ++updates_;
   last_update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (update_ms_.size() >= 2000) update_ms_.erase(update_ms_.begin(), update_ms_.begin() + 1000);
   update_ms_.push_back(last_update_ms_);
-  // How well the scan fits the map at the heaviest mode: the share of returns near an obstacle.
-  const da_bsp::Component& h = da_bsp::heaviest(belief_);
-  const da_bsp::Pose2 x = da_bsp::Pose2::fromVector(h.mean);
-  const da_bsp::DistanceField& field = *world_.floors[h.floor].field;
-  std::size_t near = 0;
-  for (const Eigen::Vector2d& p : z->beams().points) {
-    const da_bsp::Pose2 end = da_bsp::compose(x, da_bsp::Pose2{p.x(), p.y(), 0.0});
-    near += field.bilinear(end.x, end.y) <= options_.fit_distance;
-  }
   std_msgs::Float64 fit;
-  fit.data = z->beams().points.empty() ? 0.0 : static_cast<double>(near) / z->beams().points.size();
+  fit.data = step.scan_fit;
   fit_pub_.publish(fit);
   publish(msg->header.stamp);
 }
 
 void PlannerNode::publish(const ros::Time& stamp) {
-  if (belief_.empty()) return;
-  da_bsp_planner::GmmBelief belief = toBeliefMsg(belief_, world_);
+  const da_bsp::Gmm& gmm = tracker_.belief();
+  if (gmm.empty()) return;
+  const std::optional<da_bsp::Pose2>& odom_at_update = tracker_.odomAtUpdate();
+  da_bsp_planner::GmmBelief belief = toBeliefMsg(gmm, world_);
   belief.header.stamp = stamp;
   belief_pub_.publish(belief);
-  const da_bsp::Component& h = da_bsp::heaviest(belief_);
+  // The reported mode with the mixture's spread about it (pose_report.h), with hysteresis.
+  std::optional<da_bsp::Pose2> previous;
+  if (map_to_odom_ && odom_at_update) previous = da_bsp::compose(*map_to_odom_, *odom_at_update);
+  const da_bsp::PoseReport report = reporter_.report(gmm, previous, report_floor_);
+  report_floor_ = report.floor;
+  const double elevation = world_.floors[report.floor].elevation;
   geometry_msgs::PoseWithCovarianceStamped pose;
   pose.header = belief.header;
-  pose.pose.pose = toPoseMsg(da_bsp::Pose2::fromVector(h.mean), world_.floors[h.floor].elevation);
+  pose.pose.pose = toPoseMsg(da_bsp::Pose2::fromVector(report.mean), elevation);
   const int index[3] = {0, 1, 5};
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) pose.pose.covariance[index[i] * 6 + index[j]] = h.cov(i, j);
+    for (int j = 0; j < 3; ++j) pose.pose.covariance[index[i] * 6 + index[j]] = report.cov(i, j);
   pose_pub_.publish(pose);
-  belief_markers_pub_.publish(beliefMarkers(belief_, world_, stamp));
+  const da_bsp::LocalizationState state = reporter_.state(report, tracker_.lost());
+  if (state != state_) {
+    ROS_INFO("da_bsp_planner: localization state %s -> %s (mode weight %.3f)", da_bsp::toString(state_),
+             da_bsp::toString(state), report.weight);
+    state_ = state;
+    std_msgs::String msg;
+    msg.data = da_bsp::toString(state_);
+    state_pub_.publish(msg);
+  }
+  belief_markers_pub_.publish(beliefMarkers(gmm, world_, stamp));
   // `map` follows the floor holding the most weight, with a margin so that a tie does not flip it.
   std::vector<double> on_floor(world_.floors.size(), 0.0);
-  for (const da_bsp::Component& c : belief_.components) on_floor[c.floor] += c.weight;
+  for (const da_bsp::Component& c : gmm.components) on_floor[c.floor] += c.weight;
   const int best = static_cast<int>(std::max_element(on_floor.begin(), on_floor.end()) - on_floor.begin());
   if (map_floor_ < 0 || on_floor[best] > on_floor[map_floor_] + 0.1) {
     map_floor_ = best;
     map_pub_.publish(floor_grids_[best]);
   }
-  if (odom_at_update_) {
-    // map->odom = map->base (the heaviest mode) * (odom->base)^-1, per REP-105.
-    const da_bsp::Pose2 map_to_odom = da_bsp::compose(da_bsp::Pose2::fromVector(h.mean), da_bsp::inverse(*odom_at_update_));
+  if (odom_at_update) {
+    // map->odom = map->base (the reported mode) * (odom->base)^-1, per REP-105.
+    map_to_odom_ = da_bsp::compose(da_bsp::Pose2::fromVector(report.mean), da_bsp::inverse(*odom_at_update));
     geometry_msgs::TransformStamped t;
     t.header.stamp = stamp + ros::Duration(options_.transform_tolerance);
     t.header.frame_id = world_.frame;
     t.child_frame_id = options_.odom_frame;
-    t.transform = toTransformMsg(map_to_odom, world_.floors[h.floor].elevation);
+    t.transform = toTransformMsg(*map_to_odom_, elevation);
     tf_broadcaster_.sendTransform(t);
   }
 }
@@ -412,12 +431,12 @@ bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planne
   da_bsp::Gmm belief;
   {
     std::lock_guard<std::mutex> lock(belief_mutex_);
-    if (belief_.empty() || !laser_) {
-      res.message = belief_.empty() ? "no belief yet (set initial_components, send initialpose or call global_localization)"
+    if (!tracker_.hasBelief() || !laser_) {
+      res.message = !tracker_.hasBelief() ? "no belief yet (set initial_components, send initialpose or call global_localization)"
                                     : "no scan yet: the laser model is not set up";
       return true;
     }
-    belief = belief_;
+    belief = tracker_.belief();
   }
   da_bsp::PlannerOptions po = options_.planner;
   if (req.samples > 0) po.samples = req.samples;
@@ -447,8 +466,9 @@ void PlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   s.name = "da_bsp_planner: inference";
   s.hardware_id = "da_bsp_planner";
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  s.level = belief_.empty() ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
-  s.message = belief_.empty() ? "no belief yet" : (dropped_ ? "running; some input dropped" : "running");
+  const da_bsp::Gmm& gmm = tracker_.belief();
+  s.level = gmm.empty() ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  s.message = gmm.empty() ? "no belief yet" : (dropped_ ? "running; some input dropped" : "running");
   auto kv = [&](const std::string& k, const std::string& v) {
     diagnostic_msgs::KeyValue p;
     p.key = k;
@@ -459,7 +479,13 @@ void PlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("updates", std::to_string(updates_));
   kv("dropped", std::to_string(dropped_));
   kv("last dropped", last_drop_);
-  kv("components", std::to_string(belief_.size()));
+  kv("components", std::to_string(gmm.size()));
+  kv("localization state", da_bsp::toString(state_));
+  kv("pruned mass (last update)", std::to_string(pruned_mass_));
+  kv("explained (last scan)", std::to_string(explained_));
+  kv("explained (smoothed)", std::to_string(tracker_.smoothedExplained()));
+  kv("recoveries", std::to_string(recoveries_));
+  kv("global localization dropped mass", std::to_string(global_dropped_mass_));
   kv("last update [ms]", std::to_string(last_update_ms_));
   if (!update_ms_.empty()) {
     std::vector<double> sorted = update_ms_;

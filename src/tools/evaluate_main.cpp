@@ -58,18 +58,18 @@ int main(int argc, char** argv) {
   const std::vector<AssociationPolicy> all = {AssociationPolicy::kDa, AssociationPolicy::kMl, AssociationPolicy::kPoint};
 
   const World four = loadWorld(root + "/config/worlds/four_floors.yaml");
-  const LaserModel four_model(four, Pose2{0.1, 0.0, 0.0}, sick, LaserModelOptions());
+  const LaserModel four_model(four, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents four_events(four);
   const EvalScenario ff{&four_model, &four_events, loadBelief(root + "/config/four_floors_start.yaml", 4),
                         Pose2{2.0, 0.0, 0.0}, 1};
   const World two = loadWorld(root + "/config/worlds/two_corridors.yaml");
-  const LaserModel two_model(two, Pose2{0.1, 0.0, 0.0}, sick, LaserModelOptions());
+  const LaserModel two_model(two, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents two_events(two);
   const EvalScenario tc{&two_model, &two_events, loadBelief(root + "/config/two_corridors_start.yaml", 1),
                         Pose2{10.0, 8.5, 0.0}, 0};
 
   const World rooms = loadWorld(root + "/config/worlds/two_rooms.yaml");
-  const LaserModel rooms_model(rooms, Pose2{0.1, 0.0, 0.0}, sick, LaserModelOptions());
+  const LaserModel rooms_model(rooms, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents rooms_events(rooms);
   const Gmm rooms_prior = loadBelief(root + "/config/two_rooms_start.yaml", 1);
   auto tr_at = [&](int t) {  // the same office 7 m apart: the robot at its middle, facing the door

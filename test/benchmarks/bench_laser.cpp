@@ -34,7 +34,7 @@ struct Fixture {
 
   Fixture()
       : sick(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0), allBeams()),
-        global(world, Pose2{}, makeScanLayout(360, -M_PI, M_PI - M_PI / 180, 0.05, 10.0), LaserModelOptions()) {
+        global(world, Pose2{}, makeScanLayout(360, -M_PI, M_PI - M_PI / 180, 0.05, 10.0), simulatedLaserOptions()) {
     std::mt19937_64 rng(1);
     const Floor& f = world.floors[0];
     std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
@@ -120,7 +120,7 @@ void BM_GlobalHypothesesWillow005(benchmark::State& state) {
   Fixture& f = fixture();
   const LaserScan scan = f.global.expectedScan(f.poses[3], 0);
   const GlobalSearchOptions o;
-  for (auto _ : state) benchmark::DoNotOptimize(globalHypotheses(f.global, scan, o));
+  for (auto _ : state) benchmark::DoNotOptimize(globalHypotheses(f.global, f.events, scan, o));
 }
 BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -129,7 +129,7 @@ BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iteratio
 void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
-                                LaserModelOptions());
+                                simulatedLaserOptions());
   static const SceneEvents events(world);
   static const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
   const Se2MotionModel motion{Se2MotionOptions()};

@@ -10,7 +10,9 @@
 #include <map>
 #include <set>
 
+#include "da_bsp_planner/core/belief_tracker.h"
 #include "da_bsp_planner/core/diff_drive_sim.h"
+#include "da_bsp_planner/core/pose_report.h"
 #include "da_bsp_planner/core/global_search.h"
 #include "da_bsp_planner/core/laser_model.h"
 #include "da_bsp_planner/core/planner.h"
@@ -52,10 +54,15 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
   const PlannerOptions p;
   const Se2MotionOptions m;
   const GlobalSearchOptions g;
+  const SceneEventsOptions e;
+  const BeliefTrackerOptions t;
+  const PoseReportOptions r;
   expectDefaults("config/planner.yaml",
                  {{"sigma_hit", l.beams.sigma_hit}, {"z_hit", l.beams.z_hit}, {"z_rand", l.beams.z_rand},
                   {"z_max", l.beams.z_max}, {"laser_range_max", l.beams.range_max},
                   {"max_beams", static_cast<double>(l.beams.max_beams)}, {"see_through_margin", l.beams.see_through_margin},
+                  {"effective_beams", l.beams.effective_beams}, {"unknown_prior", e.unknown_prior},
+                  {"occupied_prior", e.occupied_prior},
                   {"match_basin", l.match_basin}, {"search_step", l.search_step}, {"robust_scale", l.matcher.robust_scale},
                   {"max_iterations", l.matcher.max_iterations}, {"degenerate_sigma", l.matcher.degenerate_sigma},
                   {"min_clearance", l.min_clearance},
@@ -66,8 +73,20 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"uncertainty_weight", p.cost.uncertainty_weight}, {"ambiguity_weight", p.cost.ambiguity_weight},
                   {"ambiguity_epsilon", p.cost.ambiguity_epsilon}, {"alpha_rot_rot", m.alpha_rot_rot},
                   {"alpha_rot_trans", m.alpha_rot_trans}, {"alpha_trans_trans", m.alpha_trans_trans},
-                  {"alpha_trans_rot", m.alpha_trans_rot}, {"global_hypotheses", g.max_hypotheses}},
+                  {"alpha_trans_rot", m.alpha_trans_rot}, {"global_hypotheses", g.max_hypotheses},
+                  {"global_evidence_ratio", g.evidence_ratio}, {"update_min_d", t.update_min_d},
+                  {"update_min_a", t.update_min_a}, {"fit_distance", t.fit_distance},
+                  {"explained_smoothing", t.explained_smoothing}, {"lost_explained", t.lost_explained},
+                  {"recovery_share", t.recovery_share}, {"recovery_cooldown", t.recovery_cooldown},
+                  {"mode_switch_margin", r.switch_margin}, {"localized_weight", r.localized_weight},
+                  {"localized_sigma_xy", r.localized_sigma_xy}},
                  {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
+}
+
+TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
+  const YAML::Node doc = YAML::LoadFile(sourcePath("config/simulated_laser.yaml"));
+  ASSERT_TRUE(doc["effective_beams"]);
+  EXPECT_DOUBLE_EQ(doc["effective_beams"].as<double>(), simulatedLaserOptions().beams.effective_beams);
 }
 
 // The README's parameter table names every parameter of config/planner.yaml.

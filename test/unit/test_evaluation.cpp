@@ -11,13 +11,13 @@ namespace {
 class Evaluation : public ::testing::Test {
  protected:
   World four = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
-  LaserModel four_model{four, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions()};
+  LaserModel four_model{four, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents four_events{four};
   World two = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
-  LaserModel two_model{two, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions()};
+  LaserModel two_model{two, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents two_events{two};
   World rooms = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
-  LaserModel rooms_model{rooms, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions()};
+  LaserModel rooms_model{rooms, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents rooms_events{rooms};
   Se2MotionModel motion{Se2MotionOptions()};
   std::vector<Action> prims = [this] {

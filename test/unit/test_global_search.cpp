@@ -20,13 +20,13 @@ TEST(GlobalSearch, FindsTheTruePoseOnWillow) {
   // 360-degree scans ray-cast at random free poses: the truth is among the K = 8 hypotheses (within
   // 0.3 m and 0.1 rad) in at least 80% of the trials.
   const World w = loadWorld(sourcePath("config/worlds/willow.yaml"));
-  const LaserModel model(w, Pose2{}, makeScanLayout(360, -M_PI, M_PI - M_PI / 180, 0.05, 10.0), LaserModelOptions());
+  const LaserModel model(w, Pose2{}, makeScanLayout(360, -M_PI, M_PI - M_PI / 180, 0.05, 10.0), simulatedLaserOptions());
   std::mt19937_64 rng(21);
   int found = 0;
   const int trials = 20;
   for (int k = 0; k < trials; ++k) {
     const Pose2 truth = sampleFreePose(w, 0, rng, 0.5);
-    const Gmm g = globalHypotheses(model, noisyScan(model, truth, 0, 0.01, rng), GlobalSearchOptions());
+    const Gmm g = globalHypotheses(model, SceneEvents(w), noisyScan(model, truth, 0, 0.01, rng), GlobalSearchOptions()).belief;
     ASSERT_FALSE(g.empty());
     found += holds(g, truth, 0, 0.3, 0.1);
   }
@@ -37,10 +37,10 @@ TEST(GlobalSearch, FindsTheTruePoseOnWillow) {
 
 TEST(GlobalSearch, TwoIdenticalOfficesBothComeBack) {
   const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
-  const LaserModel model(w, Pose2{}, sickLayout(), LaserModelOptions());
+  const LaserModel model(w, Pose2{}, sickLayout(), simulatedLaserOptions());
   std::mt19937_64 rng(5);
   const Pose2 truth{3.0, 5.5, 1.2};  // inside office A, facing the back wall
-  const Gmm g = globalHypotheses(model, noisyScan(model, truth, 0, 0.01, rng), GlobalSearchOptions());
+  const Gmm g = globalHypotheses(model, SceneEvents(w), noisyScan(model, truth, 0, 0.01, rng), GlobalSearchOptions()).belief;
   const Pose2 twin{truth.x + 7.0, truth.y, truth.yaw};  // the same spot in office B
   ASSERT_TRUE(holds(g, truth, 0, 0.2, 0.05));
   ASSERT_TRUE(holds(g, twin, 0, 0.2, 0.05));

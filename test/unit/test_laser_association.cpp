@@ -13,7 +13,7 @@ namespace {
 class LaserAssociation : public ::testing::Test {
  protected:
   World world = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
-  LaserModel model{world, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions()};
+  LaserModel model{world, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents events{world};
   StateSpace se2 = StateSpace::se2();
 };

@@ -62,7 +62,7 @@ TEST_F(LaserBadInput, EmptyScanAndBadMetadataAreRejectedWithAReason) {
   LaserScan nan_angle = good;
   nan_angle.angle_increment = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(checkScan(nan_angle).empty());
-  EXPECT_THROW(globalHypotheses(model, empty, GlobalSearchOptions()), std::invalid_argument);
+  EXPECT_THROW(globalHypotheses(model, events, empty, GlobalSearchOptions()), std::invalid_argument);
 }
 
 TEST_F(LaserBadInput, OutOfRangeReadingsAreNoReturn) {

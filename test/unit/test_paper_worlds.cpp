@@ -33,7 +33,7 @@ double floorDifference(const LaserModel& model, const Pose2& x) {
 TEST(PaperWorlds, FourFloorsIsAliasedUntilFwd2) {
   const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
   ASSERT_EQ(w.floors.size(), 4u);
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   EXPECT_LT(floorDifference(model, Pose2{2.0, 0.0, 0.0}), 1e-6);  // at the elevator
   EXPECT_LT(floorDifference(model, Pose2{4.0, 0.0, 0.0}), 1e-6);  // after fwd_1 (2 m)
   EXPECT_GT(floorDifference(model, Pose2{6.0, 0.0, 0.0}), 1.0);   // after fwd_2 (4 m): the shelves
@@ -42,7 +42,7 @@ TEST(PaperWorlds, FourFloorsIsAliasedUntilFwd2) {
 
 TEST(PaperWorlds, FourFloorsSplitsAtTheElevatorAndResolvesAfterFwd2) {
   const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   const SceneEvents events(w);
   std::mt19937_64 rng(4);
   Gmm prior;
@@ -70,7 +70,7 @@ TEST(PaperWorlds, TwoCorridorsDefeatsPointHypotheses) {
   // p1: corridor 1, tight, 0.7 m from where the scan fits; p2: corridor 2, wide, 1.5 m from the
   // truth. At the means p1 fits better; integrated over each component's uncertainty, p2 does.
   const World w = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   const SceneEvents events(w);
   std::mt19937_64 rng(6);
   const Pose2 truth{10.0, 8.5, 0.0};
@@ -102,7 +102,7 @@ TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
   // Algorithm 1 on the laser model, from the elevator with one component per floor: the action that
   // disambiguates the floors wins, with eta_da = 1.
   const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   const SceneEvents events(w);
   const Se2MotionModel motion{Se2MotionOptions()};
   const std::vector<Action> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
@@ -129,7 +129,7 @@ TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
 // so planning draws its simulated poses from the free space only.
 TEST(PaperWorlds, PlanningSimulatesTheRobotOnlyInFreeSpace) {
   const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   EXPECT_TRUE(model.admissible(Eigen::Vector3d(2.5, 5.5, 0.0), 0));    // the middle of office_a
   EXPECT_FALSE(model.admissible(Eigen::Vector3d(6.0, 5.5, 0.0), 0));   // in office_a's right wall
   EXPECT_FALSE(model.admissible(Eigen::Vector3d(6.05, 5.5, 0.0), 0));  // touching it

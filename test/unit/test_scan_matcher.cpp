@@ -19,11 +19,14 @@ Errors errorOf(const Gaussian& g, const Pose2& truth) {
   return {(g.mean.head<2>() - Eigen::Vector2d(truth.x, truth.y)).norm(), std::abs(wrapAngle(g.mean[2] - truth.yaw))};
 }
 
-// sigma_hit matched to the simulated sensor (1-2 cm range noise) and the maps' 5 cm cells.
+// sigma_hit matched to the simulated sensor (1-2 cm range noise) and the maps' 5 cm cells; its
+// returns are independent (ray-cast on the exact map, independent noise), so no tempering: these tests
+// check the matcher and its Laplace covariance under the model's own assumptions.
 LaserModelOptions matchedOptions() {
   LaserModelOptions o;
   o.beams.sigma_hit = 0.06;
   o.beams.max_beams = 181;
+  o.beams.effective_beams = 0.0;
   return o;
 }
 
@@ -133,7 +136,8 @@ TEST(ScanMatcher, ACorridorAlongItsAxisIsDegenerate) {
   const ScanMatch m = model.matcher().match(lik->beams(), *world.floors[0].field, prior, truth);
   EXPECT_EQ(m.status, SolveStatus::kDegenerate);
   EXPECT_GT(m.posterior.cov(0, 0), 0.5);   // along the corridor: about the prior's
-  EXPECT_LT(m.posterior.cov(1, 1), 0.01);  // across it: pinned by the walls
+  EXPECT_LT(m.posterior.cov(1, 1), 0.01 * 60.0 / LaserModelOptions().beams.effective_beams);  // across it: pinned
+                                                                                           // by the walls (tempered)
 }
 
 }  // namespace

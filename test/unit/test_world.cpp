@@ -41,7 +41,9 @@ TEST(World, TwoRoomsScenesAndEvents) {
   const SceneEvents events(w);
   EXPECT_EQ(events.probability(0, Eigen::Vector3d(2.5, 5.0, 0.0)), 1.0);
   EXPECT_EQ(events.probability(1, Eigen::Vector3d(2.5, 5.0, 0.0)), 0.0);
-  EXPECT_EQ(events.probability(0, Eigen::Vector3d(1.0, 5.0, 0.0)), 0.0);  // in the wall
+  // In the wall: unlikely, not impossible (a map drawn from laser data may be a cell off).
+  EXPECT_EQ(events.probability(0, Eigen::Vector3d(1.0, 5.0, 0.0)), SceneEventsOptions().occupied_prior);
+  EXPECT_EQ(events.probability(0, Eigen::Vector3d(-50.0, 5.0, 0.0)), 0.0);  // off the map
   Component c;
   c.mean = Eigen::Vector3d(7.0, 5.0, 0.0);
   c.cov = Eigen::Vector3d(4.0, 0.1, 0.1).asDiagonal();

@@ -5,6 +5,14 @@
 // more obstacles explains any scan as well as the right one (a floor with shelves explains the scan of
 // the floor without). With a ray caster, a return whose ray meets an obstacle more than
 // see_through_margin before its endpoint is scored as a random reading instead.
+//
+// Returns are not independent: neighbouring beams hit the same wall, and a map error (a door drawn
+// 10 cm off, a chair that moved) moves many of them together. Summing n beams as if independent makes
+// two look-alike places differ by factors of 1e-6 to 1e-130 on real data, so that any small map
+// error decides. The scan's log-likelihood is therefore tempered to `effective_beams` independent
+// returns: log p(z | x) = min(1, n_eff / n) * sum_k log p(z_k | x). The Laplace covariance of the
+// scan matcher is tempered alike, so weights and covariances tell the same story. n_eff was chosen
+// by measurement (the calibrate tool; README, "Calibrated evidence").
 #pragma once
 
 #include <cstddef>
@@ -24,6 +32,7 @@ struct BeamModelOptions {
   double range_max = 8.0;   // [m] range of the random part's uniform density
   std::size_t max_beams = 60;  // returns used per scan (evenly subsampled), >= 1
   double see_through_margin = 0.3;  // [m]; 0 turns the free-space check off
+  double effective_beams = 8.0;     // independent returns a scan is worth; 0: every return independent
 
   void validate() const;
 };
@@ -38,6 +47,8 @@ class BeamModel {
                        const Raycaster* raycaster = nullptr) const;
   // log p of one endpoint at distance d from the nearest obstacle.
   double logBeam(double d) const;
+  // The factor min(1, effective_beams / n) that tempers the sum over n returns.
+  double tempering(std::size_t n) const;
 
  private:
   BeamModelOptions options_;

@@ -89,8 +89,11 @@ struct RangeBearingResidual {
 // interpolator) cost Ceres more in bookkeeping than the beams cost to evaluate.
 class ScanCost final : public ceres::CostFunction {
  public:
-  ScanCost(const DistanceField& field, std::vector<Eigen::Vector2d> points, double sigma, double robust_scale)
-      : field_(field), points_(std::move(points)), inv_sigma_(1.0 / sigma), a2_(robust_scale * robust_scale) {
+  // `tempering` scales the cost (BeamModel::tempering): residuals and Jacobians by its square root.
+  ScanCost(const DistanceField& field, std::vector<Eigen::Vector2d> points, double sigma, double robust_scale,
+           double tempering = 1.0)
+      : field_(field), points_(std::move(points)), inv_sigma_(1.0 / sigma), a2_(robust_scale * robust_scale),
+        scale_(std::sqrt(tempering)) {
     set_num_residuals(static_cast<int>(points_.size()));
     mutable_parameter_block_sizes()->push_back(3);
   }
@@ -108,11 +111,11 @@ class ScanCost final : public ceres::CostFunction {
       const double q = 1.0 + u * u / a2_;
       const double rho = a2_ * std::log1p(u * u / a2_);
       const double f = std::copysign(std::sqrt(rho), u);
-      residuals[k] = f;
+      residuals[k] = scale_ * f;
       if (J) {
         // df/du = rho'(u^2) |u| / sqrt(rho(u^2)), which tends to 1 as u -> 0.
         const double dfdu = std::abs(u) > 1e-6 ? (std::abs(u) / q) / std::sqrt(rho) : 1.0;
-        const double w = dfdu * inv_sigma_;
+        const double w = scale_ * dfdu * inv_sigma_;
         J[3 * k + 0] = w * gx;
         J[3 * k + 1] = w * gy;
         J[3 * k + 2] = w * (-gx * ry + gy * rx);  // d(endpoint)/d(yaw) = (-ry, rx)
@@ -126,6 +129,7 @@ class ScanCost final : public ceres::CostFunction {
   std::vector<Eigen::Vector2d> points_;
   double inv_sigma_;
   double a2_;
+  double scale_;
 };
 
 }  // namespace da_bsp

@@ -35,7 +35,8 @@ void checkGmm(const Gmm& gmm, int dim);
 // Scales the weights to sum to 1. Throws std::domain_error when their sum is not finite and positive.
 void normalize(Gmm& gmm);
 // Drops components lighter than `relative` times the heaviest; renormalises. relative in [0, 1).
-void pruneRelative(Gmm& gmm, double relative);
+// Returns the share of the weight it dropped.
+double pruneRelative(Gmm& gmm, double relative);
 // Merges, heaviest first, every component on the same floor whose mean lies within squared
 // Mahalanobis distance `gate2` of the heavier one, by moment matching. Weights keep summing to 1.
 void mergeWithin(Gmm& gmm, const StateSpace& space, double gate2);

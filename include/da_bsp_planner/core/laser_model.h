@@ -33,6 +33,11 @@ struct LaserModelOptions {
   void validate() const;
 };
 
+// The laser of the package's simulator (aliased_world_sim): ray-cast on the exact map with
+// independent noise, so its returns are independent evidence (no tempering; the calibrate tool's sim
+// data set). config/simulated_laser.yaml says the same to the node.
+LaserModelOptions simulatedLaserOptions();
+
 class LaserModel;
 
 // p(z | x, A_i) for one scan. Borrows its model, which must outlive it.

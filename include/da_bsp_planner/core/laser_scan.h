@@ -28,6 +28,9 @@ std::string checkScan(const LaserScan& scan);
 // A scan layout: n beams evenly from angle_min to angle_max, with range limits; ranges are +inf.
 LaserScan makeScanLayout(std::size_t n, double angle_min, double angle_max, double range_min, double range_max);
 bool isReturn(const LaserScan& scan, std::size_t k);
+// What a narrower, shorter laser would have seen of `scan`: the readings within +-fov/2 of angle 0,
+// with range_max lowered to `range_max` (longer readings become no return).
+LaserScan cropScan(const LaserScan& scan, double fov, double range_max);
 
 // The returns of a scan, subsampled to at most max_beams (evenly), in the base frame given the
 // base->laser offset.

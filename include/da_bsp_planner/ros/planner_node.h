@@ -39,9 +39,11 @@
 
 #include "da_bsp_planner/PlanAction.h"
 #include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/belief_tracker.h"
 #include "da_bsp_planner/core/global_search.h"
 #include "da_bsp_planner/core/laser_model.h"
 #include "da_bsp_planner/core/planner.h"
+#include "da_bsp_planner/core/pose_report.h"
 #include "da_bsp_planner/core/scene_events.h"
 #include "da_bsp_planner/core/se2_motion_model.h"
 
@@ -50,20 +52,18 @@ namespace da_bsp_ros {
 struct PlannerNodeOptions {
   std::string world, primitives;
   std::string odom_frame = "odom", base_frame = "base_link";
-  double update_min_d = 0.2;       // [m] translation since the last update that triggers one
-  double update_min_a = 0.2;       // [rad] rotation that triggers one
   double transform_tolerance = 0.1;  // [s] map->odom is stamped this far ahead (as AMCL)
   int max_samples = 500;           // plan_action refuses requests for more observations per primitive
-  double fit_distance = 0.2;       // [m] a return this close to an obstacle counts as fitting the map
   int initialpose_floor = 0;
   double initial_sigma_xy = 0.3;   // [m] of components given by initialpose without covariance
   double initial_sigma_yaw = 0.1;  // [rad]
   // initial_components (a list of {x, y, yaw, floor, sigma_xy, sigma_yaw, weight}) is read separately.
   da_bsp::LaserModelOptions laser;
-  da_bsp::UpdateOptions update;
-  da_bsp::PlannerOptions planner;  // planner.update is set from `update`
+  da_bsp::BeliefTrackerOptions tracker;  // gating, the update, global search, lost detection
+  da_bsp::PlannerOptions planner;  // planner.update is set from tracker.update
   da_bsp::Se2MotionOptions motion;
-  da_bsp::GlobalSearchOptions global;
+  da_bsp::SceneEventsOptions events;
+  da_bsp::PoseReportOptions report;
 
   static PlannerNodeOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
   void validate() const;
@@ -91,15 +91,17 @@ class PlannerNode {
   da_bsp::SceneEvents events_;
   da_bsp::Se2MotionModel motion_;
   std::vector<da_bsp::Action> primitives_;
+  da_bsp::BeliefTracker tracker_;  // the belief and the inference loop; guarded by belief_mutex_
   std::unique_ptr<da_bsp::LaserModel> laser_;  // built at the first scan, once base->laser is known
 
   std::mutex belief_mutex_;  // guards everything below
-  da_bsp::Gmm belief_;
   std::optional<da_bsp::Pose2> odom_;          // the latest odometry pose
-  std::optional<da_bsp::Pose2> odom_at_update_;
   ros::Time last_scan_stamp_;
-  bool global_pending_ = false;
   std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
+  std::size_t recoveries_ = 0;
+  double pruned_mass_ = 0.0;        // weight the last update pruned, before renormalising
+  double explained_ = 0.0;          // the last scan's (BeliefTracker)
+  double global_dropped_mass_ = 0.0;  // weight the last global localization's cap dropped
   std::string last_drop_;
   double last_update_ms_ = 0.0;
   std::vector<double> update_ms_;  // the last updates' durations, for the diagnostics' percentiles
@@ -116,6 +118,11 @@ class PlannerNode {
   std::vector<nav_msgs::OccupancyGrid> floor_grids_;
   ros::Publisher map_pub_;  // `map`: the floor the belief is most on, for RViz and map users
   int map_floor_ = -1;
+  da_bsp::PoseReporter reporter_;
+  std::optional<da_bsp::Pose2> map_to_odom_;  // the last published map->odom, for the report's hysteresis
+  int report_floor_ = 0;
+  da_bsp::LocalizationState state_ = da_bsp::LocalizationState::kUninitialized;
+  ros::Publisher state_pub_;  // localization_state (latched)
   ros::ServiceServer global_srv_;
   ros::WallTimer diagnostics_timer_;
   // Planning runs on its own queue and thread.

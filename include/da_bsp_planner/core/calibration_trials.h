@@ -1,0 +1,49 @@
+// The trials the calibrate tool and its test draw: at each pose where the truth is known, one global
+// localization and one DA update, both through the runtime's own code (globalHypotheses, update), each
+// recorded against the truth. The DA update starts, as a robot that wakes up on an unknown floor,
+// from one component per floor at a pose drawn around the truth (prior_sigma_xy, prior_sigma_yaw).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/calibration.h"
+#include "da_bsp_planner/core/global_search.h"
+#include "da_bsp_planner/core/laser_model.h"
+#include "da_bsp_planner/core/scene_events.h"
+
+namespace da_bsp {
+
+struct TrialCase {
+  Pose2 truth;  // the base's pose
+  int floor = 0;
+  LaserScan scan;
+};
+
+struct TrialOptions {
+  GlobalSearchOptions global;
+  UpdateOptions update;
+  double prior_sigma_xy = 1.0;   // [m] of the DA update's prior components
+  double prior_sigma_yaw = 0.3;  // [rad]
+  std::uint64_t seed = 1;
+  bool global_localization = true;
+  bool da_update = true;
+  bool list_confident_wrong = false;  // print each confident-wrong trial (truth, claim) to stderr
+};
+
+struct TrialRecorders {
+  CalibrationRecorder global;
+  CalibrationRecorder update;
+};
+
+// Runs every case; adds to the recorders.
+void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases,
+               const TrialOptions& options, TrialRecorders& out);
+
+// `count` cases at free poses (`clearance` from obstacles) drawn uniformly over the world's floors,
+// each with a ray-cast scan with Gaussian range noise.
+std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double range_noise, double clearance,
+                                      std::uint64_t seed);
+
+}  // namespace da_bsp

@@ -1,0 +1,153 @@
+#include "da_bsp_planner/core/belief_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "da_bsp_planner/core/validation.h"
+
+namespace da_bsp {
+
+void BeliefTrackerOptions::validate() const {
+  requirePositive("update_min_d", update_min_d);
+  requirePositive("update_min_a", update_min_a);
+  requirePositive("fit_distance", fit_distance);
+  requirePositive("explained_smoothing", explained_smoothing);
+  if (explained_smoothing > 1.0) throw std::invalid_argument("explained_smoothing must be at most 1");
+  requireNonNegative("lost_explained", lost_explained);
+  if (!(lost_explained < 1.0)) throw std::invalid_argument("lost_explained must be below 1");
+  requireOpenUnit("recovery_share", recovery_share);
+  requireAtLeast("recovery_cooldown", recovery_cooldown, 0);
+  update.validate();
+  global.validate();
+}
+
+double expectedReturnLogLikelihood(const BeamModel& model) {
+  const BeamModelOptions& o = model.options();
+  // E over d ~ N(0, sigma) by the midpoint rule on +-6 sigma.
+  const int n = 600;
+  const double h = 12.0 / n;
+  double hit = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double u = -6.0 + (k + 0.5) * h;
+    hit += h * std::exp(-0.5 * u * u) / std::sqrt(2.0 * M_PI) * model.logBeam(u * o.sigma_hit);
+  }
+  const double random = std::log(o.z_rand / o.range_max);
+  const double share_hit = o.z_hit / (o.z_hit + o.z_rand);  // among returns (z_max is no return)
+  return share_hit * hit + (1.0 - share_hit) * random;
+}
+
+BeliefTracker::BeliefTracker(const SceneEvents& events, const Se2MotionModel& motion, BeliefTrackerOptions options)
+    : events_(events), motion_(motion), options_(std::move(options)) {
+  options_.validate();
+}
+
+void BeliefTracker::setBelief(Gmm belief) {
+  checkGmm(belief, 3);
+  normalize(belief);
+  for (const Component& c : belief.components)
+    if (c.floor < 0 || c.floor >= static_cast<int>(events_.world().floors.size()))
+      throw std::invalid_argument("belief component on floor " + std::to_string(c.floor) + ", not a floor of the world");
+  belief_ = std::move(belief);
+  odom_at_update_.reset();
+  explained_ = 1.0;
+  since_recovery_ = options_.recovery_cooldown;
+}
+
+void BeliefTracker::clear() {
+  belief_ = Gmm();
+  odom_at_update_.reset();
+  explained_ = 1.0;
+}
+
+void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const {
+  const BeamSet& beams = z.beams();
+  if (beams.points.empty() || belief_.empty()) return;
+  const Component& h = heaviest(belief_);
+  const Floor& floor = laser.world().floors[h.floor];
+  const Pose2 x = Pose2::fromVector(h.mean);
+  const BeamModel& bm = laser.beamModel();
+  std::size_t near = 0;
+  for (const Eigen::Vector2d& p : beams.points) {
+    const Pose2 end = compose(x, Pose2{p.x(), p.y(), 0.0});
+    near += floor.field->bilinear(end.x, end.y) <= options_.fit_distance;
+  }
+  step.scan_fit = static_cast<double>(near) / beams.points.size();
+  const double n = static_cast<double>(beams.points.size());
+  const double per_return = bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
+  const double random = std::log(bm.options().z_rand / bm.options().range_max);
+  const double right = expectedReturnLogLikelihood(bm);
+  step.explained = std::clamp((per_return - random) / (right - random), 0.0, 1.0);
+}
+
+TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom) {
+  TrackStep step;
+  const std::string why = checkScan(scan);
+  if (!why.empty()) {
+    step.message = why;
+    return step;
+  }
+  if (global_pending_) {
+    global_pending_ = false;
+    const GlobalHypotheses found = globalHypotheses(laser, events_, scan, options_.global);
+    step.global_dropped_mass = found.dropped_mass;
+    if (found.belief.empty()) {
+      step.message = "global localization found nothing in this scan";
+    } else {
+      belief_ = found.belief;
+      odom_at_update_ = odom;
+      explained_ = 1.0;
+      since_recovery_ = options_.recovery_cooldown;
+      step.updated = step.global = step.informative = true;
+      step.message = std::to_string(belief_.size()) + " global hypotheses (" + std::to_string(found.within_ratio) +
+                     " within the evidence ratio)";
+      const auto z = laser.bind(scan);
+      measureFit(laser, *z, step);
+      return step;
+    }
+  }
+  if (belief_.empty()) return step;
+  const Pose2 delta = odom_at_update_ ? between(*odom_at_update_, odom) : Pose2{};
+  if (odom_at_update_ && std::hypot(delta.x, delta.y) < options_.update_min_d && std::abs(delta.yaw) < options_.update_min_a)
+    return step;
+  Gmm propagated = belief_;
+  for (Component& c : propagated.components) {
+    const Gaussian g = motion_.propagate(c.gaussian(), delta.vector());
+    c.mean = g.mean;
+    c.cov = g.cov;
+  }
+  const auto z = laser.bind(scan);
+  const UpdateResult r = update(propagated, *z, events_, StateSpace::se2(), options_.update);
+  belief_ = r.posterior;  // the propagated prior when no hypothesis explained the scan
+  odom_at_update_ = odom;
+  step.updated = true;
+  step.informative = r.informative;
+  step.hypotheses = r.hypotheses;
+  step.pruned_mass = r.pruned_mass;
+  if (!r.informative) step.message = r.message;
+  measureFit(laser, *z, step);
+  // A scan nothing explains counts as explaining nothing.
+  const double explained = r.informative ? step.explained : 0.0;
+  explained_ = (1.0 - options_.explained_smoothing) * explained_ + options_.explained_smoothing * explained;
+  ++since_recovery_;
+  if (options_.recover && lost() && since_recovery_ > options_.recovery_cooldown) {
+    const GlobalHypotheses found = globalHypotheses(laser, events_, scan, options_.global);
+    step.global_dropped_mass = found.dropped_mass;
+    if (!found.belief.empty()) {
+      for (Component& c : belief_.components) c.weight *= 1.0 - options_.recovery_share;
+      for (Component c : found.belief.components) {
+        c.weight *= options_.recovery_share;
+        belief_.components.push_back(std::move(c));
+      }
+      capComponents(belief_, static_cast<std::size_t>(options_.update.max_components));
+      normalize(belief_);
+      step.recovered = true;
+      step.message = "lost (explained " + std::to_string(explained_) + "): " + std::to_string(found.belief.size()) +
+                     " global hypotheses joined the belief";
+      since_recovery_ = 0;
+    }
+  }
+  return step;
+}
+
+}  // namespace da_bsp

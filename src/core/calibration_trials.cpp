@@ -1,0 +1,83 @@
+#include "da_bsp_planner/core/calibration_trials.h"
+
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
+namespace da_bsp {
+
+namespace {
+
+void listIfConfidentWrong(const char* kind, const World& world, const Gmm& belief, const TrialCase& c) {
+  if (belief.empty()) return;
+  const Component& h = heaviest(belief);
+  if (h.weight <= TruthBounds().confident || holdsTruth(h, c.truth, c.floor)) return;
+  std::fprintf(stderr, "confident wrong (%s): truth %s (%.2f, %.2f, %.2f); claimed %s (%.2f, %.2f, %.2f) at %.3f, %zu components\n",
+               kind, world.floors[c.floor].name.c_str(), c.truth.x, c.truth.y, c.truth.yaw, world.floors[h.floor].name.c_str(),
+               h.mean[0], h.mean[1], h.mean[2], h.weight, belief.size());
+}
+
+}  // namespace
+
+void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases,
+               const TrialOptions& o, TrialRecorders& out) {
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> n01;
+  const int floors = static_cast<int>(model.world().floors.size());
+  for (const TrialCase& c : cases) {
+    if (o.global_localization) {
+      const Gmm found = globalHypotheses(model, events, c.scan, o.global).belief;
+      if (o.list_confident_wrong) listIfConfidentWrong("global", model.world(), found, c);
+      out.global.add(found, c.truth, c.floor);
+    }
+    if (!o.da_update) continue;
+    Gmm prior;
+    const Eigen::Vector3d mean(c.truth.x + o.prior_sigma_xy * n01(rng), c.truth.y + o.prior_sigma_xy * n01(rng),
+                               wrapAngle(c.truth.yaw + o.prior_sigma_yaw * n01(rng)));
+    for (int f = 0; f < floors; ++f) {
+      Component comp;
+      comp.weight = 1.0 / floors;
+      comp.mean = mean;
+      comp.cov = Eigen::Vector3d(o.prior_sigma_xy * o.prior_sigma_xy, o.prior_sigma_xy * o.prior_sigma_xy,
+                                 o.prior_sigma_yaw * o.prior_sigma_yaw).asDiagonal();
+      comp.floor = f;
+      prior.components.push_back(comp);
+    }
+    const UpdateResult r = update(prior, *model.bind(c.scan), events, StateSpace::se2(), o.update);
+    if (o.list_confident_wrong && r.informative) listIfConfidentWrong("update", model.world(), r.posterior, c);
+    out.update.add(r.informative ? r.posterior : Gmm(), c.truth, c.floor);
+  }
+}
+
+std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double range_noise, double clearance,
+                                      std::uint64_t seed) {
+  const World& world = model.world();
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> pick_floor(0, static_cast<int>(world.floors.size()) - 1);
+  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
+  std::normal_distribution<double> noise(0.0, range_noise);
+  std::vector<TrialCase> cases;
+  for (int k = 0; k < count; ++k) {
+    TrialCase c;
+    c.floor = pick_floor(rng);
+    const Floor& f = world.floors[c.floor];
+    std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
+    std::uniform_real_distribution<double> uy(f.map->minCorner().y(), f.map->maxCorner().y());
+    bool found = false;
+    for (int tries = 0; tries < 100000 && !found; ++tries) {
+      const Eigen::Vector2d p(ux(rng), uy(rng));
+      if (f.map->isFree(p) && f.field->at(p) >= clearance) {
+        c.truth = {p.x(), p.y(), uyaw(rng)};
+        found = true;
+      }
+    }
+    if (!found) throw std::runtime_error("simulatedCases: no free pose on floor " + f.name);
+    c.scan = model.expectedScan(c.truth, c.floor);
+    for (float& r : c.scan.ranges)
+      if (std::isfinite(r)) r = static_cast<float>(std::max(c.scan.range_min, r + noise(rng)));
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+}  // namespace da_bsp

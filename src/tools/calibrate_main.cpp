@@ -1,0 +1,278 @@
+// calibrate: how honest the belief's weights are, on data where the truth is known. Per data set it
+// draws global localizations and DA updates through the runtime's code (calibration_trials.h) and
+// reports, per tempering (effective_beams; by default each data set's configured one: planner.yaml's
+// for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
+// count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
+//   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--root REPO] [--shared DIR]
+//             [--json FILE] [--bins-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
+// Data sets: sim, the shipped worlds (four_floors, two_rooms, two_corridors, willow) with ray-cast
+// 181-beam scans and 1 cm noise; intel, the Intel Research Lab log (corrected poses as the truth),
+// each scan localised in a map built from the other half of the log; olin, the real robot bag on the
+// Olin College floor (converted by scripts/bag_to_carmen), its truth the run as the BeliefTracker
+// tracks it from the global localization of its first scan, kept where the scan fits the map.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <future>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "da_bsp_planner/core/belief_tracker.h"
+#include "da_bsp_planner/core/calibration_trials.h"
+#include "da_bsp_planner/core/carmen_log.h"
+#include "da_bsp_planner/core/scan_map_builder.h"
+#include "da_bsp_planner/core/world.h"
+
+namespace {
+
+using namespace da_bsp;
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+const LaserScan kSick = makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
+
+struct Result {
+  std::string data;
+  double effective_beams;
+  CalibrationSummary global, update;
+};
+
+// The shipped worlds, `trials` cases in all.
+bool g_list = false;  // --list-confident-wrong
+double g_fov = 0.0, g_range = 0.0;  // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
+
+LaserScan crop(const LaserScan& s) { return g_fov > 0.0 ? cropScan(s, g_fov, g_range) : s; }
+
+Result runSim(const std::string& root, int trials, double effective_beams, std::uint64_t seed) {
+  Result r{"sim", std::isnan(effective_beams) ? simulatedLaserOptions().beams.effective_beams : effective_beams, {}, {}};
+  TrialRecorders rec;
+  const std::vector<std::string> worlds = {"four_floors", "two_rooms", "two_corridors", "willow"};
+  for (std::size_t w = 0; w < worlds.size(); ++w) {
+    const World world = loadWorld(root + "/config/worlds/" + worlds[w] + ".yaml");
+    LaserModelOptions lo = simulatedLaserOptions();
+    if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;
+    const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, kSick, lo);
+    const SceneEvents events(world);
+    const int n = trials / static_cast<int>(worlds.size()) + (static_cast<int>(w) < trials % static_cast<int>(worlds.size()));
+    TrialOptions to;
+    to.seed = seed + w;
+    to.list_confident_wrong = g_list;
+    runTrials(model, events, simulatedCases(model, n, 0.01, 0.3, seed + 100 + w), to, rec);
+  }
+  r.global = rec.global.summary();
+  r.update = rec.update.summary();
+  return r;
+}
+
+// Each half of the Intel log localised in a map built from the other half.
+Result runIntel(const std::string& shared, int trials, double effective_beams, std::uint64_t seed) {
+  if (std::isnan(effective_beams)) effective_beams = BeamModelOptions().effective_beams;
+  Result r{"intel", effective_beams, {}, {}};
+  const std::vector<CarmenScan> log = readCarmenLog(shared + "/recordings/intel-corrected.log.gz");
+  TrialRecorders rec;
+  for (int half = 0; half < 2; ++half) {
+    std::vector<PosedScan> mapped;
+    std::vector<TrialCase> cases;
+    for (std::size_t k = 0; k < log.size(); ++k) {
+      if (static_cast<int>(k % 2) != half) mapped.push_back({log[k].pose, log[k].scan});
+      else cases.push_back({log[k].pose, 0, crop(log[k].scan)});
+    }
+    const int n = trials / 2 + (half < trials % 2);
+    if (static_cast<int>(cases.size()) > n) {
+      std::vector<TrialCase> every;  // evenly over the log
+      for (int k = 0; k < n; ++k) every.push_back(cases[static_cast<std::size_t>(k) * cases.size() / n]);
+      cases = every;
+    }
+    World world;
+    ScanMapOptions mo;
+    mo.max_range = 20.0;
+    addFloor(world, "intel", 0.0, buildScanMap(mapped, mo), 2.0);
+    partitionScenes(world, 4.0);
+    LaserModelOptions lo;
+    lo.beams.effective_beams = effective_beams;
+    lo.beams.range_max = g_fov > 0.0 ? g_range : 50.0;  // the log's laser
+    const LaserModel model(world, Pose2{}, crop(log.front().scan), lo);
+    const SceneEvents events(world);
+    TrialOptions to;
+    to.seed = seed + half;
+    to.list_confident_wrong = g_list;
+    runTrials(model, events, cases, to, rec);
+  }
+  r.global = rec.global.summary();
+  r.update = rec.update.summary();
+  return r;
+}
+
+// The Olin bag's scans, at the poses the tracker gives them.
+Result runOlin(const std::string& root, const std::string& log_path, int trials, double effective_beams,
+               std::uint64_t seed) {
+  if (std::isnan(effective_beams)) effective_beams = BeamModelOptions().effective_beams;
+  Result r{"olin", effective_beams, {}, {}};
+  std::ifstream head(log_path);
+  std::string hash, key;
+  CarmenOptions co;
+  if (!(head >> hash >> key >> co.fov) || key != "fov")
+    throw std::runtime_error(log_path + ": not a bag_to_carmen log (run scripts/bag_to_carmen)");
+  head >> key >> co.range_min >> key >> co.range_max;
+  const std::vector<CarmenScan> log = readCarmenLog(log_path, co);
+  const World world = loadWorld(root + "/config/worlds/mac_1st_floor.yaml");
+  LaserModelOptions lo;
+  lo.beams.effective_beams = effective_beams;
+  lo.beams.range_max = co.range_max;
+  const LaserModel model(world, Pose2{}, log.front().scan, lo);
+  const SceneEvents events(world);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  BeliefTrackerOptions track;
+  track.update_min_d = 1e-3;  // a truth at every scan
+  track.update_min_a = 1e-3;
+  BeliefTracker tracker(events, motion, track);
+  tracker.requestGlobalLocalization();
+  std::vector<TrialCase> tracked;
+  for (const CarmenScan& s : log) {
+    const TrackStep step = tracker.onScan(model, s.scan, s.odometry);
+    if (step.updated && step.scan_fit >= 0.7) tracked.push_back({Pose2::fromVector(heaviest(tracker.belief()).mean), 0, crop(s.scan)});
+  }
+  LaserModelOptions cropped = lo;
+  if (g_fov > 0.0) cropped.beams.range_max = g_range;
+  const LaserModel trial_model(world, Pose2{}, crop(log.front().scan), cropped);
+  std::vector<TrialCase> cases;
+  for (int k = 0; k < trials && !tracked.empty(); ++k)
+    cases.push_back(tracked[static_cast<std::size_t>(k) * tracked.size() / trials]);
+  TrialRecorders rec;
+  TrialOptions to;
+  to.seed = seed;
+  to.list_confident_wrong = g_list;
+  runTrials(trial_model, events, cases, to, rec);
+  r.global = rec.global.summary();
+  r.update = rec.update.summary();
+  return r;
+}
+
+void print(const Result& r, const char* kind, const CalibrationSummary& s) {
+  std::printf("%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f  "
+              "Brier %.3f  weight on truth %.3f\n",
+              r.data.c_str(), kind, r.effective_beams, s.trials, s.right, s.truth_missing, s.confident_wrong, s.ece,
+              s.brier, s.mean_weight_on_truth);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = "sim,intel,olin", root = ".", shared, json_path, bins_path, sweep, olin_log = "build/calib/olin.log";
+  int trials = 500;
+  std::uint64_t seed = 1;
+  for (int a = 1; a < argc; ++a) {
+ const std::string k = argv[a];
+    if (k == "--list-confident-wrong") {
+      g_list = true;
+      continue;
+    }
+    if (k == "--help" || k == "-h" || a + 1 >= argc) {
+      std::cerr << "usage: calibrate [--data sim,intel,olin] [--olin-log FILE] [--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
+                   "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--seed S]\n"
+                   "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
+      return k == "--help" || k == "-h" ? 0 : 2;
+    }
+    const std::string v = argv[++a];
+    if (k == "--data") data = v;
+    else if (k == "--trials") trials = std::stoi(v);
+    else if (k == "--effective-beams") sweep = v;
+    else if (k == "--root") root = v;
+    else if (k == "--shared") shared = v;
+    else if (k == "--json") json_path = v;
+    else if (k == "--bins-csv") bins_path = v;
+    else if (k == "--seed") seed = std::stoull(v);
+    else if (k == "--olin-log") olin_log = v;
+    else if (k == "--crop") {
+      const auto parts = split(v);
+      if (parts.size() != 2) {
+        std::cerr << "calibrate: --crop takes FOV_DEG,RANGE_M\n";
+        return 2;
+      }
+      g_fov = std::stod(parts[0]) * M_PI / 180.0;
+      g_range = std::stod(parts[1]);
+    }
+    else {
+      std::cerr << "calibrate: unknown option " << k << "\n";
+      return 2;
+    }
+  }
+  if (shared.empty()) shared = root + "/../shared/data";
+  std::vector<double> beams;
+  for (const std::string& b : split(sweep)) beams.push_back(std::stod(b));
+  if (beams.empty()) beams.push_back(std::nan(""));  // each data set's configured tempering
+
+  // The data sets run side by side (one per core); each sweeps the temperings in turn.
+  std::vector<std::future<std::vector<Result>>> jobs;
+  for (const std::string& d : split(data)) {
+    if (d != "sim" && d != "intel" && d != "olin") {
+      std::cerr << "calibrate: unknown data set '" << d << "' (sim, intel, olin)\n";
+      return 2;
+    }
+    jobs.push_back(std::async(std::launch::async, [=] {
+      std::vector<Result> out;
+      for (double b : beams) {
+        out.push_back(d == "sim"     ? runSim(root, trials, b, seed)
+                      : d == "intel" ? runIntel(shared, trials, b, seed)
+                                     : runOlin(root, olin_log, trials, b, seed));
+        print(out.back(), "global", out.back().global);
+        print(out.back(), "update", out.back().update);
+      }
+      return out;
+    }));
+  }
+  std::vector<Result> results;
+  try {
+    for (auto& j : jobs)
+      for (Result& r : j.get()) results.push_back(std::move(r));
+  } catch (const std::exception& e) {
+    std::cerr << "calibrate: " << e.what() << "\n";
+    return 1;
+  }
+  if (!bins_path.empty()) {
+    std::ofstream out(bins_path);
+    out << "data,kind,effective_beams,lo,hi,count,mean_confidence,frequency\n";
+    for (const Result& r : results)
+      for (const auto& [kind, s] : {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}})
+        for (const ReliabilityBin& b : s->bins)
+          out << r.data << "," << kind << "," << r.effective_beams << "," << b.lo << "," << b.hi << "," << b.count << ","
+              << b.mean_confidence << "," << b.frequency << "\n";
+  }
+  if (!json_path.empty()) {
+    // Flat keys for make bench, at the first tempering given (the configured one by default).
+    std::ofstream out(json_path);
+    out << "{";
+    bool first = true;
+    std::map<std::string, bool> seen;
+    for (const Result& r : results) {
+      if (seen[r.data]) continue;
+      seen[r.data] = true;
+      auto key = [&](const std::string& k, double v) {
+        out << (first ? "" : ",") << "\n  \"" << k << "\": " << v;
+        first = false;
+      };
+      // ECE over both kinds of trial together: the weights a user is shown either way.
+      const double n = static_cast<double>(r.global.trials + r.update.trials);
+      key("calibration_ece_" + r.data, (r.global.ece * r.global.trials + r.update.ece * r.update.trials) / n);
+      key("calibration_ece_gl_" + r.data, r.global.ece);
+      key("calibration_ece_update_" + r.data, r.update.ece);
+      key("calibration_brier_" + r.data, (r.global.brier * r.global.trials + r.update.brier * r.update.trials) / n);
+      key("confident_wrong_gl_" + r.data, static_cast<double>(r.global.confident_wrong));
+      key("confident_wrong_update_" + r.data, static_cast<double>(r.update.confident_wrong));
+      key("calibration_trials_gl_" + r.data, static_cast<double>(r.global.trials));
+    }
+    out << "\n}\n";
+  }
+  return 0;
+}
