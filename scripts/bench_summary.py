@@ -19,6 +19,7 @@ FIGURES = {
     "BM_DaUpdate1cNoAlias": ("da_update_1c_no_alias_ms", "ms"),
     "BM_DaUpdate8c181": ("da_update_8c_181_ms", "ms"),
     "BM_GlobalHypothesesWillow005": ("global_hypotheses_willow005_s", "s"),
+    "BM_GlobalSearchGridsWillow005": ("global_search_grids_willow005_ms", "ms"),
 }
 SCALE = {"s": 1e-3}  # benchmarks report ms; figures in s are divided
 

@@ -80,6 +80,11 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
   step.explained = std::clamp((per_return - random) / (right - random), 0.0, 1.0);
 }
 
+GlobalHypotheses BeliefTracker::searchGlobally(const LaserModel& laser, const LaserScan& scan) {
+  if (!searcher_ || &searcher_->model() != &laser) searcher_ = std::make_unique<GlobalSearcher>(laser, events_, options_.global);
+  return searcher_->search(scan);
+}
+
 TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom) {
   TrackStep step;
   const std::string why = checkScan(scan);
@@ -89,7 +94,7 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
   }
   if (global_pending_) {
     global_pending_ = false;
-    const GlobalHypotheses found = globalHypotheses(laser, events_, scan, options_.global);
+    const GlobalHypotheses found = searchGlobally(laser, scan);
     step.global_dropped_mass = found.dropped_mass;
     if (found.belief.empty()) {
       step.message = "global localization found nothing in this scan";
@@ -131,7 +136,7 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
   explained_ = (1.0 - options_.explained_smoothing) * explained_ + options_.explained_smoothing * explained;
   ++since_recovery_;
   if (options_.recover && lost() && since_recovery_ > options_.recovery_cooldown) {
-    const GlobalHypotheses found = globalHypotheses(laser, events_, scan, options_.global);
+    const GlobalHypotheses found = searchGlobally(laser, scan);
     step.global_dropped_mass = found.dropped_mass;
     if (!found.belief.empty()) {
       for (Component& c : belief_.components) c.weight *= 1.0 - options_.recovery_share;

@@ -24,9 +24,10 @@ void runTrials(const LaserModel& model, const SceneEvents& events, const std::ve
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> n01;
   const int floors = static_cast<int>(model.world().floors.size());
+  const GlobalSearcher searcher(model, events, o.global);
   for (const TrialCase& c : cases) {
     if (o.global_localization) {
-      const Gmm found = globalHypotheses(model, events, c.scan, o.global).belief;
+      const Gmm found = searcher.search(c.scan).belief;
       if (o.list_confident_wrong) listIfConfidentWrong("global", model.world(), found, c);
       out.global.add(found, c.truth, c.floor);
     }

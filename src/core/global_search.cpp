@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "da_bsp_planner/core/validation.h"
 
@@ -13,12 +14,13 @@ void GlobalSearchOptions::validate() const {
   requirePositive("evidence_ratio", evidence_ratio);
   if (!(evidence_ratio >= 1.0)) throw std::invalid_argument("evidence_ratio must be at least 1");
   requireAtLeast("max_hypotheses", max_hypotheses, 1);
-  requirePositive("coarse_step", coarse_step);
-  requireAtLeast("yaw_bins", yaw_bins, 4);
-  requireAtLeast("coarse_beams", coarse_beams, 3);
-  requirePositive("coarse_sigma", coarse_sigma);
-  requireAtLeast("refine_top", refine_top, 1);
-  requirePositive("fine_step", fine_step);
+  requirePositive("search_resolution", search_resolution);
+  requirePositive("search_sigma", search_sigma);
+  requireAtLeast("search_beams", search_beams, 3);
+  requireAtLeast("max_levels", max_levels, 0);
+  if (max_levels > 12) throw std::invalid_argument("max_levels must be at most 12");
+  requireAtLeast("max_search_nodes", max_search_nodes, 1);
+  requireAtLeast("max_refine", max_refine, 1);
   requirePositive("min_separation", min_separation);
   requirePositive("min_separation_yaw", min_separation_yaw);
   requirePositive("prior_sigma_xy", prior_sigma_xy);
@@ -26,128 +28,236 @@ void GlobalSearchOptions::validate() const {
 }
 
 namespace {
+constexpr float kImpossible = -std::numeric_limits<float>::infinity();
+}  // namespace
 
-struct Candidate {
+// Per floor: the lattice's cells, and per level h the block maxima (blocks of 2^h x 2^h cells starting
+// at the cell) of the per-return score and of the log presence prior.
+struct GlobalSearcher::FloorGrids {
+  int width = 0, height = 0, levels = 0;
+  // The score grids reach `pad` cells beyond the lattice on every side, so that a return's block
+  // (which may start off the lattice and still reach into it) is read without a bounds check.
+  int pad = 0, stride = 0;
+  Eigen::Vector2d origin;
+  float outside = 0.0f;  // a return's score off the map (no obstacle within the field's cap)
+  std::vector<std::vector<float>> score, presence;
+
+  std::size_t scoreIndex(int i, int j) const { return static_cast<std::size_t>(j + pad) * stride + (i + pad); }
+  float scoreAt(int h, int i, int j) const {
+    const bool in = i >= -pad && j >= -pad && i < width + pad && j < height + pad;
+    return in ? score[h][scoreIndex(i, j)] : outside;
+  }
+  float presenceAt(int h, int i, int j) const {
+    return (i >= 0 && j >= 0 && i < width && j < height) ? presence[h][static_cast<std::size_t>(j) * width + i] : kImpossible;
+  }
+};
+
+GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& events, GlobalSearchOptions options)
+    : model_(model), events_(events), options_(options) {
+  options_.validate();
+  BeamModelOptions bo = model.beamModel().options();
+  bo.sigma_hit = options_.search_sigma;
+  const BeamModel scorer(bo);
+  const double res = options_.search_resolution;
+  reach_ = std::max(model.beamModel().options().range_max, model.layout().range_max);
+  const double min_presence = events.options().unknown_prior;
+  const World& world = model.world();
+  for (std::size_t f = 0; f < world.floors.size(); ++f) {
+    const Floor& floor = world.floors[f];
+    auto g = std::make_unique<FloorGrids>();
+    g->origin = floor.map->minCorner();
+    const Eigen::Vector2d size = floor.map->maxCorner() - floor.map->minCorner();
+    g->width = std::max(1, static_cast<int>(std::ceil(size.x() / res)));
+    g->height = std::max(1, static_cast<int>(std::ceil(size.y() / res)));
+    int levels = 0;
+    while (levels < options_.max_levels && (1 << levels) < std::max(g->width, g->height)) ++levels;
+    g->levels = levels + 1;
+    g->outside = static_cast<float>(scorer.logBeam(floor.field->maxDistance()));
+    g->pad = (1 << levels) + static_cast<int>(std::ceil(reach_ / res)) + 1;
+    g->stride = g->width + 2 * g->pad;
+    const std::size_t n = static_cast<std::size_t>(g->width) * g->height;
+    g->score.assign(g->levels, std::vector<float>(static_cast<std::size_t>(g->stride) * (g->height + 2 * g->pad), g->outside));
+    g->presence.assign(g->levels, std::vector<float>(n));
+    for (int j = 0; j < g->height; ++j)
+      for (int i = 0; i < g->width; ++i) {
+        const Eigen::Vector2d c = g->origin + res * Eigen::Vector2d(i + 0.5, j + 0.5);
+        g->score[0][g->scoreIndex(i, j)] =
+            static_cast<float>(scorer.logBeam(floor.field->bilinear(c.x(), c.y())));
+        const double p = events.presence(static_cast<int>(f), c);
+        g->presence[0][static_cast<std::size_t>(j) * g->width + i] = p >= min_presence ? static_cast<float>(std::log(p)) : kImpossible;
+      }
+    for (int h = 1; h < g->levels; ++h) {
+      const int s = 1 << (h - 1);
+      for (int j = -g->pad; j < g->height + g->pad; ++j)
+        for (int i = -g->pad; i < g->width + g->pad; ++i)
+          g->score[h][g->scoreIndex(i, j)] =
+              std::max({g->scoreAt(h - 1, i, j), g->scoreAt(h - 1, i + s, j), g->scoreAt(h - 1, i, j + s),
+                        g->scoreAt(h - 1, i + s, j + s)});
+      for (int j = 0; j < g->height; ++j)
+        for (int i = 0; i < g->width; ++i)
+          g->presence[h][static_cast<std::size_t>(j) * g->width + i] =
+              std::max({g->presenceAt(h - 1, i, j), g->presenceAt(h - 1, i + s, j), g->presenceAt(h - 1, i, j + s),
+                        g->presenceAt(h - 1, i + s, j + s)});
+    }
+    floors_.push_back(std::move(g));
+  }
+}
+
+GlobalSearcher::~GlobalSearcher() = default;
+
+namespace {
+
+struct Node {
+  int floor, level, i, j, yaw;
+  double bound;
+};
+
+struct Leaf {
   int floor;
   Pose2 pose;
   double score;
 };
 
-// Sum of log p over `beams` rotated to yaw (cos c, sin s) and placed at (x, y).
-double score(const BeamModel& model, const DistanceField& field, const std::vector<Eigen::Vector2d>& rotated, double x,
-             double y) {
-  double sum = 0.0;
-  for (const Eigen::Vector2d& b : rotated) sum += model.logBeam(field.bilinear(x + b.x(), y + b.y()));
-  return sum;
-}
-
-std::vector<Eigen::Vector2d> rotate(const std::vector<Eigen::Vector2d>& points, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(points.size());
-  for (const Eigen::Vector2d& p : points) out.emplace_back(c * p.x() - s * p.y(), s * p.x() + c * p.y());
-  return out;
-}
-
-// The best `top` candidates, no two of them neighbours on the coarse grid with the same yaw bin: the
-// slots go to distinct places, not to the cells around one optimum.
-std::vector<Candidate> bestDistinct(std::vector<Candidate> all, std::size_t top, double step, double yaw_bin) {
-  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-  std::vector<Candidate> out;
-  for (const Candidate& c : all) {
-    if (out.size() >= top) break;
-    const bool near = std::any_of(out.begin(), out.end(), [&](const Candidate& o) {
-      return o.floor == c.floor && std::abs(o.pose.x - c.pose.x) <= 1.01 * step &&
-             std::abs(o.pose.y - c.pose.y) <= 1.01 * step && std::abs(wrapAngle(o.pose.yaw - c.pose.yaw)) <= 1.01 * yaw_bin;
-    });
-    if (!near) out.push_back(c);
-  }
-  return out;
-}
-
 }  // namespace
 
-GlobalHypotheses globalHypotheses(const LaserModel& model, const SceneEvents& events, const LaserScan& scan,
-                                  const GlobalSearchOptions& o) {
-  o.validate();
+GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   const std::string why = checkScan(scan);
   if (!why.empty()) throw std::invalid_argument(why);
+  const GlobalSearchOptions& o = options_;
   GlobalHypotheses result;
-  const World& world = model.world();
-  const auto likelihood = model.bind(scan);
-  const BeamSet coarse_beams = extractBeams(scan, model.baseToLaser(), static_cast<std::size_t>(o.coarse_beams));
+  const World& world = model_.world();
+  const auto likelihood = model_.bind(scan);
   const BeamSet& fine_beams = likelihood->beams();
-  if (static_cast<int>(fine_beams.points.size()) < model.matcher().options().min_returns) return result;
+  if (static_cast<int>(fine_beams.points.size()) < model_.matcher().options().min_returns) return result;
+  const BeamModel& fine = model_.beamModel();
+  std::vector<Eigen::Vector2d> beams;  // the search's returns, within the grids' reach
+  for (const Eigen::Vector2d& p : extractBeams(scan, model_.baseToLaser(), static_cast<std::size_t>(o.search_beams)).points)
+    if (p.norm() < reach_) beams.push_back(p);
+  if (beams.size() < 3) return result;
+  const double temper = fine.tempering(beams.size());
+  const double res = o.search_resolution;
 
-  BeamModelOptions coarse_options = model.beamModel().options();
-  coarse_options.sigma_hit = o.coarse_sigma;
-  const BeamModel coarse(coarse_options);
-  const BeamModel& fine = model.beamModel();
-  const double coarse_temper = coarse.tempering(coarse_beams.points.size());
-  const double fine_temper = fine.tempering(fine_beams.points.size());
-
-  // Coarse pass: every grid position of every floor where the robot may be (free, or unknown at a
-  // lower prior), every yaw bin.
-  std::vector<std::vector<Eigen::Vector2d>> rotated(o.yaw_bins);
-  for (int k = 0; k < o.yaw_bins; ++k) rotated[k] = rotate(coarse_beams.points, -M_PI + 2.0 * M_PI * k / o.yaw_bins);
-  std::vector<Candidate> candidates;
-  const double min_presence = events.options().unknown_prior;
-  for (std::size_t f = 0; f < world.floors.size(); ++f) {
-    const Floor& floor = world.floors[f];
-    const Eigen::Vector2d lo = floor.map->minCorner(), hi = floor.map->maxCorner();
-    for (double y = lo.y() + 0.5 * o.coarse_step; y < hi.y(); y += o.coarse_step)
-      for (double x = lo.x() + 0.5 * o.coarse_step; x < hi.x(); x += o.coarse_step) {
-        const double presence = events.presence(static_cast<int>(f), {x, y});
-        if (presence < min_presence) continue;
-        int best_k = 0;
-        double best = -std::numeric_limits<double>::infinity();
-        for (int k = 0; k < o.yaw_bins; ++k) {
-          const double s = score(coarse, *floor.field, rotated[k], x, y);
-          if (s > best) {
-            best = s;
-            best_k = k;
-          }
-        }
-        candidates.push_back({static_cast<int>(f), {x, y, -M_PI + 2.0 * M_PI * best_k / o.yaw_bins},
-                              coarse_temper * best + std::log(presence)});
-      }
-  }
-  if (candidates.empty()) return result;
-  const double yaw_bin = 2.0 * M_PI / o.yaw_bins;
-  candidates = bestDistinct(std::move(candidates), static_cast<std::size_t>(o.refine_top), o.coarse_step, yaw_bin);
-
-  // Fine pass around each: half a coarse cell and half a yaw bin, with the full (tempered) model.
-  for (Candidate& c : candidates) {
-    const Floor& floor = world.floors[c.floor];
-    const Pose2 centre = c.pose;
-    c.score = -std::numeric_limits<double>::infinity();
-    for (double dyaw = -0.5 * yaw_bin; dyaw <= 0.5 * yaw_bin + 1e-9; dyaw += 0.25 * yaw_bin) {
-      const auto r = rotate(fine_beams.points, centre.yaw + dyaw);
-      for (double dy = -0.5 * o.coarse_step; dy <= 0.5 * o.coarse_step + 1e-9; dy += o.fine_step)
-        for (double dx = -0.5 * o.coarse_step; dx <= 0.5 * o.coarse_step + 1e-9; dx += o.fine_step) {
-          const Eigen::Vector2d p(centre.x + dx, centre.y + dy);
-          const double presence = events.presence(c.floor, p);
-          if (!(presence > 0.0)) continue;
-          const double s = fine_temper * score(fine, *floor.field, r, p.x(), p.y()) + std::log(presence);
-          if (s > c.score) {
-            c.score = s;
-            c.pose = {p.x(), p.y(), wrapAngle(centre.yaw + dyaw)};
-          }
-        }
+  // Yaws: no return moves more than a cell between two neighbours.
+  double reach = res;
+  for (const Eigen::Vector2d& p : beams) reach = std::max(reach, p.norm());
+  const int n_yaw = std::clamp(static_cast<int>(std::ceil(2.0 * M_PI * reach / res)), 16, 4096);
+  const double yaw_step = 2.0 * M_PI / n_yaw;
+  // Per yaw, each return's cell offset from the pose's cell (the pose at its cell's centre).
+  std::vector<std::vector<Eigen::Vector2i>> offsets(n_yaw, std::vector<Eigen::Vector2i>(beams.size()));
+  for (int k = 0; k < n_yaw; ++k) {
+    const double yaw = -M_PI + k * yaw_step, c = std::cos(yaw), s = std::sin(yaw);
+    for (std::size_t b = 0; b < beams.size(); ++b) {
+      const Eigen::Vector2d& p = beams[b];
+      offsets[k][b] = Eigen::Vector2i(static_cast<int>(std::floor(0.5 + (c * p.x() - s * p.y()) / res)),
+                                      static_cast<int>(std::floor(0.5 + (s * p.x() + c * p.y()) / res)));
     }
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  // The same offsets as indices into each floor's score grids.
+  std::vector<std::vector<std::vector<std::ptrdiff_t>>> linear(floors_.size());
+  for (std::size_t f = 0; f < floors_.size(); ++f) {
+    linear[f].assign(n_yaw, std::vector<std::ptrdiff_t>(beams.size()));
+    for (int k = 0; k < n_yaw; ++k)
+      for (std::size_t b = 0; b < beams.size(); ++b)
+        linear[f][k][b] = static_cast<std::ptrdiff_t>(offsets[k][b].y()) * floors_[f]->stride + offsets[k][b].x();
+  }
+  auto bound = [&](int f, int h, int i, int j, int k) {
+    const FloorGrids& g = *floors_[f];
+    const float prior = g.presenceAt(h, i, j);
+    if (prior == kImpossible) return -std::numeric_limits<double>::infinity();
+    const float* base = g.score[h].data() + g.scoreIndex(i, j);
+    float sum = 0.0f;
+    for (const std::ptrdiff_t d : linear[f][k]) sum += base[d];
+    return temper * sum + prior;
+  };
 
-  // Ceres on the distinct ones, best first, until the fine score cannot come within the ratio of the
-  // best evidence found (the Laplace term moves a weight by a few nats at most: a margin covers it).
   const double log_ratio = std::log(o.evidence_ratio);
-  constexpr double kLaplaceMargin = 10.0;
+  constexpr double kLaplaceMargin = 10.0;  // the Laplace term moves a weight by a few nats at most
+  const double margin = log_ratio + kLaplaceMargin;
+  double best = -std::numeric_limits<double>::infinity();
+  std::unordered_map<long long, Leaf> places;  // the best leaf per 1 m x 0.5 rad bucket
+  auto record = [&](const Node& n) {
+    const FloorGrids& g = *floors_[n.floor];
+    const Eigen::Vector2d p = g.origin + res * Eigen::Vector2d(n.i + 0.5, n.j + 0.5);
+    const double yaw = -M_PI + n.yaw * yaw_step;
+    const long long key = ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x()))) * 100003 +
+                           static_cast<long long>(std::floor(p.y()))) * 64 + static_cast<long long>((yaw + M_PI) / 0.5);
+    auto it = places.find(key);
+    if (it == places.end() || it->second.score < n.bound) places[key] = {n.floor, {p.x(), p.y(), yaw}, n.bound};
+  };
+
+  // Depth first from the best root, children best first, so good leaves raise the bar early.
+  std::vector<Node> roots;
+  for (std::size_t f = 0; f < floors_.size(); ++f) {
+    const FloorGrids& g = *floors_[f];
+    const int top = g.levels - 1, step = 1 << top;
+    for (int j = 0; j < g.height; j += step)
+      for (int i = 0; i < g.width; i += step)
+        for (int k = 0; k < n_yaw; ++k) {
+          const double b = bound(static_cast<int>(f), top, i, j, k);
+          if (std::isfinite(b)) roots.push_back({static_cast<int>(f), top, i, j, k, b});
+        }
+  }
+  result.nodes = static_cast<long>(roots.size());
+  std::sort(roots.begin(), roots.end(), [](const Node& a, const Node& b) { return a.bound > b.bound; });
+  std::vector<Node> stack;
+  for (const Node& root : roots) {
+    if (root.bound < best - margin) break;  // sorted: no later root can do better
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const Node n = stack.back();
+      stack.pop_back();
+      if (n.bound < best - margin) continue;
+      if (n.level == 0) {
+        best = std::max(best, n.bound);
+        record(n);
+        continue;
+      }
+      if (result.nodes > o.max_search_nodes) {
+        result.complete = false;
+        continue;
+      }
+      const FloorGrids& g = *floors_[n.floor];
+      const int s = 1 << (n.level - 1);
+      Node children[4];
+      int count = 0;
+      for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+        if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
+        const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
+        ++result.nodes;
+        if (b >= best - margin) children[count++] = {n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw, b};
+      }
+      for (int a = 1; a < count; ++a)  // ascending, so that the best ends on top of the stack
+        for (int b = a; b > 0 && children[b].bound < children[b - 1].bound; --b) std::swap(children[b], children[b - 1]);
+      for (int c = 0; c < count; ++c) stack.push_back(children[c]);
+    }
+  }
+  if (places.empty()) return result;
+
+  // Distinct places, best first.
+  std::vector<Leaf> leaves;
+  for (const auto& [key, leaf] : places)
+    if (leaf.score >= best - margin) leaves.push_back(leaf);
+  std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
+  auto apart = [&](int floor, const Eigen::Vector3d& m, const std::vector<Leaf>& kept) {
+    for (const Leaf& k : kept)
+      if (k.floor == floor && std::hypot(k.pose.x - m.x(), k.pose.y - m.y()) < o.min_separation &&
+          std::abs(wrapAngle(k.pose.yaw - m.z())) < o.min_separation_yaw)
+        return false;
+    return true;
+  };
+  std::vector<Leaf> distinct_leaves;
+  for (const Leaf& l : leaves)
+    if (apart(l.floor, l.pose.vector(), distinct_leaves)) distinct_leaves.push_back(l);
+
+  // Ceres on each place, best first; its evidence weighs it.
   Gaussian broad;
   broad.cov = Eigen::Vector3d(o.prior_sigma_xy * o.prior_sigma_xy, o.prior_sigma_xy * o.prior_sigma_xy,
                               o.prior_sigma_yaw * o.prior_sigma_yaw).asDiagonal();
   std::vector<Component> found;
   std::vector<double> log_weights;
   double best_log = -std::numeric_limits<double>::infinity();
+  double best_leaf_refined = -std::numeric_limits<double>::infinity();
+  std::vector<double> unrefined;  // lattice scores of the places the refine budget left out
   auto distinct = [&](int floor, const Eigen::VectorXd& m) {
     for (const Component& c : found)
       if (c.floor == floor && (c.mean.head<2>() - m.head<2>()).norm() < o.min_separation &&
@@ -155,37 +265,49 @@ GlobalHypotheses globalHypotheses(const LaserModel& model, const SceneEvents& ev
         return false;
     return true;
   };
-  for (const Candidate& c : candidates) {
-    if (c.score < best_log - log_ratio - kLaplaceMargin) break;
-    if (!distinct(c.floor, c.pose.vector())) continue;
-    broad.mean = c.pose.vector();
-    const ScanMatch m = model.matcher().match(fine_beams, *world.floors[c.floor].field, broad, c.pose);
+  int refined = 0;
+  for (const Leaf& l : distinct_leaves) {
+    if (refined >= o.max_refine) {
+      unrefined.push_back(l.score);
+      continue;
+    }
+    ++refined;
+    broad.mean = l.pose.vector();
+    const ScanMatch m = model_.matcher().match(fine_beams, *world.floors[l.floor].field, broad, l.pose);
     if (m.status == SolveStatus::kFailed || m.status == SolveStatus::kNoInformation) continue;
-    if (!distinct(c.floor, m.posterior.mean)) continue;
-    const double presence = events.presence(c.floor, m.posterior.mean.head<2>());
+    if (!distinct(l.floor, m.posterior.mean)) continue;
+    const double presence = events_.presence(l.floor, m.posterior.mean.head<2>());
     if (!(presence > 0.0)) continue;
     Component comp;
     comp.mean = m.posterior.mean;
     comp.cov = m.posterior.cov;
-    comp.floor = c.floor;
-    comp.scene = events.sceneAt(c.floor, comp.mean.head<2>());
-    const Floor& floor = world.floors[c.floor];
+    comp.floor = l.floor;
+    comp.scene = events_.sceneAt(l.floor, comp.mean.head<2>());
+    const Floor& floor = world.floors[l.floor];
     const double ll = fine.logLikelihood(fine_beams, Pose2::fromVector(comp.mean), *floor.field, floor.raycaster.get());
     // Laplace evidence under a flat prior, times the presence prior.
     log_weights.push_back(ll + 0.5 * logDet2Pi(comp.cov) + std::log(presence));
-    best_log = std::max(best_log, log_weights.back());
+    if (log_weights.back() > best_log) {
+      best_log = log_weights.back();
+      best_leaf_refined = l.score;
+    }
     found.push_back(comp);
   }
   if (found.empty()) return result;
 
   // Every optimum within the ratio, heaviest first; the cap drops the lightest, and says how much.
+  // A place the refine budget left out is counted at its lattice score, offset as the best one's.
   std::vector<std::size_t> order;
   for (std::size_t k = 0; k < found.size(); ++k)
     if (log_weights[k] >= best_log - log_ratio) order.push_back(k);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return log_weights[a] > log_weights[b]; });
-  double total = 0.0;
+  double total = 0.0, left_out = 0.0;
   for (std::size_t k : order) total += std::exp(log_weights[k] - best_log);
+  for (double s : unrefined)
+    if (s - best_leaf_refined >= -log_ratio) left_out += std::exp(s - best_leaf_refined);
+  total += left_out;
   result.within_ratio = order.size();
+  result.dropped_mass = left_out / total;
   for (std::size_t r = 0; r < order.size(); ++r) {
     const double w = std::exp(log_weights[order[r]] - best_log) / total;
     if (static_cast<int>(r) >= o.max_hypotheses) {
@@ -198,6 +320,11 @@ GlobalHypotheses globalHypotheses(const LaserModel& model, const SceneEvents& ev
   }
   normalize(result.belief);
   return result;
+}
+
+GlobalHypotheses globalHypotheses(const LaserModel& model, const SceneEvents& events, const LaserScan& scan,
+                                  const GlobalSearchOptions& options) {
+  return GlobalSearcher(model, events, options).search(scan);
 }
 
 }  // namespace da_bsp

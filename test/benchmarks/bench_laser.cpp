@@ -119,10 +119,20 @@ BENCHMARK(BM_DaUpdate8c181)->Unit(benchmark::kMillisecond);
 void BM_GlobalHypothesesWillow005(benchmark::State& state) {
   Fixture& f = fixture();
   const LaserScan scan = f.global.expectedScan(f.poses[3], 0);
-  const GlobalSearchOptions o;
-  for (auto _ : state) benchmark::DoNotOptimize(globalHypotheses(f.global, f.events, scan, o));
+  const GlobalSearcher searcher(f.global, f.events, GlobalSearchOptions());  // built once, as the node does
+  GlobalHypotheses g;
+  for (auto _ : state) benchmark::DoNotOptimize(g = searcher.search(scan));
+  state.counters["nodes"] = static_cast<double>(g.nodes);
+  state.counters["hypotheses"] = static_cast<double>(g.belief.size());
 }
-BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Building the search's grids (once per world and laser).
+void BM_GlobalSearchGridsWillow005(benchmark::State& state) {
+  Fixture& f = fixture();
+  for (auto _ : state) GlobalSearcher searcher(f.global, f.events, GlobalSearchOptions());
+}
+BENCHMARK(BM_GlobalSearchGridsWillow005)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Algorithm 1 on four_floors from the elevator (config/four_floors_start.yaml: 4 components), over
 // the first `primitives` of config/primitives.yaml, with config/planner.yaml's ambiguity weight.

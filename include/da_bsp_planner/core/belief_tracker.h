@@ -13,6 +13,7 @@
 // weight while the current components stay, and the following scans decide between them.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -78,6 +79,8 @@ class BeliefTracker {
  private:
   // The scan's `explained` and scan_fit at the heaviest mode.
   void measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const;
+  // The global search of `laser`, its grids built at the first use.
+  GlobalHypotheses searchGlobally(const LaserModel& laser, const LaserScan& scan);
 
   const SceneEvents& events_;
   const Se2MotionModel& motion_;
@@ -87,6 +90,7 @@ class BeliefTracker {
   bool global_pending_ = false;
   double explained_ = 1.0;
   int since_recovery_ = 0;
+  std::unique_ptr<GlobalSearcher> searcher_;
 };
 
 // E[log p(z_k | x)] of one return from a right pose under the beam model: the hit part's distance

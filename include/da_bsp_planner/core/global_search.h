@@ -1,13 +1,21 @@
-// Global hypotheses from one scan over every floor: the GMM prior of a kidnapped robot. A coarse
-// correlative search (positions on a grid x yaw bins, a smoothed beam model on a few beams, the map's
-// presence prior) ranks the places; the best distinct ones are refined on a finer grid with the full
-// model, then by the Ceres scan matcher, which gives its Laplace covariance. Every distinct optimum
-// whose evidence is within `evidence_ratio` of the best's becomes a component (not a fixed top K),
-// weighted by its Laplace evidence with the tempered beam model, so aliased places come back with
-// similar weights. A cap bounds the mixture; the mass it drops is reported.
+// Global hypotheses from one scan over every floor: the GMM prior of a kidnapped robot.
+//
+// The search is exhaustive over a lattice of poses (positions every `search_resolution`, yaws every
+// search_resolution / the longest return, so that no return moves more than a cell between two
+// yaws), by branch and bound as in cartographer's FastCorrelativeScanMatcher2D: per floor, grids of
+// each return's score (the beam model at `search_sigma` on the likelihood field, plus the presence
+// prior of the pose's cell) max-pooled over 2^h x 2^h blocks bound the score of every pose in a
+// block, so whole blocks are discarded at once. Guarantee: every lattice pose whose score is within
+// log(evidence_ratio) (+ a margin for the Laplace term) of the best is visited, unless the node budget
+// runs out (`complete` says which). Visited poses are kept per place (1 m x 0.5 rad buckets), refined
+// by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model and
+// the presence prior. Every distinct optimum within evidence_ratio of the best becomes a component,
+// up to max_hypotheses; the mass beyond the cap is reported.
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <vector>
 
 #include "da_bsp_planner/core/gmm.h"
 #include "da_bsp_planner/core/laser_model.h"
@@ -18,12 +26,12 @@ namespace da_bsp {
 struct GlobalSearchOptions {
   double evidence_ratio = 1e4;      // keep every optimum whose evidence is at least 1/ratio of the best's
   int max_hypotheses = 32;          // cap on the components; the mass beyond it is dropped and reported
-  double coarse_step = 0.4;         // [m]
-  int yaw_bins = 48;
-  int coarse_beams = 24;
-  double coarse_sigma = 0.4;        // [m] sigma of the smoothed model of the coarse pass
-  int refine_top = 120;             // distinct coarse poses refined
-  double fine_step = 0.1;           // [m]
+  double search_resolution = 0.1;   // [m] of the lattice
+  double search_sigma = 0.15;       // [m] sigma of the beam model that scores lattice poses
+  int search_beams = 48;            // returns scored in the search
+  int max_levels = 6;               // of the block pyramid (blocks of up to 2^6 cells)
+  long max_search_nodes = 4000000;  // budget of scored search nodes; past it the search is incomplete
+  int max_refine = 96;              // places refined by Ceres, best first
   double min_separation = 1.0;      // [m] hypotheses closer than this (and in yaw) are one
   double min_separation_yaw = 0.5;  // [rad]
   double prior_sigma_xy = 10.0;     // [m] the uninformative prior of the final match
@@ -33,12 +41,33 @@ struct GlobalSearchOptions {
 };
 
 struct GlobalHypotheses {
-  Gmm belief;                  // empty when the scan has too few returns to localise
+  Gmm belief;                    // empty when the scan has too few returns to localise
   std::size_t within_ratio = 0;  // distinct optima within evidence_ratio of the best (kept or not)
-  double dropped_mass = 0.0;     // weight of those beyond max_hypotheses, before renormalising
+  double dropped_mass = 0.0;     // weight of those beyond max_hypotheses or max_refine, before renormalising
+  bool complete = true;          // false: the node budget ran out before the search ended
+  long nodes = 0;                // search nodes scored
 };
 
-// Throws std::invalid_argument for a scan checkScan rejects.
+// The per-floor grids of the search, built once per world and model (a few ms per floor).
+class GlobalSearcher {
+ public:
+  GlobalSearcher(const LaserModel& model, const SceneEvents& events, GlobalSearchOptions options);
+  ~GlobalSearcher();
+  // Throws std::invalid_argument for a scan checkScan rejects.
+  GlobalHypotheses search(const LaserScan& scan) const;
+  const GlobalSearchOptions& options() const { return options_; }
+  const LaserModel& model() const { return model_; }
+
+ private:
+  struct FloorGrids;
+  const LaserModel& model_;
+  const SceneEvents& events_;
+  GlobalSearchOptions options_;
+  double reach_ = 0.0;  // [m] returns farther from the base are left out of the search (not of the refine)
+  std::vector<std::unique_ptr<FloorGrids>> floors_;
+};
+
+// One search with grids built for it.
 GlobalHypotheses globalHypotheses(const LaserModel& model, const SceneEvents& events, const LaserScan& scan,
                                   const GlobalSearchOptions& options);
 

@@ -84,6 +84,7 @@ class LaserModel final : public ObservationModel {
   const World& world() const { return world_; }
   const Pose2& baseToLaser() const { return base_to_laser_; }
   const BeamModel& beamModel() const { return beam_model_; }
+  const LaserScan& layout() const { return layout_; }
   const ScanMatcher& matcher() const { return matcher_; }
   const LaserModelOptions& options() const { return options_; }
 
