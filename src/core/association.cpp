@@ -89,13 +89,18 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
     if (!(c.weight > 0.0)) continue;
     std::vector<Hypothesis> from_j;
     for (int i : events.candidateScenes(c, options.candidate_sigma)) {
-      ++result.hypotheses;
-      const LocalPosterior local = likelihood.solve(c.gaussian(), i);
-      if (!local.usable() || !local.posterior.mean.allFinite() || !isCovariance(local.posterior.cov)) continue;
-      const double log_w =
-          logWeight(options.policy, c, i, local, likelihood, events, space, options.min_event_probability);
-      if (!std::isfinite(log_w)) continue;
-      from_j.push_back({static_cast<int>(j), i, std::log(c.weight) + log_w, local.posterior});
+      // The point policy keeps one hypothesis per scene: its weight does not look at the optimum.
+      const std::vector<LocalPosterior> locals = options.policy == AssociationPolicy::kPoint
+                                                     ? std::vector<LocalPosterior>{likelihood.solve(c.gaussian(), i)}
+                                                     : likelihood.solveAll(c.gaussian(), i);
+      for (const LocalPosterior& local : locals) {
+        ++result.hypotheses;
+        if (!local.usable() || !local.posterior.mean.allFinite() || !isCovariance(local.posterior.cov)) continue;
+        const double log_w =
+            logWeight(options.policy, c, i, local, likelihood, events, space, options.min_event_probability);
+        if (!std::isfinite(log_w)) continue;
+        from_j.push_back({static_cast<int>(j), i, std::log(c.weight) + log_w, local.posterior});
+      }
     }
     if (options.policy == AssociationPolicy::kMl && from_j.size() > 1) {
       const auto best = std::max_element(from_j.begin(), from_j.end(), [](const Hypothesis& a, const Hypothesis& b) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <cstdint>
+#include <queue>
 #include <unordered_map>
 
 #include "da_bsp_planner/core/validation.h"
@@ -108,8 +110,13 @@ GlobalSearcher::~GlobalSearcher() = default;
 namespace {
 
 struct Node {
-  int floor, level, i, j, yaw;
-  double bound;
+  std::int16_t floor, level;
+  std::int32_t i, j, yaw;
+  float bound;  // on the score of every lattice pose in the node (its exact score at level 0)
+};
+
+struct LowerBound {
+  bool operator()(const Node& a, const Node& b) const { return a.bound < b.bound; }
 };
 
 struct Leaf {
@@ -171,7 +178,8 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   };
 
   const double log_ratio = std::log(o.evidence_ratio);
-  constexpr double kLaplaceMargin = 10.0;  // the Laplace term moves a weight by a few nats at most
+  constexpr int kDepthFirstLevel = 2;     // blocks of 4 x 4 cells are searched depth first
+  constexpr double kLaplaceMargin = 3.0;  // the Laplace term moves a weight by a few nats at most
   const double margin = log_ratio + kLaplaceMargin;
   double best = -std::numeric_limits<double>::infinity();
   std::unordered_map<long long, Leaf> places;  // the best leaf per 1 m x 0.5 rad bucket
@@ -185,8 +193,9 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     if (it == places.end() || it->second.score < n.bound) places[key] = {n.floor, {p.x(), p.y(), yaw}, n.bound};
   };
 
-  // Depth first from the best root, children best first, so good leaves raise the bar early.
-  std::vector<Node> roots;
+  // Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
+  // lattice score) come out best first, and when the budget ends the search the best places are in.
+  std::priority_queue<Node, std::vector<Node>, LowerBound> open;
   for (std::size_t f = 0; f < floors_.size(); ++f) {
     const FloorGrids& g = *floors_[f];
     const int top = g.levels - 1, step = 1 << top;
@@ -194,41 +203,53 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
       for (int i = 0; i < g.width; i += step)
         for (int k = 0; k < n_yaw; ++k) {
           const double b = bound(static_cast<int>(f), top, i, j, k);
-          if (std::isfinite(b)) roots.push_back({static_cast<int>(f), top, i, j, k, b});
+          ++result.nodes;
+          if (std::isfinite(b)) open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
         }
   }
-  result.nodes = static_cast<long>(roots.size());
-  std::sort(roots.begin(), roots.end(), [](const Node& a, const Node& b) { return a.bound > b.bound; });
-  std::vector<Node> stack;
-  for (const Node& root : roots) {
-    if (root.bound < best - margin) break;  // sorted: no later root can do better
-    stack.push_back(root);
-    while (!stack.empty()) {
-      const Node n = stack.back();
-      stack.pop_back();
-      if (n.bound < best - margin) continue;
-      if (n.level == 0) {
-        best = std::max(best, n.bound);
-        record(n);
-        continue;
+  while (!open.empty()) {
+    const Node n = open.top();
+    if (n.bound < best - margin) break;  // every node left is worse: the search is complete
+    if (result.nodes > o.max_search_nodes) {
+      result.complete = false;
+      break;
+    }
+    open.pop();
+    if (n.level == 0) {
+      best = std::max(best, static_cast<double>(n.bound));
+      record(n);
+      continue;
+    }
+    const FloorGrids& g = *floors_[n.floor];
+    if (n.level <= kDepthFirstLevel) {
+      // A small block: its leaves by depth first, without the queue's cost per node.
+      std::vector<Node> stack = {n};
+      while (!stack.empty()) {
+        const Node m = stack.back();
+        stack.pop_back();
+        if (m.level == 0) {
+          best = std::max(best, static_cast<double>(m.bound));
+          record(m);
+          continue;
+        }
+        const int s = 1 << (m.level - 1);
+        for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+          if (m.i + c.x() >= g.width || m.j + c.y() >= g.height) continue;
+          const double b = bound(m.floor, m.level - 1, m.i + c.x(), m.j + c.y(), m.yaw);
+          ++result.nodes;
+          if (b >= best - margin)
+            stack.push_back({m.floor, static_cast<std::int16_t>(m.level - 1), m.i + c.x(), m.j + c.y(), m.yaw, static_cast<float>(b)});
+        }
       }
-      if (result.nodes > o.max_search_nodes) {
-        result.complete = false;
-        continue;
-      }
-      const FloorGrids& g = *floors_[n.floor];
-      const int s = 1 << (n.level - 1);
-      Node children[4];
-      int count = 0;
-      for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
-        if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
-        const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
-        ++result.nodes;
-        if (b >= best - margin) children[count++] = {n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw, b};
-      }
-      for (int a = 1; a < count; ++a)  // ascending, so that the best ends on top of the stack
-        for (int b = a; b > 0 && children[b].bound < children[b - 1].bound; --b) std::swap(children[b], children[b - 1]);
-      for (int c = 0; c < count; ++c) stack.push_back(children[c]);
+      continue;
+    }
+    const int s = 1 << (n.level - 1);
+    for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+      if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
+      const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
+      ++result.nodes;
+      if (b >= best - margin)
+        open.push({n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
     }
   }
   if (places.empty()) return result;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,6 +19,7 @@ void LaserModelOptions::validate() const {
   requirePositive("search_sigma", search_sigma);
   requireAtLeast("search_beams", search_beams, 1);
   requireAtLeast("max_search_poses", max_search_poses, 1);
+  requireAtLeast("search_starts", search_starts, 1);
   requireNonNegative("range_noise", range_noise);
   requireNonNegative("min_clearance", min_clearance);
 }
@@ -40,7 +42,7 @@ double LaserLikelihood::logLikelihood(const Eigen::VectorXd& x, int scene) const
   return model_.beamModel().logLikelihood(beams_, Pose2{x[0], x[1], x[2]}, *floor.field, floor.raycaster.get());
 }
 
-Pose2 LaserLikelihood::searchStart(const Gaussian& prior, int scene) const {
+std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scene, int count) const {
   const World& world = model_.world();
   const Scene& s = world.scenes[scene];
   const Floor& floor = world.floors[s.floor];
@@ -49,19 +51,22 @@ Pose2 LaserLikelihood::searchStart(const Gaussian& prior, int scene) const {
   const Eigen::Vector2d lo = (prior.mean.head<2>() - half).cwiseMax(s.region.min());
   const Eigen::Vector2d hi = (prior.mean.head<2>() + half).cwiseMin(s.region.max());
   const Eigen::Vector2d start = s.region.clampToBox(prior.mean.head<2>());
-  Pose2 best{start.x(), start.y(), prior.mean[2]};
-  if ((hi - lo).minCoeff() < 0.0) return best;  // the gate misses the scene: start at its nearest point
+  if ((hi - lo).minCoeff() < 0.0) return {Pose2{start.x(), start.y(), prior.mean[2]}};  // the gate misses the scene
   const double yaw_half = std::min(M_PI, o.search_sigma * std::sqrt(prior.cov(2, 2)));
   const int n_yaw = 1 + 2 * static_cast<int>(yaw_half / o.search_yaw_step);
   double step = o.search_step;
-  auto count = [&](double st) { return (1.0 + (hi.x() - lo.x()) / st) * (1.0 + (hi.y() - lo.y()) / st) * n_yaw; };
-  while (count(step) > o.max_search_poses) step *= 1.5;
+  auto poses = [&](double st) { return (1.0 + (hi.x() - lo.x()) / st) * (1.0 + (hi.y() - lo.y()) / st) * n_yaw; };
+  while (poses(step) > o.max_search_poses) step *= 1.5;
 
   const BeamModel& bm = model_.beamModel();
   const Eigen::Matrix3d info = Eigen::Matrix3d(prior.cov).inverse();
   const double scale = bm.tempering(beams_.points.size()) * static_cast<double>(beams_.points.size()) /
                        static_cast<double>(std::max<std::size_t>(1, search_beams_.points.size()));
-  double best_score = -std::numeric_limits<double>::infinity();
+  struct Scored {
+    Pose2 pose;
+    double score;
+  };
+  std::vector<Scored> scored;
   for (int k = 0; k < n_yaw; ++k) {
     const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
     const double c = std::cos(yaw), sn = std::sin(yaw);
@@ -72,31 +77,35 @@ Pose2 LaserLikelihood::searchStart(const Gaussian& prior, int scene) const {
         double score = 0.0;
         for (const Eigen::Vector2d& b : search_beams_.points)
           score += bm.logBeam(floor.field->bilinear(x + c * b.x() - sn * b.y(), y + sn * b.x() + c * b.y()));
-        // Scale to the full (tempered) beam count, so the prior weighs as it will in the match.
+        // Scaled to the full (tempered) beam count, so the prior weighs as it will in the match.
         score *= scale;
         const Eigen::Vector3d d(x - prior.mean[0], y - prior.mean[1], wrapAngle(yaw - prior.mean[2]));
-        score -= 0.5 * d.dot(info * d);
-        if (score > best_score) {
-          best_score = score;
-          best = {x, y, wrapAngle(yaw)};
-        }
+        scored.push_back({{x, y, wrapAngle(yaw)}, score - 0.5 * d.dot(info * d)});
       }
   }
-  return best;
+  if (scored.empty()) return {Pose2{start.x(), start.y(), prior.mean[2]}};
+  std::sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) { return a.score > b.score; });
+  std::vector<Pose2> out;
+  for (const Scored& c : scored) {
+    if (static_cast<int>(out.size()) >= count) break;
+    const bool near = std::any_of(out.begin(), out.end(), [&](const Pose2& q) {
+      return std::hypot(q.x - c.pose.x, q.y - c.pose.y) < 1.0 && std::abs(wrapAngle(q.yaw - c.pose.yaw)) < 0.5;
+    });
+    if (!near) out.push_back(c.pose);
+  }
+  return out;
 }
 
-LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
+bool LaserLikelihood::matchFromMean(const Gaussian& prior, int scene) const {
+  const double spread = std::sqrt(std::max(prior.cov(0, 0), prior.cov(1, 1)));
+  return model_.world().scenes.at(scene).region.contains(prior.mean.head<2>()) && spread <= model_.options().match_basin;
+}
+
+LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, const Pose2& start) const {
   LocalPosterior out;
-  if (!error_.empty() || prior.mean.size() != 3) return out;  // kNoInformation
   const World& world = model_.world();
   const Scene& s = world.scenes.at(scene);
   const Floor& floor = world.floors[s.floor];
-  // A plain scan match from the mean, when the mean is in this scene and the component is tight
-  // enough for the match's basin; otherwise the search finds where in the scene to start.
-  const double spread = std::sqrt(std::max(prior.cov(0, 0), prior.cov(1, 1)));
-  const Pose2 start = s.region.contains(prior.mean.head<2>()) && spread <= model_.options().match_basin
-                          ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
-                          : searchStart(prior, scene);
   const LaserModelOptions& o = model_.options();
   for (const Solved& done : solved_) {
     if (done.floor != s.floor || done.prior.mean != prior.mean || done.prior.cov != prior.cov) continue;
@@ -110,6 +119,33 @@ LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
   out.posterior = m.posterior;
   out.log_likelihood = logLikelihood(out.posterior.mean, scene);
   solved_.push_back({prior, s.floor, out});
+  return out;
+}
+
+LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
+  if (!error_.empty() || prior.mean.size() != 3) return LocalPosterior();  // kNoInformation
+  // A plain scan match from the mean, when the mean is in this scene and the component is tight
+  // enough for the match's basin; otherwise the search finds where in the scene to start.
+  const Pose2 start = matchFromMean(prior, scene) ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
+                                                  : searchStarts(prior, scene, 1).front();
+  return solveFrom(prior, scene, start);
+}
+
+std::vector<LocalPosterior> LaserLikelihood::solveAll(const Gaussian& prior, int scene) const {
+  if (!error_.empty() || prior.mean.size() != 3) return {LocalPosterior()};
+  if (matchFromMean(prior, scene)) return {solve(prior, scene)};
+  std::vector<LocalPosterior> out;
+  for (const Pose2& start : searchStarts(prior, scene, model_.options().search_starts)) {
+    LocalPosterior local = solveFrom(prior, scene, start);
+    if (!local.usable()) continue;
+    // Two starts that converge to one optimum are one hypothesis.
+    const bool seen = std::any_of(out.begin(), out.end(), [&](const LocalPosterior& o) {
+      return (o.posterior.mean.head<2>() - local.posterior.mean.head<2>()).norm() < model_.options().search_step &&
+             std::abs(wrapAngle(o.posterior.mean[2] - local.posterior.mean[2])) < 2.0 * model_.options().search_yaw_step;
+    });
+    if (!seen) out.push_back(std::move(local));
+  }
+  if (out.empty()) out.push_back(LocalPosterior());
   return out;
 }
 

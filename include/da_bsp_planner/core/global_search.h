@@ -5,9 +5,10 @@
 // yaws), by branch and bound as in cartographer's FastCorrelativeScanMatcher2D: per floor, grids of
 // each return's score (the beam model at `search_sigma` on the likelihood field, plus the presence
 // prior of the pose's cell) max-pooled over 2^h x 2^h blocks bound the score of every pose in a
-// block, so whole blocks are discarded at once. Guarantee: every lattice pose whose score is within
+// block, so whole blocks are discarded at once. Nodes are expanded best first, so lattice poses are
+// visited in the order of their score. Guarantee: every lattice pose whose score is within
 // log(evidence_ratio) (+ a margin for the Laplace term) of the best is visited, unless the node budget
-// runs out (`complete` says which). Visited poses are kept per place (1 m x 0.5 rad buckets), refined
+// runs out first (`complete` says which); then the best ones were. Visited poses are kept per place (1 m x 0.5 rad buckets), refined
 // by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model and
 // the presence prior. Every distinct optimum within evidence_ratio of the best becomes a component,
 // up to max_hypotheses; the mass beyond the cap is reported.
@@ -30,7 +31,7 @@ struct GlobalSearchOptions {
   double search_sigma = 0.15;       // [m] sigma of the beam model that scores lattice poses
   int search_beams = 48;            // returns scored in the search
   int max_levels = 6;               // of the block pyramid (blocks of up to 2^6 cells)
-  long max_search_nodes = 4000000;  // budget of scored search nodes; past it the search is incomplete
+  long max_search_nodes = 2000000;  // budget of scored search nodes; past it the search is incomplete
   int max_refine = 96;              // places refined by Ceres, best first
   double min_separation = 1.0;      // [m] hypotheses closer than this (and in yaw) are one
   double min_separation_yaw = 0.5;  // [rad]

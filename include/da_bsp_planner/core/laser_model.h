@@ -27,6 +27,7 @@ struct LaserModelOptions {
   double search_sigma = 3.0;      // the search covers the scene within this many sigma of the prior
   int search_beams = 30;          // returns scored in the search
   int max_search_poses = 20000;   // the step grows to stay under this
+  int search_starts = 3;          // distinct starts (1 m or 0.5 rad apart) the search gives a scene
   double range_noise = 0.01;      // [m] std. dev. of simulated range noise
   double min_clearance = 0.15;    // [m] planning's simulated poses keep the base this far from obstacles
 
@@ -46,13 +47,18 @@ class LaserLikelihood final : public ObservationLikelihood {
   LaserLikelihood(const LaserModel& model, const LaserScan& scan);
   double logLikelihood(const Eigen::VectorXd& x, int scene) const override;
   LocalPosterior solve(const Gaussian& prior, int scene) const override;
+  std::vector<LocalPosterior> solveAll(const Gaussian& prior, int scene) const override;
 
   // Solves of one update, per likelihood: not for concurrent solves on one likelihood.
   const BeamSet& beams() const { return beams_; }
   const std::string& error() const { return error_; }  // why the scan was rejected, if it was
 
  private:
-  Pose2 searchStart(const Gaussian& prior, int scene) const;
+  // The best `count` distinct starts of the correlative search over the scene within the prior's gate.
+  std::vector<Pose2> searchStarts(const Gaussian& prior, int scene, int count) const;
+  // Whether a plain match from the mean suits (the mean in the scene, the prior within the basin).
+  bool matchFromMean(const Gaussian& prior, int scene) const;
+  LocalPosterior solveFrom(const Gaussian& prior, int scene, const Pose2& start) const;
 
   const LaserModel& model_;
   BeamSet beams_;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "da_bsp_planner/core/gaussian.h"
 
@@ -36,6 +37,10 @@ class ObservationLikelihood {
   virtual double logLikelihood(const Eigen::VectorXd& x, int scene) const = 0;
   // argmax_x p(z | x, A_scene) N(x; prior) and the inverse Hessian there.
   virtual LocalPosterior solve(const Gaussian& prior, int scene) const = 0;
+  // Every local optimum worth a hypothesis: a wide prior over a scene may hold several places the
+  // observation fits (a corridor's doors), and keeping only the best one can drop the truth. By
+  // default, the one of solve().
+  virtual std::vector<LocalPosterior> solveAll(const Gaussian& prior, int scene) const { return {solve(prior, scene)}; }
 };
 
 class ObservationModel {
