@@ -142,6 +142,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/unit/test_abstract_example.cpp
     test/unit/test_association.cpp
+    test/unit/test_belief_tracker.cpp
     test/unit/test_ceres_residuals.cpp
     test/unit/test_config_defaults.cpp
     test/unit/test_cost_planner.cpp

@@ -8,8 +8,10 @@ transform_tolerance: 0.1   # [s] map->odom is stamped this far ahead
 max_samples: 500           # plan_action refuses more simulated observations per primitive
 fit_distance: 0.2          # [m] scan_fit counts the returns this close to the map's obstacles
 # lost detection and recovery (BeliefTracker)
-explained_smoothing: 0.3   # weight of the newest scan in the smoothed `explained` (0 noise .. 1 right pose)
-lost_explained: 0.45       # the belief is lost below this smoothed `explained`
+explained_smoothing: 0.3   # weight of the newest scan in the fast average of `explained` (0 noise .. 1 right pose)
+explained_slow_smoothing: 0.05  # in the slow average (what this laser here usually gives)
+lost_explained: 0.45       # the belief is lost below this fast average ...
+explained_drop: 0.15       # ... or this far below the slow one
 recover: true              # when lost, the scan's global hypotheses join the mixture
 recovery_share: 0.5        # the weight they get
 recovery_cooldown: 5       # updates between two recoveries

@@ -14,6 +14,9 @@ void BeliefTrackerOptions::validate() const {
   requirePositive("fit_distance", fit_distance);
   requirePositive("explained_smoothing", explained_smoothing);
   if (explained_smoothing > 1.0) throw std::invalid_argument("explained_smoothing must be at most 1");
+  requirePositive("explained_slow_smoothing", explained_slow_smoothing);
+  if (explained_slow_smoothing > 1.0) throw std::invalid_argument("explained_slow_smoothing must be at most 1");
+  requirePositive("explained_drop", explained_drop);
   requireNonNegative("lost_explained", lost_explained);
   if (!(lost_explained < 1.0)) throw std::invalid_argument("lost_explained must be below 1");
   requireOpenUnit("recovery_share", recovery_share);
@@ -50,14 +53,22 @@ void BeliefTracker::setBelief(Gmm belief) {
       throw std::invalid_argument("belief component on floor " + std::to_string(c.floor) + ", not a floor of the world");
   belief_ = std::move(belief);
   odom_at_update_.reset();
-  explained_ = 1.0;
+  explained_count_ = 0;
   since_recovery_ = options_.recovery_cooldown;
 }
 
 void BeliefTracker::clear() {
   belief_ = Gmm();
   odom_at_update_.reset();
-  explained_ = 1.0;
+  explained_count_ = 0;
+}
+
+bool BeliefTracker::lost() const {
+  if (!hasBelief() || explained_count_ == 0) return false;
+  // The slow average needs a few scans before a drop from it means anything.
+  constexpr int kWarmUp = 5;
+  return explained_ < options_.lost_explained ||
+         (explained_count_ >= kWarmUp && explained_ < explained_slow_ - options_.explained_drop);
 }
 
 void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const {
@@ -77,7 +88,7 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
   const double per_return = bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
   const double random = std::log(bm.options().z_rand / bm.options().range_max);
   const double right = expectedReturnLogLikelihood(bm);
-  step.explained = std::clamp((per_return - random) / (right - random), 0.0, 1.0);
+  step.explained = std::clamp((per_return - random) / (right - random), 0.0, 2.0);
 }
 
 GlobalHypotheses BeliefTracker::searchGlobally(const LaserModel& laser, const LaserScan& scan) {
@@ -101,7 +112,7 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
     } else {
       belief_ = found.belief;
       odom_at_update_ = odom;
-      explained_ = 1.0;
+      explained_count_ = 0;
       since_recovery_ = options_.recovery_cooldown;
       step.updated = step.global = step.informative = true;
       step.message = std::to_string(belief_.size()) + " global hypotheses (" + std::to_string(found.within_ratio) +
@@ -133,7 +144,12 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
   measureFit(laser, *z, step);
   // A scan nothing explains counts as explaining nothing.
   const double explained = r.informative ? step.explained : 0.0;
-  explained_ = (1.0 - options_.explained_smoothing) * explained_ + options_.explained_smoothing * explained;
+  // Plain averages until the exponential ones' windows fill, so that the first scans set the level.
+  ++explained_count_;
+  const double fast = std::max(1.0 / explained_count_, options_.explained_smoothing);
+  const double slow = std::max(1.0 / explained_count_, options_.explained_slow_smoothing);
+  explained_ = (1.0 - fast) * explained_ + fast * explained;
+  explained_slow_ = (1.0 - slow) * explained_slow_ + slow * explained;
   ++since_recovery_;
   if (options_.recover && lost() && since_recovery_ > options_.recovery_cooldown) {
     const GlobalHypotheses found = searchGlobally(laser, scan);

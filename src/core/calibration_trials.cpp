@@ -1,5 +1,6 @@
 #include "da_bsp_planner/core/calibration_trials.h"
 
+#include <chrono>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
@@ -27,7 +28,11 @@ void runTrials(const LaserModel& model, const SceneEvents& events, const std::ve
   const GlobalSearcher searcher(model, events, o.global);
   for (const TrialCase& c : cases) {
     if (o.global_localization) {
-      const Gmm found = searcher.search(c.scan).belief;
+      const auto start = std::chrono::steady_clock::now();
+      const GlobalHypotheses g = searcher.search(c.scan);
+      out.global_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      out.global_incomplete += !g.complete;
+      const Gmm& found = g.belief;
       if (o.list_confident_wrong) listIfConfidentWrong("global", model.world(), found, c);
       out.global.add(found, c.truth, c.floor);
     }

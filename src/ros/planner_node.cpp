@@ -32,6 +32,8 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   load(pnh, "max_samples", o.max_samples);
   load(pnh, "fit_distance", t.fit_distance);
   load(pnh, "explained_smoothing", t.explained_smoothing);
+  load(pnh, "explained_slow_smoothing", t.explained_slow_smoothing);
+  load(pnh, "explained_drop", t.explained_drop);
   load(pnh, "lost_explained", t.lost_explained);
   load(pnh, "recover", t.recover);
   load(pnh, "recovery_share", t.recovery_share);
@@ -483,7 +485,8 @@ void PlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("localization state", da_bsp::toString(state_));
   kv("pruned mass (last update)", std::to_string(pruned_mass_));
   kv("explained (last scan)", std::to_string(explained_));
-  kv("explained (smoothed)", std::to_string(tracker_.smoothedExplained()));
+  kv("explained (fast average)", std::to_string(tracker_.smoothedExplained()));
+  kv("explained (slow average)", std::to_string(tracker_.usualExplained()));
   kv("recoveries", std::to_string(recoveries_));
   kv("global localization dropped mass", std::to_string(global_dropped_mass_));
   kv("last update [ms]", std::to_string(last_update_ms_));

@@ -45,7 +45,16 @@ struct Result {
   std::string data;
   double effective_beams;
   CalibrationSummary global, update;
+  std::size_t incomplete = 0;
+  double search_s = 0.0;  // mean time of a global search
 };
+
+void finish(Result& r, const TrialRecorders& rec) {
+  r.global = rec.global.summary();
+  r.update = rec.update.summary();
+  r.incomplete = rec.global_incomplete;
+  r.search_s = r.global.trials ? rec.global_seconds / r.global.trials : 0.0;
+}
 
 // The shipped worlds, `trials` cases in all.
 bool g_list = false;  // --list-confident-wrong
@@ -69,8 +78,7 @@ Result runSim(const std::string& root, int trials, double effective_beams, std::
     to.list_confident_wrong = g_list;
     runTrials(model, events, simulatedCases(model, n, 0.01, 0.3, seed + 100 + w), to, rec);
   }
-  r.global = rec.global.summary();
-  r.update = rec.update.summary();
+  finish(r, rec);
   return r;
 }
 
@@ -108,8 +116,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
     to.list_confident_wrong = g_list;
     runTrials(model, events, cases, to, rec);
   }
-  r.global = rec.global.summary();
-  r.update = rec.update.summary();
+  finish(r, rec);
   return r;
 }
 
@@ -126,25 +133,39 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   head >> key >> co.range_min >> key >> co.range_max;
   const std::vector<CarmenScan> log = readCarmenLog(log_path, co);
   const World world = loadWorld(root + "/config/worlds/mac_1st_floor.yaml");
+  // The truth comes from tracking the whole scans with the configured model, whatever is swept.
   LaserModelOptions lo;
-  lo.beams.effective_beams = effective_beams;
   lo.beams.range_max = co.range_max;
   const LaserModel model(world, Pose2{}, log.front().scan, lo);
+  LaserModelOptions trial = lo;
+  trial.beams.effective_beams = effective_beams;
+  if (g_fov > 0.0) trial.beams.range_max = g_range;
+  const LaserModel trial_model(world, Pose2{}, crop(log.front().scan), trial);
   const SceneEvents events(world);
   const Se2MotionModel motion{Se2MotionOptions()};
-  BeliefTrackerOptions track;
-  track.update_min_d = 1e-3;  // a truth at every scan
-  track.update_min_a = 1e-3;
-  BeliefTracker tracker(events, motion, track);
+  // The tracker updates every 0.2 m or 0.2 rad, as the node does; between updates each scan's truth is
+  // the last update's pose carried by the odometry since.
+  BeliefTracker tracker(events, motion, BeliefTrackerOptions());
   tracker.requestGlobalLocalization();
   std::vector<TrialCase> tracked;
+  int recoveries = 0, lost = 0, updates = 0;
+  double fit = 0.0, last_fit = 0.0;
   for (const CarmenScan& s : log) {
     const TrackStep step = tracker.onScan(model, s.scan, s.odometry);
-    if (step.updated && step.scan_fit >= 0.7) tracked.push_back({Pose2::fromVector(heaviest(tracker.belief()).mean), 0, crop(s.scan)});
+    recoveries += step.recovered;
+    lost += tracker.lost();
+    if (step.updated) {
+      ++updates;
+      fit += step.scan_fit;
+      last_fit = step.scan_fit;
+    }
+    if (!tracker.hasBelief() || !tracker.odomAtUpdate() || last_fit < 0.7) continue;
+    const Pose2 at_update = Pose2::fromVector(heaviest(tracker.belief()).mean);
+    tracked.push_back({compose(at_update, between(*tracker.odomAtUpdate(), s.odometry)), 0, crop(s.scan)});
   }
-  LaserModelOptions cropped = lo;
-  if (g_fov > 0.0) cropped.beams.range_max = g_range;
-  const LaserModel trial_model(world, Pose2{}, crop(log.front().scan), cropped);
+  fit /= std::max(1, updates);
+  std::fprintf(stderr, "olin: %d updates, scan_fit mean %.3f; %zu of %zu scans kept as truth (their update's scan_fit >= 0.7); "
+               "lost on %d scans, %d recoveries\n", updates, fit, tracked.size(), log.size(), lost, recoveries);
   std::vector<TrialCase> cases;
   for (int k = 0; k < trials && !tracked.empty(); ++k)
     cases.push_back(tracked[static_cast<std::size_t>(k) * tracked.size() / trials]);
@@ -153,16 +174,17 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   to.seed = seed;
   to.list_confident_wrong = g_list;
   runTrials(trial_model, events, cases, to, rec);
-  r.global = rec.global.summary();
-  r.update = rec.update.summary();
+  finish(r, rec);
   return r;
 }
 
 void print(const Result& r, const char* kind, const CalibrationSummary& s) {
   std::printf("%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f  "
-              "Brier %.3f  weight on truth %.3f\n",
+              "Brier %.3f  weight on truth %.3f",
               r.data.c_str(), kind, r.effective_beams, s.trials, s.right, s.truth_missing, s.confident_wrong, s.ece,
               s.brier, s.mean_weight_on_truth);
+  if (std::string(kind) == "global") std::printf("  incomplete %zu  %.3f s/search", r.incomplete, r.search_s);
+  std::printf("\n");
   std::fflush(stdout);
 }
 

@@ -77,6 +77,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"global_evidence_ratio", g.evidence_ratio}, {"update_min_d", t.update_min_d},
                   {"update_min_a", t.update_min_a}, {"fit_distance", t.fit_distance},
                   {"explained_smoothing", t.explained_smoothing}, {"lost_explained", t.lost_explained},
+                  {"explained_slow_smoothing", t.explained_slow_smoothing}, {"explained_drop", t.explained_drop},
                   {"recovery_share", t.recovery_share}, {"recovery_cooldown", t.recovery_cooldown},
                   {"mode_switch_margin", r.switch_margin}, {"localized_weight", r.localized_weight},
                   {"localized_sigma_xy", r.localized_sigma_xy}},

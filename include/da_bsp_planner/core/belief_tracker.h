@@ -7,10 +7,14 @@
 // placed between what the sensor model gives a return that is pure noise (0) and what it expects of a
 // return from a right pose (1):
 //   explained = (mean_k log p(z_k | x*) - log p_rand) / (E_right[log p(z_k | x)] - log p_rand),
-// smoothed over scans (an exponential average). Below `lost_explained` the belief is lost: no mode of
-// the mixture explains what the laser sees (a kidnapped robot, a belief that ran into a wall). Then,
-// with `recover`, the global hypotheses of the scan join the mixture with `recovery_share` of the
-// weight while the current components stay, and the following scans decide between them.
+// smoothed over scans twice, as Augmented MCL's w_fast and w_slow (Thrun et al., Probabilistic
+// Robotics 8.3.5): a fast average (the last few scans) and a slow one (what this laser in this
+// building usually gives). The belief is lost when the fast one falls below `lost_explained` (no mode
+// explains what the laser sees: a kidnapped robot, a belief that ran into a wall) or `explained_drop`
+// below the slow one (the mode explains the scans markedly worse than it used to: carried to a
+// look-alike place that is starting to differ). Then, with `recover`, the global hypotheses of the scan
+// join the mixture with `recovery_share` of the weight while the current components stay, and the
+// following scans decide between them.
 #pragma once
 
 #include <memory>
@@ -29,8 +33,10 @@ struct BeliefTrackerOptions {
   double update_min_d = 0.2;   // [m] odometry translation since the last update that triggers one
   double update_min_a = 0.2;   // [rad] rotation that triggers one
   double fit_distance = 0.2;   // [m] scan_fit counts the returns this close to an obstacle
-  double explained_smoothing = 0.3;  // weight of the newest scan in the smoothed `explained`, (0, 1]
-  double lost_explained = 0.45;      // lost below this smoothed `explained`, [0, 1)
+  double explained_smoothing = 0.3;       // weight of the newest scan in the fast average, (0, 1]
+  double explained_slow_smoothing = 0.05;  // in the slow average, (0, 1]
+  double lost_explained = 0.45;           // lost below this fast average, [0, 1)
+  double explained_drop = 0.15;           // lost this far below the slow average, > 0
   bool recover = true;               // when lost, add the scan's global hypotheses to the mixture
   double recovery_share = 0.5;       // the weight they get, (0, 1)
   int recovery_cooldown = 5;         // updates to wait after a recovery before the next one
@@ -49,7 +55,8 @@ struct TrackStep {
   double pruned_mass = 0.0;          // weight the update's pruning dropped
   double global_dropped_mass = 0.0;  // weight the global search's cap dropped
   double scan_fit = 0.0;     // share of returns within fit_distance of an obstacle at the heaviest mode
-  double explained = 0.0;    // this scan's (see above), before smoothing
+  double explained = 0.0;    // this scan's (see above), before smoothing; above 1 for a scan that fits
+                             // better than the sensor model expects of a right pose
   std::string message;       // why the scan was not informative, or what the global search found
 };
 
@@ -73,7 +80,8 @@ class BeliefTracker {
   bool globalPending() const { return global_pending_; }
   const std::optional<Pose2>& odomAtUpdate() const { return odom_at_update_; }
   double smoothedExplained() const { return explained_; }
-  bool lost() const { return hasBelief() && explained_ < options_.lost_explained; }
+  double usualExplained() const { return explained_slow_; }
+  bool lost() const;
   const BeliefTrackerOptions& options() const { return options_; }
 
  private:
@@ -88,7 +96,8 @@ class BeliefTracker {
   Gmm belief_;
   std::optional<Pose2> odom_at_update_;
   bool global_pending_ = false;
-  double explained_ = 1.0;
+  double explained_ = 1.0, explained_slow_ = 1.0;
+  int explained_count_ = 0;  // scans in the averages since the belief was set
   int since_recovery_ = 0;
   std::unique_ptr<GlobalSearcher> searcher_;
 };

@@ -35,6 +35,8 @@ struct TrialOptions {
 struct TrialRecorders {
   CalibrationRecorder global;
   CalibrationRecorder update;
+  std::size_t global_incomplete = 0;  // searches that ran out of their node budget
+  double global_seconds = 0.0;        // time in the global searches
 };
 
 // Runs every case; adds to the recorders.

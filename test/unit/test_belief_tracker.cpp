@@ -1,0 +1,141 @@
+// The BeliefTracker without ROS: it tracks a driven robot, notices a kidnapping (lost), and recovers
+// by letting the scan's global hypotheses join the mixture.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "da_bsp_planner/core/belief_tracker.h"
+#include "da_bsp_planner/core/calibration.h"
+#include "laser_fixtures.h"
+#include "test_helpers.h"
+
+namespace da_bsp {
+namespace {
+
+// A robot that drives forward 0.25 m a scan and turns away from walls; exact odometry (its own frame).
+struct Drive {
+  const World& world;
+  int floor;
+  Pose2 truth, odom;
+  std::mt19937_64 rng{3};
+
+  bool clear(const Pose2& p) const {
+    const Eigen::Vector2d q(p.x, p.y);
+    return world.floors[floor].map->isFree(q) && world.floors[floor].field->at(q) > 0.4;
+  }
+  void step() {
+    std::uniform_real_distribution<double> turn(-1.5, 1.5);
+    Pose2 inc{0.25, 0.0, 0.0};
+    for (int tries = 0; tries < 50 && !clear(compose(truth, inc)); ++tries) inc = {0.0, 0.0, turn(rng)};
+    truth = compose(truth, inc);
+    odom = compose(odom, inc);
+  }
+};
+
+Gmm tightAt(const Pose2& p, int floor) {
+  Gmm g;
+  g.components = {makeComponent(1.0, p.vector(), Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal(), floor)};
+  return g;
+}
+
+struct Fixture {
+  World world;
+  LaserModel model;
+  SceneEvents events;
+  Se2MotionModel motion{Se2MotionOptions()};
+  std::mt19937_64 rng{11};
+  explicit Fixture(const std::string& w)
+      : world(loadWorld(sourcePath("config/worlds/" + w + ".yaml"))),
+        model(world, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()),
+        events(world) {}
+  LaserScan scan(const Pose2& x, int floor) { return noisyScan(model, x, floor, 0.01, rng); }
+};
+
+TEST(BeliefTracker, TracksADrivenRobotWithoutRaisingLost) {
+  Fixture f("willow");
+  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+  Drive d{f.world, 0, sampleFreePose(f.world, 0, f.rng, 0.8), Pose2{}};
+  tracker.setBelief(tightAt(d.truth, 0));
+  int updates = 0, recoveries = 0;
+  for (int k = 0; k < 60; ++k) {
+    d.step();
+    const TrackStep s = tracker.onScan(f.model, f.scan(d.truth, 0), d.odom);
+    updates += s.updated;
+    recoveries += s.recovered;
+    ASSERT_TRUE(isValidBelief(tracker.belief(), 3));
+    EXPECT_FALSE(tracker.lost()) << "scan " << k << ": explained " << tracker.smoothedExplained();
+  }
+  EXPECT_GT(updates, 40);
+  EXPECT_EQ(recoveries, 0);
+  EXPECT_TRUE(holdsTruth(heaviest(tracker.belief()), d.truth, 0, {0.3, 0.1}));
+}
+
+TEST(BeliefTracker, KidnappedToADistinctPlaceRecoversWithinTwentyScans) {
+  Fixture f("willow");
+  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+  Drive d{f.world, 0, sampleFreePose(f.world, 0, f.rng, 0.8), Pose2{}};
+  tracker.setBelief(tightAt(d.truth, 0));
+  for (int k = 0; k < 10; ++k) {
+    d.step();
+    tracker.onScan(f.model, f.scan(d.truth, 0), d.odom);
+  }
+  // Teleport at least 10 m away; the odometry does not see it.
+  Pose2 to = sampleFreePose(f.world, 0, f.rng, 0.8);
+  while (std::hypot(to.x - d.truth.x, to.y - d.truth.y) < 10.0) to = sampleFreePose(f.world, 0, f.rng, 0.8);
+  d.truth = to;
+  int lost_seen = 0, recovered_at = -1, recoveries = 0;
+  for (int k = 0; k < 40 && recovered_at < 0; ++k) {
+    d.step();
+    const TrackStep s = tracker.onScan(f.model, f.scan(d.truth, 0), d.odom);
+    ASSERT_TRUE(isValidBelief(tracker.belief(), 3));
+    lost_seen += tracker.lost();
+    recoveries += s.recovered;
+    if (holdsTruth(heaviest(tracker.belief()), d.truth, 0, {0.5, 0.5})) recovered_at = k + 1;
+  }
+  std::printf("[kidnap] willow, %.1f m away: lost raised on %d scans, %d recoveries, heaviest within 0.5 m after %d scans\n",
+              10.0, lost_seen, recoveries, recovered_at);
+  EXPECT_GT(lost_seen, 0);
+  EXPECT_GT(recoveries, 0);
+  ASSERT_GT(recovered_at, 0) << "not recovered within 40 scans";
+  EXPECT_LE(recovered_at, 20);
+}
+
+TEST(BeliefTracker, KidnappedToTheLookAlikeFloorIsNotConfidentlyWrongOnceTheFloorsDiffer) {
+  // Localised on floor2 in the corridor, the robot is carried to the same spot on floor3. The floors
+  // differ by their shelves (x > 12 m); driving towards them, the belief must not stay above 0.9 on
+  // floor2 once the robot is at the shelves (x >= 11.5 m: they fill half its scan).
+  Fixture f("four_floors");
+  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+  Pose2 truth{3.0, 0.0, 0.0}, odom{};
+  tracker.setBelief(tightAt(truth, 1));
+  tracker.onScan(f.model, f.scan(truth, 1), odom);
+  double worst_after = 0.0, switched_at = -1.0;
+  for (int k = 0; k < 40; ++k) {
+    truth.x += 0.25;
+    odom.x += 0.25;
+    tracker.onScan(f.model, f.scan(truth, 2), odom);  // the truth is on floor3 now
+    ASSERT_TRUE(isValidBelief(tracker.belief(), 3));
+    double on_floor2 = 0.0;
+    for (const Component& c : tracker.belief().components) on_floor2 += c.floor == 1 ? c.weight : 0.0;
+    if (truth.x >= 11.5) worst_after = std::max(worst_after, on_floor2);
+    if (switched_at < 0.0 && on_floor2 < 0.5) switched_at = truth.x;
+  }
+  std::printf("[kidnap] four_floors, floor2 -> floor3: most weight off floor2 from x = %.2f m; largest on floor2 from "
+              "x = 11.5 m: %.3f\n", switched_at, worst_after);
+  EXPECT_LE(worst_after, 0.9);
+}
+
+TEST(BeliefTracker, ARequestedGlobalLocalizationReplacesTheBelief) {
+  Fixture f("two_rooms");
+  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+  EXPECT_FALSE(tracker.hasBelief());
+  tracker.requestGlobalLocalization();
+  const TrackStep s = tracker.onScan(f.model, f.scan(Pose2{3.0, 5.5, 1.2}, 0), Pose2{});
+  EXPECT_TRUE(s.global);
+  ASSERT_TRUE(isValidBelief(tracker.belief(), 3));
+  EXPECT_GE(tracker.belief().size(), 2u);  // both offices
+  EXPECT_THROW(tracker.setBelief(Gmm()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace da_bsp
