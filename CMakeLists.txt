@@ -128,11 +128,11 @@ install(TARGETS da_bsp_core da_bsp_ros
 install(TARGETS abstract_example aliased_world_sim calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
+catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
   scripts/evaluate_live scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
   test/rostest/test_bags.py test/rostest/test_planner_bag.py
   test/rostest/test_closed_loop.py test/rostest/test_planner_live.py test/rostest/test_sim.py
-  test/rostest/test_real_bag.py test/rostest/test_two_corridors.py
+  test/rostest/test_real_bag.py test/rostest/test_two_corridors.py test/rostest/test_calibration.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -178,6 +178,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
   add_rostest(test/rostest/bags.test)
+  add_rostest(test/rostest/calibration.test)
   add_rostest(test/rostest/closed_loop.test)
   add_rostest(test/rostest/planner_bag.test)
   add_rostest(test/rostest/planner_live.test)

@@ -43,6 +43,7 @@ struct GlobalSearcher::FloorGrids {
   Eigen::Vector2d origin;
   float outside = 0.0f;  // a return's score off the map (no obstacle within the field's cap)
   std::vector<std::vector<float>> score, presence;
+  std::vector<float> low;  // per return, a lower bound of its score anywhere in the cell (finest level)
 
   std::size_t scoreIndex(int i, int j) const { return static_cast<std::size_t>(j + pad) * stride + (i + pad); }
   float scoreAt(int h, int i, int j) const {
@@ -63,6 +64,9 @@ GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& event
   const double res = options_.search_resolution;
   reach_ = std::max(model.beamModel().options().range_max, model.layout().range_max);
   const double min_presence = events.options().unknown_prior;
+  // sqrt(2)/2 cells for the pose's position, half a cell for half a yaw step at the longest return
+  // (search() spaces the yaws so), sqrt(2)/2 for the return's own cell.
+  const double slack = (std::sqrt(2.0) + 0.5) * res;
   const World& world = model.world();
   for (std::size_t f = 0; f < world.floors.size(); ++f) {
     const Floor& floor = world.floors[f];
@@ -80,11 +84,16 @@ GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& event
     const std::size_t n = static_cast<std::size_t>(g->width) * g->height;
     g->score.assign(g->levels, std::vector<float>(static_cast<std::size_t>(g->stride) * (g->height + 2 * g->pad), g->outside));
     g->presence.assign(g->levels, std::vector<float>(n));
+    g->low.assign(g->score[0].size(), g->outside);
     for (int j = 0; j < g->height; ++j)
       for (int i = 0; i < g->width; ++i) {
         const Eigen::Vector2d c = g->origin + res * Eigen::Vector2d(i + 0.5, j + 0.5);
+        // An upper bound over the leaf's poses: a return lands at most `slack` from where the cell's
+        // centre puts it (the pose anywhere in its cell and half a yaw step, the return anywhere in
+        // its cell), and the score falls with the distance to the obstacle.
         g->score[0][g->scoreIndex(i, j)] =
-            static_cast<float>(scorer.logBeam(floor.field->bilinear(c.x(), c.y())));
+            static_cast<float>(scorer.logBeam(std::max(0.0, floor.field->bilinear(c.x(), c.y()) - slack)));
+        g->low[g->scoreIndex(i, j)] = static_cast<float>(scorer.logBeam(floor.field->bilinear(c.x(), c.y()) + M_SQRT1_2 * res));
         const double p = events.presence(static_cast<int>(f), c);
         g->presence[0][static_cast<std::size_t>(j) * g->width + i] = p >= min_presence ? static_cast<float>(std::log(p)) : kImpossible;
       }
@@ -182,15 +191,30 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   constexpr double kLaplaceMargin = 3.0;  // the Laplace term moves a weight by a few nats at most
   const double margin = log_ratio + kLaplaceMargin;
   double best = -std::numeric_limits<double>::infinity();
-  std::unordered_map<long long, Leaf> places;  // the best leaf per 1 m x 0.5 rad bucket
+  // The best leaf per bucket, buckets about the scan matcher's basin: a coarser one would keep a
+  // better-scoring neighbour from which the match does not reach the place's optimum.
+  constexpr double kBucket = 0.35, kBucketYaw = 0.15;
+  std::unordered_map<long long, Leaf> places;
+  // A leaf's score at its lattice pose, from below (each return anywhere in its cell): a score that pose
+  // surely reaches, so the bar it sets never prunes a place that beats it (its bound covers its cell).
+  auto exact = [&](const Node& n) {
+    const FloorGrids& g = *floors_[n.floor];
+    const float* base = g.low.data() + g.scoreIndex(n.i, n.j);
+    float sum = 0.0f;
+    for (const std::ptrdiff_t d : linear[n.floor][n.yaw]) sum += base[d];
+    return temper * sum + g.presenceAt(0, n.i, n.j);
+  };
   auto record = [&](const Node& n) {
     const FloorGrids& g = *floors_[n.floor];
     const Eigen::Vector2d p = g.origin + res * Eigen::Vector2d(n.i + 0.5, n.j + 0.5);
     const double yaw = -M_PI + n.yaw * yaw_step;
-    const long long key = ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x()))) * 100003 +
-                           static_cast<long long>(std::floor(p.y()))) * 64 + static_cast<long long>((yaw + M_PI) / 0.5);
+    const double score = exact(n);
+    best = std::max(best, score);
+    const long long key = ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
+                           static_cast<long long>(std::floor(p.y() / kBucket))) * 256 +
+                          static_cast<long long>((yaw + M_PI) / kBucketYaw);
     auto it = places.find(key);
-    if (it == places.end() || it->second.score < n.bound) places[key] = {n.floor, {p.x(), p.y(), yaw}, n.bound};
+    if (it == places.end() || it->second.score < score) places[key] = {n.floor, {p.x(), p.y(), yaw}, score};
   };
 
   // Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
@@ -216,7 +240,6 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     }
     open.pop();
     if (n.level == 0) {
-      best = std::max(best, static_cast<double>(n.bound));
       record(n);
       continue;
     }
@@ -228,7 +251,6 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
         const Node m = stack.back();
         stack.pop_back();
         if (m.level == 0) {
-          best = std::max(best, static_cast<double>(m.bound));
           record(m);
           continue;
         }
@@ -261,14 +283,23 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
   auto apart = [&](int floor, const Eigen::Vector3d& m, const std::vector<Leaf>& kept) {
     for (const Leaf& k : kept)
-      if (k.floor == floor && std::hypot(k.pose.x - m.x(), k.pose.y - m.y()) < o.min_separation &&
-          std::abs(wrapAngle(k.pose.yaw - m.z())) < o.min_separation_yaw)
+      if (k.floor == floor && std::hypot(k.pose.x - m.x(), k.pose.y - m.y()) < kBucket &&
+          std::abs(wrapAngle(k.pose.yaw - m.z())) < kBucketYaw)
         return false;
     return true;
   };
   std::vector<Leaf> distinct_leaves;
   for (const Leaf& l : leaves)
     if (apart(l.floor, l.pose.vector(), distinct_leaves)) distinct_leaves.push_back(l);
+  // The refine order (and the estimate of what it leaves out) by the full model at the leaf's pose:
+  // the lattice's smooth model cannot see a return that went through an obstacle, so in a building
+  // whose floors differ by what stands in the way it ranks every floor's copy alike.
+  for (Leaf& l : distinct_leaves) {
+    const Floor& floor = world.floors[l.floor];
+    l.score = fine.logLikelihood(fine_beams, l.pose, *floor.field, floor.raycaster.get()) +
+              std::log(events_.presence(l.floor, Eigen::Vector2d(l.pose.x, l.pose.y)));
+  }
+  std::sort(distinct_leaves.begin(), distinct_leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
 
   // Ceres on each place, best first; its evidence weighs it.
   Gaussian broad;
@@ -279,15 +310,22 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   double best_log = -std::numeric_limits<double>::infinity();
   double best_leaf_refined = -std::numeric_limits<double>::infinity();
   std::vector<double> unrefined;  // lattice scores of the places the refine budget left out
-  auto distinct = [&](int floor, const Eigen::VectorXd& m) {
-    for (const Component& c : found)
-      if (c.floor == floor && (c.mean.head<2>() - m.head<2>()).norm() < o.min_separation &&
-          std::abs(wrapAngle(c.mean[2] - m[2])) < o.min_separation_yaw)
-        return false;
-    return true;
+  // The optimum already found within min_separation of m, if any.
+  auto near = [&](int floor, const Eigen::VectorXd& m) -> int {
+    for (std::size_t k = 0; k < found.size(); ++k)
+      if (found[k].floor == floor && (found[k].mean.head<2>() - m.head<2>()).norm() < o.min_separation &&
+          std::abs(wrapAngle(found[k].mean[2] - m[2])) < o.min_separation_yaw)
+        return static_cast<int>(k);
+    return -1;
   };
   int refined = 0;
   for (const Leaf& l : distinct_leaves) {
+    // A start beside an optimum already found converges to it: not worth a refine.
+    const bool known = std::any_of(found.begin(), found.end(), [&](const Component& c) {
+      return c.floor == l.floor && std::hypot(c.mean[0] - l.pose.x, c.mean[1] - l.pose.y) < kBucket &&
+             std::abs(wrapAngle(c.mean[2] - l.pose.yaw)) < kBucketYaw;
+    });
+    if (known) continue;
     if (refined >= o.max_refine) {
       unrefined.push_back(l.score);
       continue;
@@ -296,7 +334,6 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     broad.mean = l.pose.vector();
     const ScanMatch m = model_.matcher().match(fine_beams, *world.floors[l.floor].field, broad, l.pose);
     if (m.status == SolveStatus::kFailed || m.status == SolveStatus::kNoInformation) continue;
-    if (!distinct(l.floor, m.posterior.mean)) continue;
     const double presence = events_.presence(l.floor, m.posterior.mean.head<2>());
     if (!(presence > 0.0)) continue;
     Component comp;
@@ -307,17 +344,27 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     const Floor& floor = world.floors[l.floor];
     const double ll = fine.logLikelihood(fine_beams, Pose2::fromVector(comp.mean), *floor.field, floor.raycaster.get());
     // Laplace evidence under a flat prior, times the presence prior.
-    log_weights.push_back(ll + 0.5 * logDet2Pi(comp.cov) + std::log(presence));
-    if (log_weights.back() > best_log) {
-      best_log = log_weights.back();
+    const double log_w = ll + 0.5 * logDet2Pi(comp.cov) + std::log(presence);
+    // One place, one hypothesis: the better of two optima closer than min_separation.
+    const int k = near(l.floor, comp.mean);
+    if (k >= 0 && log_weights[k] >= log_w) continue;
+    if (k >= 0) {
+      found[k] = comp;
+      log_weights[k] = log_w;
+    } else {
+      found.push_back(comp);
+      log_weights.push_back(log_w);
+    }
+    if (log_w > best_log) {
+      best_log = log_w;
       best_leaf_refined = l.score;
     }
-    found.push_back(comp);
   }
   if (found.empty()) return result;
 
   // Every optimum within the ratio, heaviest first; the cap drops the lightest, and says how much.
-  // A place the refine budget left out is counted at its lattice score, offset as the best one's.
+  // A place the refine budget left out is counted at its score before the refine, offset as the best
+  // one's was.
   std::vector<std::size_t> order;
   for (std::size_t k = 0; k < found.size(); ++k)
     if (log_weights[k] >= best_log - log_ratio) order.push_back(k);

@@ -370,6 +370,14 @@ void PlannerNode::publish(const ros::Time& stamp) {
   const int index[3] = {0, 1, 5};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) pose.pose.covariance[index[i] * 6 + index[j]] = report.cov(i, j);
+  // z: the spread of the floors the mixture is on, about the reported one (a belief shared by
+  // identical floors has a tight x, y and a wide z).
+  double z_var = 0.0;
+  for (const da_bsp::Component& c : gmm.components) {
+    const double dz = world_.floors[c.floor].elevation - elevation;
+    z_var += c.weight * dz * dz;
+  }
+  pose.pose.covariance[2 * 6 + 2] = z_var;
   pose_pub_.publish(pose);
   const da_bsp::LocalizationState state = reporter_.state(report, tracker_.lost());
   if (state != state_) {

@@ -9,6 +9,8 @@ import unittest
 import rospy
 import rostest
 from da_bsp_planner.msg import GmmBelief, GroundTruth
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 PKG = "da_bsp_planner"
@@ -26,6 +28,9 @@ class TestPlannerBag(unittest.TestCase):
         rospy.Subscriber("belief", GmmBelief, beliefs.append)
         rospy.Subscriber("ground_truth", GroundTruth, on_truth)
         rospy.Subscriber("belief_markers", MarkerArray, markers.append)
+        poses, states = [], []
+        rospy.Subscriber("pose", PoseWithCovarianceStamped, poses.append)
+        rospy.Subscriber("localization_state", String, lambda m: states.append(m.data))
         # Wall-clock waits: the bag's /clock stops when it ends, and simulated time with it.
         deadline = time.time() + 60.0
         while not (beliefs and truths) and time.time() < deadline:
@@ -34,6 +39,11 @@ class TestPlannerBag(unittest.TestCase):
         first = beliefs[0]
         self.assertGreaterEqual(len({c.floor for c in first.components}), 3, "the belief should span the aliased floors")
         self.assertLess(max(c.weight for c in first.components), 0.5)
+        # pose does not claim the floor it cannot know: the floors' spread is in its z variance
+        # (3 m apart: about 1.1 m of sigma for four floors at 0.25 each), and the state says so.
+        self.assertTrue(poses, "no pose published")
+        self.assertGreater(math.sqrt(poses[0].pose.covariance[14]), 1.0)
+        self.assertIn("ambiguous", states)
         # Until the bag ends (no ground truth for a second): the robot drove 4 m (fwd_2) and stood.
         while time.time() < deadline and time.time() - arrival[0] < 1.0:
             time.sleep(0.1)
@@ -47,6 +57,8 @@ class TestPlannerBag(unittest.TestCase):
             self.assertAlmostEqual(sum(c.weight for c in b.components), 1.0, places=6)
             self.assertTrue(all(math.isfinite(v) for c in b.components for v in (c.mean.x, c.mean.y, c.mean.theta)))
         self.assertTrue(markers and any(m.type == m.CYLINDER for m in markers[-1].markers))
+        self.assertEqual(states[-1], "localized", "localization_state went %s" % states)
+        self.assertLess(math.sqrt(poses[-1].pose.covariance[14]), 1.0)
 
 
 if __name__ == "__main__":

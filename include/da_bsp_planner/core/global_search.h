@@ -5,10 +5,11 @@
 // yaws), by branch and bound as in cartographer's FastCorrelativeScanMatcher2D: per floor, grids of
 // each return's score (the beam model at `search_sigma` on the likelihood field, plus the presence
 // prior of the pose's cell) max-pooled over 2^h x 2^h blocks bound the score of every pose in a
-// block, so whole blocks are discarded at once. Nodes are expanded best first, so lattice poses are
-// visited in the order of their score. Guarantee: every lattice pose whose score is within
-// log(evidence_ratio) (+ a margin for the Laplace term) of the best is visited, unless the node budget
-// runs out first (`complete` says which); then the best ones were. Visited poses are kept per place (1 m x 0.5 rad buckets), refined
+// block, so whole blocks are discarded at once; at the finest level the bound covers every pose within
+// half a cell and half a yaw step of the lattice pose. Nodes are expanded best first; the bar is the
+// best score reached exactly at a visited pose. Guarantee: every pose (not just lattice pose) whose
+// score is within log(evidence_ratio) (+ a margin for the Laplace term) of the best is in a visited
+// leaf, unless the node budget runs out first (`complete` says which); then the best ones were. Visited poses are kept per place (1 m x 0.5 rad buckets), refined
 // by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model and
 // the presence prior. Every distinct optimum within evidence_ratio of the best becomes a component,
 // up to max_hypotheses; the mass beyond the cap is reported.
