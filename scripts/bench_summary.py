@@ -59,6 +59,9 @@ def main(out_dir, files):
                 threads = b["run_name"].split("/")[1]  # 2 is config/planner.yaml's
                 name = "plan_3x50_4c_p50_ms" if threads == "2" else "plan_3x50_4c_1thread_p50_ms"
                 results[name] = round(b["real_time"], 2)
+            elif base == "BM_KidnapRecovery":
+                results["kidnap_recovery_scans"] = round(b["scans"], 2)
+                results["kidnap_recovery_failed"] = int(b["failed"])
             elif base == "BM_Raycast":
                 results["raycast_mrays_per_s"] = round(rays_per_second(b), 3)
             elif base in FIGURES:

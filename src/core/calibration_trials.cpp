@@ -86,4 +86,71 @@ std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double
   return cases;
 }
 
+namespace {
+
+Pose2 freePose(const World& world, int floor, double clearance, std::mt19937_64& rng) {
+  const Floor& f = world.floors[floor];
+  std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
+  std::uniform_real_distribution<double> uy(f.map->minCorner().y(), f.map->maxCorner().y());
+  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
+  for (int tries = 0; tries < 100000; ++tries) {
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    if (f.map->isFree(p) && f.field->at(p) >= clearance) return {p.x(), p.y(), uyaw(rng)};
+  }
+  throw std::runtime_error("no free pose on floor " + f.name);
+}
+
+}  // namespace
+
+KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events, int floor, double distance, int before,
+                             int max_scans, std::uint64_t seed) {
+  const World& world = model.world();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, model.options().range_noise);
+  std::uniform_real_distribution<double> turn(-1.5, 1.5);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  BeliefTracker tracker(events, motion, BeliefTrackerOptions());
+  Pose2 truth = freePose(world, floor, 0.8, rng), odom;
+  Gmm start;
+  Component c;
+  c.mean = truth.vector();
+  c.cov = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
+  c.floor = floor;
+  start.components = {c};
+  tracker.setBelief(start);
+  auto clear = [&](const Pose2& p) {
+    const Eigen::Vector2d q(p.x, p.y);
+    return world.floors[floor].map->isFree(q) && world.floors[floor].field->at(q) > 0.4;
+  };
+  auto scanAt = [&](const Pose2& x) {
+    LaserScan s = model.expectedScan(x, floor);
+    for (float& r : s.ranges)
+      if (std::isfinite(r)) r = static_cast<float>(std::max(s.range_min, r + noise(rng)));
+    return s;
+  };
+  auto step = [&] {
+    Pose2 inc{0.25, 0.0, 0.0};
+    for (int tries = 0; tries < 50 && !clear(compose(truth, inc)); ++tries) inc = {0.0, 0.0, turn(rng)};
+    truth = compose(truth, inc);
+    odom = compose(odom, inc);
+    return tracker.onScan(model, scanAt(truth), odom);
+  };
+  for (int k = 0; k < before; ++k) step();
+  Pose2 to = freePose(world, floor, 0.8, rng);
+  for (int tries = 0; tries < 1000 && std::hypot(to.x - truth.x, to.y - truth.y) < distance; ++tries)
+    to = freePose(world, floor, 0.8, rng);
+  truth = to;
+  KidnapOutcome out;
+  for (int k = 0; k < max_scans; ++k) {
+    const TrackStep s = step();
+    out.lost_scans += tracker.lost();
+    out.recoveries += s.recovered;
+    if (holdsTruth(heaviest(tracker.belief()), truth, floor, {0.5, 0.5})) {
+      out.scans_to_recover = k + 1;
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace da_bsp

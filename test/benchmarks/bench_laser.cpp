@@ -8,6 +8,7 @@
 
 #include "da_bsp_planner/core/association.h"
 #include "da_bsp_planner/core/belief_io.h"
+#include "da_bsp_planner/core/calibration_trials.h"
 #include "da_bsp_planner/core/global_search.h"
 #include "da_bsp_planner/core/planner.h"
 #include "da_bsp_planner/core/scene_events.h"
@@ -133,6 +134,29 @@ void BM_GlobalSearchGridsWillow005(benchmark::State& state) {
   for (auto _ : state) GlobalSearcher searcher(f.global, f.events, GlobalSearchOptions());
 }
 BENCHMARK(BM_GlobalSearchGridsWillow005)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Scans from a kidnapping (>= 10 m away, willow) to the heaviest mode within 0.5 m of the truth,
+// averaged over 20 kidnappings: a count, not a time (kidnap_recovery_scans).
+void BM_KidnapRecovery(benchmark::State& state) {
+  static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/willow.yaml");
+  static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
+                                simulatedLaserOptions());
+  static const SceneEvents events(world);
+  double scans = 0.0;
+  int failed = 0;
+  for (auto _ : state) {
+    scans = 0.0;
+    failed = 0;
+    for (int k = 0; k < 20; ++k) {
+      const KidnapOutcome o = kidnapRecovery(model, events, 0, 10.0, 10, 40, 500 + k);
+      if (o.scans_to_recover < 0) ++failed;
+      scans += o.scans_to_recover < 0 ? 40 : o.scans_to_recover;
+    }
+  }
+  state.counters["scans"] = scans / 20.0;
+  state.counters["failed"] = failed;
+}
+BENCHMARK(BM_KidnapRecovery)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Algorithm 1 on four_floors from the elevator (config/four_floors_start.yaml: 4 components), over
 // the first `primitives` of config/primitives.yaml, with config/planner.yaml's ambiguity weight.

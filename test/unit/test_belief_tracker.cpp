@@ -6,6 +6,7 @@
 
 #include "da_bsp_planner/core/belief_tracker.h"
 #include "da_bsp_planner/core/calibration.h"
+#include "da_bsp_planner/core/calibration_trials.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 
@@ -71,33 +72,21 @@ TEST(BeliefTracker, TracksADrivenRobotWithoutRaisingLost) {
 }
 
 TEST(BeliefTracker, KidnappedToADistinctPlaceRecoversWithinTwentyScans) {
+  // Ten kidnappings in willow, each at least 10 m away: the heaviest mode is back within 0.5 m of the
+  // truth within 20 scans (0.25 m each) every time.
   Fixture f("willow");
-  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
-  Drive d{f.world, 0, sampleFreePose(f.world, 0, f.rng, 0.8), Pose2{}};
-  tracker.setBelief(tightAt(d.truth, 0));
+  int worst = 0, total = 0;
   for (int k = 0; k < 10; ++k) {
-    d.step();
-    tracker.onScan(f.model, f.scan(d.truth, 0), d.odom);
+    const KidnapOutcome o = kidnapRecovery(f.model, f.events, 0, 10.0, 10, 40, 100 + k);
+    EXPECT_GT(o.lost_scans, 0) << "kidnapping " << k << ": never lost";
+    EXPECT_GT(o.recoveries, 0) << "kidnapping " << k;
+    ASSERT_GT(o.scans_to_recover, 0) << "kidnapping " << k << ": not recovered within 40 scans";
+    worst = std::max(worst, o.scans_to_recover);
+    total += o.scans_to_recover;
   }
-  // Teleport at least 10 m away; the odometry does not see it.
-  Pose2 to = sampleFreePose(f.world, 0, f.rng, 0.8);
-  while (std::hypot(to.x - d.truth.x, to.y - d.truth.y) < 10.0) to = sampleFreePose(f.world, 0, f.rng, 0.8);
-  d.truth = to;
-  int lost_seen = 0, recovered_at = -1, recoveries = 0;
-  for (int k = 0; k < 40 && recovered_at < 0; ++k) {
-    d.step();
-    const TrackStep s = tracker.onScan(f.model, f.scan(d.truth, 0), d.odom);
-    ASSERT_TRUE(isValidBelief(tracker.belief(), 3));
-    lost_seen += tracker.lost();
-    recoveries += s.recovered;
-    if (holdsTruth(heaviest(tracker.belief()), d.truth, 0, {0.5, 0.5})) recovered_at = k + 1;
-  }
-  std::printf("[kidnap] willow, %.1f m away: lost raised on %d scans, %d recoveries, heaviest within 0.5 m after %d scans\n",
-              10.0, lost_seen, recoveries, recovered_at);
-  EXPECT_GT(lost_seen, 0);
-  EXPECT_GT(recoveries, 0);
-  ASSERT_GT(recovered_at, 0) << "not recovered within 40 scans";
-  EXPECT_LE(recovered_at, 20);
+  std::printf("[kidnap] willow, 10 kidnappings >= 10 m: recovered after %.1f scans on average, %d at worst\n", total / 10.0,
+              worst);
+  EXPECT_LE(worst, 20);
 }
 
 TEST(BeliefTracker, KidnappedToTheLookAlikeFloorIsNotConfidentlyWrongOnceTheFloorsDiffer) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "da_bsp_planner/core/association.h"
+#include "da_bsp_planner/core/belief_tracker.h"
 #include "da_bsp_planner/core/calibration.h"
 #include "da_bsp_planner/core/global_search.h"
 #include "da_bsp_planner/core/laser_model.h"
@@ -47,5 +48,17 @@ void runTrials(const LaserModel& model, const SceneEvents& events, const std::ve
 // each with a ray-cast scan with Gaussian range noise.
 std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double range_noise, double clearance,
                                       std::uint64_t seed);
+
+// A kidnapping in a simulated world: the robot drives (0.25 m a scan, turning away from walls, exact
+// odometry in its own frame) with a tight belief at its pose for `before` scans, is carried to a free
+// pose at least `distance` away that its odometry does not see, and drives on. Counts the scans until
+// the heaviest mode holds the truth within 0.5 m and 0.5 rad (-1: not within `max_scans`).
+struct KidnapOutcome {
+  int scans_to_recover = -1;
+  int lost_scans = 0;   // scans on which the tracker said lost
+  int recoveries = 0;   // global hypotheses added
+};
+KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events, int floor, double distance, int before,
+                             int max_scans, std::uint64_t seed);
 
 }  // namespace da_bsp
