@@ -156,6 +156,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_laser_bad_input.cpp
     test/unit/test_map_io.cpp
     test/unit/test_options.cpp
+    test/unit/test_pose_report.cpp
     test/unit/test_paper_worlds.cpp
     test/unit/test_property.cpp
     test/unit/test_raycaster.cpp

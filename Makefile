@@ -7,7 +7,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bi
   -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps sync build demo test bench evaluation evaluation-live clean
+.PHONY: all deps sync build demo test bench evaluation evaluation-live calibration clean
 all: build
 
 deps:
@@ -54,6 +54,14 @@ evaluation: build
 	  --weights-csv build/evaluation/weights.csv --mixture-csv build/evaluation/mixture.csv
 	/usr/bin/python3 scripts/plot_evaluation build/evaluation/weights.csv docs/evaluation_weights.png
 	/usr/bin/python3 scripts/plot_mixture build/evaluation/mixture.csv docs/evaluation_mixture.png
+
+# How honest the weights are (README, "Calibrated evidence"): 500 global localizations and DA updates
+# per data set (the simulated worlds; the Intel log and the Olin bag as a 180-degree, 8 m laser sees
+# them), the reliability diagram docs/calibration_reliability.png and build/calib/calibration.json.
+# About 10 minutes on 2 cores. CALIBRATION_TRIALS overrides the count.
+CALIBRATION_TRIALS ?= 500
+calibration: build
+	bash scripts/run_calibration.sh $(WS) $(CALIBRATION_TRIALS)
 
 # The same closed loop live: simulator, node and executive per run (about 5 min: 36 runs; docs/evaluation_live.md).
 evaluation-live: build

@@ -81,6 +81,10 @@ def main(out_dir, files):
         for k in ("p50", "p99"):
             results["node_update_%s_ms" % k] = results["node_update_75hz_%s_ms" % k]
         results["node_rss_willow005_mb"] = results["node_rss_willow005_75hz_mb"]
+    calibration = os.path.join(out_dir, "..", "calib", "calibration.json")  # from scripts/run_calibration.sh
+    if os.path.exists(calibration):
+        with open(calibration) as f:
+            results.update({k: round(v, 4) for k, v in json.load(f).items()})
     cpu = platform.processor() or platform.machine()
     try:
         with open("/proc/cpuinfo") as f:

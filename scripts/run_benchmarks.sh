@@ -12,4 +12,7 @@ for b in bench_core bench_laser; do
     --benchmark_out="$OUT/$b.json" --benchmark_out_format=json
 done
 bash "$ROOT/scripts/bench_node.sh" "$WS"
+# The calibration keys (calibration_ece_*, confident_wrong_gl_*): from `make calibration` when it ran,
+# else a run of it here (about 10 minutes).
+[ -f "$ROOT/build/calib/calibration.json" ] || bash "$ROOT/scripts/run_calibration.sh" "$WS" 500
 /usr/bin/python3 "$ROOT/scripts/bench_summary.py" "$OUT" "$OUT/bench_core.json" "$OUT/bench_laser.json"

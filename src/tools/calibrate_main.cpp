@@ -294,6 +294,16 @@ int main(int argc, char** argv) {
       key("confident_wrong_update_" + r.data, static_cast<double>(r.update.confident_wrong));
       key("calibration_trials_gl_" + r.data, static_cast<double>(r.global.trials));
     }
+    std::size_t confident_wrong_gl = 0;
+    for (const auto& [d, done] : seen) {
+      (void)done;
+      for (const Result& r : results)
+        if (r.data == d) {
+          confident_wrong_gl += r.global.confident_wrong;
+          break;
+        }
+    }
+    out << (first ? "" : ",") << "\n  \"confident_wrong_gl\": " << confident_wrong_gl;
     out << "\n}\n";
   }
   return 0;
