@@ -276,10 +276,22 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   }
   if (places.empty()) return result;
 
-  // Distinct places, best first.
+  // The places ranked by the full model at their leaf's pose (the lattice's smooth model cannot see
+  // a return that went through an obstacle, so where floors differ by what stands in the way it
+  // ranks every floor's copy alike), the best `kRanked` by the lattice; then one start per
+  // matcher's basin, best first, so that a neighbour the lattice preferred does not hide the leaf
+  // closest to the optimum.
+  constexpr std::size_t kRanked = 4000;
   std::vector<Leaf> leaves;
   for (const auto& [key, leaf] : places)
     if (leaf.score >= best - margin) leaves.push_back(leaf);
+  std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
+  if (leaves.size() > kRanked) leaves.resize(kRanked);
+  for (Leaf& l : leaves) {
+    const Floor& floor = world.floors[l.floor];
+    l.score = fine.logLikelihood(fine_beams, l.pose, *floor.field, floor.raycaster.get()) +
+              std::log(events_.presence(l.floor, Eigen::Vector2d(l.pose.x, l.pose.y)));
+  }
   std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
   auto apart = [&](int floor, const Eigen::Vector3d& m, const std::vector<Leaf>& kept) {
     for (const Leaf& k : kept)
@@ -291,15 +303,6 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   std::vector<Leaf> distinct_leaves;
   for (const Leaf& l : leaves)
     if (apart(l.floor, l.pose.vector(), distinct_leaves)) distinct_leaves.push_back(l);
-  // The refine order (and the estimate of what it leaves out) by the full model at the leaf's pose:
-  // the lattice's smooth model cannot see a return that went through an obstacle, so in a building
-  // whose floors differ by what stands in the way it ranks every floor's copy alike.
-  for (Leaf& l : distinct_leaves) {
-    const Floor& floor = world.floors[l.floor];
-    l.score = fine.logLikelihood(fine_beams, l.pose, *floor.field, floor.raycaster.get()) +
-              std::log(events_.presence(l.floor, Eigen::Vector2d(l.pose.x, l.pose.y)));
-  }
-  std::sort(distinct_leaves.begin(), distinct_leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
 
   // Ceres on each place, best first; its evidence weighs it.
   Gaussian broad;
