@@ -20,6 +20,18 @@ void listIfConfidentWrong(const char* kind, const World& world, const Gmm& belie
 
 }  // namespace
 
+Pose2 sampleFreePose(const World& world, int floor, std::mt19937_64& rng, double clearance) {
+  const Floor& f = world.floors.at(floor);
+  std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
+  std::uniform_real_distribution<double> uy(f.map->minCorner().y(), f.map->maxCorner().y());
+  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
+  for (int tries = 0; tries < 100000; ++tries) {
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    if (f.map->isFree(p) && f.field->at(p) >= clearance) return {p.x(), p.y(), uyaw(rng)};
+  }
+  throw std::runtime_error("no free pose found on floor " + f.name);
+}
+
 void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases,
                const TrialOptions& o, TrialRecorders& out) {
   std::mt19937_64 rng(o.seed);
@@ -60,24 +72,12 @@ std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double
   const World& world = model.world();
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> pick_floor(0, static_cast<int>(world.floors.size()) - 1);
-  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
   std::normal_distribution<double> noise(0.0, range_noise);
   std::vector<TrialCase> cases;
   for (int k = 0; k < count; ++k) {
     TrialCase c;
     c.floor = pick_floor(rng);
-    const Floor& f = world.floors[c.floor];
-    std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
-    std::uniform_real_distribution<double> uy(f.map->minCorner().y(), f.map->maxCorner().y());
-    bool found = false;
-    for (int tries = 0; tries < 100000 && !found; ++tries) {
-      const Eigen::Vector2d p(ux(rng), uy(rng));
-      if (f.map->isFree(p) && f.field->at(p) >= clearance) {
-        c.truth = {p.x(), p.y(), uyaw(rng)};
-        found = true;
-      }
-    }
-    if (!found) throw std::runtime_error("simulatedCases: no free pose on floor " + f.name);
+    c.truth = sampleFreePose(world, c.floor, rng, clearance);
     c.scan = model.expectedScan(c.truth, c.floor);
     for (float& r : c.scan.ranges)
       if (std::isfinite(r)) r = static_cast<float>(std::max(c.scan.range_min, r + noise(rng)));
@@ -85,22 +85,6 @@ std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double
   }
   return cases;
 }
-
-namespace {
-
-Pose2 freePose(const World& world, int floor, double clearance, std::mt19937_64& rng) {
-  const Floor& f = world.floors[floor];
-  std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
-  std::uniform_real_distribution<double> uy(f.map->minCorner().y(), f.map->maxCorner().y());
-  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
-  for (int tries = 0; tries < 100000; ++tries) {
-    const Eigen::Vector2d p(ux(rng), uy(rng));
-    if (f.map->isFree(p) && f.field->at(p) >= clearance) return {p.x(), p.y(), uyaw(rng)};
-  }
-  throw std::runtime_error("no free pose on floor " + f.name);
-}
-
-}  // namespace
 
 KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events, int floor, double distance, int before,
                              int max_scans, std::uint64_t seed) {
@@ -110,7 +94,7 @@ KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events,
   std::uniform_real_distribution<double> turn(-1.5, 1.5);
   const Se2MotionModel motion{Se2MotionOptions()};
   BeliefTracker tracker(events, motion, BeliefTrackerOptions());
-  Pose2 truth = freePose(world, floor, 0.8, rng), odom;
+  Pose2 truth = sampleFreePose(world, floor, rng, 0.8), odom;
   Gmm start;
   Component c;
   c.mean = truth.vector();
@@ -136,9 +120,9 @@ KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events,
     return tracker.onScan(model, scanAt(truth), odom);
   };
   for (int k = 0; k < before; ++k) step();
-  Pose2 to = freePose(world, floor, 0.8, rng);
+  Pose2 to = sampleFreePose(world, floor, rng, 0.8);
   for (int tries = 0; tries < 1000 && std::hypot(to.x - truth.x, to.y - truth.y) < distance; ++tries)
-    to = freePose(world, floor, 0.8, rng);
+    to = sampleFreePose(world, floor, rng, 0.8);
   truth = to;
   KidnapOutcome out;
   for (int k = 0; k < max_scans; ++k) {

@@ -217,6 +217,18 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     if (it == places.end() || it->second.score < score) places[key] = {n.floor, {p.x(), p.y(), yaw}, score};
   };
 
+  // The children of a node that can still beat the bar, to `keep`.
+  auto expand = [&](const Node& n, auto&& keep) {
+    const FloorGrids& g = *floors_[n.floor];
+    const int s = 1 << (n.level - 1);
+    for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+      if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
+      const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
+      ++result.nodes;
+      if (b >= best - margin) keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
+    }
+  };
+
   // Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
   // lattice score) come out best first, and when the budget ends the search the best places are in.
   std::priority_queue<Node, std::vector<Node>, LowerBound> open;
@@ -243,36 +255,18 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
       record(n);
       continue;
     }
-    const FloorGrids& g = *floors_[n.floor];
     if (n.level <= kDepthFirstLevel) {
       // A small block: its leaves by depth first, without the queue's cost per node.
       std::vector<Node> stack = {n};
       while (!stack.empty()) {
         const Node m = stack.back();
         stack.pop_back();
-        if (m.level == 0) {
-          record(m);
-          continue;
-        }
-        const int s = 1 << (m.level - 1);
-        for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
-          if (m.i + c.x() >= g.width || m.j + c.y() >= g.height) continue;
-          const double b = bound(m.floor, m.level - 1, m.i + c.x(), m.j + c.y(), m.yaw);
-          ++result.nodes;
-          if (b >= best - margin)
-            stack.push_back({m.floor, static_cast<std::int16_t>(m.level - 1), m.i + c.x(), m.j + c.y(), m.yaw, static_cast<float>(b)});
-        }
+        if (m.level == 0) record(m);
+        else expand(m, [&](const Node& c) { stack.push_back(c); });
       }
       continue;
     }
-    const int s = 1 << (n.level - 1);
-    for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
-      if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
-      const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
-      ++result.nodes;
-      if (b >= best - margin)
-        open.push({n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
-    }
+    expand(n, [&](const Node& c) { open.push(c); });
   }
   if (places.empty()) return result;
 

@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "da_bsp_planner/core/calibration_trials.h"  // sampleFreePose
 #include "da_bsp_planner/core/laser_model.h"
 #include "da_bsp_planner/core/world.h"
 
@@ -16,19 +17,6 @@ inline std::string sharedPath(const std::string& relative) { return std::string(
 
 // SICK LMS200: 181 beams over 180 degrees, 8 m.
 inline LaserScan sickLayout() { return makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0); }
-
-// A free pose at least `clearance` from any obstacle, uniformly over the floor's bounding box.
-inline Pose2 sampleFreePose(const World& world, int floor, std::mt19937_64& rng, double clearance = 0.4) {
-  const Floor& f = world.floors[floor];
-  std::uniform_real_distribution<double> ux(f.map->minCorner().x(), f.map->maxCorner().x());
-  std::uniform_real_distribution<double> uy(f.map->minCorner().y(), f.map->maxCorner().y());
-  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
-  for (int tries = 0; tries < 100000; ++tries) {
-    const Eigen::Vector2d p(ux(rng), uy(rng));
-    if (f.map->isFree(p) && f.field->at(p) >= clearance) return {p.x(), p.y(), uyaw(rng)};
-  }
-  throw std::runtime_error("no free pose found");
-}
 
 // A scan with Gaussian range noise from base pose x.
 inline LaserScan noisyScan(const LaserModel& model, const Pose2& x, int floor, double sigma, std::mt19937_64& rng) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "da_bsp_planner/core/association.h"
@@ -43,6 +44,10 @@ struct TrialRecorders {
 // Runs every case; adds to the recorders.
 void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases,
                const TrialOptions& options, TrialRecorders& out);
+
+// A pose drawn uniformly over the floor's bounding box until it falls on a free cell at least
+// `clearance` from the nearest obstacle. Throws std::runtime_error when none is found.
+Pose2 sampleFreePose(const World& world, int floor, std::mt19937_64& rng, double clearance = 0.4);
 
 // `count` cases at free poses (`clearance` from obstacles) drawn uniformly over the world's floors,
 // each with a ray-cast scan with Gaussian range noise.
