@@ -59,6 +59,8 @@ def main(out_dir, files):
                 threads = b["run_name"].split("/")[1]  # 2 is config/planner.yaml's
                 name = "plan_3x50_4c_p50_ms" if threads == "2" else "plan_3x50_4c_1thread_p50_ms"
                 results[name] = round(b["real_time"], 2)
+            elif base == "BM_DaOverMlInterleaved":
+                results["da_over_ml_cost_ratio_no_alias"] = round(b["ratio"], 3)
             elif base == "BM_KidnapRecovery":
                 results["kidnap_recovery_scans"] = round(b["scans"], 2)
                 results["kidnap_recovery_failed"] = int(b["failed"])
@@ -68,7 +70,8 @@ def main(out_dir, files):
                 name, unit = FIGURES[base]
                 results[name] = round(b["real_time"] * SCALE.get(unit, 1.0), 4)
     if "update_8c_no_alias_ms" in results and "update_8c_no_alias_ml_ms" in results:
-        results["da_over_ml_cost_ratio_no_alias"] = round(
+        # Of two benchmarks one after the other: carries the VM's drift (the interleaved one does not).
+        results["da_over_ml_cost_ratio_no_alias_separate"] = round(
             results["update_8c_no_alias_ms"] / results["update_8c_no_alias_ml_ms"], 3)
     if "da_update_1c_no_alias_ms" in results and "scan_match_181_ms" in results:
         results["da_no_alias_over_scan_match_ratio"] = round(

@@ -2,6 +2,7 @@
 // passes or fails on time. Single thread.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <random>
@@ -209,6 +210,39 @@ BENCHMARK(BM_UpdateScaling)
     ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {0, 1}, {0}})
     ->ArgsProduct({{8}, {0}, {1}})
     ->Unit(benchmark::kMillisecond);
+
+// DA against ml without aliasing, interleaved in one loop (da, ml, da, ml, ...) so that the VM's
+// drift hits both alike: 8 tight components, one place each. The counter `ratio` is da's time over
+// ml's (da_over_ml_cost_ratio_no_alias).
+void BM_DaOverMlInterleaved(benchmark::State& state) {
+  Fixture& f = fixture();
+  const LaserScan scan = f.sick.expectedScan(f.poses[0], 0);
+  Gmm prior;
+  for (int k = 0; k < 8; ++k) {
+    Component c;
+    c.weight = 1.0 / 8;
+    c.mean = f.poses[k % f.poses.size()].vector();
+    c.cov = Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal();
+    prior.components.push_back(c);
+  }
+  UpdateOptions da, ml;
+  ml.policy = AssociationPolicy::kMl;
+  double da_s = 0.0, ml_s = 0.0;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    for (int k = 0; k < 10; ++k) {
+      const auto t0 = Clock::now();
+      benchmark::DoNotOptimize(update(prior, *f.sick.bind(scan), f.events, StateSpace::se2(), da));
+      const auto t1 = Clock::now();
+      benchmark::DoNotOptimize(update(prior, *f.sick.bind(scan), f.events, StateSpace::se2(), ml));
+      const auto t2 = Clock::now();
+      da_s += std::chrono::duration<double>(t1 - t0).count();
+      ml_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+  }
+  state.counters["ratio"] = da_s / ml_s;
+}
+BENCHMARK(BM_DaOverMlInterleaved)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // Scaling of the update with the number of scenes: willow-0.05 partitioned into places of
 // range(0) / 2 metres (8 m: few scenes, 2 m: many), 8 components, wide (range(1) = 1: sigma 1 m,

@@ -75,8 +75,14 @@ class TestPlannerLive(unittest.TestCase):
         self.assertTrue(self.plan(PlanActionRequest(primitives=["fwd_1"], samples=5)).success)
 
     def test_3_bad_scans_are_dropped_and_the_belief_stays_valid(self):
+        # Every bad scan raises the diagnostics' dropped counter, and the node goes on: a newer belief
+        # comes after them (from the simulator's good scans), valid.
+        diagnostics = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, diagnostics.append)
         pub = rospy.Publisher("scan", LaserScan, queue_size=10)
-        wait_for(lambda: pub.get_num_connections() > 0, 10.0)
+        wait_for(lambda: pub.get_num_connections() > 0 and diagnostics, 10.0)
+        dropped = lambda: int({v.key: v.value for v in diagnostics[-1].status[0].values}["dropped"])
+        before = dropped()
         bad = LaserScan()
         bad.header.frame_id = "laser"
         bad.angle_min, bad.angle_max, bad.angle_increment = -1.0, 1.0, 0.01
@@ -86,9 +92,14 @@ class TestPlannerLive(unittest.TestCase):
             bad.header.stamp = rospy.Time.now()
             pub.publish(bad)
             time.sleep(0.02)
-        time.sleep(1.0)
+        wait_for(lambda: dropped() >= before + 10, 10.0)
+        self.assertGreaterEqual(dropped() - before, 10, "the bad scans were not all counted as dropped")
+        seen = len(self.beliefs)
+        wait_for(lambda: len(self.beliefs) > seen, 10.0)
+        self.assertGreater(len(self.beliefs), seen, "no belief after the bad scans")
         b = self.beliefs[-1]
         self.assertAlmostEqual(sum(c.weight for c in b.components), 1.0, places=6)
+        self.assertTrue(all(math.isfinite(v) for c in b.components for v in (c.mean.x, c.mean.y, c.mean.theta)))
 
     def test_3b_plan_action_answers_during_100hz_scans(self):
         # Copies of a real scan at 100 Hz while a plan runs: the scans keep being handled (planning is
@@ -131,7 +142,7 @@ class TestPlannerLive(unittest.TestCase):
                                    "_primitives:=%s" % prims, "_%s:=%s" % (name, value)],
                                   capture_output=True, text=True, timeout=60)
             self.assertNotEqual(proc.returncode, 0, name)
-            self.assertTrue(name in proc.stdout + proc.stderr or "policy" in proc.stdout + proc.stderr, name)
+            self.assertIn(name, proc.stdout + proc.stderr, "the start-up error does not name %s" % name)
 
 
 if __name__ == "__main__":
