@@ -54,6 +54,19 @@ Fixture& fixture() {
   return f;
 }
 
+// n equal components at the fixture's poses from `first` on, position sigma `sigma`, yaw sigma 0.1.
+Gmm priorAtPoses(const Fixture& f, int n, double sigma, int first = 0) {
+  Gmm prior;
+  for (int k = 0; k < n; ++k) {
+    Component c;
+    c.weight = 1.0 / n;
+    c.mean = f.poses[(first + k) % f.poses.size()].vector();
+    c.cov = Eigen::Vector3d(sigma * sigma, sigma * sigma, 0.01).asDiagonal();
+    prior.components.push_back(c);
+  }
+  return prior;
+}
+
 void BM_LikelihoodScan181(benchmark::State& state) {
   Fixture& f = fixture();
   const auto z = f.sick.bind(f.sick.expectedScan(f.poses[0], 0));
@@ -103,14 +116,7 @@ BENCHMARK(BM_DaUpdate1cNoAlias)->Unit(benchmark::kMillisecond);
 void BM_DaUpdate8c181(benchmark::State& state) {
   Fixture& f = fixture();
   const LaserScan scan = f.sick.expectedScan(f.poses[2], 0);
-  Gmm prior;
-  for (int k = 0; k < 8; ++k) {
-    Component c;
-    c.mean = f.poses[2 + k].vector();
-    c.cov = Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal();
-    c.weight = 1.0 / 8;
-    prior.components.push_back(c);
-  }
+  const Gmm prior = priorAtPoses(f, 8, 0.2, 2);
   const UpdateOptions o;
   std::size_t hypotheses = 0;
   for (auto _ : state) hypotheses = update(prior, *f.sick.bind(scan), f.events, StateSpace::se2(), o).hypotheses;
@@ -192,14 +198,7 @@ void BM_UpdateScaling(benchmark::State& state) {
   const bool wide = state.range(1) != 0;
   const double sigma = wide ? 1.5 : 0.1;
   const LaserScan scan = f.sick.expectedScan(f.poses[0], 0);
-  Gmm prior;
-  for (int k = 0; k < n; ++k) {
-    Component c;
-    c.weight = 1.0 / n;
-    c.mean = f.poses[k % f.poses.size()].vector();
-    c.cov = Eigen::Vector3d(sigma * sigma, sigma * sigma, 0.01).asDiagonal();
-    prior.components.push_back(c);
-  }
+  const Gmm prior = priorAtPoses(f, n, sigma);
   UpdateOptions o;
   o.policy = state.range(2) == 0 ? AssociationPolicy::kDa : AssociationPolicy::kMl;
   std::size_t hypotheses = 0;
@@ -217,14 +216,7 @@ BENCHMARK(BM_UpdateScaling)
 void BM_DaOverMlInterleaved(benchmark::State& state) {
   Fixture& f = fixture();
   const LaserScan scan = f.sick.expectedScan(f.poses[0], 0);
-  Gmm prior;
-  for (int k = 0; k < 8; ++k) {
-    Component c;
-    c.weight = 1.0 / 8;
-    c.mean = f.poses[k % f.poses.size()].vector();
-    c.cov = Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal();
-    prior.components.push_back(c);
-  }
+  const Gmm prior = priorAtPoses(f, 8, 0.1);
   UpdateOptions da, ml;
   ml.policy = AssociationPolicy::kMl;
   double da_s = 0.0, ml_s = 0.0;
