@@ -7,12 +7,13 @@
 // Subscribes: scan (sensor_msgs/LaserScan), odom (nav_msgs/Odometry), initialpose
 //   (geometry_msgs/PoseWithCovarianceStamped, on floor `initialpose_floor`). Malformed messages are
 //   dropped with a throttled warning, counted in the diagnostics.
-// Publishes: belief (da_bsp_planner/GmmBelief), pose (geometry_msgs/PoseWithCovarianceStamped, the
-//   heaviest component), belief_markers and plan_markers (visualization_msgs/MarkerArray),
+// Publishes: belief (da_bsp_planner/GmmBelief), pose (geometry_msgs/PoseWithCovarianceStamped: a mode
+//   with the mixture's spread about it, pose_report.h), localization_state (std_msgs/String, latched),
+//   belief_markers and plan_markers (visualization_msgs/MarkerArray),
 //   map/<floor> (nav_msgs/OccupancyGrid, latched), scan_fit (std_msgs/Float64: the fraction of the
 //   last scan's returns within fit_distance of the map's obstacles at the heaviest component),
-//   /diagnostics; tf map->odom for the heaviest
-//   component (REP-105). Looks up base->laser on tf.
+//   /diagnostics; tf map->odom for pose's mode (REP-105). Looks up base->laser on tf. The inference
+//   loop is the core's BeliefTracker.
 // Services: plan_action (da_bsp_planner/PlanAction), on its own queue and thread so scans keep
 //   flowing during a plan; global_localization (std_srvs/Empty): global hypotheses from the next scan.
 #pragma once
