@@ -54,6 +54,7 @@ add_library(da_bsp_core
   src/core/gaussian.cpp
   src/core/global_search.cpp
   src/core/gmm.cpp
+  src/core/input_checks.cpp
   src/core/laser_model.cpp
   src/core/laser_scan.cpp
   src/core/linear_gaussian_model.cpp
@@ -142,6 +143,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/unit/test_abstract_example.cpp
     test/unit/test_association.cpp
+    test/unit/test_bad_input.cpp
     test/unit/test_belief_tracker.cpp
     test/unit/test_ceres_residuals.cpp
     test/unit/test_config_defaults.cpp

@@ -1,9 +1,11 @@
 #include "da_bsp_planner/core/belief_tracker.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "da_bsp_planner/core/input_checks.h"
 #include "da_bsp_planner/core/validation.h"
 
 namespace da_bsp {
@@ -96,7 +98,103 @@ GlobalHypotheses BeliefTracker::searchGlobally(const LaserModel& laser, const La
   return searcher_->search(scan);
 }
 
+void BeliefTracker::requestGlobalLocalization(std::optional<Component> prior) {
+  if (prior) {
+    Gmm check;
+    check.components = {*prior};
+    checkGmm(check, 3);
+  }
+  global_pending_ = true;
+  global_prior_ = std::move(prior);
+}
+
+void BeliefTracker::reportKidnap() {
+  odom_at_update_.reset();
+  kidnapped_ = true;
+}
+
+namespace {
+
+// A belief the tracker may keep: components with finite means, covariances, weights.
+bool usable(const Gmm& gmm) {
+  if (gmm.empty()) return false;
+  try {
+    checkGmm(gmm, 3);
+  } catch (const std::exception&) {
+    return false;
+  }
+  for (const Component& c : gmm.components)
+    if (std::abs(c.mean[0]) > kMaxCoordinate || std::abs(c.mean[1]) > kMaxCoordinate) return false;
+  return true;
+}
+
+}  // namespace
+
 TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom) {
+  // Transactional: an update that throws or leaves a belief that is not finite and valid changes
+  // nothing but the odometry reference (sensor data must never abort the node or poison the belief).
+  const Gmm before = belief_;
+  const std::optional<Pose2> odom_before = odom_at_update_;
+  TrackStep result;
+  try {
+    result = step(laser, scan, odom);
+    if (result.updated && !usable(belief_)) throw std::runtime_error("the update gave an invalid belief");
+  } catch (const std::exception& e) {
+    belief_ = before;
+    odom_at_update_ = odom_before ? std::optional<Pose2>(odom) : std::nullopt;
+    result = TrackStep();
+    result.rejected = true;
+    result.message = std::string("update rejected, previous belief kept: ") + e.what();
+  }
+  return result;
+}
+
+void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step) {
+  global_pending_ = false;
+  GlobalHypotheses found = searchGlobally(laser, scan);
+  step.global_dropped_mass = found.dropped_mass;
+  if (global_prior_) {
+    // Weighted by the prior's density; outside its 99.9% region (chi2, 3 dof) left out.
+    const Component& p = *global_prior_;
+    const Eigen::Matrix3d info = p.cov.inverse();
+    Gmm inside;
+    for (Component c : found.belief.components) {
+      Eigen::Vector3d d = c.mean - p.mean;
+      d[2] = wrapAngle(d[2]);
+      const double m2 = d.dot(info * d);
+      if (c.floor != p.floor || m2 > 16.27) continue;
+      c.weight *= std::exp(-0.5 * m2);
+      inside.components.push_back(std::move(c));
+    }
+    double mass = 0.0;
+    for (const Component& c : inside.components) mass += c.weight;
+    if (!(mass > 0.0)) {
+      inside.components = {p};
+      step.message = "no global hypothesis inside the initial pose's region: the initial pose is the belief";
+    } else {
+      step.message = std::to_string(inside.size()) + " global hypotheses inside the initial pose's region";
+    }
+    normalize(inside);
+    found.belief = std::move(inside);
+    global_prior_.reset();
+  } else if (found.belief.empty()) {
+    step.message = "global localization found nothing in this scan";
+    return;
+  } else {
+    step.message = std::to_string(found.belief.size()) + " global hypotheses (" + std::to_string(found.within_ratio) +
+                   " within the evidence ratio)";
+  }
+  belief_ = found.belief;
+  odom_at_update_ = odom;
+  explained_count_ = 0;
+  since_recovery_ = options_.recovery_cooldown;
+  kidnapped_ = false;
+  step.updated = step.global = step.informative = true;
+  const auto z = laser.bind(scan);
+  measureFit(laser, *z, step);
+}
+
+TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom) {
   TrackStep step;
   const std::string why = checkScan(scan);
   if (!why.empty()) {
@@ -104,23 +202,8 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
     return step;
   }
   if (global_pending_) {
-    global_pending_ = false;
-    const GlobalHypotheses found = searchGlobally(laser, scan);
-    step.global_dropped_mass = found.dropped_mass;
-    if (found.belief.empty()) {
-      step.message = "global localization found nothing in this scan";
-    } else {
-      belief_ = found.belief;
-      odom_at_update_ = odom;
-      explained_count_ = 0;
-      since_recovery_ = options_.recovery_cooldown;
-      step.updated = step.global = step.informative = true;
-      step.message = std::to_string(belief_.size()) + " global hypotheses (" + std::to_string(found.within_ratio) +
-                     " within the evidence ratio)";
-      const auto z = laser.bind(scan);
-      measureFit(laser, *z, step);
-      return step;
-    }
+    globalStep(laser, scan, odom, step);
+    if (step.updated) return step;
   }
   if (belief_.empty()) return step;
   const Pose2 delta = odom_at_update_ ? between(*odom_at_update_, odom) : Pose2{};
@@ -151,7 +234,9 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
   explained_ = (1.0 - fast) * explained_ + fast * explained;
   explained_slow_ = (1.0 - slow) * explained_slow_ + slow * explained;
   ++since_recovery_;
-  if (options_.recover && lost() && since_recovery_ > options_.recovery_cooldown) {
+  if (options_.recover && (kidnapped_ || (lost() && since_recovery_ > options_.recovery_cooldown))) {
+    const bool kidnapped = kidnapped_;
+    kidnapped_ = false;
     const GlobalHypotheses found = searchGlobally(laser, scan);
     step.global_dropped_mass = found.dropped_mass;
     if (!found.belief.empty()) {
@@ -163,8 +248,8 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
       capComponents(belief_, static_cast<std::size_t>(options_.update.max_components));
       normalize(belief_);
       step.recovered = true;
-      step.message = "lost (explained " + std::to_string(explained_) + "): " + std::to_string(found.belief.size()) +
-                     " global hypotheses joined the belief";
+      step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(explained_) + ")") + ": " +
+                     std::to_string(found.belief.size()) + " global hypotheses joined the belief";
       since_recovery_ = 0;
     }
   }

@@ -55,6 +55,15 @@ Pgm readPgm(const std::string& path) {
   }
   if (pgm.width <= 0 || pgm.height <= 0 || pgm.maxval <= 0 || pgm.maxval > 65535) fail(path, "bad PGM header");
   const std::size_t n = static_cast<std::size_t>(pgm.width) * pgm.height;
+  // The header's size against the file's, before allocating: a corrupt header must not claim gigabytes.
+  const std::streampos data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff left = in.tellg() - data_start;
+  in.seekg(data_start);
+  const std::size_t per_pixel = magic == "P5" ? (pgm.maxval > 255 ? 2 : 1) : 2;  // P2: a digit and a space at least
+  if (left < 0 || static_cast<std::size_t>(left) / per_pixel + 1 < n)
+    fail(path, "PGM header says " + std::to_string(pgm.width) + " x " + std::to_string(pgm.height) + " but the file holds " +
+                   std::to_string(left) + " bytes of data (truncated)");
   pgm.pixels.resize(n);
   if (magic == "P5") {
     in.get();  // the single whitespace after maxval

@@ -1,6 +1,7 @@
 #include "da_bsp_planner/core/planner.h"
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -15,6 +16,7 @@ void PlannerOptions::validate() const {
   requirePositive("truth_gate2", truth_gate2);
   if (!(lost_eta >= 0.0 && lost_eta < 1.0)) throw std::invalid_argument("lost_eta must be in [0, 1)");
   requireAtLeast("max_draws", max_draws, 1);
+  requireNonNegative("time_budget", time_budget);
   update.validate();
   cost.validate();
 }
@@ -57,6 +59,11 @@ Planner::Planner(const MotionModel& motion, const ObservationModel& observations
 
 ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
                                    const std::optional<Eigen::VectorXd>& goal) const {
+  return evaluateUntil(belief, action, goal, std::chrono::steady_clock::time_point::max());
+}
+
+ActionEvaluation Planner::evaluateUntil(const Gmm& belief, const Action& action, const std::optional<Eigen::VectorXd>& goal,
+                                        std::chrono::steady_clock::time_point deadline) const {
   checkGmm(belief, space_.dim());
   ActionEvaluation eval;
   eval.action = action;
@@ -65,6 +72,9 @@ ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
   const double control = action.controlCost();
   const double n = options_.samples;
   for (int s = 0; s < options_.samples; ++s) {
+    if (std::chrono::steady_clock::now() > deadline)
+      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.time_budget) + " s (" + action.name +
+                        ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
     // One generator per sample index, independent of the action: every candidate is scored on the
     // same random numbers (common random numbers), so J differences are not sampling noise.
     std::seed_seq seq{static_cast<std::uint64_t>(options_.seed), static_cast<std::uint64_t>(s)};
@@ -117,9 +127,13 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Action>& candidate
   checkGmm(belief, space_.dim());
   PlanResult result;
   result.evaluations.resize(candidates.size());
+  const auto deadline = options_.time_budget > 0.0
+                            ? std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                     std::chrono::duration<double>(options_.time_budget))
+                            : std::chrono::steady_clock::time_point::max();
   const std::size_t workers = std::min<std::size_t>(options_.threads, candidates.size());
   if (workers <= 1) {
-    for (std::size_t a = 0; a < candidates.size(); ++a) result.evaluations[a] = evaluate(belief, candidates[a], goal);
+    for (std::size_t a = 0; a < candidates.size(); ++a) result.evaluations[a] = evaluateUntil(belief, candidates[a], goal, deadline);
   } else {
     std::vector<std::thread> pool;
     std::vector<std::exception_ptr> errors(workers);
@@ -127,7 +141,7 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Action>& candidate
       pool.emplace_back([&, w] {
         try {
           for (std::size_t a = w; a < candidates.size(); a += workers)
-            result.evaluations[a] = evaluate(belief, candidates[a], goal);
+            result.evaluations[a] = evaluateUntil(belief, candidates[a], goal, deadline);
         } catch (...) {
           errors[w] = std::current_exception();
         }
@@ -137,6 +151,8 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Action>& candidate
     for (auto& e : errors)
       if (e) std::rethrow_exception(e);
   }
+  for (const ActionEvaluation& e : result.evaluations)
+    if (!std::isfinite(e.J)) throw std::runtime_error("the expected cost of " + e.action.name + " is not finite");
   for (std::size_t a = 0; a < result.evaluations.size(); ++a)
     if (result.best < 0 || result.evaluations[a].J < result.evaluations[result.best].J) result.best = static_cast<int>(a);
   return result;

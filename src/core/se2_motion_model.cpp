@@ -48,6 +48,10 @@ std::vector<Action> loadPrimitives(const std::string& path) {
       for (const auto& s : list[k]["steps"].as<std::vector<std::vector<double>>>()) {
         if (s.size() != 3 || !std::isfinite(s[0]) || !std::isfinite(s[1]) || !std::isfinite(s[2]))
           throw std::runtime_error(field + ".steps: each step is [dx, dy, dyaw], finite");
+        // A step is one odometry increment of a ground robot: metres and one turn at most.
+        if (std::hypot(s[0], s[1]) > kMaxStepLength || std::abs(s[2]) > 2.0 * M_PI)
+          throw std::runtime_error(field + ".steps: a step moves at most " + std::to_string(kMaxStepLength) +
+                                   " m and turns at most 2 pi rad");
         a.steps.push_back(Eigen::Vector3d(s[0], s[1], s[2]));
       }
     } catch (const YAML::Exception&) {

@@ -35,6 +35,17 @@ T get(const YAML::Node& node, const std::string& key, const std::string& file, c
   }
 }
 
+// node[key] as T when present, else fallback; a value of the wrong type names the file and the field.
+template <typename T>
+T optional(const YAML::Node& node, const std::string& key, const std::string& file, const std::string& field, T fallback) {
+  if (!node[key]) return fallback;
+  try {
+    return node[key].as<T>();
+  } catch (const YAML::Exception&) {
+    fail(file, field, "has the wrong type");
+  }
+}
+
 }  // namespace
 
 int World::floorIndex(const std::string& name) const {
@@ -87,13 +98,14 @@ World loadWorld(const std::string& file) {
     throw std::runtime_error(file + ": cannot read world YAML: " + e.what());
   }
   World world;
-  if (doc["frame"]) world.frame = doc["frame"].as<std::string>();
-  if (doc["laser_height"]) world.laser_height = doc["laser_height"].as<double>();
+  world.frame = optional<std::string>(doc, "frame", file, "frame", world.frame);
+  if (world.frame.empty()) fail(file, "frame", "must not be empty");
+  world.laser_height = optional<double>(doc, "laser_height", file, "laser_height", world.laser_height);
   WorldOptions options;
-  if (doc["scene_size"]) options.scene_size = doc["scene_size"].as<double>();
-  if (doc["max_distance"]) options.max_distance = doc["max_distance"].as<double>();
-  if (!(options.scene_size > 0.0)) fail(file, "scene_size", "must be > 0");
-  if (!(options.max_distance > 0.0)) fail(file, "max_distance", "must be > 0");
+  options.scene_size = optional<double>(doc, "scene_size", file, "scene_size", options.scene_size);
+  options.max_distance = optional<double>(doc, "max_distance", file, "max_distance", options.max_distance);
+  if (!(options.scene_size > 0.0) || !std::isfinite(options.scene_size)) fail(file, "scene_size", "must be > 0 and finite");
+  if (!(options.max_distance > 0.0) || !std::isfinite(options.max_distance)) fail(file, "max_distance", "must be > 0 and finite");
   if (!std::isfinite(world.laser_height)) fail(file, "laser_height", "must be finite");
 
   const YAML::Node floors = doc["floors"];
@@ -103,11 +115,12 @@ World loadWorld(const std::string& file) {
     const YAML::Node f = floors[k];
     const std::string name = get<std::string>(f, "name", file, field);
     if (world.floorIndex(name) >= 0) fail(file, field + ".name", "duplicate floor '" + name + "'");
-    const double elevation = f["elevation"] ? f["elevation"].as<double>() : 0.0;
+    const double elevation = optional<double>(f, "elevation", file, field + ".elevation", 0.0);
+    if (!std::isfinite(elevation)) fail(file, field + ".elevation", "must be finite");
     if (!f["map"] && !f["octomap"]) fail(file, field, "needs 'map' (map_server YAML) or 'octomap' (.bt/.ot)");
     try {
-      OccupancyMap map = f["map"] ? loadMapServerMap(resolve(file, f["map"].as<std::string>()))
-                                  : sliceOctoMap(resolve(file, f["octomap"].as<std::string>()), elevation + world.laser_height);
+      OccupancyMap map = f["map"] ? loadMapServerMap(resolve(file, get<std::string>(f, "map", file, field)))
+                                  : sliceOctoMap(resolve(file, get<std::string>(f, "octomap", file, field)), elevation + world.laser_height);
       addFloor(world, name, elevation, std::move(map), options.max_distance);
     } catch (const std::exception& e) {
       fail(file, field, e.what());

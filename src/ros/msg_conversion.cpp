@@ -53,4 +53,33 @@ bool yawFromQuaternion(double x, double y, double z, double w, double* yaw) {
   return true;
 }
 
+Eigen::Matrix3d planarCovariance(const boost::array<double, 36>& m) {
+  Eigen::Matrix3d c;
+  c << m[0], m[1], m[5], m[6], m[7], m[11], m[30], m[31], m[35];
+  return c;
+}
+
+void setPlanarCovariance(const Eigen::Matrix3d& planar, boost::array<double, 36>& cov) {
+  const int index[3] = {0, 1, 5};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) cov[index[i] * 6 + index[j]] = planar(i, j);
+}
+
+bool planarMount(double x, double y, double z, double w, double* yaw, bool* upside_down) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(w)) return false;
+  if (std::abs(x * x + y * y + z * z + w * w - 1.0) > 1e-3) return false;
+  const double zz = 1.0 - 2.0 * (x * x + y * y);  // the z component of the laser's z axis
+  if (std::abs(zz) < 0.99) return false;
+  *upside_down = zz < 0.0;
+  *yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  return true;
+}
+
+da_bsp::LaserScan mirrored(da_bsp::LaserScan scan) {
+  scan.angle_min = -scan.angle_min;
+  scan.angle_max = -scan.angle_max;
+  scan.angle_increment = -scan.angle_increment;
+  return scan;
+}
+
 }  // namespace da_bsp_ros

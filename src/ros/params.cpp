@@ -5,17 +5,77 @@
 namespace da_bsp_ros {
 namespace {
 
-template <typename U>
-void loadUnsigned(const ros::NodeHandle& nh, const std::string& name, U& value) {
-  int v = static_cast<int>(value);
-  if (!nh.getParam(name, v)) return;
-  if (v < 0) throw std::invalid_argument(name + " must be non-negative (got " + std::to_string(v) + ")");
-  value = static_cast<U>(v);
+const char* typeName(const XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean: return "a boolean";
+    case XmlRpc::XmlRpcValue::TypeInt: return "an integer";
+    case XmlRpc::XmlRpcValue::TypeDouble: return "a number with a fraction";
+    case XmlRpc::XmlRpcValue::TypeString: return "a string";
+    case XmlRpc::XmlRpcValue::TypeArray: return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct: return "a map";
+    default: return "of another type";
+  }
 }
+
+[[noreturn]] void wrongType(XmlRpc::XmlRpcValue& v, const std::string& name, const std::string& expected) {
+  std::string got = typeName(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString) got += " '" + static_cast<std::string>(v) + "'";
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) got += " (" + std::to_string(static_cast<double>(v)) + ")";
+  throw std::invalid_argument(name + " must be " + expected + ", got " + got);
+}
+
+// The parameter's value, or false when it is not set.
+bool fetch(const ros::NodeHandle& nh, const std::string& name, XmlRpc::XmlRpcValue& v) { return nh.getParam(name, v); }
 
 }  // namespace
 
-void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value) { loadUnsigned(nh, name, value); }
+double toNumber(XmlRpc::XmlRpcValue& v, const std::string& name) {
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
+  wrongType(v, name, "a number");
+}
+
+int toInteger(XmlRpc::XmlRpcValue& v, const std::string& name) {
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
+  wrongType(v, name, "an integer");
+}
+
+void load(const ros::NodeHandle& nh, const std::string& name, double& value) {
+  XmlRpc::XmlRpcValue v;
+  if (fetch(nh, name, v)) value = toNumber(v, name);
+}
+
+void load(const ros::NodeHandle& nh, const std::string& name, int& value) {
+  XmlRpc::XmlRpcValue v;
+  if (fetch(nh, name, v)) value = toInteger(v, name);
+}
+
+void load(const ros::NodeHandle& nh, const std::string& name, long& value) {
+  XmlRpc::XmlRpcValue v;
+  if (fetch(nh, name, v)) value = toInteger(v, name);
+}
+
+void load(const ros::NodeHandle& nh, const std::string& name, bool& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(nh, name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean) wrongType(v, name, "true or false");
+  value = static_cast<bool>(v);
+}
+
+void load(const ros::NodeHandle& nh, const std::string& name, std::string& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(nh, name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString) wrongType(v, name, "a string");
+  value = static_cast<std::string>(v);
+}
+
+void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(nh, name, v)) return;
+  const int n = toInteger(v, name);
+  if (n < 0) throw std::invalid_argument(name + " must be non-negative (got " + std::to_string(n) + ")");
+  value = static_cast<std::uint64_t>(n);
+}
 
 std::string paramName(const ros::NodeHandle& nh, const std::string& name) { return nh.resolveName(name); }
 

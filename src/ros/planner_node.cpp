@@ -11,6 +11,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
+#include "da_bsp_planner/core/input_checks.h"
 #include "da_bsp_planner/core/validation.h"
 #include "da_bsp_planner/ros/belief_conversion.h"
 #include "da_bsp_planner/ros/marker_publisher.h"
@@ -29,7 +32,13 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   load(pnh, "update_min_d", t.update_min_d);
   load(pnh, "update_min_a", t.update_min_a);
   load(pnh, "transform_tolerance", o.transform_tolerance);
-  load(pnh, "max_samples", o.max_samples);
+  load(pnh, "max_stamp_offset", o.max_stamp_offset);
+  load(pnh, "max_odom_jump", o.max_odom_jump);
+  load(pnh, "max_odom_speed", o.max_odom_speed);
+  load(pnh, "max_samples", o.plan_limits.max_samples);
+  load(pnh, "max_plan_primitives", o.plan_limits.max_primitives);
+  load(pnh, "max_plan_evaluations", o.plan_limits.max_evaluations);
+  load(pnh, "plan_timeout", o.planner.time_budget);
   load(pnh, "fit_distance", t.fit_distance);
   load(pnh, "explained_smoothing", t.explained_smoothing);
   load(pnh, "explained_slow_smoothing", t.explained_slow_smoothing);
@@ -94,7 +103,13 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
 void PlannerNodeOptions::validate() const {
   using namespace da_bsp;
   requireNonNegative("transform_tolerance", transform_tolerance);
-  requireAtLeast("max_samples", max_samples, 1);
+  requirePositive("max_stamp_offset", max_stamp_offset);
+  requirePositive("max_odom_jump", max_odom_jump);
+  requirePositive("max_odom_speed", max_odom_speed);
+  requireAtLeast("max_samples", plan_limits.max_samples, 1);
+  requireAtLeast("max_plan_primitives", plan_limits.max_primitives, 1);
+  requireAtLeast("max_plan_evaluations", plan_limits.max_evaluations, 1);
+  if (!(planner.time_budget > 0.0)) throw std::invalid_argument("plan_timeout must be positive (got " + std::to_string(planner.time_budget) + ")");
   requireAtLeast("initialpose_floor", initialpose_floor, 0);
   requirePositive("initial_sigma_xy", initial_sigma_xy);
   requirePositive("initial_sigma_yaw", initial_sigma_yaw);
@@ -201,11 +216,12 @@ void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
   if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::invalid_argument("initial_components must be a list");
   if (list.size() == 0) return;  // no initial belief: initialpose or global_localization will give one
   auto number = [](XmlRpc::XmlRpcValue& v, const std::string& key, double fallback, const std::string& name) {
-    if (!v.hasMember(key)) return fallback;
-    XmlRpc::XmlRpcValue& x = v[key];
-    if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(x);
-    if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(x));
-    throw std::invalid_argument(name + "." + key + " must be a number");
+    return v.hasMember(key) ? toNumber(v[key], name + "." + key) : fallback;
+  };
+  auto positive = [&](XmlRpc::XmlRpcValue& v, const std::string& key, double fallback, const std::string& name) {
+    const double x = number(v, key, fallback, name);
+    if (!(x > 0.0) || !std::isfinite(x)) throw std::invalid_argument(name + "." + key + " must be positive and finite");
+    return x;
   };
   da_bsp::Gmm belief;
   for (int k = 0; k < list.size(); ++k) {
@@ -214,12 +230,12 @@ void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
     if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) throw std::invalid_argument(name + " must be a map");
     da_bsp::Component c;
     c.mean = Eigen::Vector3d(number(v, "x", NAN, name), number(v, "y", NAN, name), number(v, "yaw", 0.0, name));
-    const double sxy = number(v, "sigma_xy", options_.initial_sigma_xy, name);
-    const double syaw = number(v, "sigma_yaw", options_.initial_sigma_yaw, name);
-    const double sx = number(v, "sigma_x", sxy, name), sy = number(v, "sigma_y", sxy, name);
+    const double sxy = positive(v, "sigma_xy", options_.initial_sigma_xy, name);
+    const double syaw = positive(v, "sigma_yaw", options_.initial_sigma_yaw, name);
+    const double sx = positive(v, "sigma_x", sxy, name), sy = positive(v, "sigma_y", sxy, name);
     c.cov = Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
-    c.weight = number(v, "weight", 1.0, name);
-    c.floor = static_cast<int>(number(v, "floor", 0, name));
+    c.weight = positive(v, "weight", 1.0, name);
+    c.floor = v.hasMember("floor") ? toInteger(v["floor"], name + ".floor") : 0;
     if (!c.mean.allFinite()) throw std::invalid_argument(name + " needs a finite x and y");
     if (c.floor < 0 || c.floor >= static_cast<int>(world_.floors.size()))
       throw std::invalid_argument(name + ".floor " + std::to_string(c.floor) + " is not a floor of the world");
@@ -230,6 +246,7 @@ void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("initial_components: ") + e.what());
   }
+  start_belief_ = tracker_.belief();
 }
 
 void PlannerNode::drop(const std::string& why) {
@@ -238,46 +255,111 @@ void PlannerNode::drop(const std::string& why) {
   ROS_WARN_THROTTLE(2.0, "da_bsp_planner: dropped: %s", why.c_str());
 }
 
+bool PlannerNode::timeJumpedBack() {
+  // The clock went back (a bag looped with --clock, a simulator restarted): every stamp and the
+  // odometry chain before it belong to another run. Start again from the start belief, as
+  // robot_localization resets on a jump; with no start belief, from a global localization.
+  const ros::Time now = ros::Time::now();
+  const bool jumped = !last_now_.isZero() && now + ros::Duration(1.0) < last_now_;
+  last_now_ = now;
+  if (!jumped) return false;
+  ++time_jumps_;
+  odom_.reset();
+  last_odom_stamp_ = last_scan_stamp_ = ros::Time();
+  map_to_odom_.reset();
+  if (!start_belief_.empty()) {
+    tracker_.setBelief(start_belief_);
+    ROS_WARN("da_bsp_planner: time jumped back; the belief is reset to the start belief (%zu components)", start_belief_.size());
+  } else {
+    tracker_.clear();
+    tracker_.requestGlobalLocalization();
+    ROS_WARN("da_bsp_planner: time jumped back; the belief is reset by a global localization at the next scan");
+  }
+  return true;
+}
+
+std::string PlannerNode::checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const {
+  // Before the first /clock message (use_sim_time) there is no now to compare with; the stamp must
+  // still leave room for the transform tolerance within ROS time's range.
+  const ros::Time now = ros::Time::now();
+  if (stamp.sec > 4294967295u - 100000u) return std::string(what) + " stamped at the end of ROS time";
+  if (!now.isZero()) {
+    const std::string why = da_bsp::checkStamp(stamp.toSec(), now.toSec(), options_.max_stamp_offset);
+    if (!why.empty()) return std::string(what) + " " + why;
+  } else if (stamp.isZero()) {
+    return std::string(what) + " stamp is zero";
+  }
+  if (!last.isZero() && stamp < last)
+    return std::string(what) + " older than the last one by " + std::to_string((last - stamp).toSec()) + " s (out of order)";
+  return {};
+}
+
 void PlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   const auto& p = msg->pose.pose;
   double yaw;
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) ||
-      !yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw)) {
-    drop("odometry with a non-finite position or a non-unit quaternion");
-    return;
+  timeJumpedBack();
+  if (!msg->child_frame_id.empty() && msg->child_frame_id != options_.base_frame)
+    return drop("odometry of child frame '" + msg->child_frame_id + "', not base_frame " + options_.base_frame);
+  if (const std::string why = checkStamp(msg->header.stamp, last_odom_stamp_, "odometry"); !why.empty()) return drop(why);
+  if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
+    return drop("odometry with a non-unit quaternion");
+  const da_bsp::Pose2 pose{p.position.x, p.position.y, yaw};
+  if (const std::string why = da_bsp::checkOdometry(pose, planarCovariance(msg->pose.covariance)); !why.empty()) return drop(why);
+  if (odom_ && !last_odom_stamp_.isZero()) {
+    const double dt = (msg->header.stamp - last_odom_stamp_).toSec();
+    const std::string why = da_bsp::checkOdometryStep(*odom_, pose, dt, options_.max_odom_jump, options_.max_odom_speed);
+    if (!why.empty()) {
+      // The odometry frame moved under the robot (a driver reset, a fault) or the robot was carried:
+      // either way the motion since the last update is unknown. Anchor on the new pose and treat it
+      // as a kidnap (global hypotheses join the belief at the next scan).
+      ++odom_jumps_;
+      ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s: treated as a kidnap", why.c_str());
+      last_drop_ = why;
+      tracker_.reportKidnap();
+    }
   }
-  odom_ = da_bsp::Pose2{p.position.x, p.position.y, yaw};
+  odom_ = pose;
+  last_odom_stamp_ = msg->header.stamp;
 }
 
 void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   const auto& p = msg->pose.pose;
   double yaw;
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_.frame) {
-    drop("initialpose in frame '" + msg->header.frame_id + "', not " + world_.frame);
-    return;
-  }
-  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) ||
-      !yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw)) {
-    drop("initialpose with a non-finite position or a non-unit quaternion");
-    return;
-  }
-  da_bsp::Component c;
-  c.mean = Eigen::Vector3d(p.position.x, p.position.y, yaw);
-  const auto& m = msg->pose.covariance;
-  Eigen::Matrix3d cov;
-  cov << m[0], m[1], m[5], m[6], m[7], m[11], m[30], m[31], m[35];
-  if (!da_bsp::isCovariance(cov)) {
+  if (msg->header.frame_id != world_.frame)
+    return drop("initialpose in frame '" + msg->header.frame_id + "', not " + world_.frame);
+  if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
+    return drop("initialpose with a non-unit quaternion");
+  const da_bsp::Pose2 pose{p.position.x, p.position.y, yaw};
+  Eigen::Matrix3d cov = planarCovariance(msg->pose.covariance);
+  const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(world_, options_.initialpose_floor, pose, cov);
+  if (!check.error.empty()) return drop(check.error);
+  if (check.no_covariance) {
     const double sxy = options_.initial_sigma_xy, syaw = options_.initial_sigma_yaw;
     cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+    ROS_WARN("da_bsp_planner: initialpose without covariance: sigma %.2f m, %.2f rad (initial_sigma_xy, initial_sigma_yaw)", sxy, syaw);
   }
+  da_bsp::Component c;
+  c.mean = pose.vector();
   c.cov = cov;
   c.floor = options_.initialpose_floor;
+  map_to_odom_.reset();
+  // A prior wider than two distinct places (the global search's separation) holds several places: one
+  // Gaussian would slide to the nearest match. Split it by a global search inside its region.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(cov.topLeftCorner<2, 2>());
+  const double sigma_xy = std::sqrt(xy.eigenvalues().maxCoeff()), sigma_yaw = std::sqrt(cov(2, 2));
+  const da_bsp::GlobalSearchOptions& g = options_.tracker.global;
+  if (sigma_xy > g.min_separation || sigma_yaw > g.min_separation_yaw) {
+    tracker_.clear();
+    tracker_.requestGlobalLocalization(c);
+    ROS_INFO("da_bsp_planner: initialpose (%.2f, %.2f, %.2f) with sigma %.2f m, %.2f rad is wider than one place: "
+             "global hypotheses inside it at the next scan", c.mean[0], c.mean[1], c.mean[2], sigma_xy, sigma_yaw);
+    return;
+  }
   da_bsp::Gmm belief;
   belief.components = {c};
   tracker_.setBelief(belief);
-  map_to_odom_.reset();
   ROS_INFO("da_bsp_planner: belief set from initialpose (%.2f, %.2f, %.2f) on %s", c.mean[0], c.mean[1], c.mean[2],
            world_.floors[c.floor].name.c_str());
 }
@@ -289,43 +371,74 @@ bool PlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empt
   return true;
 }
 
+std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, const da_bsp::LaserScan& scan) {
+  // The mount is looked up at every scan (a re-calibrated static transform, a new frame take effect),
+  // and the model rebuilt when the mount or the scan's layout changed: planning simulates the laser
+  // the robot has now, not the first scan's.
+  da_bsp::Pose2 mount;
+  bool upside_down = false;
+  if (msg.header.frame_id == options_.base_frame) {
+    ROS_WARN_ONCE("da_bsp_planner: scans are in base_frame %s: the laser is taken to sit at the base's origin", options_.base_frame.c_str());
+  } else {
+    geometry_msgs::TransformStamped t;
+    try {
+      t = tf_buffer_.lookupTransform(options_.base_frame, msg.header.frame_id, msg.header.stamp);
+    } catch (const tf2::TransformException& e) {
+      return "no transform " + options_.base_frame + " -> " + msg.header.frame_id + ": " + e.what();
+    }
+    const auto& q = t.transform.rotation;
+    if (!planarMount(q.x, q.y, q.z, q.w, &mount.yaw, &upside_down))
+      return "the laser mount " + options_.base_frame + " -> " + msg.header.frame_id + " is not level (or not a unit quaternion)";
+    mount.x = t.transform.translation.x;
+    mount.y = t.transform.translation.y;
+    if (!std::isfinite(mount.x) || !std::isfinite(mount.y) || std::hypot(mount.x, mount.y) > 10.0)
+      return "the laser mount is not on the robot (more than 10 m from the base)";
+  }
+  if (scan.angle_increment < 0.0) ROS_WARN_ONCE("da_bsp_planner: the scans' angle_increment is negative (readings taken clockwise)");
+  const da_bsp::LaserScan layout = upside_down ? mirrored(scan) : scan;
+  const bool same = laser_ && laser_frame_ == msg.header.frame_id && laser_upside_down_ == upside_down &&
+                    std::abs(da_bsp::wrapAngle(laser_mount_.yaw - mount.yaw)) < 1e-3 && std::hypot(laser_mount_.x - mount.x, laser_mount_.y - mount.y) < 1e-3 &&
+                    laser_->layout().ranges.size() == layout.ranges.size() && laser_->layout().angle_min == layout.angle_min &&
+                    laser_->layout().angle_increment == layout.angle_increment && laser_->layout().range_min == layout.range_min &&
+                    laser_->layout().range_max == layout.range_max;
+  if (same) return {};
+  if (laser_) {
+    ++laser_changes_;
+    ROS_WARN("da_bsp_planner: the laser changed (frame %s, mount (%.3f, %.3f, %.3f)%s, %zu readings): its model is rebuilt",
+             msg.header.frame_id.c_str(), mount.x, mount.y, mount.yaw, upside_down ? ", upside down" : "", layout.ranges.size());
+  }
+  laser_ = std::make_shared<const da_bsp::LaserModel>(world_, mount, layout, options_.laser);
+  tracker_.laserChanged();
+  laser_frame_ = msg.header.frame_id;
+  laser_mount_ = mount;
+  laser_upside_down_ = upside_down;
+  return {};
+}
+
 void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   const auto start = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(belief_mutex_);
   ++scans_;
-  const da_bsp::LaserScan scan = fromMsg(*msg);
-  const std::string why = da_bsp::checkScan(scan);
-  if (!why.empty()) return drop(why);
-  if (!last_scan_stamp_.isZero() && msg->header.stamp + ros::Duration(1.0) < last_scan_stamp_) {
-    // Time went back (a bag looped): forget the odometry chain, keep the belief.
-    ROS_WARN("da_bsp_planner: time jumped back by %.1f s; resetting the odometry reference",
-             (last_scan_stamp_ - msg->header.stamp).toSec());
-    tracker_.resetOdometry();
-    odom_.reset();
-  }
+  timeJumpedBack();
+  da_bsp::LaserScan scan = fromMsg(*msg);
+  if (const std::string why = da_bsp::checkScan(scan); !why.empty()) return drop(why);
+  if (const std::string why = checkStamp(msg->header.stamp, last_scan_stamp_, "scan"); !why.empty()) return drop(why);
+  if (const std::string why = updateLaser(*msg, scan); !why.empty()) return drop(why);
+  if (laser_upside_down_) scan = mirrored(std::move(scan));
   last_scan_stamp_ = msg->header.stamp;
-  if (!laser_) {
-    geometry_msgs::TransformStamped mount;
-    try {
-      mount = tf_buffer_.lookupTransform(options_.base_frame, msg->header.frame_id, msg->header.stamp);
-    } catch (const tf2::TransformException& e) {
-      return drop("no transform " + options_.base_frame + " -> " + msg->header.frame_id + " yet: " + e.what());
-    }
-    const auto& q = mount.transform.rotation;
-    double yaw;
-    if (!yawFromQuaternion(q.x, q.y, q.z, q.w, &yaw)) return drop("the laser mount has a non-unit quaternion");
-    laser_ = std::make_unique<da_bsp::LaserModel>(world_, da_bsp::Pose2{mount.transform.translation.x, mount.transform.translation.y, yaw},
-                                                  scan, options_.laser);
-  }
   if (!odom_) return drop("no odometry yet");
   if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update
   const da_bsp::TrackStep step = tracker_.onScan(*laser_, scan, *odom_);
+  if (step.rejected) {
+    ++rejected_updates_;
+    return drop(step.message);
+  }
   global_dropped_mass_ = step.global ? step.global_dropped_mass : global_dropped_mass_;
   if (step.global) {
     map_to_odom_.reset();  // a new belief: no incumbent mode
     ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(), da_bsp::heaviest(tracker_.belief()).weight);
   } else if (tracker_.globalPending() || (!step.updated && !step.message.empty())) {
-    ROS_WARN("da_bsp_planner: %s", step.message.c_str());
+    ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s", step.message.c_str());
   }
   if (step.global_dropped_mass > 0.0)
     ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass",
@@ -367,9 +480,7 @@ void PlannerNode::publish(const ros::Time& stamp) {
   geometry_msgs::PoseWithCovarianceStamped pose;
   pose.header = belief.header;
   pose.pose.pose = toPoseMsg(da_bsp::Pose2::fromVector(report.mean), elevation);
-  const int index[3] = {0, 1, 5};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) pose.pose.covariance[index[i] * 6 + index[j]] = report.cov(i, j);
+  setPlanarCovariance(report.cov, pose.pose.covariance);
   // z: the spread of the floors the mixture is on, about the reported one (a belief shared by
   // identical floors has a tight x, y and a wide z).
   double z_var = 0.0;
@@ -412,33 +523,19 @@ void PlannerNode::publish(const ros::Time& stamp) {
 bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {
   const auto start = std::chrono::steady_clock::now();
   res.success = false;
+  da_bsp::PlanRequest request;
+  request.primitives = req.primitives;
+  request.samples = req.samples;
+  request.has_goal = req.has_goal;
+  request.goal = Eigen::Vector2d(req.goal.x, req.goal.y);
+  request.goal_frame = req.goal_frame;
   std::vector<da_bsp::Action> candidates;
-  if (req.primitives.empty()) candidates = primitives_;
-  for (const std::string& name : req.primitives) {
-    const auto it = std::find_if(primitives_.begin(), primitives_.end(), [&](const da_bsp::Action& a) { return a.name == name; });
-    if (it == primitives_.end()) {
-      res.message = "unknown primitive '" + name + "'";
-      return true;
-    }
-    candidates.push_back(*it);
-  }
-  if (req.samples < 0 || req.samples > options_.max_samples) {
-    res.message = "samples must be 0 (the parameter) to " + std::to_string(options_.max_samples) + ", got " + std::to_string(req.samples);
-    return true;
-  }
+  res.message = da_bsp::checkPlanRequest(request, primitives_, options_.planner.samples, world_, options_.plan_limits, &candidates);
+  if (!res.message.empty()) return true;
   std::optional<Eigen::VectorXd> goal;
-  if (req.has_goal) {
-    if (!req.goal_frame.empty() && req.goal_frame != world_.frame) {
-      res.message = "goal in unknown frame '" + req.goal_frame + "' (only " + world_.frame + ")";
-      return true;
-    }
-    if (!std::isfinite(req.goal.x) || !std::isfinite(req.goal.y)) {
-      res.message = "goal is not finite";
-      return true;
-    }
-    goal = Eigen::Vector2d(req.goal.x, req.goal.y);
-  }
+  if (req.has_goal) goal = Eigen::VectorXd(request.goal);
   da_bsp::Gmm belief;
+  std::shared_ptr<const da_bsp::LaserModel> laser;
   {
     std::lock_guard<std::mutex> lock(belief_mutex_);
     if (!tracker_.hasBelief() || !laser_) {
@@ -447,18 +544,21 @@ bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planne
       return true;
     }
     belief = tracker_.belief();
+    laser = laser_;  // kept alive for this plan even if a new laser replaces it meanwhile
   }
   da_bsp::PlannerOptions po = options_.planner;
   if (req.samples > 0) po.samples = req.samples;
   try {
-    const da_bsp::Planner planner(motion_, *laser_, events_, da_bsp::StateSpace::se2(), po);
+    const da_bsp::Planner planner(motion_, *laser, events_, da_bsp::StateSpace::se2(), po);
     const da_bsp::PlanResult r = planner.plan(belief, candidates, goal);
     for (const auto& e : r.evaluations) res.evaluations.push_back(toEvaluationMsg(e, belief));
     res.best = r.evaluations[r.best].action.name;
     res.success = true;
     res.message = "planned over " + std::to_string(candidates.size()) + " primitives";
   } catch (const std::exception& e) {
+    res.evaluations.clear();
     res.message = std::string("planning failed: ") + e.what();
+    ROS_WARN("da_bsp_planner: plan_action: %s", res.message.c_str());
     return true;
   }
   res.belief = toBeliefMsg(belief, world_);
@@ -496,6 +596,10 @@ void PlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("explained (fast average)", std::to_string(tracker_.smoothedExplained()));
   kv("explained (slow average)", std::to_string(tracker_.usualExplained()));
   kv("recoveries", std::to_string(recoveries_));
+  kv("odometry jumps", std::to_string(odom_jumps_));
+  kv("time jumps", std::to_string(time_jumps_));
+  kv("rejected updates", std::to_string(rejected_updates_));
+  kv("laser changes", std::to_string(laser_changes_));
   kv("global localization dropped mass", std::to_string(global_dropped_mass_));
   kv("last update [ms]", std::to_string(last_update_ms_));
   if (!update_ms_.empty()) {

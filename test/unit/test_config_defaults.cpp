@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "da_bsp_planner/core/input_checks.h"
 #include "da_bsp_planner/core/belief_tracker.h"
 #include "da_bsp_planner/core/diff_drive_sim.h"
 #include "da_bsp_planner/core/pose_report.h"
@@ -57,6 +58,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
   const SceneEventsOptions e;
   const BeliefTrackerOptions t;
   const PoseReportOptions r;
+  const PlanRequestLimits pl;
   expectDefaults("config/planner.yaml",
                  {{"sigma_hit", l.beams.sigma_hit}, {"z_hit", l.beams.z_hit}, {"z_rand", l.beams.z_rand},
                   {"z_max", l.beams.z_max}, {"laser_range_max", l.beams.range_max},
@@ -80,7 +82,8 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"explained_slow_smoothing", t.explained_slow_smoothing}, {"explained_drop", t.explained_drop},
                   {"recovery_share", t.recovery_share}, {"recovery_cooldown", t.recovery_cooldown},
                   {"mode_switch_margin", r.switch_margin}, {"localized_weight", r.localized_weight},
-                  {"localized_sigma_xy", r.localized_sigma_xy}},
+                  {"localized_sigma_xy", r.localized_sigma_xy}, {"max_samples", pl.max_samples},
+                  {"max_plan_primitives", pl.max_primitives}, {"max_plan_evaluations", static_cast<double>(pl.max_evaluations)}},
                  {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
 }
 

@@ -57,6 +57,7 @@ struct TrackStep {
   double scan_fit = 0.0;     // share of returns within fit_distance of an obstacle at the heaviest mode
   double explained = 0.0;    // this scan's (see above), before smoothing; above 1 for a scan that fits
                              // better than the sensor model expects of a right pose
+  bool rejected = false;     // the update gave a non-finite or invalid belief: the previous one is kept
   std::string message;       // why the scan was not informative, or what the global search found
 };
 
@@ -68,9 +69,17 @@ class BeliefTracker {
   // Validates (checkGmm) and normalises; throws std::invalid_argument naming the problem.
   void setBelief(Gmm belief);
   void clear();
-  void requestGlobalLocalization() { global_pending_ = true; }
+  // Global hypotheses from the next scan replace the belief. With a `prior` (a wide initial pose),
+  // they are weighted by its density and those beyond its 99.9% region left out; when none is left
+  // the prior itself is the belief.
+  void requestGlobalLocalization(std::optional<Component> prior = std::nullopt);
   // Forget the odometry reference (odometry restarted, time jumped): the next scan re-anchors it.
   void resetOdometry() { odom_at_update_.reset(); }
+  // The robot moved in a way odometry did not follow (odometry jumped, a kidnap): forget the odometry
+  // reference, and at the next scan add the global hypotheses as a lost belief does (with `recover`).
+  void reportKidnap();
+  // The laser model passed to onScan is a new one: the global search's grids are rebuilt for it.
+  void laserChanged() { searcher_.reset(); }
 
   // One scan with the odometry pose at its time, through `laser` (the model of this scan's laser).
   TrackStep onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
@@ -89,6 +98,8 @@ class BeliefTracker {
   void measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const;
   // The global search of `laser`, its grids built at the first use.
   GlobalHypotheses searchGlobally(const LaserModel& laser, const LaserScan& scan);
+  TrackStep step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
+  void globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step);
 
   const SceneEvents& events_;
   const Se2MotionModel& motion_;
@@ -96,6 +107,8 @@ class BeliefTracker {
   Gmm belief_;
   std::optional<Pose2> odom_at_update_;
   bool global_pending_ = false;
+  std::optional<Component> global_prior_;  // of the pending global localization
+  bool kidnapped_ = false;                 // recover at the next update, lost or not
   double explained_ = 1.0, explained_slow_ = 1.0;
   int explained_count_ = 0;  // scans in the averages since the belief was set
   int since_recovery_ = 0;

@@ -21,6 +21,9 @@ struct LaserScan {
   double angle(std::size_t k) const { return angle_min + static_cast<double>(k) * angle_increment; }
 };
 
+// More readings than any planar laser gives (a SICK LMS at 0.1667 deg has 2161): a corrupt scan.
+constexpr std::size_t kMaxReadings = 10000;
+
 // Empty when the scan's metadata is usable; otherwise why not (empty ranges, non-finite angles,
 // zero increment, a range count that does not match the angles, range_min > range_max, ...).
 // A bad reading is not an error: it is no return.

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "da_bsp_planner/core/association.h"
@@ -25,6 +27,7 @@ struct PlannerOptions {
   double lost_eta = 0.01;      // eta_da below this counts as the true mode lost (truth_lost)
   int max_draws = 20;          // draws of a simulated true pose until one is admissible (then the last)
   bool keep_samples = false;   // keep every sample's posterior in the result
+  double time_budget = 0.0;    // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
   UpdateOptions update;
   CostOptions cost;
 
@@ -60,13 +63,19 @@ struct PlanResult {
   int best = -1;                              // index of the least J
 };
 
+// A plan that ran past PlannerOptions::time_budget.
+struct PlanTimeout : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class Planner {
  public:
   // The models are borrowed and must outlive the planner; they are used from several threads.
   Planner(const MotionModel& motion, const ObservationModel& observations, const EventLikelihood& events,
           StateSpace space, PlannerOptions options);
 
-  // Throws std::invalid_argument for an invalid belief or an empty candidate list.
+  // Throws std::invalid_argument for an invalid belief or an empty candidate list, PlanTimeout past
+  // the time budget, std::runtime_error when a candidate's expected cost is not finite.
   PlanResult plan(const Gmm& belief, const std::vector<Action>& candidates,
                   const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
   ActionEvaluation evaluate(const Gmm& belief, const Action& action,
@@ -75,6 +84,9 @@ class Planner {
   const PlannerOptions& options() const { return options_; }
 
  private:
+  ActionEvaluation evaluateUntil(const Gmm& belief, const Action& action, const std::optional<Eigen::VectorXd>& goal,
+                                 std::chrono::steady_clock::time_point deadline) const;
+
   const MotionModel& motion_;
   const ObservationModel& observations_;
   const EventLikelihood& events_;

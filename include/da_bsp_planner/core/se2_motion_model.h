@@ -34,7 +34,9 @@ class Se2MotionModel final : public MotionModel {
 // Motion primitives from a YAML file:
 //   primitives:
 //     - {name: fwd_1, steps: [[2.0, 0.0, 0.0]]}          # body-frame increments [m, m, rad]
-// Throws std::runtime_error naming the file and the field.
+// Throws std::runtime_error naming the file and the field; a step longer than kMaxStepLength or
+// turning more than 2 pi is refused.
+constexpr double kMaxStepLength = 20.0;  // [m]
 std::vector<Action> loadPrimitives(const std::string& yaml_path);
 
 }  // namespace da_bsp

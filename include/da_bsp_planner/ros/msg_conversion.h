@@ -2,6 +2,8 @@
 // to the core (checkScan); these only translate.
 #pragma once
 
+#include <Eigen/Core>
+#include <boost/array.hpp>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
 #include <sensor_msgs/LaserScan.h>
@@ -18,5 +20,15 @@ geometry_msgs::Pose toPoseMsg(const da_bsp::Pose2& pose, double z = 0.0);
 geometry_msgs::Transform toTransformMsg(const da_bsp::Pose2& pose, double z = 0.0);
 // Yaw of a quaternion; false when it is not a finite unit quaternion (within 1e-3).
 bool yawFromQuaternion(double x, double y, double z, double w, double* yaw);
+// The x, y, yaw block of a ROS 6x6 pose covariance (x, y, z, roll, pitch, yaw), and back (the rest 0).
+Eigen::Matrix3d planarCovariance(const boost::array<double, 36>& cov);
+void setPlanarCovariance(const Eigen::Matrix3d& planar, boost::array<double, 36>& cov);
+
+// A laser's mount in the base frame as the 2D model needs it: its yaw, and whether it is upside
+// down (its z axis points down: the scan is then a mirror image, angle -> -angle). False when the
+// quaternion is not a unit quaternion or the laser is tilted more than ~8 degrees from level.
+bool planarMount(double x, double y, double z, double w, double* yaw, bool* upside_down);
+// The scan as a laser mounted upright would have taken it (angles negated).
+da_bsp::LaserScan mirrored(da_bsp::LaserScan scan);
 
 }  // namespace da_bsp_ros

@@ -1,6 +1,7 @@
 // Reading parameters into the core's Options structs: the struct's member initialisers are the
-// defaults (one source of truth), the parameter names are the field names, and validate() names the
-// field of a bad value, so a bad parameter stops start-up with a message naming it.
+// defaults (one source of truth), the parameter names are the field names, and a parameter of the
+// wrong type (sigma_hit: 'abc', max_beams: 2.5) stops start-up naming it, as validate() does for a bad
+// value, instead of silently keeping the default or truncating.
 #pragma once
 
 #include <ros/node_handle.h>
@@ -10,12 +11,18 @@
 
 namespace da_bsp_ros {
 
-// value = the parameter `name` if set, else value unchanged.
-template <typename T>
-void load(const ros::NodeHandle& nh, const std::string& name, T& value) {
-  nh.param(name, value, value);
-}
+// value = the parameter `name` if set, else value unchanged; throws std::invalid_argument naming the
+// parameter when it is set with the wrong type. An integer is a number; a number is not an integer.
+void load(const ros::NodeHandle& nh, const std::string& name, double& value);
+void load(const ros::NodeHandle& nh, const std::string& name, int& value);
+void load(const ros::NodeHandle& nh, const std::string& name, long& value);
+void load(const ros::NodeHandle& nh, const std::string& name, bool& value);
+void load(const ros::NodeHandle& nh, const std::string& name, std::string& value);
 void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value);  // seeds, counts (size_t)
+
+// An XmlRpc value as a number / an integer; throws std::invalid_argument naming `name` otherwise.
+double toNumber(XmlRpc::XmlRpcValue& v, const std::string& name);
+int toInteger(XmlRpc::XmlRpcValue& v, const std::string& name);
 
 // The full name of a private parameter, for messages.
 std::string paramName(const ros::NodeHandle& nh, const std::string& name);

@@ -42,6 +42,7 @@
 #include "da_bsp_planner/core/association.h"
 #include "da_bsp_planner/core/belief_tracker.h"
 #include "da_bsp_planner/core/global_search.h"
+#include "da_bsp_planner/core/input_checks.h"
 #include "da_bsp_planner/core/laser_model.h"
 #include "da_bsp_planner/core/planner.h"
 #include "da_bsp_planner/core/pose_report.h"
@@ -54,7 +55,10 @@ struct PlannerNodeOptions {
   std::string world, primitives;
   std::string odom_frame = "odom", base_frame = "base_link";
   double transform_tolerance = 0.1;  // [s] map->odom is stamped this far ahead (as AMCL)
-  int max_samples = 500;           // plan_action refuses requests for more observations per primitive
+  double max_stamp_offset = 10.0;   // [s] scans and odometry stamped farther from now are dropped
+  double max_odom_jump = 0.5;       // [m] odometry moving more than this + max_odom_speed * dt between
+  double max_odom_speed = 3.0;      // [m/s]   two messages jumped: a kidnap
+  da_bsp::PlanRequestLimits plan_limits;  // max_samples, max_plan_primitives, max_plan_evaluations
   int initialpose_floor = 0;
   double initial_sigma_xy = 0.3;   // [m] of components given by initialpose without covariance
   double initial_sigma_yaw = 0.1;  // [rad]
@@ -65,6 +69,8 @@ struct PlannerNodeOptions {
   da_bsp::Se2MotionOptions motion;
   da_bsp::SceneEventsOptions events;
   da_bsp::PoseReportOptions report;
+
+  PlannerNodeOptions() { planner.time_budget = 5.0; }  // [s] plan_timeout: the node answers or says why
 
   static PlannerNodeOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
   void validate() const;
@@ -84,6 +90,10 @@ class PlannerNode {
   void publish(const ros::Time& stamp);  // with belief_mutex_ held
   void publishDiagnostics(const ros::WallTimerEvent&);
   void drop(const std::string& why);
+  bool timeJumpedBack();  // with belief_mutex_ held; resets the belief when the clock went back
+  std::string checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const;
+  // Sets up laser_ for this scan's frame, mount and layout; empty, or why the scan cannot be used.
+  std::string updateLaser(const sensor_msgs::LaserScan& msg, const da_bsp::LaserScan& scan);
   void loadInitialBelief(const ros::NodeHandle& pnh);
 
   ros::NodeHandle nh_, pnh_;
@@ -93,11 +103,19 @@ class PlannerNode {
   da_bsp::Se2MotionModel motion_;
   std::vector<da_bsp::Action> primitives_;
   da_bsp::BeliefTracker tracker_;  // the belief and the inference loop; guarded by belief_mutex_
-  std::unique_ptr<da_bsp::LaserModel> laser_;  // built at the first scan, once base->laser is known
+  // The model of the laser of the last scan: rebuilt when its frame, mount or layout change; shared
+  // with a plan in flight.
+  std::shared_ptr<const da_bsp::LaserModel> laser_;
+  std::string laser_frame_;
+  da_bsp::Pose2 laser_mount_;
+  bool laser_upside_down_ = false;
+  da_bsp::Gmm start_belief_;  // initial_components, restored when time jumps back
 
   std::mutex belief_mutex_;  // guards everything below
   std::optional<da_bsp::Pose2> odom_;          // the latest odometry pose
-  ros::Time last_scan_stamp_;
+  ros::Time last_scan_stamp_, last_odom_stamp_;
+  ros::Time last_now_;  // the clock at the last message, to see it jump back
+  std::size_t odom_jumps_ = 0, time_jumps_ = 0, rejected_updates_ = 0, laser_changes_ = 0;
   std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
   std::size_t recoveries_ = 0;
   double pruned_mass_ = 0.0;        // weight the last update pruned, before renormalising
