@@ -134,6 +134,7 @@ catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/plot_calibration sc
   test/rostest/test_bags.py test/rostest/test_planner_bag.py
   test/rostest/test_closed_loop.py test/rostest/test_planner_live.py test/rostest/test_sim.py
   test/rostest/test_real_bag.py test/rostest/test_two_corridors.py test/rostest/test_calibration.py test/rostest/test_kidnap_bag.py
+  test/rostest/test_bad_input.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -184,6 +185,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/calibration.test)
   add_rostest(test/rostest/closed_loop.test)
   add_rostest(test/rostest/kidnap_bag.test)
+  add_rostest(test/rostest/bad_input.test)
   add_rostest(test/rostest/planner_bag.test)
   add_rostest(test/rostest/planner_live.test)
   add_rostest(test/rostest/real_bag.test)

@@ -7,7 +7,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bi
   -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps sync build demo test bench evaluation evaluation-live calibration clean
+.PHONY: all deps sync build demo test bench fuzz evaluation evaluation-live calibration clean
 all: build
 
 deps:
@@ -42,6 +42,12 @@ demo: build
 # Every test; exits non-zero on any failure and ends with one line "N passed, N failed".
 test: build
 	CATKIN_ARGS="$(CATKIN_ARGS)" bash scripts/run_tests.sh $(WS)
+
+# Every libFuzzer target for FUZZ_SECONDS each (default 60): executions and crashes per target; a
+# crash's input is left in build/fuzz/findings (keep it in test/fuzz_corpus/<target> once fixed).
+FUZZ_SECONDS ?= 60
+fuzz: deps build
+	source $(WS)/devel/setup.bash && bash scripts/run_fuzz.sh $(FUZZ_SECONDS)
 
 bench: build
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core bench_laser

@@ -18,6 +18,8 @@ PKGS=(
   libeigen3-dev libceres-dev liboctomap-dev octomap-tools libyaml-cpp-dev zlib1g-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing (make fuzz; a smoke of each target in make test)
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev llvm-14
   # plots, headless RViz screenshots
   python3-numpy python3-yaml python3-matplotlib xvfb xauth x11-apps imagemagick
 )

@@ -33,6 +33,9 @@ if [ "$lint_rc" -ne 0 ]; then
   echo "catkin_lint failed:"; echo "$lint_out"; status=1
 fi
 
+# A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
+bash "$ROOT/scripts/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
+
 catkin_test_results --all "$RESULTS" || status=1
 /usr/bin/python3 "$ROOT/scripts/count_results.py" "$RESULTS" || status=1
 exit $status

@@ -57,12 +57,16 @@ void BeliefTracker::setBelief(Gmm belief) {
   odom_at_update_.reset();
   explained_count_ = 0;
   since_recovery_ = options_.recovery_cooldown;
+  // A belief the user sets supersedes a pending global localization or kidnap.
+  global_pending_ = kidnapped_ = false;
+  global_prior_.reset();
 }
 
 void BeliefTracker::clear() {
   belief_ = Gmm();
   odom_at_update_.reset();
   explained_count_ = 0;
+  kidnapped_ = false;
 }
 
 bool BeliefTracker::lost() const {

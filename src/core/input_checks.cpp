@@ -26,8 +26,16 @@ std::string checkCovariance(const Eigen::Matrix3d& cov, bool definite) {
   if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, cov.cwiseAbs().maxCoeff()))
     return "its covariance is not symmetric";
   const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (cov + cov.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
-  if (definite ? !(eig.minCoeff() > 0.0) : eig.minCoeff() < -1e-9 * std::max(1.0, eig.maxCoeff()))
-    return std::string("its covariance is not positive ") + (definite ? "definite" : "semi-definite") + " (eigenvalue " + str(eig.minCoeff()) + ")";
+  if (!definite) {
+    if (eig.minCoeff() < -1e-9 * std::max(1.0, eig.maxCoeff()))
+      return "its covariance is not positive semi-definite (eigenvalue " + str(eig.minCoeff()) + ")";
+    return {};
+  }
+  // A belief's covariance: what setBelief accepts (isCovariance), and no variance below a micrometre
+  // or microradian squared, which no pose estimate has and whose inverse overflows.
+  if (!(eig.minCoeff() >= kMinVariance) || !isCovariance(cov))
+    return "its covariance is not positive definite with variances of at least " + str(kMinVariance) + " (smallest eigenvalue " +
+           str(eig.minCoeff()) + ")";
   return {};
 }
 

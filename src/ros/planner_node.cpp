@@ -351,15 +351,23 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
   const double sigma_xy = std::sqrt(xy.eigenvalues().maxCoeff()), sigma_yaw = std::sqrt(cov(2, 2));
   const da_bsp::GlobalSearchOptions& g = options_.tracker.global;
   if (sigma_xy > g.min_separation || sigma_yaw > g.min_separation_yaw) {
-    tracker_.clear();
-    tracker_.requestGlobalLocalization(c);
+    try {
+      tracker_.requestGlobalLocalization(c);
+    } catch (const std::exception& e) {
+      return drop(std::string("initialpose: ") + e.what());
+    }
+    tracker_.clear();  // after the request's check: a refused pose loses nothing
     ROS_INFO("da_bsp_planner: initialpose (%.2f, %.2f, %.2f) with sigma %.2f m, %.2f rad is wider than one place: "
              "global hypotheses inside it at the next scan", c.mean[0], c.mean[1], c.mean[2], sigma_xy, sigma_yaw);
     return;
   }
   da_bsp::Gmm belief;
   belief.components = {c};
-  tracker_.setBelief(belief);
+  try {
+    tracker_.setBelief(belief);
+  } catch (const std::exception& e) {
+    return drop(std::string("initialpose: ") + e.what());
+  }
   ROS_INFO("da_bsp_planner: belief set from initialpose (%.2f, %.2f, %.2f) on %s", c.mean[0], c.mean[1], c.mean[2],
            world_.floors[c.floor].name.c_str());
 }

@@ -97,6 +97,24 @@ TEST(BadInput, InitialPosesOutsideTheMapInAWallOrWithABadCovarianceAreRefused) {
   EXPECT_NE(checkInitialPose(w, 0, {wall.x(), wall.y(), 0.0}, kSmall).error.find("occupied"), std::string::npos);
 }
 
+// Found by fuzz_initialpose (test/fuzz_corpus/initialpose/crash_tiny_covariance): a covariance of
+// ~1e-86 that the check took and setBelief refused, which threw out of the node's callback.
+TEST(BadInput, AnInitialPoseTheBeliefWouldRefuseIsRefusedByTheCheck) {
+  const World& w = fixture().world;
+  Eigen::Matrix3d cov;
+  cov << 3.0342833339836718e-86, 3.0342833339878944e-86, 3.0342833339878944e-86, 5.841e-320, 2.9427267750822274e-46, 6.094e-320,
+      1.0012832363282406e-307, 2.1542070309571577e-182, 3.1e-322;
+  const Pose2 p{10.7, 2.5, 1.4563326548425474e-307};
+  const InitialPoseCheck check = checkInitialPose(w, 0, p, cov);
+  if (check.error.empty()) {  // then setBelief must take it
+    BeliefTracker tracker(fixture().events, fixture().motion, BeliefTrackerOptions());
+    Gmm g;
+    g.components = {makeComponent(1.0, p.vector(), cov, 0)};
+    EXPECT_NO_THROW(tracker.setBelief(g));
+  }
+  EXPECT_NE(check.error, "");
+}
+
 // 4, 10: 1000 copies of a primitive, samples 500; a goal at 1e300.
 TEST(BadInput, PlanRequestsBeyondTheCapsOrOffTheMapAreRefused) {
   Fixture& f = fixture();

@@ -66,7 +66,8 @@ class BeliefTracker {
   // The events and motion model are borrowed.
   BeliefTracker(const SceneEvents& events, const Se2MotionModel& motion, BeliefTrackerOptions options);
 
-  // Validates (checkGmm) and normalises; throws std::invalid_argument naming the problem.
+  // Validates (checkGmm) and normalises; throws std::invalid_argument naming the problem. Cancels a
+  // pending global localization or kidnap.
   void setBelief(Gmm belief);
   void clear();
   // Global hypotheses from the next scan replace the belief. With a `prior` (a wide initial pose),

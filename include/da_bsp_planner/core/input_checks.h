@@ -18,6 +18,8 @@ namespace da_bsp {
 // No robot is farther than this from its odometry origin or its map's origin [m]: past it a
 // coordinate is a fault, and doubles no longer hold centimetres.
 constexpr double kMaxCoordinate = 1e6;
+// The least variance of an initial pose [m^2, rad^2].
+constexpr double kMinVariance = 1e-12;
 
 // A stamp `offset` = stamp - now [s] is usable when it is within max_offset of now.
 std::string checkStamp(double stamp, double now, double max_offset);
@@ -34,7 +36,7 @@ struct InitialPoseCheck {
   bool no_covariance = false;  // all zeros: use the configured default sigmas
 };
 // An initial pose on `floor` of `world` with its x, y, yaw covariance: in the map, not in an
-// occupied cell, its covariance finite and positive definite (or all zeros).
+// occupied cell, its covariance one that setBelief accepts (or all zeros).
 InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& pose, const Eigen::Matrix3d& cov);
 
 struct PlanRequestLimits {

@@ -1,0 +1,29 @@
+// A scan as the node receives it: metadata and ranges (the layout of scripts/fuzz_seeds), through
+// checkScan and the BeliefTracker's update (or its global localization), as onScan runs them.
+#include "fuzz_common.h"
+
+#include "da_bsp_planner/core/laser_scan.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace da_bsp;
+  da_bsp_fuzz::Models& m = da_bsp_fuzz::models();
+  da_bsp_fuzz::Reader in{data, size};
+  const std::uint8_t mode = in.next<std::uint8_t>();
+  LaserScan scan;
+  scan.angle_min = in.next<double>();
+  scan.angle_max = in.next<double>();
+  scan.angle_increment = in.next<double>();
+  scan.range_min = in.next<double>();
+  scan.range_max = in.next<double>();
+  while (in.left() >= sizeof(float)) scan.ranges.push_back(in.next<float>());
+  if (!checkScan(scan).empty()) return 0;  // the node drops it with this reason
+  // One tracker for every input (its global search grids are built once), reset per input.
+  static BeliefTracker tracker(m.events, m.motion, BeliefTrackerOptions());
+  tracker.setBelief(da_bsp_fuzz::startBelief());
+  if (mode & 1) tracker.requestGlobalLocalization();
+  tracker.onScan(m.laser, scan, Pose2{0.0, 0.0, 0.0});
+  da_bsp_fuzz::requireValid(tracker.belief());
+  tracker.onScan(m.laser, scan, Pose2{0.3, 0.0, 0.1});
+  da_bsp_fuzz::requireValid(tracker.belief());
+  return 0;
+}

@@ -1,0 +1,69 @@
+"""Seeds for the fuzz targets (fuzz/), from the test bags and the config files: the input layouts
+the targets read (fuzz/targets/*.cpp). Usage: python3 fuzz_seeds.py REPO OUT_DIR"""
+import glob
+import math
+import os
+import struct
+import sys
+
+import rosbag
+import yaml
+
+
+def write(out, target, name, data):
+    d = os.path.join(out, target)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, name), "wb") as f:
+        f.write(data)
+
+
+def main(root, out):
+    bags = sorted(glob.glob(os.path.join(root, "test", "bags", "*.bag")))
+    real = os.path.join(root, "..", "shared", "data", "recordings", "macfirst_floor_take_2.bag")
+    if os.path.exists(real):
+        bags.append(real)
+    for path in bags:
+        stem = os.path.splitext(os.path.basename(path))[0]
+        with rosbag.Bag(path) as bag:
+            scans = [m for _, m, _ in bag.read_messages(topics=["/scan", "scan"])]
+            odoms = [m for _, m, _ in bag.read_messages(topics=["/odom", "odom"])]
+        for k, s in enumerate(scans[:: max(1, len(scans) // 4)][:4]):
+            head = struct.pack("<B5d", k % 2, s.angle_min, s.angle_max, s.angle_increment, s.range_min, s.range_max)
+            write(out, "scan", "%s_%d" % (stem, k), head + struct.pack("<%df" % len(s.ranges), *s.ranges))
+        for k in range(0, max(0, len(odoms) - 4), max(1, len(odoms) // 4))[:4]:
+            data = b""
+            for a, b in zip(odoms[k:k + 4], odoms[k + 1:k + 5]):
+                q = b.pose.pose.orientation
+                yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+                c = b.pose.covariance
+                cov = [c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35]]
+                dt = (b.header.stamp - a.header.stamp).to_sec()
+                data += struct.pack("<13d", b.pose.pose.position.x, b.pose.pose.position.y, yaw, *cov, dt)
+            write(out, "odometry", "%s_%d" % (stem, k), data)
+    for path in sorted(glob.glob(os.path.join(root, "config", "*start*.yaml"))):
+        stem = os.path.splitext(os.path.basename(path))[0]
+        with open(path) as f:
+            text = f.read()
+        write(out, "belief_file", stem, text.encode())
+        for k, c in enumerate((yaml.safe_load(text) or {}).get("initial_components", [])[:2]):
+            sxy, syaw = c.get("sigma_xy", 0.3), c.get("sigma_yaw", 0.1)
+            cov = [sxy * sxy, 0, 0, 0, sxy * sxy, 0, 0, 0, syaw * syaw]
+            write(out, "initialpose", "%s_%d" % (stem, k), struct.pack("<12d", c["x"], c["y"], c.get("yaw", 0.0), *cov))
+    for path in sorted(glob.glob(os.path.join(root, "config", "worlds", "*.yaml"))):
+        with open(path, "rb") as f:
+            write(out, "world_file", os.path.basename(path), f.read())
+    for path in sorted(glob.glob(os.path.join(root, "config", "worlds", "maps", "*.yaml")))[:3]:
+        with open(path, "rb") as f:
+            write(out, "map_file", "yaml_" + os.path.basename(path), b"\x01" + f.read())
+    with open(os.path.join(root, "config", "worlds", "maps", "two_rooms.pgm"), "rb") as f:
+        write(out, "map_file", "pgm_two_rooms", b"\x00" + f.read())
+    for path in sorted(glob.glob(os.path.join(root, "config", "*primitives*.yaml"))):
+        with open(path, "rb") as f:
+            write(out, "primitives_file", os.path.basename(path), f.read())
+    for k, text in enumerate(["", "samples 4\n", "p fwd_2\np turn_left\nsamples 2\n", "goal 3.0 1.8 map\np fwd_1\n",
+                              "goal 12.0 6.0\nsamples 8\np fwd_2\np fwd_2\n"]):
+        write(out, "plan_request", "request_%d" % k, text.encode())
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])

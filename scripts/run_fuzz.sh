@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets (fuzz/, clang-14 with libFuzzer, ASan and UBSan, in build/fuzz) and runs each
+# for SECONDS (FUZZ_SECONDS, default 60) over its regression corpus (test/fuzz_corpus/<target>, the
+# inputs of past findings), seeds from the test bags and config files, and a growing corpus in
+# build/fuzz/corpus. Prints one line per target (executions, crashes) and exits non-zero on any crash;
+# a crash's input is left in build/fuzz/findings. With --junit DIR (make test's smoke), writes one
+# JUnit case per target there. Usage: run_fuzz.sh [SECONDS] [--junit DIR] [TARGET...]
+set -uo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+OUT="$ROOT/build/fuzz"
+SECONDS_EACH=${FUZZ_SECONDS:-60}
+JUNIT=""
+TARGETS=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --junit) JUNIT=$2; shift 2 ;;
+    [0-9]*) SECONDS_EACH=$1; shift ;;
+    *) TARGETS+=("$1"); shift ;;
+  esac
+done
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(scan odometry initialpose plan_request world_file map_file primitives_file belief_file)
+
+cmake -S "$ROOT/fuzz" -B "$OUT" -DCMAKE_CXX_COMPILER=clang++-14 > "$OUT.configure.log" 2>&1 || { cat "$OUT.configure.log"; exit 1; }
+cmake --build "$OUT" -j"${JOBS:-2}" > "$OUT.build.log" 2>&1 || { tail -40 "$OUT.build.log"; exit 1; }
+rm -rf "$OUT/seeds"
+/usr/bin/python3 "$ROOT/scripts/fuzz_seeds.py" "$ROOT" "$OUT/seeds" || exit 1
+
+status=0
+for t in "${TARGETS[@]}"; do
+  mkdir -p "$OUT/corpus/$t" "$OUT/findings" "$ROOT/test/fuzz_corpus/$t"
+  log="$OUT/fuzz_$t.log"
+  # Leaks are not findings here: Ceres and yaml-cpp keep static allocations.
+  ASAN_OPTIONS=detect_leaks=0 "$OUT/fuzz_$t" -max_total_time="$SECONDS_EACH" -timeout=20 -rss_limit_mb=2560 \
+    -print_final_stats=1 -artifact_prefix="$OUT/findings/$t-" \
+    "$OUT/corpus/$t" "$ROOT/test/fuzz_corpus/$t" "$OUT/seeds/$t" > "$log" 2>&1
+  rc=$?
+  execs=$(grep -o "stat::number_of_executed_units: *[0-9]*" "$log" | grep -o "[0-9]*$" || echo 0)
+  crashes=$([ $rc -eq 0 ] && echo 0 || echo 1)
+  printf "fuzz_%-16s %4s s  %9s executions  %s crashes\n" "$t" "$SECONDS_EACH" "${execs:-0}" "$crashes"
+  if [ $rc -ne 0 ]; then
+    status=1
+    grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -5
+  fi
+  if [ -n "$JUNIT" ]; then
+    /usr/bin/python3 "$ROOT/scripts/junit_case.py" "$JUNIT/fuzz_$t.xml" "fuzz_smoke_$t" "$rc" "$(tail -20 "$log")"
+  fi
+done
+exit $status
