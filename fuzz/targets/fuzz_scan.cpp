@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // One tracker for every input (its global search grids are built once), reset per input.
   static BeliefTracker tracker(m.events, m.motion, BeliefTrackerOptions());
   tracker.setBelief(da_bsp_fuzz::startBelief());
-  if (mode & 1) tracker.requestGlobalLocalization();
+  if (mode == 1) tracker.requestGlobalLocalization();  // rarely: a search costs ~1 s under the sanitizers
   tracker.onScan(m.laser, scan, Pose2{0.0, 0.0, 0.0});
   da_bsp_fuzz::requireValid(tracker.belief());
   tracker.onScan(m.laser, scan, Pose2{0.3, 0.0, 0.1});

@@ -48,7 +48,12 @@ class TestKidnapBag(unittest.TestCase):
         print("[kidnap bag] end: %.3f within 1 m of the truth, %.3f in office_a; states %s" % (near, on_a, states))
         self.assertLess(on_a, 0.99, "all the weight in office_a, the robot in office_b")
         self.assertGreater(near, 0.3, "the truth's office holds too little")
-        time.sleep(1.5)  # one more diagnostics message
+        # A diagnostics message published after the bag ended (they come at 1 Hz).
+        seen = len(diagnostics)
+        deadline = time.time() + 10.0
+        while len(diagnostics) <= seen and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertGreater(len(diagnostics), seen, "no diagnostics after the bag")
         values = {v.key: v.value for v in diagnostics[-1].status[0].values}
         self.assertGreaterEqual(int(values["recoveries"]), 1, "the kidnapping was not noticed")
         self.assertIn("lost", states)

@@ -43,7 +43,12 @@ class TestRealBag(unittest.TestCase):
         self.assertGreater(min(window), BOUND)
         for b in beliefs:
             self.assertAlmostEqual(sum(c.weight for c in b.components), 1.0, places=6)
-        time.sleep(1.5)  # one more diagnostics message
+        # A diagnostics message published after the bag ended (they come at 1 Hz).
+        seen = len(diagnostics)
+        deadline = time.time() + 10.0
+        while len(diagnostics) <= seen and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertGreater(len(diagnostics), seen, "no diagnostics after the bag")
         values = {v.key: v.value for v in diagnostics[-1].status[0].values}
         handled = int(values["scans"])
         print("[real bag] the node handled %d of %d scans; update p50 %s ms, p99 %s ms" %

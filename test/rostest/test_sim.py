@@ -5,6 +5,7 @@ import math
 import os
 import subprocess
 import sys
+import time
 import unittest
 
 import rospy
@@ -106,7 +107,17 @@ class TestSim(unittest.TestCase):
         self.assertTrue(truth.wait(2) and odom.wait(2))
         t0, o0 = truth.msgs[-1].pose, odom.msgs[-1].pose.pose
         self.drive(0.5, 0.0, 6.0)
-        rospy.sleep(1.0)
+        # Until the robot has stopped: two ground truths 0.2 s of sim time apart at the same place.
+        deadline = time.time() + 10.0
+
+        def stopped():
+            m = truth.msgs
+            old = [x for x in m if x.header.stamp <= m[-1].header.stamp - rospy.Duration(0.2)]
+            return old and math.hypot(m[-1].pose.position.x - old[-1].pose.position.x,
+                                      m[-1].pose.position.y - old[-1].pose.position.y) < 1e-3
+        while not stopped() and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(stopped(), "the robot did not stop")
         t1, o1 = truth.msgs[-1].pose, odom.msgs[-1].pose.pose
         dt = math.hypot(t1.position.x - t0.position.x, t1.position.y - t0.position.y)
         do = math.hypot(o1.position.x - o0.position.x, o1.position.y - o0.position.y)
