@@ -24,7 +24,7 @@ generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES da_bsp_core da_bsp_ros
+  LIBRARIES da_bsp_core da_bsp_paper da_bsp_ros
   CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_filters message_runtime nav_msgs roscpp rosgraph_msgs rospy sensor_msgs
                  std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 OCTOMAP YAML_CPP ZLIB)
@@ -38,48 +38,54 @@ set(${PROJECT_NAME}_REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH "the repo
 
 # ---- da_bsp_core: ROS-free (Eigen, Ceres, OctoMap only) ----
 add_library(da_bsp_core
-  src/core/abstract_example.cpp
-  src/core/association.cpp
-  src/core/beam_model.cpp
-  src/core/belief_io.cpp
-  src/core/belief_tracker.cpp
-  src/core/calibration.cpp
-  src/core/calibration_trials.cpp
-  src/core/carmen_log.cpp
-  src/core/cost.cpp
-  src/core/diff_drive_sim.cpp
-  src/core/distance_field.cpp
-  src/core/evaluation.cpp
-  src/core/event_likelihood.cpp
-  src/core/gaussian.cpp
-  src/core/global_search.cpp
-  src/core/gmm.cpp
-  src/core/input_checks.cpp
-  src/core/laser_model.cpp
-  src/core/laser_scan.cpp
-  src/core/linear_gaussian_model.cpp
-  src/core/map_io.cpp
-  src/core/motion_model.cpp
-  src/core/occupancy_map.cpp
-  src/core/planner.cpp
-  src/core/polygon.cpp
-  src/core/pose_report.cpp
-  src/core/range_bearing_model.cpp
-  src/core/raycaster.cpp
-  src/core/scan_map_builder.cpp
-  src/core/scan_matcher.cpp
-  src/core/scene_events.cpp
-  src/core/se2.cpp
-  src/core/se2_motion_model.cpp
-  src/core/state_space.cpp
-  src/core/stripe_events.cpp
-  src/core/validation.cpp
-  src/core/world.cpp)
+  src/core/belief/belief_io.cpp
+  src/core/belief/gmm.cpp
+  src/core/belief/pose_report.cpp
+  src/core/common/gaussian.cpp
+  src/core/common/input_checks.cpp
+  src/core/common/polygon.cpp
+  src/core/common/se2.cpp
+  src/core/common/state_space.cpp
+  src/core/common/validation.cpp
+  src/core/inference/association.cpp
+  src/core/inference/belief_tracker.cpp
+  src/core/laser/beam_model.cpp
+  src/core/laser/global_search.cpp
+  src/core/laser/laser_model.cpp
+  src/core/laser/laser_scan.cpp
+  src/core/laser/scan_matcher.cpp
+  src/core/models/event_likelihood.cpp
+  src/core/models/motion_model.cpp
+  src/core/models/se2_motion_model.cpp
+  src/core/planning/cost.cpp
+  src/core/planning/planner.cpp
+  src/core/sim/diff_drive_sim.cpp
+  src/core/world/distance_field.cpp
+  src/core/world/map_io.cpp
+  src/core/world/occupancy_map.cpp
+  src/core/world/raycaster.cpp
+  src/core/world/scene_events.cpp
+  src/core/world/world.cpp)
 target_include_directories(da_bsp_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_include_directories(da_bsp_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(da_bsp_core PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ${OCTOMAP_LIBRARIES} yaml-cpp ZLIB::ZLIB)
+target_link_libraries(da_bsp_core PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ${OCTOMAP_LIBRARIES} yaml-cpp)
+
+# ---- da_bsp_paper: the paper's examples and evaluation, the calibration trials and the log readers;
+# tools and tests use it, the node does not ----
+add_library(da_bsp_paper
+  src/paper/abstract_example.cpp
+  src/paper/calibration.cpp
+  src/paper/calibration_trials.cpp
+  src/paper/carmen_log.cpp
+  src/paper/evaluation.cpp
+  src/paper/linear_gaussian_model.cpp
+  src/paper/range_bearing_model.cpp
+  src/paper/scan_map_builder.cpp
+  src/paper/stripe_events.cpp)
+target_link_libraries(da_bsp_paper PUBLIC da_bsp_core PRIVATE yaml-cpp ZLIB::ZLIB)
 target_compile_options(da_bsp_core PRIVATE ${DA_BSP_WARNINGS})
+target_compile_options(da_bsp_paper PRIVATE ${DA_BSP_WARNINGS})
 set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- da_bsp_ros: the ROS layer (conversions, params, node classes) ----
@@ -107,15 +113,15 @@ target_compile_options(${PROJECT_NAME}_node PRIVATE ${DA_BSP_WARNINGS})
 
 # ---- offline tools ----
 add_executable(abstract_example src/tools/abstract_example_main.cpp)
-target_link_libraries(abstract_example PRIVATE da_bsp_core)
+target_link_libraries(abstract_example PRIVATE da_bsp_paper)
 target_compile_options(abstract_example PRIVATE ${DA_BSP_WARNINGS})
 
 add_executable(evaluate src/tools/evaluate_main.cpp)
-target_link_libraries(evaluate PRIVATE da_bsp_core)
+target_link_libraries(evaluate PRIVATE da_bsp_paper)
 target_compile_options(evaluate PRIVATE ${DA_BSP_WARNINGS})
 
 add_executable(calibrate src/tools/calibrate_main.cpp)
-target_link_libraries(calibrate PRIVATE da_bsp_core)
+target_link_libraries(calibrate PRIVATE da_bsp_paper)
 target_compile_options(calibrate PRIVATE ${DA_BSP_WARNINGS})
 
 add_executable(make_octomap src/tools/make_octomap_main.cpp)
@@ -123,7 +129,7 @@ target_link_libraries(make_octomap PRIVATE da_bsp_core)
 target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 
 # ---- install ----
-install(TARGETS da_bsp_core da_bsp_ros
+install(TARGETS da_bsp_core da_bsp_paper da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS abstract_example aliased_world_sim calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -167,7 +173,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_se2.cpp
     test/unit/test_world.cpp)
   if(TARGET test_core)
-    target_link_libraries(test_core da_bsp_core gtest_main yaml-cpp)
+    target_link_libraries(test_core da_bsp_paper gtest_main yaml-cpp)
     # Tests read ../shared/data beside the repository (CI has the same folder).
     target_compile_definitions(test_core PRIVATE
       DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -200,10 +206,10 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(benchmark REQUIRED)
   add_executable(bench_core test/benchmarks/bench_core.cpp)
-  target_link_libraries(bench_core PRIVATE da_bsp_core benchmark::benchmark)
+  target_link_libraries(bench_core PRIVATE da_bsp_paper benchmark::benchmark)
   target_compile_options(bench_core PRIVATE ${DA_BSP_WARNINGS})
   add_executable(bench_laser test/benchmarks/bench_laser.cpp)
-  target_link_libraries(bench_laser PRIVATE da_bsp_core benchmark::benchmark)
+  target_link_libraries(bench_laser PRIVATE da_bsp_paper benchmark::benchmark)
   target_compile_options(bench_laser PRIVATE ${DA_BSP_WARNINGS})
   target_compile_definitions(bench_laser PRIVATE DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   install(TARGETS bench_core bench_laser RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

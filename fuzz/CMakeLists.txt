@@ -21,7 +21,7 @@ get_filename_component(ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 # The core, instrumented for coverage and the sanitizers (the same sources as da_bsp_core).
-file(GLOB CORE_SOURCES "${ROOT}/src/core/*.cpp")
+file(GLOB_RECURSE CORE_SOURCES "${ROOT}/src/core/*.cpp")
 add_library(core_fuzz STATIC ${CORE_SOURCES})
 target_include_directories(core_fuzz PUBLIC "${ROOT}/include")
 target_include_directories(core_fuzz SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

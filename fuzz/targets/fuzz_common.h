@@ -10,13 +10,13 @@
 #include <string>
 #include <unistd.h>
 
-#include "da_bsp_planner/core/belief_tracker.h"
-#include "da_bsp_planner/core/gmm.h"
-#include "da_bsp_planner/core/laser_model.h"
-#include "da_bsp_planner/core/scene_events.h"
-#include "da_bsp_planner/core/se2_motion_model.h"
-#include "da_bsp_planner/core/validation.h"
-#include "da_bsp_planner/core/world.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_fuzz {
 

@@ -2,7 +2,7 @@
 // YAML (its image maps/two_rooms.pgm). loadMapServerMap loads it or throws naming the file.
 #include "fuzz_common.h"
 
-#include "da_bsp_planner/core/map_io.h"
+#include "da_bsp_planner/core/world/map_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

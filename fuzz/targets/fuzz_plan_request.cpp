@@ -5,8 +5,8 @@
 
 #include <sstream>
 
-#include "da_bsp_planner/core/input_checks.h"
-#include "da_bsp_planner/core/planner.h"
+#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/planning/planner.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace da_bsp;

@@ -13,8 +13,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "da_bsp_planner/core/input_checks.h"
-#include "da_bsp_planner/core/validation.h"
+#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/ros/belief_conversion.h"
 #include "da_bsp_planner/ros/marker_publisher.h"
 #include "da_bsp_planner/ros/msg_conversion.h"

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "da_bsp_planner/GroundTruth.h"
-#include "da_bsp_planner/core/validation.h"
+#include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
 

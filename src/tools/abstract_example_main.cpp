@@ -7,7 +7,7 @@
 #include <iostream>
 #include <string>
 
-#include "da_bsp_planner/core/abstract_example.h"
+#include "da_bsp_planner/paper/abstract_example.h"
 
 namespace {
 

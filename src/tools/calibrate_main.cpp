@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
-#include "da_bsp_planner/core/belief_tracker.h"
-#include "da_bsp_planner/core/calibration_trials.h"
-#include "da_bsp_planner/core/carmen_log.h"
-#include "da_bsp_planner/core/scan_map_builder.h"
-#include "da_bsp_planner/core/world.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/paper/calibration_trials.h"
+#include "da_bsp_planner/paper/carmen_log.h"
+#include "da_bsp_planner/paper/scan_map_builder.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace {
 

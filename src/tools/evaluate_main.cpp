@@ -7,8 +7,8 @@
 #include <iostream>
 #include <string>
 
-#include "da_bsp_planner/core/belief_io.h"
-#include "da_bsp_planner/core/evaluation.h"
+#include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/paper/evaluation.h"
 
 namespace {
 

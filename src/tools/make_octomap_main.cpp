@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "da_bsp_planner/core/map_io.h"
+#include "da_bsp_planner/core/world/map_io.h"
 
 int main(int argc, char** argv) {
   std::vector<std::pair<double, std::string>> floors;

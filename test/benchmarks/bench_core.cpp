@@ -1,8 +1,8 @@
 // Core benchmarks (make bench). They measure; nothing here passes or fails on time.
 #include <benchmark/benchmark.h>
 
-#include "da_bsp_planner/core/abstract_example.h"
-#include "da_bsp_planner/core/range_bearing_model.h"
+#include "da_bsp_planner/paper/abstract_example.h"
+#include "da_bsp_planner/paper/range_bearing_model.h"
 
 namespace da_bsp {
 namespace {

@@ -7,13 +7,13 @@
 #include <memory>
 #include <random>
 
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/belief_io.h"
-#include "da_bsp_planner/core/calibration_trials.h"
-#include "da_bsp_planner/core/global_search.h"
-#include "da_bsp_planner/core/planner.h"
-#include "da_bsp_planner/core/scene_events.h"
-#include "da_bsp_planner/core/se2_motion_model.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/paper/calibration_trials.h"
+#include "da_bsp_planner/core/laser/global_search.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 
 namespace da_bsp {
 namespace {

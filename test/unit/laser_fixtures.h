@@ -6,9 +6,9 @@
 #include <random>
 #include <string>
 
-#include "da_bsp_planner/core/calibration_trials.h"  // sampleFreePose
-#include "da_bsp_planner/core/laser_model.h"
-#include "da_bsp_planner/core/world.h"
+#include "da_bsp_planner/paper/calibration_trials.h"  // sampleFreePose
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp {
 

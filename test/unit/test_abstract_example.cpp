@@ -3,7 +3,7 @@
 
 #include <map>
 
-#include "da_bsp_planner/core/abstract_example.h"
+#include "da_bsp_planner/paper/abstract_example.h"
 #include "test_helpers.h"
 
 namespace da_bsp {

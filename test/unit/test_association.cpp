@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
-#include "da_bsp_planner/core/abstract_example.h"
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/linear_gaussian_model.h"
-#include "da_bsp_planner/core/range_bearing_model.h"
+#include "da_bsp_planner/paper/abstract_example.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/paper/linear_gaussian_model.h"
+#include "da_bsp_planner/paper/range_bearing_model.h"
 #include "test_helpers.h"
 
 namespace da_bsp {

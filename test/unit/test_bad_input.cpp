@@ -7,11 +7,11 @@
 #include <fstream>
 #include <functional>
 
-#include "da_bsp_planner/core/belief_tracker.h"
-#include "da_bsp_planner/core/input_checks.h"
-#include "da_bsp_planner/core/map_io.h"
-#include "da_bsp_planner/core/planner.h"
-#include "da_bsp_planner/core/se2_motion_model.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/world/map_io.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 

@@ -4,9 +4,9 @@
 
 #include <cstdio>
 
-#include "da_bsp_planner/core/belief_tracker.h"
-#include "da_bsp_planner/core/calibration.h"
-#include "da_bsp_planner/core/calibration_trials.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/paper/calibration.h"
+#include "da_bsp_planner/paper/calibration_trials.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 

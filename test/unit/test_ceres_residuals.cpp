@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "da_bsp_planner/core/ceres_residuals.h"
-#include "da_bsp_planner/core/se2.h"
+#include "da_bsp_planner/core/laser/ceres_residuals.h"
+#include "da_bsp_planner/core/common/se2.h"
 
 namespace da_bsp {
 namespace {

@@ -10,14 +10,14 @@
 #include <map>
 #include <set>
 
-#include "da_bsp_planner/core/input_checks.h"
-#include "da_bsp_planner/core/belief_tracker.h"
-#include "da_bsp_planner/core/diff_drive_sim.h"
-#include "da_bsp_planner/core/pose_report.h"
-#include "da_bsp_planner/core/global_search.h"
-#include "da_bsp_planner/core/laser_model.h"
-#include "da_bsp_planner/core/planner.h"
-#include "da_bsp_planner/core/se2_motion_model.h"
+#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/sim/diff_drive_sim.h"
+#include "da_bsp_planner/core/belief/pose_report.h"
+#include "da_bsp_planner/core/laser/global_search.h"
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {

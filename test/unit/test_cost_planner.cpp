@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "da_bsp_planner/core/abstract_example.h"
-#include "da_bsp_planner/core/cost.h"
-#include "da_bsp_planner/core/planner.h"
+#include "da_bsp_planner/paper/abstract_example.h"
+#include "da_bsp_planner/core/planning/cost.h"
+#include "da_bsp_planner/core/planning/planner.h"
 #include "test_helpers.h"
 
 namespace da_bsp {

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "da_bsp_planner/core/diff_drive_sim.h"
+#include "da_bsp_planner/core/sim/diff_drive_sim.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {

@@ -1,8 +1,8 @@
 // The paper's evaluation claims that hold in our worlds (docs/evaluation.md has the full tables).
 #include <gtest/gtest.h>
 
-#include "da_bsp_planner/core/belief_io.h"
-#include "da_bsp_planner/core/evaluation.h"
+#include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/paper/evaluation.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/gaussian.h"
-#include "da_bsp_planner/core/linear_gaussian_model.h"
-#include "da_bsp_planner/core/range_bearing_model.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/common/gaussian.h"
+#include "da_bsp_planner/paper/linear_gaussian_model.h"
+#include "da_bsp_planner/paper/range_bearing_model.h"
 #include "test_helpers.h"
 
 namespace da_bsp {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "da_bsp_planner/core/calibration.h"
-#include "da_bsp_planner/core/global_search.h"
+#include "da_bsp_planner/paper/calibration.h"
+#include "da_bsp_planner/core/laser/global_search.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {

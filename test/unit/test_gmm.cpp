@@ -4,8 +4,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "da_bsp_planner/core/gmm.h"
-#include "da_bsp_planner/core/planner.h"
+#include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/planning/planner.h"
 #include "test_helpers.h"
 
 namespace da_bsp {

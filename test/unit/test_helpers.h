@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "da_bsp_planner/core/gmm.h"
-#include "da_bsp_planner/core/validation.h"
+#include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/common/validation.h"
 
 namespace da_bsp {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "da_bsp_planner/core/carmen_log.h"
+#include "da_bsp_planner/paper/carmen_log.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {

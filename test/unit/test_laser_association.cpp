@@ -2,8 +2,8 @@
 // inside an unambiguous place does not split (parsimonious data association).
 #include <gtest/gtest.h>
 
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/scene_events.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 

@@ -4,9 +4,9 @@
 
 #include <limits>
 
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/global_search.h"
-#include "da_bsp_planner/core/scene_events.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/laser/global_search.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 

@@ -4,11 +4,11 @@
 
 #include <cstdio>
 
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/belief_io.h"
-#include "da_bsp_planner/core/planner.h"
-#include "da_bsp_planner/core/scene_events.h"
-#include "da_bsp_planner/core/se2_motion_model.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 

@@ -1,7 +1,7 @@
 // What pose and map->odom report: a real mode, the mixture's spread, no flip on a near-tie.
 #include <gtest/gtest.h>
 
-#include "da_bsp_planner/core/pose_report.h"
+#include "da_bsp_planner/core/belief/pose_report.h"
 #include "test_helpers.h"
 
 namespace da_bsp {

@@ -6,10 +6,10 @@
 #include <limits>
 #include <random>
 
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/linear_gaussian_model.h"
-#include "da_bsp_planner/core/range_bearing_model.h"
-#include "da_bsp_planner/core/stripe_events.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/paper/linear_gaussian_model.h"
+#include "da_bsp_planner/paper/range_bearing_model.h"
+#include "da_bsp_planner/paper/stripe_events.h"
 #include "test_helpers.h"
 
 namespace da_bsp {

@@ -7,7 +7,7 @@
 
 #include <ceres/jet.h>
 
-#include "da_bsp_planner/core/map_io.h"
+#include "da_bsp_planner/core/world/map_io.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {

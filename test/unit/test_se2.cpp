@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "da_bsp_planner/core/se2.h"
+#include "da_bsp_planner/core/common/se2.h"
 
 namespace da_bsp {
 namespace {

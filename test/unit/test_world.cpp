@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "da_bsp_planner/core/map_io.h"
-#include "da_bsp_planner/core/scene_events.h"
+#include "da_bsp_planner/core/world/map_io.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {
@@ -113,7 +113,7 @@ TEST(World, BadWorldFilesNameTheFileAndField) {
 }  // namespace
 }  // namespace da_bsp
 
-#include "da_bsp_planner/core/belief_io.h"
+#include "da_bsp_planner/core/belief/belief_io.h"
 
 namespace da_bsp {
 namespace {

@@ -5,9 +5,9 @@
 
 #include "da_bsp_planner/GmmBelief.h"
 #include "da_bsp_planner/PrimitiveEvaluation.h"
-#include "da_bsp_planner/core/gmm.h"
-#include "da_bsp_planner/core/planner.h"
-#include "da_bsp_planner/core/world.h"
+#include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
 

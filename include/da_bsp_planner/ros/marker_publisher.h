@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "da_bsp_planner/PrimitiveEvaluation.h"
-#include "da_bsp_planner/core/gmm.h"
-#include "da_bsp_planner/core/world.h"
+#include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
 

@@ -8,8 +8,8 @@
 #include <geometry_msgs/Transform.h>
 #include <sensor_msgs/LaserScan.h>
 
-#include "da_bsp_planner/core/laser_scan.h"
-#include "da_bsp_planner/core/se2.h"
+#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/se2.h"
 
 namespace da_bsp_ros {
 

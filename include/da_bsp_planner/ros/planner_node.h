@@ -39,15 +39,15 @@
 #include <vector>
 
 #include "da_bsp_planner/PlanAction.h"
-#include "da_bsp_planner/core/association.h"
-#include "da_bsp_planner/core/belief_tracker.h"
-#include "da_bsp_planner/core/global_search.h"
-#include "da_bsp_planner/core/input_checks.h"
-#include "da_bsp_planner/core/laser_model.h"
-#include "da_bsp_planner/core/planner.h"
-#include "da_bsp_planner/core/pose_report.h"
-#include "da_bsp_planner/core/scene_events.h"
-#include "da_bsp_planner/core/se2_motion_model.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/laser/global_search.h"
+#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/belief/pose_report.h"
+#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 
 namespace da_bsp_ros {
 

@@ -25,8 +25,8 @@
 #include <string>
 
 #include "da_bsp_planner/Teleport.h"
-#include "da_bsp_planner/core/diff_drive_sim.h"
-#include "da_bsp_planner/core/world.h"
+#include "da_bsp_planner/core/sim/diff_drive_sim.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
 

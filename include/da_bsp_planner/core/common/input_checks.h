@@ -1,0 +1,59 @@
+// Checks of what comes from outside at run time: stamps, odometry, initial poses and plan requests.
+// Each returns an empty string when the input is usable, otherwise why not, in words for a log line
+// and a service response; the node drops the input (or refuses the request) with that reason. They
+// are ROS-free so that unit tests and the fuzz targets run them without a node. (Scans: checkScan in
+// laser_scan.h; files: their loaders; parameters: the Options' validate().)
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "da_bsp_planner/core/models/motion_model.h"
+#include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/world/world.h"
+
+namespace da_bsp {
+
+// No robot is farther than this from its odometry origin or its map's origin [m]: past it a
+// coordinate is a fault, and doubles no longer hold centimetres.
+constexpr double kMaxCoordinate = 1e6;
+// The least variance of an initial pose [m^2, rad^2].
+constexpr double kMinVariance = 1e-12;
+
+// A stamp `offset` = stamp - now [s] is usable when it is within max_offset of now.
+std::string checkStamp(double stamp, double now, double max_offset);
+
+// An odometry pose and its x, y, yaw covariance (all zeros: not given, as many drivers send).
+std::string checkOdometry(const Pose2& pose, const Eigen::Matrix3d& cov);
+
+// Consecutive odometry poses a and b, `dt` [s] apart: a jump no robot makes (more than
+// max_jump + max_speed * dt, in metres) is a fault. Empty when the step is physical.
+std::string checkOdometryStep(const Pose2& a, const Pose2& b, double dt, double max_jump, double max_speed);
+
+struct InitialPoseCheck {
+  std::string error;       // non-empty: refuse the pose
+  bool no_covariance = false;  // all zeros: use the configured default sigmas
+};
+// An initial pose on `floor` of `world` with its x, y, yaw covariance: in the map, not in an
+// occupied cell, its covariance one that setBelief accepts (or all zeros).
+InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& pose, const Eigen::Matrix3d& cov);
+
+struct PlanRequestLimits {
+  int max_samples = 500;         // per primitive
+  int max_primitives = 64;       // names in one request
+  long max_evaluations = 20000;  // primitives x samples in one request
+};
+struct PlanRequest {
+  std::vector<std::string> primitives;  // empty: every configured one
+  int samples = 0;                      // 0: the configured number
+  bool has_goal = false;
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // [m]
+  std::string goal_frame;               // empty: the world's frame
+};
+// A plan request against the configured primitives and the world; `configured_samples` is what
+// samples = 0 means. On success `candidates` holds the primitives to plan over.
+std::string checkPlanRequest(const PlanRequest& request, const std::vector<Action>& primitives, int configured_samples,
+                             const World& world, const PlanRequestLimits& limits, std::vector<Action>* candidates);
+
+}  // namespace da_bsp

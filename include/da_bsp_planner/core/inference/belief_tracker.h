@@ -1,0 +1,123 @@
+// The inference loop of a localiser, ROS-free: the belief, kept over laser scans and odometry.
+// Per scan: gate on odometry travel (update_min_d / update_min_a, as AMCL), propagate every component
+// by the odometry increment (Se2MotionModel), run the DA update (association.h), then watch how well
+// the mixture explains the scans. A global localization, when requested, replaces the belief.
+//
+// Lost detection: `explained` is the scan's mean log-likelihood per return at the heaviest mode,
+// placed between what the sensor model gives a return that is pure noise (0) and what it expects of a
+// return from a right pose (1):
+//   explained = (mean_k log p(z_k | x*) - log p_rand) / (E_right[log p(z_k | x)] - log p_rand),
+// smoothed over scans twice, as Augmented MCL's w_fast and w_slow (Thrun et al., Probabilistic
+// Robotics 8.3.5): a fast average (the last few scans) and a slow one (what this laser in this
+// building usually gives). The belief is lost when the fast one falls below `lost_explained` (no mode
+// explains what the laser sees: a kidnapped robot, a belief that ran into a wall) or `explained_drop`
+// below the slow one (the mode explains the scans markedly worse than it used to: carried to a
+// look-alike place that is starting to differ). Then, with `recover`, the global hypotheses of the scan
+// join the mixture with `recovery_share` of the weight while the current components stay, and the
+// following scans decide between them.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/laser/global_search.h"
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
+
+namespace da_bsp {
+
+struct BeliefTrackerOptions {
+  double update_min_d = 0.2;   // [m] odometry translation since the last update that triggers one
+  double update_min_a = 0.2;   // [rad] rotation that triggers one
+  double fit_distance = 0.2;   // [m] scan_fit counts the returns this close to an obstacle
+  double explained_smoothing = 0.3;       // weight of the newest scan in the fast average, (0, 1]
+  double explained_slow_smoothing = 0.05;  // in the slow average, (0, 1]
+  double lost_explained = 0.45;           // lost below this fast average, [0, 1)
+  double explained_drop = 0.15;           // lost this far below the slow average, > 0
+  bool recover = true;               // when lost, add the scan's global hypotheses to the mixture
+  double recovery_share = 0.5;       // the weight they get, (0, 1)
+  int recovery_cooldown = 5;         // updates to wait after a recovery before the next one
+  UpdateOptions update;
+  GlobalSearchOptions global;
+
+  void validate() const;
+};
+
+struct TrackStep {
+  bool updated = false;      // the belief changed (an update or a global localization)
+  bool informative = false;  // the update's scan was explained by some hypothesis
+  bool global = false;       // a requested global localization replaced the belief
+  bool recovered = false;    // lost: global hypotheses joined the mixture
+  std::size_t hypotheses = 0;
+  double pruned_mass = 0.0;          // weight the update's pruning dropped
+  double global_dropped_mass = 0.0;  // weight the global search's cap dropped
+  double scan_fit = 0.0;     // share of returns within fit_distance of an obstacle at the heaviest mode
+  double explained = 0.0;    // this scan's (see above), before smoothing; above 1 for a scan that fits
+                             // better than the sensor model expects of a right pose
+  bool rejected = false;     // the update gave a non-finite or invalid belief: the previous one is kept
+  std::string message;       // why the scan was not informative, or what the global search found
+};
+
+class BeliefTracker {
+ public:
+  // The events and motion model are borrowed.
+  BeliefTracker(const SceneEvents& events, const Se2MotionModel& motion, BeliefTrackerOptions options);
+
+  // Validates (checkGmm) and normalises; throws std::invalid_argument naming the problem. Cancels a
+  // pending global localization or kidnap.
+  void setBelief(Gmm belief);
+  void clear();
+  // Global hypotheses from the next scan replace the belief. With a `prior` (a wide initial pose),
+  // they are weighted by its density and those beyond its 99.9% region left out; when none is left
+  // the prior itself is the belief.
+  void requestGlobalLocalization(std::optional<Component> prior = std::nullopt);
+  // Forget the odometry reference (odometry restarted, time jumped): the next scan re-anchors it.
+  void resetOdometry() { odom_at_update_.reset(); }
+  // The robot moved in a way odometry did not follow (odometry jumped, a kidnap): forget the odometry
+  // reference, and at the next scan add the global hypotheses as a lost belief does (with `recover`).
+  void reportKidnap();
+  // The laser model passed to onScan is a new one: the global search's grids are rebuilt for it.
+  void laserChanged() { searcher_.reset(); }
+
+  // One scan with the odometry pose at its time, through `laser` (the model of this scan's laser).
+  TrackStep onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
+
+  const Gmm& belief() const { return belief_; }
+  bool hasBelief() const { return !belief_.empty(); }
+  bool globalPending() const { return global_pending_; }
+  const std::optional<Pose2>& odomAtUpdate() const { return odom_at_update_; }
+  double smoothedExplained() const { return explained_; }
+  double usualExplained() const { return explained_slow_; }
+  bool lost() const;
+  const BeliefTrackerOptions& options() const { return options_; }
+
+ private:
+  // The scan's `explained` and scan_fit at the heaviest mode.
+  void measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const;
+  // The global search of `laser`, its grids built at the first use.
+  GlobalHypotheses searchGlobally(const LaserModel& laser, const LaserScan& scan);
+  TrackStep step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
+  void globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step);
+
+  const SceneEvents& events_;
+  const Se2MotionModel& motion_;
+  BeliefTrackerOptions options_;
+  Gmm belief_;
+  std::optional<Pose2> odom_at_update_;
+  bool global_pending_ = false;
+  std::optional<Component> global_prior_;  // of the pending global localization
+  bool kidnapped_ = false;                 // recover at the next update, lost or not
+  double explained_ = 1.0, explained_slow_ = 1.0;
+  int explained_count_ = 0;  // scans in the averages since the belief was set
+  int since_recovery_ = 0;
+  std::unique_ptr<GlobalSearcher> searcher_;
+};
+
+// E[log p(z_k | x)] of one return from a right pose under the beam model: the hit part's distance
+// d ~ N(0, sigma_hit) with probability z_hit, a random reading otherwise.
+double expectedReturnLogLikelihood(const BeamModel& model);
+
+}  // namespace da_bsp

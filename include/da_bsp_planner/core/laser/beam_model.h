@@ -1,0 +1,59 @@
+// The likelihood-field beam model (Thrun et al., as AMCL's likelihood_field): each return's endpoint
+// is scored by the distance d to the nearest obstacle, p = z_hit N(d; 0, sigma_hit) + z_rand / range_max.
+// No-return readings contribute the constant max-range term and carry no information on the pose.
+// A likelihood field alone never sees that a beam went through an obstacle of the map, so a map with
+// more obstacles explains any scan as well as the right one (a floor with shelves explains the scan of
+// the floor without). With a ray caster, a return whose ray meets an obstacle more than
+// see_through_margin before its endpoint is scored as a random reading instead.
+//
+// Returns are not independent: neighbouring beams hit the same wall, and a map error (a door drawn
+// 10 cm off, a chair that moved) moves many of them together. Summing n beams as if independent makes
+// two look-alike places differ by factors of 1e-6 to 1e-130 on real data, so that any small map
+// error decides. The scan's log-likelihood is therefore tempered to `effective_beams` independent
+// returns: log p(z | x) = min(1, n_eff / n) * sum_k log p(z_k | x). The Laplace covariance of the
+// scan matcher is tempered alike, so weights and covariances tell the same story. n_eff was chosen
+// by measurement (the calibrate tool; README, "Calibrated evidence").
+#pragma once
+
+#include <cstddef>
+
+#include "da_bsp_planner/core/world/distance_field.h"
+#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/world/raycaster.h"
+#include "da_bsp_planner/core/common/se2.h"
+
+namespace da_bsp {
+
+struct BeamModelOptions {
+  double sigma_hit = 0.1;   // [m] std. dev. of the endpoint's distance to the obstacle
+  double z_hit = 0.9;       // mixture weights of the hit, random and max-range parts; sum to 1
+  double z_rand = 0.05;
+  double z_max = 0.05;
+  double range_max = 8.0;   // [m] range of the random part's uniform density
+  std::size_t max_beams = 60;  // returns used per scan (evenly subsampled), >= 1
+  double see_through_margin = 0.3;  // [m]; 0 turns the free-space check off
+  double effective_beams = 8.0;     // independent returns a scan is worth; 0: every return independent
+
+  void validate() const;
+};
+
+class BeamModel {
+ public:
+  explicit BeamModel(BeamModelOptions options);
+  const BeamModelOptions& options() const { return options_; }
+  // log p(z | x) over the beams (endpoints in the base frame) on one floor; with `raycaster`, the
+  // free-space check too.
+  double logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
+                       const Raycaster* raycaster = nullptr) const;
+  // log p of one endpoint at distance d from the nearest obstacle.
+  double logBeam(double d) const;
+  // The factor min(1, effective_beams / n) that tempers the sum over n returns.
+  double tempering(std::size_t n) const;
+
+ private:
+  BeamModelOptions options_;
+  double hit_norm_;  // z_hit / (sqrt(2 pi) sigma_hit)
+  double rand_;      // z_rand / range_max
+};
+
+}  // namespace da_bsp

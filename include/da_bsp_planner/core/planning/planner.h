@@ -1,0 +1,103 @@
+// Algorithm 1 (DA-BSP), myopic: for each candidate action, propagate the belief, simulate future
+// observations (viewpoint from the propagated mixture, true scene by the event likelihood, noise),
+// update with the same `update` that inference runs, and average the cost of the posteriors.
+#pragma once
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/planning/cost.h"
+#include "da_bsp_planner/core/models/event_likelihood.h"
+#include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/models/motion_model.h"
+#include "da_bsp_planner/core/models/observation_model.h"
+
+namespace da_bsp {
+
+struct PlannerOptions {
+  int samples = 50;          // simulated observations per action, >= 1
+  std::uint64_t seed = 1;    // same seed, same plan
+  int threads = 1;           // actions evaluated in parallel, >= 1
+  double truth_gate2 = 11.34;  // squared Mahalanobis radius within which a component holds the true pose
+  double lost_eta = 0.01;      // eta_da below this counts as the true mode lost (truth_lost)
+  int max_draws = 20;          // draws of a simulated true pose until one is admissible (then the last)
+  bool keep_samples = false;   // keep every sample's posterior in the result
+  double time_budget = 0.0;    // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
+  UpdateOptions update;
+  CostOptions cost;
+
+  void validate() const;
+};
+
+// One simulated observation and what the update made of it.
+struct SampleOutcome {
+  Eigen::VectorXd true_pose;
+  int true_floor = 0;   // the floor of the component the true pose was drawn from
+  int true_scene = -1;  // -1: no scene observable from the true pose
+  Gmm posterior;
+  CostTerms cost;
+  double log_evidence = 0.0;
+  std::size_t modes = 0;
+  double eta_da = 0.0;  // posterior weight of the component that holds the true pose (0 if none)
+};
+
+struct ActionEvaluation {
+  Action action;
+  double J = 0.0;        // expected cost: mean of the samples' costs
+  CostTerms mean_terms;  // each term averaged over the samples
+  double kl_u = 0.0;     // E[KL_u of the posterior's own weights] (0 for one component)
+  double modes = 0.0;    // E[number of posterior components]
+  double eta_da = 0.0;   // E[eta_da]
+  double truth_lost = 0.0;  // P(eta_da < lost_eta): the true mode pruned or negligible (the catastrophic case)
+  Gmm propagated;        // b[X_{k+1}^-]
+  std::vector<SampleOutcome> samples;  // only with keep_samples
+};
+
+struct PlanResult {
+  std::vector<ActionEvaluation> evaluations;  // in the order of the candidates
+  int best = -1;                              // index of the least J
+};
+
+// A plan that ran past PlannerOptions::time_budget.
+struct PlanTimeout : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Planner {
+ public:
+  // The models are borrowed and must outlive the planner; they are used from several threads.
+  Planner(const MotionModel& motion, const ObservationModel& observations, const EventLikelihood& events,
+          StateSpace space, PlannerOptions options);
+
+  // Throws std::invalid_argument for an invalid belief or an empty candidate list, PlanTimeout past
+  // the time budget, std::runtime_error when a candidate's expected cost is not finite.
+  PlanResult plan(const Gmm& belief, const std::vector<Action>& candidates,
+                  const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
+  ActionEvaluation evaluate(const Gmm& belief, const Action& action,
+                            const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
+
+  const PlannerOptions& options() const { return options_; }
+
+ private:
+  ActionEvaluation evaluateUntil(const Gmm& belief, const Action& action, const std::optional<Eigen::VectorXd>& goal,
+                                 std::chrono::steady_clock::time_point deadline) const;
+
+  const MotionModel& motion_;
+  const ObservationModel& observations_;
+  const EventLikelihood& events_;
+  StateSpace space_;
+  PlannerOptions options_;
+};
+
+// Draws x ~ gmm (component by weight, then the Gaussian); returns the component index too.
+Eigen::VectorXd sampleFrom(const Gmm& gmm, const StateSpace& space, std::mt19937_64& rng, int* component = nullptr);
+// The weight of the component holding x on `floor` (within gate2, the densest such), or 0. A
+// component at the same place on another floor does not hold it.
+double weightHolding(const Gmm& gmm, const Eigen::VectorXd& x, int floor, const StateSpace& space, double gate2);
+
+}  // namespace da_bsp

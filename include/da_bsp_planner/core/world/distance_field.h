@@ -1,0 +1,99 @@
+// The likelihood field of a floor: the distance [m] from each cell centre to the nearest occupied cell
+// centre (exact Euclidean distance transform), capped at max_distance, with a bicubic interpolation
+// that Ceres can differentiate. Maps built from laser data mark the cells where returns fell, so a
+// return lies about its cell's centre: distance 0 there (the ray caster returns such ranges). Being
+// interpolated, the field is flat along a straight wall, so a corridor does not invent information
+// along its axis.
+#pragma once
+
+#include <ceres/cubic_interpolation.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "da_bsp_planner/core/world/occupancy_map.h"
+
+namespace da_bsp {
+
+class DistanceField {
+ public:
+  DistanceField(const OccupancyMap& map, double max_distance);
+
+  double maxDistance() const { return max_distance_; }
+  double resolution() const { return resolution_; }
+
+  // The value of the cell holding p; max_distance outside the map.
+  double at(const Eigen::Vector2d& p) const;
+  // Bilinear between cell centres (cheap: coarse searches).
+  double bilinear(double x, double y) const;
+  // Bicubic between cell centres, for doubles or Ceres Jets (scan matching, beam likelihoods). Outside
+  // the map it is max_distance (the grid is padded with it).
+  // Bicubic value and gradient [m / m] at (x, y), for analytic Jacobians. The same Catmull-Rom
+  // spline as ceres::BiCubicInterpolator, written out here so that it inlines: through Ceres' exported
+  // CubicHermiteSpline it was a fifth of a scan match.
+  double distance(double x, double y, double* d_dx, double* d_dy) const {
+    double value, d_drow, d_dcol;
+    evaluate((y - origin_.y()) / resolution_ - (0.5 - kPad), (x - origin_.x()) / resolution_ - (0.5 - kPad), &value,
+             &d_drow, &d_dcol);
+    *d_dx = d_dcol / resolution_;
+    *d_dy = d_drow / resolution_;
+    return value;
+  }
+  double distance(double x, double y) const {
+    double d_dx, d_dy;
+    return distance(x, y, &d_dx, &d_dy);
+  }
+  // The value of cell (cx, cy) of the map, which must be inside it (hot loops: the ray caster).
+  double atCell(int cx, int cy) const { return values_[static_cast<std::size_t>(cy + kPad) * width_ + cx + kPad]; }
+
+  // For Ceres Jets (tests of the Jacobians against automatic differentiation).
+  template <typename T>
+  T distance(const T& x, const T& y) const {
+    const T col = (x - T(origin_.x())) / T(resolution_) - T(0.5 - kPad);
+    const T row = (y - T(origin_.y())) / T(resolution_) - T(0.5 - kPad);
+    T value;
+    interpolator_->Evaluate(row, col, &value);
+    return value;
+  }
+
+ private:
+  // Catmull-Rom through p0..p3 at x in [0, 1] between p1 and p2: value and derivative.
+  static void hermite(double p0, double p1, double p2, double p3, double x, double* f, double* dfdx) {
+    const double a = 0.5 * (-p0 + 3.0 * p1 - 3.0 * p2 + p3);
+    const double b = 0.5 * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3);
+    const double c = 0.5 * (-p0 + p2);
+    *f = p1 + x * (c + x * (b + x * a));
+    *dfdx = c + x * (2.0 * b + 3.0 * a * x);
+  }
+  // At fractional (row, col) of the padded grid, clamped to its edge as ceres::Grid2D does.
+  void evaluate(double r, double c, double* f, double* dfdr, double* dfdc) const {
+    const int row = static_cast<int>(std::floor(r)), col = static_cast<int>(std::floor(c));
+    const double fr = r - row, fc = c - col;
+    int cols[4];
+    for (int k = 0; k < 4; ++k) cols[k] = std::min(std::max(col - 1 + k, 0), width_ - 1);
+    double rows_f[4], rows_dc[4];
+    for (int k = 0; k < 4; ++k) {
+      const float* line = values_.data() + static_cast<std::size_t>(std::min(std::max(row - 1 + k, 0), height_ - 1)) * width_;
+      hermite(line[cols[0]], line[cols[1]], line[cols[2]], line[cols[3]], fc, &rows_f[k], &rows_dc[k]);
+    }
+    hermite(rows_f[0], rows_f[1], rows_f[2], rows_f[3], fr, f, dfdr);
+    double unused;
+    hermite(rows_dc[0], rows_dc[1], rows_dc[2], rows_dc[3], fr, dfdc, &unused);
+  }
+
+  static constexpr int kPad = 2;  // cells of max_distance around the map, so the border is flat
+  using Grid = ceres::Grid2D<float, 1>;
+  double max_distance_;
+  double resolution_;
+  Eigen::Vector2d origin_;
+  int width_;   // padded
+  int height_;  // padded
+  std::vector<float> values_;  // row-major, padded; float: half the memory traffic of the hot bicubic
+  std::unique_ptr<Grid> grid_;
+  std::unique_ptr<ceres::BiCubicInterpolator<Grid>> interpolator_;
+};
+
+}  // namespace da_bsp

@@ -1,0 +1,62 @@
+// The paper's evaluation, offline over the core (Tables 2 and 3, and closed-loop trials): for each
+// association policy and primitive, in inference (one real update after executing the primitive) and
+// in planning (Algorithm 1's expectation), over seeds: KL_u, worst-case covariance, modes and eta_da,
+// as a mean with its 95% confidence interval.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
+
+namespace da_bsp {
+
+struct Metric {
+  double mean = 0.0;
+  double ci95 = 0.0;  // half-width, 1.96 standard errors
+};
+Metric summarize(const std::vector<double>& values);
+
+struct EvalScenario {
+  const LaserModel* model;
+  const SceneEvents* events;
+  Gmm prior;
+  Pose2 truth;     // the true start pose
+  int true_floor = 0;
+};
+
+struct EvalRow {
+  std::string policy, mode, primitive;  // mode: "plan" or "infer"
+  Metric kl_u, worst_cov, modes, eta_da;
+  Metric truth_lost;  // the fraction of seeds (in planning, of simulated observations) with eta_da < 0.01
+};
+
+// Rows for every policy x primitive x mode, over `seeds` seeds (planning with `samples` observations).
+std::vector<EvalRow> evaluatePolicies(const EvalScenario& scenario, const std::vector<Action>& primitives,
+                                      const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion,
+                                      int seeds, int samples, const CostOptions& cost);
+
+struct TrialOutcome {
+  // Localised: the heaviest mode has weight > 0.9 and position sigma < 0.5 m.
+  bool success = false;          // localised on the true floor, within 0.5 m of the truth
+  bool confident_wrong = false;  // localised on a wrong mode (another floor or > 1 m off)
+  int steps = 0;
+  double distance = 0.0;         // [m] travelled
+  // Per step (0: after the scan at the start), for plots: the weight of the modes holding the true
+  // pose, the belief, the true pose and the primitive executed.
+  std::vector<double> true_weight;
+  std::vector<Gmm> beliefs;
+  std::vector<Pose2> truths;
+  std::vector<std::string> actions;
+};
+
+// scan at the start, then plan -> execute (the truth moves by the primitive exactly) -> infer, until the
+// belief is localised or max_steps.
+TrialOutcome closedLoopTrial(const EvalScenario& scenario, const std::vector<Action>& primitives, AssociationPolicy policy,
+                             const Se2MotionModel& motion, int max_steps, int samples, const CostOptions& cost,
+                             std::uint64_t seed);
+
+}  // namespace da_bsp

@@ -1,0 +1,135 @@
+#include "da_bsp_planner/core/common/input_checks.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "da_bsp_planner/core/common/validation.h"
+
+namespace da_bsp {
+namespace {
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool allZero(const Eigen::Matrix3d& m) { return (m.array() == 0.0).all(); }
+
+// Finite, symmetric, and positive semi-definite (a driver's odometry may report a zero variance);
+// variances past kMaxCoordinate^2 are no measurement.
+std::string checkCovariance(const Eigen::Matrix3d& cov, bool definite) {
+  if (!cov.allFinite()) return "its covariance has NaN or inf";
+  if (cov.cwiseAbs().maxCoeff() > kMaxCoordinate * kMaxCoordinate) return "its covariance exceeds " + str(kMaxCoordinate) + " m squared";
+  if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, cov.cwiseAbs().maxCoeff()))
+    return "its covariance is not symmetric";
+  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (cov + cov.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
+  if (!definite) {
+    if (eig.minCoeff() < -1e-9 * std::max(1.0, eig.maxCoeff()))
+      return "its covariance is not positive semi-definite (eigenvalue " + str(eig.minCoeff()) + ")";
+    return {};
+  }
+  // A belief's covariance: what setBelief accepts (isCovariance), and no variance below a micrometre
+  // or microradian squared, which no pose estimate has and whose inverse overflows.
+  if (!(eig.minCoeff() >= kMinVariance) || !isCovariance(cov))
+    return "its covariance is not positive definite with variances of at least " + str(kMinVariance) + " (smallest eigenvalue " +
+           str(eig.minCoeff()) + ")";
+  return {};
+}
+
+std::string checkPosition(const Pose2& p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) return "its pose is not finite";
+  if (std::abs(p.x) > kMaxCoordinate || std::abs(p.y) > kMaxCoordinate)
+    return "its position (" + str(p.x) + ", " + str(p.y) + ") is more than " + str(kMaxCoordinate) + " m from the origin";
+  return {};
+}
+
+}  // namespace
+
+std::string checkStamp(double stamp, double now, double max_offset) {
+  if (!std::isfinite(stamp) || stamp <= 0.0) return "stamp is zero";
+  const double offset = stamp - now;
+  if (std::abs(offset) > max_offset)
+    return "stamped " + str(offset) + " s from now (more than max_stamp_offset " + str(max_offset) + " s; play bags with --clock)";
+  return {};
+}
+
+std::string checkOdometry(const Pose2& pose, const Eigen::Matrix3d& cov) {
+  std::string why = checkPosition(pose);
+  if (why.empty() && !allZero(cov)) why = checkCovariance(cov, false);
+  return why.empty() ? why : "odometry: " + why;
+}
+
+std::string checkOdometryStep(const Pose2& a, const Pose2& b, double dt, double max_jump, double max_speed) {
+  const double d = std::hypot(b.x - a.x, b.y - a.y);
+  const double bound = max_jump + max_speed * std::max(0.0, dt);
+  if (!(d <= bound))
+    return "odometry jumped " + str(d) + " m in " + str(dt) + " s (more than max_odom_jump + max_odom_speed * dt = " + str(bound) + " m)";
+  return {};
+}
+
+InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& pose, const Eigen::Matrix3d& cov) {
+  InitialPoseCheck c;
+  if (floor < 0 || floor >= static_cast<int>(world.floors.size())) {
+    c.error = "initialpose: floor " + std::to_string(floor) + " is not a floor of the world";
+    return c;
+  }
+  if (std::string why = checkPosition(pose); !why.empty()) {
+    c.error = "initialpose: " + why;
+    return c;
+  }
+  const OccupancyMap& map = *world.floors[floor].map;
+  const Eigen::Vector2i cell = map.cellOf(Eigen::Vector2d(pose.x, pose.y));
+  if (!map.contains(cell.x(), cell.y())) {
+    c.error = "initialpose (" + str(pose.x) + ", " + str(pose.y) + ") is outside the map of " + world.floors[floor].name;
+    return c;
+  }
+  if (map.at(cell.x(), cell.y()) == Cell::kOccupied) {
+    c.error = "initialpose (" + str(pose.x) + ", " + str(pose.y) + ") is in an occupied cell of " + world.floors[floor].name;
+    return c;
+  }
+  if (allZero(cov)) {
+    c.no_covariance = true;
+    return c;
+  }
+  if (std::string why = checkCovariance(cov, true); !why.empty()) c.error = "initialpose: " + why;
+  return c;
+}
+
+std::string checkPlanRequest(const PlanRequest& request, const std::vector<Action>& primitives, int configured_samples,
+                             const World& world, const PlanRequestLimits& limits, std::vector<Action>* candidates) {
+  candidates->clear();
+  if (request.primitives.size() > static_cast<std::size_t>(limits.max_primitives))
+    return "too many primitives: " + std::to_string(request.primitives.size()) + " (at most max_plan_primitives " +
+           std::to_string(limits.max_primitives) + ")";
+  if (request.samples < 0 || request.samples > limits.max_samples)
+    return "samples must be 0 (the parameter) to " + std::to_string(limits.max_samples) + ", got " + std::to_string(request.samples);
+  if (request.primitives.empty()) *candidates = primitives;
+  for (const std::string& name : request.primitives) {
+    const auto it = std::find_if(primitives.begin(), primitives.end(), [&](const Action& a) { return a.name == name; });
+    if (it == primitives.end()) return "unknown primitive '" + name + "'";
+    candidates->push_back(*it);
+  }
+  const long samples = request.samples > 0 ? request.samples : configured_samples;
+  if (static_cast<long>(candidates->size()) * samples > limits.max_evaluations)
+    return std::to_string(candidates->size()) + " primitives x " + std::to_string(samples) + " samples is more than max_plan_evaluations " +
+           std::to_string(limits.max_evaluations);
+  if (request.has_goal) {
+    if (!request.goal_frame.empty() && request.goal_frame != world.frame)
+      return "goal in unknown frame '" + request.goal_frame + "' (only " + world.frame + ")";
+    if (!request.goal.allFinite()) return "goal is not finite";
+    // A goal must be on some floor's map: beyond it the goal term is meaningless (and overflows).
+    bool on_map = false;
+    for (const Floor& f : world.floors) {
+      const Eigen::Vector2d lo = f.map->minCorner(), hi = f.map->maxCorner();
+      on_map = on_map || ((request.goal.array() >= lo.array()).all() && (request.goal.array() <= hi.array()).all());
+    }
+    if (!on_map) return "goal (" + str(request.goal.x()) + ", " + str(request.goal.y()) + ") is outside the map";
+  }
+  if (candidates->empty()) return "no primitives to plan over";
+  return {};
+}
+
+}  // namespace da_bsp

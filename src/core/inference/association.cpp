@@ -1,0 +1,143 @@
+#include "da_bsp_planner/core/inference/association.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "da_bsp_planner/core/common/validation.h"
+
+namespace da_bsp {
+
+AssociationPolicy parsePolicy(const std::string& name) {
+  if (name == "da") return AssociationPolicy::kDa;
+  if (name == "ml") return AssociationPolicy::kMl;
+  if (name == "point") return AssociationPolicy::kPoint;
+  throw std::invalid_argument("association policy must be da, ml or point (got '" + name + "')");
+}
+
+const char* toString(AssociationPolicy policy) {
+  switch (policy) {
+    case AssociationPolicy::kDa: return "da";
+    case AssociationPolicy::kMl: return "ml";
+    case AssociationPolicy::kPoint: return "point";
+  }
+  return "?";
+}
+
+const char* toString(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kConverged: return "converged";
+    case SolveStatus::kNotConverged: return "not converged";
+    case SolveStatus::kDegenerate: return "degenerate";
+    case SolveStatus::kFailed: return "failed";
+    case SolveStatus::kNoInformation: return "no information";
+  }
+  return "?";
+}
+
+void UpdateOptions::validate() const {
+  requirePositive("candidate_sigma", candidate_sigma);
+  requireOpenUnit("prune_relative", prune_relative);
+  requireNonNegative("merge_gate2", merge_gate2);
+  requireAtLeast("max_components", max_components, 1);
+  requireOpenUnit("min_event_probability", min_event_probability);
+}
+
+namespace {
+
+struct Hypothesis {
+  int prior_index;
+  int scene;
+  double log_weight;  // log xi_j + log w_ij
+  Gaussian posterior;
+};
+
+// log w_ij of one hypothesis under `policy`, or -inf when it cannot explain z.
+double logWeight(AssociationPolicy policy, const Component& prior, int scene, const LocalPosterior& local,
+                 const ObservationLikelihood& likelihood, const EventLikelihood& events, const StateSpace& space,
+                 double min_event_probability) {
+  const double minus_inf = -std::numeric_limits<double>::infinity();
+  if (policy == AssociationPolicy::kPoint) {
+    // No pose uncertainty inside a hypothesis: the likelihood at the prior mean decides.
+    const double p = events.probability(scene, prior.mean);
+    if (!(p >= min_event_probability)) return minus_inf;
+    return likelihood.logLikelihood(prior.mean, scene) + std::log(p);
+  }
+  const double p = events.expectedProbability(scene, local.posterior);
+  if (!(p >= min_event_probability)) return minus_inf;
+  // Laplace's method for the integral of eq:wi_def around the MAP x*.
+  return local.log_likelihood + logDensity(prior.gaussian(), local.posterior.mean, space) +
+         0.5 * logDet2Pi(local.posterior.cov) + std::log(p);
+}
+
+}  // namespace
+
+UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, const EventLikelihood& events,
+                    const StateSpace& space, const UpdateOptions& options) {
+  options.validate();
+  checkGmm(prior, space.dim());
+  Gmm normalized_prior = prior;
+  normalize(normalized_prior);
+
+  UpdateResult result;
+  result.support = static_cast<std::size_t>(events.numScenes()) * prior.size();
+  std::vector<Hypothesis> hypotheses;
+  for (std::size_t j = 0; j < normalized_prior.size(); ++j) {
+    const Component& c = normalized_prior.components[j];
+    if (!(c.weight > 0.0)) continue;
+    std::vector<Hypothesis> from_j;
+    for (int i : events.candidateScenes(c, options.candidate_sigma)) {
+      // The point policy keeps one hypothesis per scene: its weight does not look at the optimum.
+      const std::vector<LocalPosterior> locals = options.policy == AssociationPolicy::kPoint
+                                                     ? std::vector<LocalPosterior>{likelihood.solve(c.gaussian(), i)}
+                                                     : likelihood.solveAll(c.gaussian(), i);
+      for (const LocalPosterior& local : locals) {
+        ++result.hypotheses;
+        if (!local.usable() || !local.posterior.mean.allFinite() || !isCovariance(local.posterior.cov)) continue;
+        const double log_w =
+            logWeight(options.policy, c, i, local, likelihood, events, space, options.min_event_probability);
+        if (!std::isfinite(log_w)) continue;
+        from_j.push_back({static_cast<int>(j), i, std::log(c.weight) + log_w, local.posterior});
+      }
+    }
+    if (options.policy == AssociationPolicy::kMl && from_j.size() > 1) {
+      const auto best = std::max_element(from_j.begin(), from_j.end(), [](const Hypothesis& a, const Hypothesis& b) {
+        return a.log_weight < b.log_weight;
+      });
+      from_j = {*best};
+    }
+    hypotheses.insert(hypotheses.end(), from_j.begin(), from_j.end());
+  }
+
+  if (hypotheses.empty()) {
+    result.posterior = normalized_prior;
+    result.message = "no hypothesis explains the observation; belief unchanged";
+    return result;
+  }
+  // Normalise over all (i, j) in log space: the weights of far-off hypotheses underflow exp().
+  double max_log = -std::numeric_limits<double>::infinity();
+  for (const Hypothesis& h : hypotheses) max_log = std::max(max_log, h.log_weight);
+  double sum = 0.0;
+  for (const Hypothesis& h : hypotheses) sum += std::exp(h.log_weight - max_log);
+  result.log_evidence = max_log + std::log(sum);
+
+  for (const Hypothesis& h : hypotheses) {
+    Component c;
+    c.weight = std::exp(h.log_weight - result.log_evidence);
+    c.mean = h.posterior.mean;
+    c.cov = h.posterior.cov;
+    c.floor = normalized_prior.components[h.prior_index].floor;
+    c.scene = h.scene;
+    result.posterior.components.push_back(std::move(c));
+  }
+  normalize(result.posterior);
+  result.pruned_mass = pruneRelative(result.posterior, options.prune_relative);
+  mergeWithin(result.posterior, space, options.merge_gate2);
+  capComponents(result.posterior, static_cast<std::size_t>(options.max_components));
+  result.informative = true;
+  return result;
+}
+
+}  // namespace da_bsp

@@ -1,0 +1,263 @@
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/common/validation.h"
+
+namespace da_bsp {
+
+void BeliefTrackerOptions::validate() const {
+  requirePositive("update_min_d", update_min_d);
+  requirePositive("update_min_a", update_min_a);
+  requirePositive("fit_distance", fit_distance);
+  requirePositive("explained_smoothing", explained_smoothing);
+  if (explained_smoothing > 1.0) throw std::invalid_argument("explained_smoothing must be at most 1");
+  requirePositive("explained_slow_smoothing", explained_slow_smoothing);
+  if (explained_slow_smoothing > 1.0) throw std::invalid_argument("explained_slow_smoothing must be at most 1");
+  requirePositive("explained_drop", explained_drop);
+  requireNonNegative("lost_explained", lost_explained);
+  if (!(lost_explained < 1.0)) throw std::invalid_argument("lost_explained must be below 1");
+  requireOpenUnit("recovery_share", recovery_share);
+  requireAtLeast("recovery_cooldown", recovery_cooldown, 0);
+  update.validate();
+  global.validate();
+}
+
+double expectedReturnLogLikelihood(const BeamModel& model) {
+  const BeamModelOptions& o = model.options();
+  // E over d ~ N(0, sigma) by the midpoint rule on +-6 sigma.
+  const int n = 600;
+  const double h = 12.0 / n;
+  double hit = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double u = -6.0 + (k + 0.5) * h;
+    hit += h * std::exp(-0.5 * u * u) / std::sqrt(2.0 * M_PI) * model.logBeam(u * o.sigma_hit);
+  }
+  const double random = std::log(o.z_rand / o.range_max);
+  const double share_hit = o.z_hit / (o.z_hit + o.z_rand);  // among returns (z_max is no return)
+  return share_hit * hit + (1.0 - share_hit) * random;
+}
+
+BeliefTracker::BeliefTracker(const SceneEvents& events, const Se2MotionModel& motion, BeliefTrackerOptions options)
+    : events_(events), motion_(motion), options_(std::move(options)) {
+  options_.validate();
+}
+
+void BeliefTracker::setBelief(Gmm belief) {
+  checkGmm(belief, 3);
+  normalize(belief);
+  for (const Component& c : belief.components)
+    if (c.floor < 0 || c.floor >= static_cast<int>(events_.world().floors.size()))
+      throw std::invalid_argument("belief component on floor " + std::to_string(c.floor) + ", not a floor of the world");
+  belief_ = std::move(belief);
+  odom_at_update_.reset();
+  explained_count_ = 0;
+  since_recovery_ = options_.recovery_cooldown;
+  // A belief the user sets supersedes a pending global localization or kidnap.
+  global_pending_ = kidnapped_ = false;
+  global_prior_.reset();
+}
+
+void BeliefTracker::clear() {
+  belief_ = Gmm();
+  odom_at_update_.reset();
+  explained_count_ = 0;
+  kidnapped_ = false;
+}
+
+bool BeliefTracker::lost() const {
+  if (!hasBelief() || explained_count_ == 0) return false;
+  // The slow average needs a few scans before a drop from it means anything.
+  constexpr int kWarmUp = 5;
+  return explained_ < options_.lost_explained ||
+         (explained_count_ >= kWarmUp && explained_ < explained_slow_ - options_.explained_drop);
+}
+
+void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const {
+  const BeamSet& beams = z.beams();
+  if (beams.points.empty() || belief_.empty()) return;
+  const Component& h = heaviest(belief_);
+  const Floor& floor = laser.world().floors[h.floor];
+  const Pose2 x = Pose2::fromVector(h.mean);
+  const BeamModel& bm = laser.beamModel();
+  std::size_t near = 0;
+  for (const Eigen::Vector2d& p : beams.points) {
+    const Pose2 end = compose(x, Pose2{p.x(), p.y(), 0.0});
+    near += floor.field->bilinear(end.x, end.y) <= options_.fit_distance;
+  }
+  step.scan_fit = static_cast<double>(near) / beams.points.size();
+  const double n = static_cast<double>(beams.points.size());
+  const double per_return = bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
+  const double random = std::log(bm.options().z_rand / bm.options().range_max);
+  const double right = expectedReturnLogLikelihood(bm);
+  step.explained = std::clamp((per_return - random) / (right - random), 0.0, 2.0);
+}
+
+GlobalHypotheses BeliefTracker::searchGlobally(const LaserModel& laser, const LaserScan& scan) {
+  if (!searcher_ || &searcher_->model() != &laser) searcher_ = std::make_unique<GlobalSearcher>(laser, events_, options_.global);
+  return searcher_->search(scan);
+}
+
+void BeliefTracker::requestGlobalLocalization(std::optional<Component> prior) {
+  if (prior) {
+    Gmm check;
+    check.components = {*prior};
+    checkGmm(check, 3);
+  }
+  global_pending_ = true;
+  global_prior_ = std::move(prior);
+}
+
+void BeliefTracker::reportKidnap() {
+  odom_at_update_.reset();
+  kidnapped_ = true;
+}
+
+namespace {
+
+// A belief the tracker may keep: components with finite means, covariances, weights.
+bool usable(const Gmm& gmm) {
+  if (gmm.empty()) return false;
+  try {
+    checkGmm(gmm, 3);
+  } catch (const std::exception&) {
+    return false;
+  }
+  for (const Component& c : gmm.components)
+    if (std::abs(c.mean[0]) > kMaxCoordinate || std::abs(c.mean[1]) > kMaxCoordinate) return false;
+  return true;
+}
+
+}  // namespace
+
+TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom) {
+  // Transactional: an update that throws or leaves a belief that is not finite and valid changes
+  // nothing but the odometry reference (sensor data must never abort the node or poison the belief).
+  const Gmm before = belief_;
+  const std::optional<Pose2> odom_before = odom_at_update_;
+  TrackStep result;
+  try {
+    result = step(laser, scan, odom);
+    if (result.updated && !usable(belief_)) throw std::runtime_error("the update gave an invalid belief");
+  } catch (const std::exception& e) {
+    belief_ = before;
+    odom_at_update_ = odom_before ? std::optional<Pose2>(odom) : std::nullopt;
+    result = TrackStep();
+    result.rejected = true;
+    result.message = std::string("update rejected, previous belief kept: ") + e.what();
+  }
+  return result;
+}
+
+void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step) {
+  global_pending_ = false;
+  GlobalHypotheses found = searchGlobally(laser, scan);
+  step.global_dropped_mass = found.dropped_mass;
+  if (global_prior_) {
+    // Weighted by the prior's density; outside its 99.9% region (chi2, 3 dof) left out.
+    const Component& p = *global_prior_;
+    const Eigen::Matrix3d info = p.cov.inverse();
+    Gmm inside;
+    for (Component c : found.belief.components) {
+      Eigen::Vector3d d = c.mean - p.mean;
+      d[2] = wrapAngle(d[2]);
+      const double m2 = d.dot(info * d);
+      if (c.floor != p.floor || m2 > 16.27) continue;
+      c.weight *= std::exp(-0.5 * m2);
+      inside.components.push_back(std::move(c));
+    }
+    double mass = 0.0;
+    for (const Component& c : inside.components) mass += c.weight;
+    if (!(mass > 0.0)) {
+      inside.components = {p};
+      step.message = "no global hypothesis inside the initial pose's region: the initial pose is the belief";
+    } else {
+      step.message = std::to_string(inside.size()) + " global hypotheses inside the initial pose's region";
+    }
+    normalize(inside);
+    found.belief = std::move(inside);
+    global_prior_.reset();
+  } else if (found.belief.empty()) {
+    step.message = "global localization found nothing in this scan";
+    return;
+  } else {
+    step.message = std::to_string(found.belief.size()) + " global hypotheses (" + std::to_string(found.within_ratio) +
+                   " within the evidence ratio)";
+  }
+  belief_ = found.belief;
+  odom_at_update_ = odom;
+  explained_count_ = 0;
+  since_recovery_ = options_.recovery_cooldown;
+  kidnapped_ = false;
+  step.updated = step.global = step.informative = true;
+  const auto z = laser.bind(scan);
+  measureFit(laser, *z, step);
+}
+
+TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom) {
+  TrackStep step;
+  const std::string why = checkScan(scan);
+  if (!why.empty()) {
+    step.message = why;
+    return step;
+  }
+  if (global_pending_) {
+    globalStep(laser, scan, odom, step);
+    if (step.updated) return step;
+  }
+  if (belief_.empty()) return step;
+  const Pose2 delta = odom_at_update_ ? between(*odom_at_update_, odom) : Pose2{};
+  if (odom_at_update_ && std::hypot(delta.x, delta.y) < options_.update_min_d && std::abs(delta.yaw) < options_.update_min_a)
+    return step;
+  Gmm propagated = belief_;
+  for (Component& c : propagated.components) {
+    const Gaussian g = motion_.propagate(c.gaussian(), delta.vector());
+    c.mean = g.mean;
+    c.cov = g.cov;
+  }
+  const auto z = laser.bind(scan);
+  const UpdateResult r = update(propagated, *z, events_, StateSpace::se2(), options_.update);
+  belief_ = r.posterior;  // the propagated prior when no hypothesis explained the scan
+  odom_at_update_ = odom;
+  step.updated = true;
+  step.informative = r.informative;
+  step.hypotheses = r.hypotheses;
+  step.pruned_mass = r.pruned_mass;
+  if (!r.informative) step.message = r.message;
+  measureFit(laser, *z, step);
+  // A scan nothing explains counts as explaining nothing.
+  const double explained = r.informative ? step.explained : 0.0;
+  // Plain averages until the exponential ones' windows fill, so that the first scans set the level.
+  ++explained_count_;
+  const double fast = std::max(1.0 / explained_count_, options_.explained_smoothing);
+  const double slow = std::max(1.0 / explained_count_, options_.explained_slow_smoothing);
+  explained_ = (1.0 - fast) * explained_ + fast * explained;
+  explained_slow_ = (1.0 - slow) * explained_slow_ + slow * explained;
+  ++since_recovery_;
+  if (options_.recover && (kidnapped_ || (lost() && since_recovery_ > options_.recovery_cooldown))) {
+    const bool kidnapped = kidnapped_;
+    kidnapped_ = false;
+    const GlobalHypotheses found = searchGlobally(laser, scan);
+    step.global_dropped_mass = found.dropped_mass;
+    if (!found.belief.empty()) {
+      for (Component& c : belief_.components) c.weight *= 1.0 - options_.recovery_share;
+      for (Component c : found.belief.components) {
+        c.weight *= options_.recovery_share;
+        belief_.components.push_back(std::move(c));
+      }
+      capComponents(belief_, static_cast<std::size_t>(options_.update.max_components));
+      normalize(belief_);
+      step.recovered = true;
+      step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(explained_) + ")") + ": " +
+                     std::to_string(found.belief.size()) + " global hypotheses joined the belief";
+      since_recovery_ = 0;
+    }
+  }
+  return step;
+}
+
+}  // namespace da_bsp

@@ -1,0 +1,63 @@
+#include "da_bsp_planner/core/laser/beam_model.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "da_bsp_planner/core/common/validation.h"
+
+namespace da_bsp {
+
+void BeamModelOptions::validate() const {
+  requirePositive("sigma_hit", sigma_hit);
+  requireNonNegative("z_hit", z_hit);
+  requireNonNegative("z_rand", z_rand);
+  requireNonNegative("z_max", z_max);
+  if (std::abs(z_hit + z_rand + z_max - 1.0) > 1e-6)
+    throw std::invalid_argument("z_hit + z_rand + z_max must sum to 1");
+  if (!(z_hit > 0.0)) throw std::invalid_argument("z_hit must be positive");
+  requirePositive("range_max", range_max);
+  requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
+  requireNonNegative("see_through_margin", see_through_margin);
+  requireNonNegative("effective_beams", effective_beams);
+}
+
+BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
+  options_.validate();
+  hit_norm_ = options_.z_hit / (std::sqrt(2.0 * M_PI) * options_.sigma_hit);
+  rand_ = options_.z_rand / options_.range_max;
+}
+
+double BeamModel::logBeam(double d) const {
+  const double u = d / options_.sigma_hit;
+  return std::log(hit_norm_ * std::exp(-0.5 * u * u) + rand_);
+}
+
+double BeamModel::tempering(std::size_t n) const {
+  const double e = options_.effective_beams;
+  return (e > 0.0 && static_cast<double>(n) > e) ? e / static_cast<double>(n) : 1.0;
+}
+
+double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
+                                 const Raycaster* raycaster) const {
+  const double c = std::cos(x.yaw), s = std::sin(x.yaw);
+  const bool check = raycaster && options_.see_through_margin > 0.0;
+  const Eigen::Vector2d origin(x.x + c * beams.origin.x() - s * beams.origin.y(), x.y + s * beams.origin.x() + c * beams.origin.y());
+  const double random = std::log(rand_);
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : beams.points) {
+    const Eigen::Vector2d end(x.x + c * p.x() - s * p.y(), x.y + s * p.x() + c * p.y());
+    if (check) {
+      const Eigen::Vector2d ray = end - origin;
+      const double range = ray.norm();
+      if (range > options_.see_through_margin &&
+          raycaster->cast(origin, ray / range, range - options_.see_through_margin) < range - options_.see_through_margin) {
+        sum += random;  // the beam went through an obstacle of this map
+        continue;
+      }
+    }
+    sum += logBeam(field.distance(end.x(), end.y()));
+  }
+  return tempering(beams.points.size()) * sum;
+}
+
+}  // namespace da_bsp

@@ -1,0 +1,395 @@
+#include "da_bsp_planner/core/laser/global_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <cstdint>
+#include <queue>
+#include <unordered_map>
+
+#include "da_bsp_planner/core/common/validation.h"
+
+namespace da_bsp {
+
+void GlobalSearchOptions::validate() const {
+  requirePositive("evidence_ratio", evidence_ratio);
+  if (!(evidence_ratio >= 1.0)) throw std::invalid_argument("evidence_ratio must be at least 1");
+  requireAtLeast("max_hypotheses", max_hypotheses, 1);
+  requirePositive("search_resolution", search_resolution);
+  requirePositive("search_sigma", search_sigma);
+  requireAtLeast("search_beams", search_beams, 3);
+  requireAtLeast("max_levels", max_levels, 0);
+  if (max_levels > 12) throw std::invalid_argument("max_levels must be at most 12");
+  requireAtLeast("max_search_nodes", max_search_nodes, 1);
+  requireAtLeast("max_refine", max_refine, 1);
+  requirePositive("min_separation", min_separation);
+  requirePositive("min_separation_yaw", min_separation_yaw);
+  requirePositive("prior_sigma_xy", prior_sigma_xy);
+  requirePositive("prior_sigma_yaw", prior_sigma_yaw);
+}
+
+namespace {
+constexpr float kImpossible = -std::numeric_limits<float>::infinity();
+}  // namespace
+
+// Per floor: the lattice's cells, and per level h the block maxima (blocks of 2^h x 2^h cells starting
+// at the cell) of the per-return score and of the log presence prior.
+struct GlobalSearcher::FloorGrids {
+  int width = 0, height = 0, levels = 0;
+  // The score grids reach `pad` cells beyond the lattice on every side, so that a return's block
+  // (which may start off the lattice and still reach into it) is read without a bounds check.
+  int pad = 0, stride = 0;
+  Eigen::Vector2d origin;
+  float outside = 0.0f;  // a return's score off the map (no obstacle within the field's cap)
+  std::vector<std::vector<float>> score, presence;
+  std::vector<float> low;  // per return, a lower bound of its score anywhere in the cell (finest level)
+
+  std::size_t scoreIndex(int i, int j) const { return static_cast<std::size_t>(j + pad) * stride + (i + pad); }
+  float scoreAt(int h, int i, int j) const {
+    const bool in = i >= -pad && j >= -pad && i < width + pad && j < height + pad;
+    return in ? score[h][scoreIndex(i, j)] : outside;
+  }
+  float presenceAt(int h, int i, int j) const {
+    return (i >= 0 && j >= 0 && i < width && j < height) ? presence[h][static_cast<std::size_t>(j) * width + i] : kImpossible;
+  }
+};
+
+GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& events, GlobalSearchOptions options)
+    : model_(model), events_(events), options_(options) {
+  options_.validate();
+  BeamModelOptions bo = model.beamModel().options();
+  bo.sigma_hit = options_.search_sigma;
+  const BeamModel scorer(bo);
+  const double res = options_.search_resolution;
+  reach_ = std::max(model.beamModel().options().range_max, model.layout().range_max);
+  const double min_presence = events.options().unknown_prior;
+  // sqrt(2)/2 cells for the pose's position, half a cell for half a yaw step at the longest return
+  // (search() spaces the yaws so), sqrt(2)/2 for the return's own cell.
+  const double slack = (std::sqrt(2.0) + 0.5) * res;
+  const World& world = model.world();
+  for (std::size_t f = 0; f < world.floors.size(); ++f) {
+    const Floor& floor = world.floors[f];
+    auto g = std::make_unique<FloorGrids>();
+    g->origin = floor.map->minCorner();
+    const Eigen::Vector2d size = floor.map->maxCorner() - floor.map->minCorner();
+    g->width = std::max(1, static_cast<int>(std::ceil(size.x() / res)));
+    g->height = std::max(1, static_cast<int>(std::ceil(size.y() / res)));
+    int levels = 0;
+    while (levels < options_.max_levels && (1 << levels) < std::max(g->width, g->height)) ++levels;
+    g->levels = levels + 1;
+    g->outside = static_cast<float>(scorer.logBeam(floor.field->maxDistance()));
+    g->pad = (1 << levels) + static_cast<int>(std::ceil(reach_ / res)) + 1;
+    g->stride = g->width + 2 * g->pad;
+    const std::size_t n = static_cast<std::size_t>(g->width) * g->height;
+    g->score.assign(g->levels, std::vector<float>(static_cast<std::size_t>(g->stride) * (g->height + 2 * g->pad), g->outside));
+    g->presence.assign(g->levels, std::vector<float>(n));
+    g->low.assign(g->score[0].size(), g->outside);
+    for (int j = 0; j < g->height; ++j)
+      for (int i = 0; i < g->width; ++i) {
+        const Eigen::Vector2d c = g->origin + res * Eigen::Vector2d(i + 0.5, j + 0.5);
+        // An upper bound over the leaf's poses: a return lands at most `slack` from where the cell's
+        // centre puts it (the pose anywhere in its cell and half a yaw step, the return anywhere in
+        // its cell), and the score falls with the distance to the obstacle.
+        g->score[0][g->scoreIndex(i, j)] =
+            static_cast<float>(scorer.logBeam(std::max(0.0, floor.field->bilinear(c.x(), c.y()) - slack)));
+        g->low[g->scoreIndex(i, j)] = static_cast<float>(scorer.logBeam(floor.field->bilinear(c.x(), c.y()) + M_SQRT1_2 * res));
+        const double p = events.presence(static_cast<int>(f), c);
+        g->presence[0][static_cast<std::size_t>(j) * g->width + i] = p >= min_presence ? static_cast<float>(std::log(p)) : kImpossible;
+      }
+    for (int h = 1; h < g->levels; ++h) {
+      const int s = 1 << (h - 1);
+      for (int j = -g->pad; j < g->height + g->pad; ++j)
+        for (int i = -g->pad; i < g->width + g->pad; ++i)
+          g->score[h][g->scoreIndex(i, j)] =
+              std::max({g->scoreAt(h - 1, i, j), g->scoreAt(h - 1, i + s, j), g->scoreAt(h - 1, i, j + s),
+                        g->scoreAt(h - 1, i + s, j + s)});
+      for (int j = 0; j < g->height; ++j)
+        for (int i = 0; i < g->width; ++i)
+          g->presence[h][static_cast<std::size_t>(j) * g->width + i] =
+              std::max({g->presenceAt(h - 1, i, j), g->presenceAt(h - 1, i + s, j), g->presenceAt(h - 1, i, j + s),
+                        g->presenceAt(h - 1, i + s, j + s)});
+    }
+    floors_.push_back(std::move(g));
+  }
+}
+
+GlobalSearcher::~GlobalSearcher() = default;
+
+namespace {
+
+struct Node {
+  std::int16_t floor, level;
+  std::int32_t i, j, yaw;
+  float bound;  // on the score of every lattice pose in the node (its exact score at level 0)
+};
+
+struct LowerBound {
+  bool operator()(const Node& a, const Node& b) const { return a.bound < b.bound; }
+};
+
+struct Leaf {
+  int floor;
+  Pose2 pose;
+  double score;
+};
+
+}  // namespace
+
+GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
+  const std::string why = checkScan(scan);
+  if (!why.empty()) throw std::invalid_argument(why);
+  const GlobalSearchOptions& o = options_;
+  GlobalHypotheses result;
+  const World& world = model_.world();
+  const auto likelihood = model_.bind(scan);
+  const BeamSet& fine_beams = likelihood->beams();
+  if (static_cast<int>(fine_beams.points.size()) < model_.matcher().options().min_returns) return result;
+  const BeamModel& fine = model_.beamModel();
+  std::vector<Eigen::Vector2d> beams;  // the search's returns, within the grids' reach
+  for (const Eigen::Vector2d& p : extractBeams(scan, model_.baseToLaser(), static_cast<std::size_t>(o.search_beams)).points)
+    if (p.norm() < reach_) beams.push_back(p);
+  if (beams.size() < 3) return result;
+  const double temper = fine.tempering(beams.size());
+  const double res = o.search_resolution;
+
+  // Yaws: no return moves more than a cell between two neighbours.
+  double reach = res;
+  for (const Eigen::Vector2d& p : beams) reach = std::max(reach, p.norm());
+  const int n_yaw = std::clamp(static_cast<int>(std::ceil(2.0 * M_PI * reach / res)), 16, 4096);
+  const double yaw_step = 2.0 * M_PI / n_yaw;
+  // Per yaw, each return's cell offset from the pose's cell (the pose at its cell's centre).
+  std::vector<std::vector<Eigen::Vector2i>> offsets(n_yaw, std::vector<Eigen::Vector2i>(beams.size()));
+  for (int k = 0; k < n_yaw; ++k) {
+    const double yaw = -M_PI + k * yaw_step, c = std::cos(yaw), s = std::sin(yaw);
+    for (std::size_t b = 0; b < beams.size(); ++b) {
+      const Eigen::Vector2d& p = beams[b];
+      offsets[k][b] = Eigen::Vector2i(static_cast<int>(std::floor(0.5 + (c * p.x() - s * p.y()) / res)),
+                                      static_cast<int>(std::floor(0.5 + (s * p.x() + c * p.y()) / res)));
+    }
+  }
+  // The same offsets as indices into each floor's score grids.
+  std::vector<std::vector<std::vector<std::ptrdiff_t>>> linear(floors_.size());
+  for (std::size_t f = 0; f < floors_.size(); ++f) {
+    linear[f].assign(n_yaw, std::vector<std::ptrdiff_t>(beams.size()));
+    for (int k = 0; k < n_yaw; ++k)
+      for (std::size_t b = 0; b < beams.size(); ++b)
+        linear[f][k][b] = static_cast<std::ptrdiff_t>(offsets[k][b].y()) * floors_[f]->stride + offsets[k][b].x();
+  }
+  auto bound = [&](int f, int h, int i, int j, int k) {
+    const FloorGrids& g = *floors_[f];
+    const float prior = g.presenceAt(h, i, j);
+    if (prior == kImpossible) return -std::numeric_limits<double>::infinity();
+    const float* base = g.score[h].data() + g.scoreIndex(i, j);
+    float sum = 0.0f;
+    for (const std::ptrdiff_t d : linear[f][k]) sum += base[d];
+    return temper * sum + prior;
+  };
+
+  const double log_ratio = std::log(o.evidence_ratio);
+  constexpr int kDepthFirstLevel = 2;     // blocks of 4 x 4 cells are searched depth first
+  constexpr double kLaplaceMargin = 3.0;  // the Laplace term moves a weight by a few nats at most
+  const double margin = log_ratio + kLaplaceMargin;
+  double best = -std::numeric_limits<double>::infinity();
+  // The best leaf per bucket, buckets about the scan matcher's basin: a coarser one would keep a
+  // better-scoring neighbour from which the match does not reach the place's optimum.
+  constexpr double kBucket = 0.35, kBucketYaw = 0.15;
+  std::unordered_map<long long, Leaf> places;
+  // A leaf's score at its lattice pose, from below (each return anywhere in its cell): a score that pose
+  // surely reaches, so the bar it sets never prunes a place that beats it (its bound covers its cell).
+  auto exact = [&](const Node& n) {
+    const FloorGrids& g = *floors_[n.floor];
+    const float* base = g.low.data() + g.scoreIndex(n.i, n.j);
+    float sum = 0.0f;
+    for (const std::ptrdiff_t d : linear[n.floor][n.yaw]) sum += base[d];
+    return temper * sum + g.presenceAt(0, n.i, n.j);
+  };
+  auto record = [&](const Node& n) {
+    const FloorGrids& g = *floors_[n.floor];
+    const Eigen::Vector2d p = g.origin + res * Eigen::Vector2d(n.i + 0.5, n.j + 0.5);
+    const double yaw = -M_PI + n.yaw * yaw_step;
+    const double score = exact(n);
+    best = std::max(best, score);
+    const long long key = ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
+                           static_cast<long long>(std::floor(p.y() / kBucket))) * 256 +
+                          static_cast<long long>((yaw + M_PI) / kBucketYaw);
+    auto it = places.find(key);
+    if (it == places.end() || it->second.score < score) places[key] = {n.floor, {p.x(), p.y(), yaw}, score};
+  };
+
+  // The children of a node that can still beat the bar, to `keep`.
+  auto expand = [&](const Node& n, auto&& keep) {
+    const FloorGrids& g = *floors_[n.floor];
+    const int s = 1 << (n.level - 1);
+    for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+      if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
+      const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
+      ++result.nodes;
+      if (b >= best - margin) keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
+    }
+  };
+
+  // Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
+  // lattice score) come out best first, and when the budget ends the search the best places are in.
+  std::priority_queue<Node, std::vector<Node>, LowerBound> open;
+  for (std::size_t f = 0; f < floors_.size(); ++f) {
+    const FloorGrids& g = *floors_[f];
+    const int top = g.levels - 1, step = 1 << top;
+    for (int j = 0; j < g.height; j += step)
+      for (int i = 0; i < g.width; i += step)
+        for (int k = 0; k < n_yaw; ++k) {
+          const double b = bound(static_cast<int>(f), top, i, j, k);
+          ++result.nodes;
+          if (std::isfinite(b)) open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
+        }
+  }
+  while (!open.empty()) {
+    const Node n = open.top();
+    if (n.bound < best - margin) break;  // every node left is worse: the search is complete
+    if (result.nodes > o.max_search_nodes) {
+      result.complete = false;
+      break;
+    }
+    open.pop();
+    if (n.level == 0) {
+      record(n);
+      continue;
+    }
+    if (n.level <= kDepthFirstLevel) {
+      // A small block: its leaves by depth first, without the queue's cost per node.
+      std::vector<Node> stack = {n};
+      while (!stack.empty()) {
+        const Node m = stack.back();
+        stack.pop_back();
+        if (m.level == 0) record(m);
+        else expand(m, [&](const Node& c) { stack.push_back(c); });
+      }
+      continue;
+    }
+    expand(n, [&](const Node& c) { open.push(c); });
+  }
+  if (places.empty()) return result;
+
+  // The places ranked by the full model at their leaf's pose (the lattice's smooth model cannot see
+  // a return that went through an obstacle, so where floors differ by what stands in the way it
+  // ranks every floor's copy alike), the best `kRanked` by the lattice; then one start per
+  // matcher's basin, best first, so that a neighbour the lattice preferred does not hide the leaf
+  // closest to the optimum.
+  constexpr std::size_t kRanked = 4000;
+  std::vector<Leaf> leaves;
+  for (const auto& [key, leaf] : places)
+    if (leaf.score >= best - margin) leaves.push_back(leaf);
+  std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
+  if (leaves.size() > kRanked) leaves.resize(kRanked);
+  for (Leaf& l : leaves) {
+    const Floor& floor = world.floors[l.floor];
+    l.score = fine.logLikelihood(fine_beams, l.pose, *floor.field, floor.raycaster.get()) +
+              std::log(events_.presence(l.floor, Eigen::Vector2d(l.pose.x, l.pose.y)));
+  }
+  std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
+  auto apart = [&](int floor, const Eigen::Vector3d& m, const std::vector<Leaf>& kept) {
+    for (const Leaf& k : kept)
+      if (k.floor == floor && std::hypot(k.pose.x - m.x(), k.pose.y - m.y()) < kBucket &&
+          std::abs(wrapAngle(k.pose.yaw - m.z())) < kBucketYaw)
+        return false;
+    return true;
+  };
+  std::vector<Leaf> distinct_leaves;
+  for (const Leaf& l : leaves)
+    if (apart(l.floor, l.pose.vector(), distinct_leaves)) distinct_leaves.push_back(l);
+
+  // Ceres on each place, best first; its evidence weighs it.
+  Gaussian broad;
+  broad.cov = Eigen::Vector3d(o.prior_sigma_xy * o.prior_sigma_xy, o.prior_sigma_xy * o.prior_sigma_xy,
+                              o.prior_sigma_yaw * o.prior_sigma_yaw).asDiagonal();
+  std::vector<Component> found;
+  std::vector<double> log_weights;
+  double best_log = -std::numeric_limits<double>::infinity();
+  double best_leaf_refined = -std::numeric_limits<double>::infinity();
+  std::vector<double> unrefined;  // lattice scores of the places the refine budget left out
+  // The optimum already found within min_separation of m, if any.
+  auto near = [&](int floor, const Eigen::VectorXd& m) -> int {
+    for (std::size_t k = 0; k < found.size(); ++k)
+      if (found[k].floor == floor && (found[k].mean.head<2>() - m.head<2>()).norm() < o.min_separation &&
+          std::abs(wrapAngle(found[k].mean[2] - m[2])) < o.min_separation_yaw)
+        return static_cast<int>(k);
+    return -1;
+  };
+  int refined = 0;
+  for (const Leaf& l : distinct_leaves) {
+    // A start beside an optimum already found converges to it: not worth a refine.
+    const bool known = std::any_of(found.begin(), found.end(), [&](const Component& c) {
+      return c.floor == l.floor && std::hypot(c.mean[0] - l.pose.x, c.mean[1] - l.pose.y) < kBucket &&
+             std::abs(wrapAngle(c.mean[2] - l.pose.yaw)) < kBucketYaw;
+    });
+    if (known) continue;
+    if (refined >= o.max_refine) {
+      unrefined.push_back(l.score);
+      continue;
+    }
+    ++refined;
+    broad.mean = l.pose.vector();
+    const ScanMatch m = model_.matcher().match(fine_beams, *world.floors[l.floor].field, broad, l.pose);
+    if (m.status == SolveStatus::kFailed || m.status == SolveStatus::kNoInformation) continue;
+    const double presence = events_.presence(l.floor, m.posterior.mean.head<2>());
+    if (!(presence > 0.0)) continue;
+    Component comp;
+    comp.mean = m.posterior.mean;
+    comp.cov = m.posterior.cov;
+    comp.floor = l.floor;
+    comp.scene = events_.sceneAt(l.floor, comp.mean.head<2>());
+    const Floor& floor = world.floors[l.floor];
+    const double ll = fine.logLikelihood(fine_beams, Pose2::fromVector(comp.mean), *floor.field, floor.raycaster.get());
+    // Laplace evidence under a flat prior, times the presence prior.
+    const double log_w = ll + 0.5 * logDet2Pi(comp.cov) + std::log(presence);
+    // One place, one hypothesis: the better of two optima closer than min_separation.
+    const int k = near(l.floor, comp.mean);
+    if (k >= 0 && log_weights[k] >= log_w) continue;
+    if (k >= 0) {
+      found[k] = comp;
+      log_weights[k] = log_w;
+    } else {
+      found.push_back(comp);
+      log_weights.push_back(log_w);
+    }
+    if (log_w > best_log) {
+      best_log = log_w;
+      best_leaf_refined = l.score;
+    }
+  }
+  if (found.empty()) return result;
+
+  // Every optimum within the ratio, heaviest first; the cap drops the lightest, and says how much.
+  // A place the refine budget left out is counted at its score before the refine, offset as the best
+  // one's was.
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < found.size(); ++k)
+    if (log_weights[k] >= best_log - log_ratio) order.push_back(k);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return log_weights[a] > log_weights[b]; });
+  double total = 0.0, left_out = 0.0;
+  for (std::size_t k : order) total += std::exp(log_weights[k] - best_log);
+  for (double s : unrefined)
+    if (s - best_leaf_refined >= -log_ratio) left_out += std::exp(s - best_leaf_refined);
+  total += left_out;
+  result.within_ratio = order.size();
+  result.dropped_mass = left_out / total;
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const double w = std::exp(log_weights[order[r]] - best_log) / total;
+    if (static_cast<int>(r) >= o.max_hypotheses) {
+      result.dropped_mass += w;
+      continue;
+    }
+    Component comp = found[order[r]];
+    comp.weight = w;
+    result.belief.components.push_back(std::move(comp));
+  }
+  normalize(result.belief);
+  return result;
+}
+
+GlobalHypotheses globalHypotheses(const LaserModel& model, const SceneEvents& events, const LaserScan& scan,
+                                  const GlobalSearchOptions& options) {
+  return GlobalSearcher(model, events, options).search(scan);
+}
+
+}  // namespace da_bsp

@@ -1,0 +1,191 @@
+#include "da_bsp_planner/core/laser/laser_model.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "da_bsp_planner/core/common/validation.h"
+
+namespace da_bsp {
+
+void LaserModelOptions::validate() const {
+  beams.validate();
+  matcher.validate();
+  requirePositive("match_basin", match_basin);
+  requirePositive("search_step", search_step);
+  requirePositive("search_yaw_step", search_yaw_step);
+  requirePositive("search_sigma", search_sigma);
+  requireAtLeast("search_beams", search_beams, 1);
+  requireAtLeast("max_search_poses", max_search_poses, 1);
+  requireAtLeast("search_starts", search_starts, 1);
+  requireNonNegative("range_noise", range_noise);
+  requireNonNegative("min_clearance", min_clearance);
+}
+
+LaserModelOptions simulatedLaserOptions() {
+  LaserModelOptions o;
+  o.beams.effective_beams = 0.0;
+  return o;
+}
+
+LaserLikelihood::LaserLikelihood(const LaserModel& model, const LaserScan& scan) : model_(model) {
+  error_ = checkScan(scan);
+  if (!error_.empty()) return;
+  beams_ = extractBeams(scan, model.baseToLaser(), model.options().beams.max_beams);
+  search_beams_ = extractBeams(scan, model.baseToLaser(), static_cast<std::size_t>(model.options().search_beams));
+}
+
+double LaserLikelihood::logLikelihood(const Eigen::VectorXd& x, int scene) const {
+  const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];
+  return model_.beamModel().logLikelihood(beams_, Pose2{x[0], x[1], x[2]}, *floor.field, floor.raycaster.get());
+}
+
+std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scene, int count) const {
+  const World& world = model_.world();
+  const Scene& s = world.scenes[scene];
+  const Floor& floor = world.floors[s.floor];
+  const LaserModelOptions& o = model_.options();
+  const Eigen::Vector2d half(o.search_sigma * std::sqrt(prior.cov(0, 0)), o.search_sigma * std::sqrt(prior.cov(1, 1)));
+  const Eigen::Vector2d lo = (prior.mean.head<2>() - half).cwiseMax(s.region.min());
+  const Eigen::Vector2d hi = (prior.mean.head<2>() + half).cwiseMin(s.region.max());
+  const Eigen::Vector2d start = s.region.clampToBox(prior.mean.head<2>());
+  if ((hi - lo).minCoeff() < 0.0) return {Pose2{start.x(), start.y(), prior.mean[2]}};  // the gate misses the scene
+  const double yaw_half = std::min(M_PI, o.search_sigma * std::sqrt(prior.cov(2, 2)));
+  const int n_yaw = 1 + 2 * static_cast<int>(yaw_half / o.search_yaw_step);
+  double step = o.search_step;
+  auto poses = [&](double st) { return (1.0 + (hi.x() - lo.x()) / st) * (1.0 + (hi.y() - lo.y()) / st) * n_yaw; };
+  while (poses(step) > o.max_search_poses) step *= 1.5;
+
+  const BeamModel& bm = model_.beamModel();
+  const Eigen::Matrix3d info = Eigen::Matrix3d(prior.cov).inverse();
+  const double scale = bm.tempering(beams_.points.size()) * static_cast<double>(beams_.points.size()) /
+                       static_cast<double>(std::max<std::size_t>(1, search_beams_.points.size()));
+  struct Scored {
+    Pose2 pose;
+    double score;
+  };
+  std::vector<Scored> scored;
+  for (int k = 0; k < n_yaw; ++k) {
+    const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
+    const double c = std::cos(yaw), sn = std::sin(yaw);
+    for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
+      for (double x = lo.x(); x <= hi.x() + 1e-9; x += step) {
+        const Eigen::Vector2d p(x, y);
+        if (!s.region.contains(p) || !floor.map->isFree(p)) continue;
+        double score = 0.0;
+        for (const Eigen::Vector2d& b : search_beams_.points)
+          score += bm.logBeam(floor.field->bilinear(x + c * b.x() - sn * b.y(), y + sn * b.x() + c * b.y()));
+        // Scaled to the full (tempered) beam count, so the prior weighs as it will in the match.
+        score *= scale;
+        const Eigen::Vector3d d(x - prior.mean[0], y - prior.mean[1], wrapAngle(yaw - prior.mean[2]));
+        scored.push_back({{x, y, wrapAngle(yaw)}, score - 0.5 * d.dot(info * d)});
+      }
+  }
+  if (scored.empty()) return {Pose2{start.x(), start.y(), prior.mean[2]}};
+  std::sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) { return a.score > b.score; });
+  std::vector<Pose2> out;
+  for (const Scored& c : scored) {
+    if (static_cast<int>(out.size()) >= count) break;
+    const bool near = std::any_of(out.begin(), out.end(), [&](const Pose2& q) {
+      return std::hypot(q.x - c.pose.x, q.y - c.pose.y) < 1.0 && std::abs(wrapAngle(q.yaw - c.pose.yaw)) < 0.5;
+    });
+    if (!near) out.push_back(c.pose);
+  }
+  return out;
+}
+
+bool LaserLikelihood::matchFromMean(const Gaussian& prior, int scene) const {
+  const double spread = std::sqrt(std::max(prior.cov(0, 0), prior.cov(1, 1)));
+  return model_.world().scenes.at(scene).region.contains(prior.mean.head<2>()) && spread <= model_.options().match_basin;
+}
+
+LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, const Pose2& start) const {
+  LocalPosterior out;
+  const World& world = model_.world();
+  const Scene& s = world.scenes.at(scene);
+  const Floor& floor = world.floors[s.floor];
+  const LaserModelOptions& o = model_.options();
+  for (const Solved& done : solved_) {
+    if (done.floor != s.floor || done.prior.mean != prior.mean || done.prior.cov != prior.cov) continue;
+    const Eigen::VectorXd& m = done.local.posterior.mean;
+    if (std::hypot(m[0] - start.x, m[1] - start.y) <= o.search_step && std::abs(wrapAngle(m[2] - start.yaw)) <= 2.0 * o.search_yaw_step)
+      return done.local;
+  }
+  const ScanMatch m = model_.matcher().match(beams_, *floor.field, prior, start);
+  out.status = m.status;
+  if (!out.usable()) return out;
+  out.posterior = m.posterior;
+  out.log_likelihood = logLikelihood(out.posterior.mean, scene);
+  solved_.push_back({prior, s.floor, out});
+  return out;
+}
+
+LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
+  if (!error_.empty() || prior.mean.size() != 3) return LocalPosterior();  // kNoInformation
+  // A plain scan match from the mean, when the mean is in this scene and the component is tight
+  // enough for the match's basin; otherwise the search finds where in the scene to start.
+  const Pose2 start = matchFromMean(prior, scene) ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
+                                                  : searchStarts(prior, scene, 1).front();
+  return solveFrom(prior, scene, start);
+}
+
+std::vector<LocalPosterior> LaserLikelihood::solveAll(const Gaussian& prior, int scene) const {
+  if (!error_.empty() || prior.mean.size() != 3) return {LocalPosterior()};
+  if (matchFromMean(prior, scene)) return {solve(prior, scene)};
+  std::vector<LocalPosterior> out;
+  for (const Pose2& start : searchStarts(prior, scene, model_.options().search_starts)) {
+    LocalPosterior local = solveFrom(prior, scene, start);
+    if (!local.usable()) continue;
+    // Two starts that converge to one optimum are one hypothesis.
+    const bool seen = std::any_of(out.begin(), out.end(), [&](const LocalPosterior& o) {
+      return (o.posterior.mean.head<2>() - local.posterior.mean.head<2>()).norm() < model_.options().search_step &&
+             std::abs(wrapAngle(o.posterior.mean[2] - local.posterior.mean[2])) < 2.0 * model_.options().search_yaw_step;
+    });
+    if (!seen) out.push_back(std::move(local));
+  }
+  if (out.empty()) out.push_back(LocalPosterior());
+  return out;
+}
+
+LaserModel::LaserModel(const World& world, const Pose2& base_to_laser, LaserScan layout, LaserModelOptions options)
+    : world_(world),
+      base_to_laser_(base_to_laser),
+      layout_(std::move(layout)),
+      options_(options),
+      beam_model_(options.beams),
+      matcher_(beam_model_, options.matcher) {
+  options_.validate();
+  const std::string why = checkScan(layout_);
+  if (!why.empty()) throw std::invalid_argument("laser layout: " + why);
+}
+
+std::unique_ptr<LaserLikelihood> LaserModel::bind(const LaserScan& scan) const {
+  return std::make_unique<LaserLikelihood>(*this, scan);
+}
+
+LaserScan LaserModel::expectedScan(const Pose2& x, int floor) const {
+  LaserScan scan = layout_;
+  scan.ranges = world_.floors.at(floor).raycaster->castScan(x, base_to_laser_, layout_);
+  return scan;
+}
+
+bool LaserModel::admissible(const Eigen::VectorXd& x, int floor) const {
+  if (floor < 0 || floor >= static_cast<int>(world_.floors.size()) || !x.allFinite()) return false;
+  const Floor& f = world_.floors[floor];
+  const Eigen::Vector2i c = f.map->cellOf(Eigen::Vector2d(x[0], x[1]));
+  return f.map->contains(c.x(), c.y()) && f.map->at(c.x(), c.y()) == Cell::kFree &&
+         f.field->atCell(c.x(), c.y()) >= options_.min_clearance;
+}
+
+std::unique_ptr<ObservationLikelihood> LaserModel::simulate(const Eigen::VectorXd& x, int scene,
+                                                            std::mt19937_64& rng) const {
+  LaserScan scan = expectedScan(Pose2{x[0], x[1], x[2]}, world_.scenes.at(scene).floor);
+  std::normal_distribution<double> noise(0.0, options_.range_noise);
+  for (float& r : scan.ranges)
+    if (std::isfinite(r)) r = static_cast<float>(std::max(scan.range_min, r + noise(rng)));
+  return bind(scan);
+}
+
+}  // namespace da_bsp

@@ -1,0 +1,81 @@
+#include "da_bsp_planner/paper/calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace da_bsp {
+
+bool holdsTruth(const Component& c, const Pose2& truth, int truth_floor, const TruthBounds& b) {
+  return c.floor == truth_floor && c.mean.size() >= 3 && std::hypot(c.mean[0] - truth.x, c.mean[1] - truth.y) <= b.xy &&
+         std::abs(wrapAngle(c.mean[2] - truth.yaw)) <= b.yaw;
+}
+
+double weightOnTruth(const Gmm& belief, const Pose2& truth, int truth_floor, const TruthBounds& bounds) {
+  double w = 0.0;
+  for (const Component& c : belief.components)
+    if (holdsTruth(c, truth, truth_floor, bounds)) w += c.weight;
+  return w;
+}
+
+CalibrationRecorder::CalibrationRecorder(TruthBounds bounds, int bins) : bounds_(bounds), bins_(bins) {
+  if (bins < 1) throw std::invalid_argument("calibration bins must be >= 1");
+}
+
+void CalibrationRecorder::add(const Gmm& belief, const Pose2& truth, int truth_floor) {
+  if (belief.empty()) {
+    confidence_.push_back(0.0);
+    right_.push_back(false);
+    on_truth_.push_back(0.0);
+    ++truth_missing_;
+    return;
+  }
+  const Component& h = heaviest(belief);
+  confidence_.push_back(h.weight);
+  right_.push_back(holdsTruth(h, truth, truth_floor, bounds_));
+  const double on_truth = weightOnTruth(belief, truth, truth_floor, bounds_);
+  on_truth_.push_back(on_truth);
+  if (!(on_truth > 0.0)) ++truth_missing_;
+}
+
+void CalibrationRecorder::merge(const CalibrationRecorder& other) {
+  confidence_.insert(confidence_.end(), other.confidence_.begin(), other.confidence_.end());
+  right_.insert(right_.end(), other.right_.begin(), other.right_.end());
+  on_truth_.insert(on_truth_.end(), other.on_truth_.begin(), other.on_truth_.end());
+  truth_missing_ += other.truth_missing_;
+}
+
+CalibrationSummary CalibrationRecorder::summary() const {
+  CalibrationSummary s;
+  s.trials = confidence_.size();
+  s.truth_missing = truth_missing_;
+  s.bins.resize(bins_);
+  for (int b = 0; b < bins_; ++b) {
+    s.bins[b].lo = static_cast<double>(b) / bins_;
+    s.bins[b].hi = static_cast<double>(b + 1) / bins_;
+  }
+  for (std::size_t k = 0; k < s.trials; ++k) {
+    const double c = confidence_[k];
+    const int b = std::min(bins_ - 1, static_cast<int>(c * bins_));
+    ReliabilityBin& bin = s.bins[b];
+    ++bin.count;
+    bin.mean_confidence += c;
+    bin.frequency += right_[k] ? 1.0 : 0.0;
+    s.right += right_[k];
+    s.brier += (c - (right_[k] ? 1.0 : 0.0)) * (c - (right_[k] ? 1.0 : 0.0));
+    s.confident_wrong += c > bounds_.confident && !right_[k];
+    s.mean_weight_on_truth += on_truth_[k];
+  }
+  if (s.trials == 0) return s;
+  for (ReliabilityBin& bin : s.bins) {
+    if (bin.count == 0) continue;
+    bin.mean_confidence /= bin.count;
+    bin.frequency /= bin.count;
+    s.ece += static_cast<double>(bin.count) / s.trials * std::abs(bin.mean_confidence - bin.frequency);
+  }
+  s.brier /= s.trials;
+  s.mean_weight_on_truth /= s.trials;
+  return s;
+}
+
+}  // namespace da_bsp
