@@ -42,7 +42,7 @@ add_library(da_bsp_core
   src/core/belief/gmm.cpp
   src/core/belief/pose_report.cpp
   src/core/common/gaussian.cpp
-  src/core/common/input_checks.cpp
+  src/core/inference/input_checks.cpp
   src/core/common/polygon.cpp
   src/core/common/se2.cpp
   src/core/common/state_space.cpp
@@ -52,7 +52,7 @@ add_library(da_bsp_core
   src/core/laser/beam_model.cpp
   src/core/laser/global_search.cpp
   src/core/laser/laser_model.cpp
-  src/core/laser/laser_scan.cpp
+  src/core/common/laser_scan.cpp
   src/core/laser/scan_matcher.cpp
   src/core/models/event_likelihood.cpp
   src/core/models/motion_model.cpp
@@ -90,14 +90,14 @@ set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- da_bsp_ros: the ROS layer (conversions, params, node classes) ----
 add_library(da_bsp_ros
-  src/ros/belief_conversion.cpp
-  src/ros/marker_publisher.cpp
+  src/ros/markers.cpp
   src/ros/msg_conversion.cpp
+  src/ros/node_options.cpp
   src/ros/params.cpp
   src/ros/planner_node.cpp
   src/ros/sim_node.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)
-target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES})
+target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES} yaml-cpp)
 target_compile_options(da_bsp_ros PRIVATE ${DA_BSP_WARNINGS})
 add_dependencies(da_bsp_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
@@ -147,38 +147,32 @@ install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTIN
 
 # ---- tests (gtest, no ROS master) ----
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_core
-    test/unit/test_abstract_example.cpp
-    test/unit/test_association.cpp
-    test/unit/test_bad_input.cpp
-    test/unit/test_belief_tracker.cpp
-    test/unit/test_ceres_residuals.cpp
-    test/unit/test_config_defaults.cpp
-    test/unit/test_cost_planner.cpp
-    test/unit/test_diff_drive_sim.cpp
-    test/unit/test_evaluation.cpp
-    test/unit/test_gaussian.cpp
-    test/unit/test_global_search.cpp
-    test/unit/test_gmm.cpp
-    test/unit/test_intel_log.cpp
-    test/unit/test_laser_association.cpp
-    test/unit/test_laser_bad_input.cpp
-    test/unit/test_map_io.cpp
-    test/unit/test_options.cpp
-    test/unit/test_pose_report.cpp
-    test/unit/test_paper_worlds.cpp
-    test/unit/test_property.cpp
-    test/unit/test_raycaster.cpp
-    test/unit/test_scan_matcher.cpp
-    test/unit/test_se2.cpp
-    test/unit/test_world.cpp)
-  if(TARGET test_core)
-    target_link_libraries(test_core da_bsp_paper gtest_main yaml-cpp)
-    # Tests read ../shared/data beside the repository (CI has the same folder).
-    target_compile_definitions(test_core PRIVATE
-      DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-      DA_BSP_SHARED_DATA="${${PROJECT_NAME}_REPO_ROOT}/../shared/data")
-    target_compile_options(test_core PRIVATE ${DA_BSP_WARNINGS})
+  # One gtest binary per area of the core (test/unit/<area>), plus the ROS layer's conversions.
+  function(da_bsp_gtest name)
+    catkin_add_gtest(${name} ${ARGN})
+    if(TARGET ${name})
+      target_link_libraries(${name} da_bsp_paper gtest_main yaml-cpp)
+      target_include_directories(${name} PRIVATE test/unit)
+      # Tests read ../shared/data beside the repository (CI has the same folder); those that need it
+      # skip, saying so, when it is absent.
+      target_compile_definitions(${name} PRIVATE
+        DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        DA_BSP_SHARED_DATA="${${PROJECT_NAME}_REPO_ROOT}/../shared/data")
+      target_compile_options(${name} PRIVATE ${DA_BSP_WARNINGS})
+    endif()
+  endfunction()
+  da_bsp_gtest(test_common test/unit/common/test_se2.cpp test/unit/common/test_gaussian.cpp)
+  da_bsp_gtest(test_belief test/unit/belief/test_gmm.cpp test/unit/belief/test_pose_report.cpp)
+  da_bsp_gtest(test_inference test/unit/inference/test_association.cpp test/unit/inference/test_property.cpp test/unit/inference/test_belief_tracker.cpp test/unit/inference/test_bad_input.cpp)
+  da_bsp_gtest(test_laser test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp)
+  da_bsp_gtest(test_world test/unit/world/test_world.cpp test/unit/world/test_map_io.cpp test/unit/world/test_raycaster.cpp)
+  da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp)
+  da_bsp_gtest(test_sim test/unit/sim/test_diff_drive_sim.cpp)
+  da_bsp_gtest(test_paper test/unit/paper/test_abstract_example.cpp test/unit/paper/test_evaluation.cpp test/unit/paper/test_intel_log.cpp test/unit/paper/test_paper_worlds.cpp)
+  da_bsp_gtest(test_config test/unit/config/test_config_defaults.cpp test/unit/config/test_options.cpp)
+  da_bsp_gtest(test_ros test/unit/ros/test_msg_conversion.cpp)
+  if(TARGET test_ros)
+    target_link_libraries(test_ros da_bsp_ros)
   endif()
 endif()
 

@@ -19,7 +19,7 @@ deps:
 # link, so that world files reach ../shared/data beside the repository.
 sync:
 	mkdir -p $(PKG)
-	rsync -a --delete --exclude /build --exclude /.git --exclude /config ./ $(PKG)/
+	rsync -a --checksum --delete --exclude /build --exclude /.git --exclude /config ./ $(PKG)/
 	ln -sfn $(CURDIR)/config $(PKG)/config
 
 build: deps sync

@@ -33,6 +33,12 @@ if [ "$lint_rc" -ne 0 ]; then
   echo "catkin_lint failed:"; echo "$lint_out"; status=1
 fi
 
+# The core's layering (scripts/check_layers.py), one case.
+layers_out=$(/usr/bin/python3 "$ROOT/scripts/check_layers.py" "$ROOT" 2>&1)
+layers_rc=$?
+/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/check_layers.xml" check_layers "$layers_rc" "$layers_out"
+[ "$layers_rc" -eq 0 ] || { echo "$layers_out"; status=1; }
+
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
 bash "$ROOT/scripts/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
 

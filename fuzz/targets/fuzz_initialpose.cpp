@@ -4,7 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace da_bsp;

@@ -3,7 +3,7 @@
 // node does (a jump is a kidnap).
 #include "fuzz_common.h"
 
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace da_bsp;

@@ -5,13 +5,13 @@
 
 #include <sstream>
 
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/planning/planner.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace da_bsp;
   da_bsp_fuzz::Models& m = da_bsp_fuzz::models();
-  static const std::vector<Action> primitives = loadPrimitives(da_bsp_fuzz::sourcePath("config/primitives.yaml"));
+  static const std::vector<Primitive> primitives = loadPrimitives(da_bsp_fuzz::sourcePath("config/primitives.yaml"));
   std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));
   PlanRequest request;
   std::string line;
@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   PlanRequestLimits limits;
   limits.max_samples = 8;  // small, so that an accepted request plans in milliseconds
   limits.max_evaluations = 40;
-  std::vector<Action> candidates;
+  std::vector<Primitive> candidates;
   if (!checkPlanRequest(request, primitives, 4, m.world, limits, &candidates).empty()) return 0;
   PlannerOptions o;
   o.samples = request.samples > 0 ? request.samples : 4;

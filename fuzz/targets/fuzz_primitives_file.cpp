@@ -4,7 +4,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = da_bsp_fuzz::writeInput(data, size, "primitives.yaml");
   try {
-    for (const da_bsp::Action& a : da_bsp::loadPrimitives(path))
+    for (const da_bsp::Primitive& a : da_bsp::loadPrimitives(path))
       for (const Eigen::VectorXd& s : a.steps)
         if (!s.allFinite()) std::abort();
   } catch (const std::exception&) {

@@ -2,7 +2,7 @@
 // checkScan and the BeliefTracker's update (or its global localization), as onScan runs them.
 #include "fuzz_common.h"
 
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace da_bsp;

@@ -60,7 +60,7 @@ AbstractWorld makeAbstractWorld(Aliasing aliasing, const AbstractExampleOptions&
   c.mean = Eigen::Vector2d::Zero();
   c.cov = Eigen::Matrix2d::Identity() * o.prior_sigma * o.prior_sigma;
   w.prior.components = {c};
-  w.actions = {{"u1", {Eigen::Vector2d(0.0, o.step)}}, {"u2", {Eigen::Vector2d(o.step, 0.0)}}};
+  w.primitives = {{"u1", {Eigen::Vector2d(0.0, o.step)}}, {"u2", {Eigen::Vector2d(o.step, 0.0)}}};
   return w;
 }
 
@@ -74,7 +74,7 @@ PlanResult planWith(const AbstractWorld& w, const AbstractExampleOptions& o, Ass
   p.cost = o.cost;
   p.update.policy = policy;
   const Planner planner(*w.motion, *w.model, *w.events, StateSpace::euclidean(2), p);
-  return planner.plan(w.prior, w.actions);
+  return planner.plan(w.prior, w.primitives);
 }
 
 double rmsError(const std::vector<SampleOutcome>& samples, const StateSpace& space) {
@@ -93,11 +93,11 @@ std::vector<TableRow> runAbstractExample(const AbstractExampleOptions& o) {
     // Same seed, so both policies see the very same true poses and observations.
     const PlanResult da = planWith(w, o, AssociationPolicy::kDa);
     const PlanResult ml = planWith(w, o, AssociationPolicy::kMl);
-    for (std::size_t a = 0; a < w.actions.size(); ++a) {
-      const ActionEvaluation& e = da.evaluations[a];
+    for (std::size_t a = 0; a < w.primitives.size(); ++a) {
+      const PrimitiveEvaluation& e = da.evaluations[a];
       TableRow row;
       row.aliasing = aliasing;
-      row.action = e.action.name;
+      row.primitive = e.primitive.name;
       int multi = 0;
       for (const SampleOutcome& s : e.samples) {
         row.worst += worstCovariance(s.posterior).cov.trace() / o.samples;
@@ -127,7 +127,7 @@ std::vector<FigurePanel> abstractFigure(const AbstractExampleOptions& o, const E
     const AbstractWorld w = makeAbstractWorld(aliasing, o);
     FigurePanel p;
     p.aliasing = aliasing;
-    const Gmm propagated = propagate(w.prior, *w.motion, w.actions[0]);
+    const Gmm propagated = propagate(w.prior, *w.motion, w.primitives[0]);
     p.propagated = propagated.components[0].gaussian();
     p.true_pose = p.propagated.mean + offset;
     std::mt19937_64 rng(o.seed);

@@ -32,13 +32,13 @@ bool localized(const Component& c) {
   return c.weight > 0.9 && std::sqrt(std::max(xy.eigenvalues()[1], 0.0)) < 0.5;
 }
 
-Pose2 execute(const Pose2& start, const Action& a) {
+Pose2 execute(const Pose2& start, const Primitive& a) {
   Pose2 p = start;
   for (const Eigen::VectorXd& s : a.steps) p = compose(p, Pose2::fromVector(s));
   return p;
 }
 
-UpdateResult inferAfter(const EvalScenario& sc, const Gmm& belief, const Pose2& truth, const Action& a,
+UpdateResult inferAfter(const EvalScenario& sc, const Gmm& belief, const Pose2& truth, const Primitive& a,
                         AssociationPolicy policy, const Se2MotionModel& motion, std::mt19937_64& rng, Pose2* moved) {
   *moved = execute(truth, a);
   const Gmm propagated = propagate(belief, motion, a);
@@ -53,12 +53,12 @@ UpdateResult inferAfter(const EvalScenario& sc, const Gmm& belief, const Pose2& 
 
 }  // namespace
 
-std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<Action>& primitives,
+std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<Primitive>& primitives,
                                       const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion,
                                       int seeds, int samples, const CostOptions& cost) {
   std::vector<EvalRow> rows;
   for (AssociationPolicy policy : policies)
-    for (const Action& a : primitives) {
+    for (const Primitive& a : primitives) {
       std::vector<double> kl[2], cov[2], modes[2], eta[2], lost[2];  // [0] plan, [1] infer
       for (int s = 0; s < seeds; ++s) {
         PlannerOptions po;
@@ -67,7 +67,7 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<
         po.update.policy = policy;
         po.cost = cost;
         const Planner planner(motion, *sc.model, *sc.events, StateSpace::se2(), po);
-        const ActionEvaluation e = planner.evaluate(sc.prior, a);
+        const PrimitiveEvaluation e = planner.evaluate(sc.prior, a);
         kl[0].push_back(e.kl_u);
         cov[0].push_back(e.mean_terms.uncertainty);
         modes[0].push_back(e.modes);
@@ -89,22 +89,22 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<
   return rows;
 }
 
-TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Action>& primitives, AssociationPolicy policy,
+TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Primitive>& primitives, AssociationPolicy policy,
                              const Se2MotionModel& motion, int max_steps, int samples, const CostOptions& cost,
                              std::uint64_t seed) {
   TrialOutcome out;
   Gmm belief = sc.prior;
   Pose2 truth = sc.truth;
   std::mt19937_64 rng(seed);
-  auto record = [&](const std::string& action) {
+  auto record = [&](const std::string& primitive) {
     out.true_weight.push_back(weightHolding(belief, truth.vector(), sc.true_floor, StateSpace::se2(), kTruthGate2));
     out.beliefs.push_back(belief);
     out.truths.push_back(truth);
-    out.actions.push_back(action);
+    out.primitives.push_back(primitive);
   };
   // The robot scans before it plans, as the node does: the first update is at the start pose.
   Pose2 moved;
-  belief = inferAfter(sc, belief, truth, Action{"stay", {Eigen::Vector3d::Zero()}}, policy, motion, rng, &moved).posterior;
+  belief = inferAfter(sc, belief, truth, Primitive{"stay", {Eigen::Vector3d::Zero()}}, policy, motion, rng, &moved).posterior;
   record("scan at start");
   for (int step = 0; step < max_steps && !localized(heaviest(belief)); ++step) {
     PlannerOptions po;
@@ -114,7 +114,7 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Action>& 
     po.cost = cost;
     const Planner planner(motion, *sc.model, *sc.events, StateSpace::se2(), po);
     const PlanResult plan = planner.plan(belief, primitives);
-    const Action& a = plan.evaluations[plan.best].action;
+    const Primitive& a = plan.evaluations[plan.best].primitive;
     for (const Eigen::VectorXd& s : a.steps) out.distance += std::hypot(s[0], s[1]);
     belief = inferAfter(sc, belief, truth, a, policy, motion, rng, &moved).posterior;
     truth = moved;

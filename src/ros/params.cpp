@@ -77,6 +77,26 @@ void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& val
   value = static_cast<std::uint64_t>(n);
 }
 
+YAML::Node toYaml(XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean: return YAML::Node(static_cast<bool>(v));
+    case XmlRpc::XmlRpcValue::TypeInt: return YAML::Node(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeDouble: return YAML::Node(static_cast<double>(v));
+    case XmlRpc::XmlRpcValue::TypeString: return YAML::Node(static_cast<std::string>(v));
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      YAML::Node n(YAML::NodeType::Sequence);
+      for (int i = 0; i < v.size(); ++i) n.push_back(toYaml(v[i]));
+      return n;
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct: {
+      YAML::Node n(YAML::NodeType::Map);
+      for (auto& kv : v) n[kv.first] = toYaml(kv.second);
+      return n;
+    }
+    default: return YAML::Node();
+  }
+}
+
 std::string paramName(const ros::NodeHandle& nh, const std::string& name) { return nh.resolveName(name); }
 
 }  // namespace da_bsp_ros

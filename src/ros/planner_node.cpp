@@ -13,114 +13,13 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/common/validation.h"
-#include "da_bsp_planner/ros/belief_conversion.h"
-#include "da_bsp_planner/ros/marker_publisher.h"
+#include "da_bsp_planner/ros/markers.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
 
 namespace da_bsp_ros {
-
-PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
-  PlannerNodeOptions o;
-  if (!pnh.getParam("world", o.world)) throw std::invalid_argument("world (the world YAML) is required");
-  if (!pnh.getParam("primitives", o.primitives)) throw std::invalid_argument("primitives (the primitives YAML) is required");
-  load(pnh, "odom_frame", o.odom_frame);
-  load(pnh, "base_frame", o.base_frame);
-  da_bsp::BeliefTrackerOptions& t = o.tracker;
-  load(pnh, "update_min_d", t.update_min_d);
-  load(pnh, "update_min_a", t.update_min_a);
-  load(pnh, "transform_tolerance", o.transform_tolerance);
-  load(pnh, "max_stamp_offset", o.max_stamp_offset);
-  load(pnh, "max_odom_jump", o.max_odom_jump);
-  load(pnh, "max_odom_speed", o.max_odom_speed);
-  load(pnh, "max_samples", o.plan_limits.max_samples);
-  load(pnh, "max_plan_primitives", o.plan_limits.max_primitives);
-  load(pnh, "max_plan_evaluations", o.plan_limits.max_evaluations);
-  load(pnh, "plan_timeout", o.planner.time_budget);
-  load(pnh, "fit_distance", t.fit_distance);
-  load(pnh, "explained_smoothing", t.explained_smoothing);
-  load(pnh, "explained_slow_smoothing", t.explained_slow_smoothing);
-  load(pnh, "explained_drop", t.explained_drop);
-  load(pnh, "lost_explained", t.lost_explained);
-  load(pnh, "recover", t.recover);
-  load(pnh, "recovery_share", t.recovery_share);
-  load(pnh, "recovery_cooldown", t.recovery_cooldown);
-  load(pnh, "initialpose_floor", o.initialpose_floor);
-  load(pnh, "initial_sigma_xy", o.initial_sigma_xy);
-  load(pnh, "initial_sigma_yaw", o.initial_sigma_yaw);
-  da_bsp::BeamModelOptions& b = o.laser.beams;
-  load(pnh, "sigma_hit", b.sigma_hit);
-  load(pnh, "z_hit", b.z_hit);
-  load(pnh, "z_rand", b.z_rand);
-  load(pnh, "z_max", b.z_max);
-  load(pnh, "laser_range_max", b.range_max);
-  load(pnh, "max_beams", b.max_beams);
-  load(pnh, "see_through_margin", b.see_through_margin);
-  load(pnh, "effective_beams", b.effective_beams);
-  load(pnh, "unknown_prior", o.events.unknown_prior);
-  load(pnh, "occupied_prior", o.events.occupied_prior);
-  load(pnh, "match_basin", o.laser.match_basin);
-  load(pnh, "search_step", o.laser.search_step);
-  load(pnh, "robust_scale", o.laser.matcher.robust_scale);
-  load(pnh, "max_iterations", o.laser.matcher.max_iterations);
-  load(pnh, "degenerate_sigma", o.laser.matcher.degenerate_sigma);
-  load(pnh, "min_clearance", o.laser.min_clearance);
-  std::string policy = da_bsp::toString(t.update.policy);
-  load(pnh, "policy", policy);
-  t.update.policy = da_bsp::parsePolicy(policy);
-  load(pnh, "candidate_sigma", t.update.candidate_sigma);
-  load(pnh, "prune_relative", t.update.prune_relative);
-  load(pnh, "merge_gate2", t.update.merge_gate2);
-  load(pnh, "max_components", t.update.max_components);
-  load(pnh, "samples", o.planner.samples);
-  load(pnh, "seed", o.planner.seed);
-  load(pnh, "threads", o.planner.threads);
-  da_bsp::CostOptions& c = o.planner.cost;
-  load(pnh, "control_weight", c.control_weight);
-  load(pnh, "goal_weight", c.goal_weight);
-  load(pnh, "uncertainty_weight", c.uncertainty_weight);
-  load(pnh, "ambiguity_weight", c.ambiguity_weight);
-  load(pnh, "ambiguity_epsilon", c.ambiguity_epsilon);
-  std::string covariance = da_bsp::toString(c.covariance);
-  load(pnh, "covariance_cost", covariance);
-  c.covariance = da_bsp::parseCovarianceCost(covariance);
-  load(pnh, "alpha_rot_rot", o.motion.alpha_rot_rot);
-  load(pnh, "alpha_rot_trans", o.motion.alpha_rot_trans);
-  load(pnh, "alpha_trans_trans", o.motion.alpha_trans_trans);
-  load(pnh, "alpha_trans_rot", o.motion.alpha_trans_rot);
-  load(pnh, "global_hypotheses", t.global.max_hypotheses);
-  load(pnh, "global_evidence_ratio", t.global.evidence_ratio);
-  load(pnh, "mode_switch_margin", o.report.switch_margin);
-  load(pnh, "localized_weight", o.report.localized_weight);
-  load(pnh, "localized_sigma_xy", o.report.localized_sigma_xy);
-  o.planner.update = t.update;
-  o.validate();
-  return o;
-}
-
-void PlannerNodeOptions::validate() const {
-  using namespace da_bsp;
-  requireNonNegative("transform_tolerance", transform_tolerance);
-  requirePositive("max_stamp_offset", max_stamp_offset);
-  requirePositive("max_odom_jump", max_odom_jump);
-  requirePositive("max_odom_speed", max_odom_speed);
-  requireAtLeast("max_samples", plan_limits.max_samples, 1);
-  requireAtLeast("max_plan_primitives", plan_limits.max_primitives, 1);
-  requireAtLeast("max_plan_evaluations", plan_limits.max_evaluations, 1);
-  if (!(planner.time_budget > 0.0)) throw std::invalid_argument("plan_timeout must be positive (got " + std::to_string(planner.time_budget) + ")");
-  requireAtLeast("initialpose_floor", initialpose_floor, 0);
-  requirePositive("initial_sigma_xy", initial_sigma_xy);
-  requirePositive("initial_sigma_yaw", initial_sigma_yaw);
-  laser.validate();
-  tracker.validate();
-  planner.validate();
-  motion.validate();
-  events.validate();
-  report.validate();
-  if (odom_frame.empty() || base_frame.empty()) throw std::invalid_argument("odom_frame and base_frame must not be empty");
-}
 
 PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOptions options)
     : nh_(nh),
@@ -135,10 +34,13 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
       reporter_(options_.report) {
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " + options_.world);
-  loadInitialBelief(pnh_);
+  if (const da_bsp::Gmm start = loadInitialBelief(pnh_, static_cast<int>(world_.floors.size()), options_.initial); !start.empty()) {
+    tracker_.setBelief(start);
+    start_belief_ = tracker_.belief();
+  }
   // The primitives' steps, for executives ({name: [[dx, dy, dyaw], ...]}).
   XmlRpc::XmlRpcValue steps;
-  for (const da_bsp::Action& a : primitives_) {
+  for (const da_bsp::Primitive& a : primitives_) {
     XmlRpc::XmlRpcValue list;
     list.setSize(static_cast<int>(a.steps.size()));
     for (std::size_t k = 0; k < a.steps.size(); ++k) {
@@ -162,23 +64,8 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
   state_pub_.publish(state);
   for (const da_bsp::Floor& f : world_.floors) {
     map_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("map/" + f.name, 1, true));
-    nav_msgs::OccupancyGrid grid;
-    grid.header.frame_id = world_.frame;
+    nav_msgs::OccupancyGrid grid = toOccupancyGridMsg(f, world_.frame);
     grid.header.stamp = ros::Time::now();
-    grid.info.resolution = static_cast<float>(f.map->resolution());
-    grid.info.width = f.map->width();
-    grid.info.height = f.map->height();
-    grid.info.origin.position.x = f.map->origin().x();
-    grid.info.origin.position.y = f.map->origin().y();
-    grid.info.origin.position.z = f.elevation;
-    grid.info.origin.orientation.w = 1.0;
-    grid.data.resize(static_cast<std::size_t>(f.map->width()) * f.map->height());
-    for (int cy = 0; cy < f.map->height(); ++cy)
-      for (int cx = 0; cx < f.map->width(); ++cx) {
-        const da_bsp::Cell c = f.map->at(cx, cy);
-        grid.data[static_cast<std::size_t>(cy) * f.map->width() + cx] =
-            c == da_bsp::Cell::kOccupied ? 100 : (c == da_bsp::Cell::kFree ? 0 : -1);
-      }
     map_pubs_.back().publish(grid);
     floor_grids_.push_back(std::move(grid));
   }
@@ -208,45 +95,6 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
 
 PlannerNode::~PlannerNode() {
   if (plan_spinner_) plan_spinner_->stop();
-}
-
-void PlannerNode::loadInitialBelief(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue list;
-  if (!pnh.getParam("initial_components", list)) return;
-  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::invalid_argument("initial_components must be a list");
-  if (list.size() == 0) return;  // no initial belief: initialpose or global_localization will give one
-  auto number = [](XmlRpc::XmlRpcValue& v, const std::string& key, double fallback, const std::string& name) {
-    return v.hasMember(key) ? toNumber(v[key], name + "." + key) : fallback;
-  };
-  auto positive = [&](XmlRpc::XmlRpcValue& v, const std::string& key, double fallback, const std::string& name) {
-    const double x = number(v, key, fallback, name);
-    if (!(x > 0.0) || !std::isfinite(x)) throw std::invalid_argument(name + "." + key + " must be positive and finite");
-    return x;
-  };
-  da_bsp::Gmm belief;
-  for (int k = 0; k < list.size(); ++k) {
-    const std::string name = "initial_components[" + std::to_string(k) + "]";
-    XmlRpc::XmlRpcValue& v = list[k];
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) throw std::invalid_argument(name + " must be a map");
-    da_bsp::Component c;
-    c.mean = Eigen::Vector3d(number(v, "x", NAN, name), number(v, "y", NAN, name), number(v, "yaw", 0.0, name));
-    const double sxy = positive(v, "sigma_xy", options_.initial_sigma_xy, name);
-    const double syaw = positive(v, "sigma_yaw", options_.initial_sigma_yaw, name);
-    const double sx = positive(v, "sigma_x", sxy, name), sy = positive(v, "sigma_y", sxy, name);
-    c.cov = Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
-    c.weight = positive(v, "weight", 1.0, name);
-    c.floor = v.hasMember("floor") ? toInteger(v["floor"], name + ".floor") : 0;
-    if (!c.mean.allFinite()) throw std::invalid_argument(name + " needs a finite x and y");
-    if (c.floor < 0 || c.floor >= static_cast<int>(world_.floors.size()))
-      throw std::invalid_argument(name + ".floor " + std::to_string(c.floor) + " is not a floor of the world");
-    belief.components.push_back(c);
-  }
-  try {
-    tracker_.setBelief(belief);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(std::string("initial_components: ") + e.what());
-  }
-  start_belief_ = tracker_.belief();
 }
 
 void PlannerNode::drop(const std::string& why) {
@@ -336,7 +184,7 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
   const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(world_, options_.initialpose_floor, pose, cov);
   if (!check.error.empty()) return drop(check.error);
   if (check.no_covariance) {
-    const double sxy = options_.initial_sigma_xy, syaw = options_.initial_sigma_yaw;
+    const double sxy = options_.initial.sigma_xy, syaw = options_.initial.sigma_yaw;
     cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
     ROS_WARN("da_bsp_planner: initialpose without covariance: sigma %.2f m, %.2f rad (initial_sigma_xy, initial_sigma_yaw)", sxy, syaw);
   }
@@ -537,7 +385,7 @@ bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planne
   request.has_goal = req.has_goal;
   request.goal = Eigen::Vector2d(req.goal.x, req.goal.y);
   request.goal_frame = req.goal_frame;
-  std::vector<da_bsp::Action> candidates;
+  std::vector<da_bsp::Primitive> candidates;
   res.message = da_bsp::checkPlanRequest(request, primitives_, options_.planner.samples, world_, options_.plan_limits, &candidates);
   if (!res.message.empty()) return true;
   std::optional<Eigen::VectorXd> goal;
@@ -560,7 +408,7 @@ bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planne
     const da_bsp::Planner planner(motion_, *laser, events_, da_bsp::StateSpace::se2(), po);
     const da_bsp::PlanResult r = planner.plan(belief, candidates, goal);
     for (const auto& e : r.evaluations) res.evaluations.push_back(toEvaluationMsg(e, belief));
-    res.best = r.evaluations[r.best].action.name;
+    res.best = r.evaluations[r.best].primitive.name;
     res.success = true;
     res.message = "planned over " + std::to_string(candidates.size()) + " primitives";
   } catch (const std::exception& e) {

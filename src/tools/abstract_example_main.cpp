@@ -24,9 +24,9 @@ std::string num(double v, const char* fmt = "%.4f") {
 void writeCsv(const std::vector<da_bsp::TableRow>& rows, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
-  f << "config,action,worst,max_weight,kl_u,modes,eps_bsp,eps_da,J,chosen\n";
+  f << "config,primitive,worst,max_weight,kl_u,modes,eps_bsp,eps_da,J,chosen\n";
   for (const auto& r : rows)
-    f << '"' << da_bsp::toString(r.aliasing) << "\"," << r.action << ',' << r.worst << ',' << r.max_weight << ','
+    f << '"' << da_bsp::toString(r.aliasing) << "\"," << r.primitive << ',' << r.worst << ',' << r.max_weight << ','
       << (r.kl_applicable ? num(r.kl_u, "%.6f") : "") << ',' << r.modes << ',' << r.eps_bsp << ',' << r.eps_da << ','
       << r.J << ',' << (r.chosen ? 1 : 0) << '\n';
 }
@@ -77,16 +77,16 @@ int main(int argc, char** argv) {
     }
     options.validate();
     const auto rows = da_bsp::runAbstractExample(options);
-    std::printf("DA-BSP abstract example (Table 1): %d observations per action, seed %llu\n", options.samples,
+    std::printf("DA-BSP abstract example (Table 1): %d observations per primitive, seed %llu\n", options.samples,
                 static_cast<unsigned long long>(options.seed));
     std::printf("prior N(0, %.2f^2 I), motion noise %.2f, measurement noise %.2f, step d = %.1f, objects %.1f apart\n",
                 options.prior_sigma, options.process_sigma, options.measurement_sigma, options.step,
                 options.object_spacing);
-    std::printf("%-12s %-6s %8s %8s %8s %7s %8s %8s %8s  %s\n", "config", "action", "worst", "max-wt", "KL_u",
+    std::printf("%-12s %-6s %8s %8s %8s %7s %8s %8s %8s  %s\n", "config", "primitive", "worst", "max-wt", "KL_u",
                 "modes", "eps_BSP", "eps_DA", "J", "chosen");
     for (const auto& r : rows)
       std::printf("%-12s %-6s %8.4f %8.4f %8s %7.3f %8.4f %8.4f %8.4f  %s\n", da_bsp::toString(r.aliasing).c_str(),
-                  r.action.c_str(), r.worst, r.max_weight, r.kl_applicable ? num(r.kl_u).c_str() : "-na-", r.modes,
+                  r.primitive.c_str(), r.worst, r.max_weight, r.kl_applicable ? num(r.kl_u).c_str() : "-na-", r.modes,
                   r.eps_bsp, r.eps_da, r.J, r.chosen ? "*" : "");
     if (!csv.empty()) writeCsv(rows, csv);
     if (!figure.empty()) {

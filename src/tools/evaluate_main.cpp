@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   const Se2MotionModel motion{Se2MotionOptions()};
   CostOptions cost;
   cost.ambiguity_weight = 10.0;  // as config/planner.yaml
-  std::vector<Action> prims = loadPrimitives(root + "/config/primitives.yaml");
+  std::vector<Primitive> prims = loadPrimitives(root + "/config/primitives.yaml");
   prims.resize(3);  // fwd_1, fwd_2, bwd_1: the paper's
   const std::vector<AssociationPolicy> all = {AssociationPolicy::kDa, AssociationPolicy::kMl, AssociationPolicy::kPoint};
 
@@ -88,18 +88,18 @@ int main(int argc, char** argv) {
   table(out, evaluatePolicies(ff, prims, all, motion, seeds, samples, cost));
   out << "\n## Table 2 analogue: the counter-example, two_corridors (p1 tight in corridor 1, p2 wide in corridor 2; "
          "the robot in corridor 2), standing still (the paper's inference at the start) and every primitive\n\n";
-  const Action stay{"stay", {Eigen::Vector3d::Zero()}};
-  const std::vector<Action> stay_and_prims = {stay, prims[0], prims[1], prims[2]};
+  const Primitive stay{"stay", {Eigen::Vector3d::Zero()}};
+  const std::vector<Primitive> stay_and_prims = {stay, prims[0], prims[1], prims[2]};
   table(out, evaluatePolicies(tc, stay_and_prims, all, motion, seeds, samples, cost));
 
   std::ofstream weights_csv, mixture_csv;
   if (!weights_path.empty()) {
     weights_csv.open(weights_path);
-    weights_csv << "scenario,policy,trial,step,action,true_weight\n";
+    weights_csv << "scenario,policy,trial,step,primitive,true_weight\n";
   }
   if (!mixture_path.empty()) {
     mixture_csv.open(mixture_path);
-    mixture_csv << "scenario,policy,trial,step,action,kind,floor,weight,x,y,yaw,cxx,cxy,cyy\n";
+    mixture_csv << "scenario,policy,trial,step,primitive,kind,floor,weight,x,y,yaw,cxx,cxy,cyy\n";
   }
   // Closed-loop trials of every policy; `at(t)` gives trial t's scenario (its true floor or pose).
   auto closedLoop = [&](const std::string& name, const std::function<EvalScenario(int)>& at) {
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
         dist.push_back(o.distance);
         for (std::size_t k = 0; k < o.beliefs.size(); ++k) {
           const std::string key = name + ',' + toString(policy) + ',' + std::to_string(t) + ',' + std::to_string(k) + ',' +
-                                  o.actions[k] + ',';
+                                  o.primitives[k] + ',';
           if (weights_csv.is_open()) weights_csv << key << o.true_weight[k] << '\n';
           if (!mixture_csv.is_open()) continue;
           const Pose2& p = o.truths[k];

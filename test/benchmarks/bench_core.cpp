@@ -11,20 +11,20 @@ namespace {
 // One DA update of the abstract example under full aliasing (3 hypotheses).
 void BM_AbstractUpdate(benchmark::State& state) {
   const AbstractWorld w = makeAbstractWorld(Aliasing::kAll, AbstractExampleOptions());
-  const Gmm propagated = propagate(w.prior, *w.motion, w.actions[0]);
+  const Gmm propagated = propagate(w.prior, *w.motion, w.primitives[0]);
   const auto z = w.model->bind(w.model->predict(Eigen::Vector2d(0.1, 2.0), 1));
   const UpdateOptions o;
   for (auto _ : state) benchmark::DoNotOptimize(update(propagated, *z, *w.events, StateSpace::euclidean(2), o));
 }
 BENCHMARK(BM_AbstractUpdate)->Unit(benchmark::kMicrosecond);
 
-// Algorithm 1 over both actions with 1000 observations each (the Table 1 setting).
+// Algorithm 1 over both primitives with 1000 observations each (the Table 1 setting).
 void BM_AbstractPlan(benchmark::State& state) {
   const AbstractWorld w = makeAbstractWorld(Aliasing::kAll, AbstractExampleOptions());
   PlannerOptions p;
   p.samples = 1000;
   const Planner planner(*w.motion, *w.model, *w.events, StateSpace::euclidean(2), p);
-  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(w.prior, w.actions));
+  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(w.prior, w.primitives));
 }
 BENCHMARK(BM_AbstractPlan)->Unit(benchmark::kMillisecond);
 

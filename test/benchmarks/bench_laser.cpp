@@ -174,7 +174,7 @@ void planFourFloors(benchmark::State& state, std::size_t primitives, int samples
   static const SceneEvents events(world);
   static const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
   const Se2MotionModel motion{Se2MotionOptions()};
-  std::vector<Action> candidates = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
+  std::vector<Primitive> candidates = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
   candidates.resize(primitives);
   PlannerOptions o;
   o.samples = samples;

@@ -29,7 +29,7 @@ struct AbstractExampleOptions {
   double step = 3.0;                // d of eq:models [m]
   double object_spacing = 1.0;      // distance between neighbouring objects along x [m]
   double distinct_shift = 3.0;      // |s_i - s_j| between objects that are not aliased [m]
-  int samples = 1000;               // simulated observations per action
+  int samples = 1000;               // simulated observations per primitive
   std::uint64_t seed = 7;
   CostOptions cost;
 
@@ -43,14 +43,14 @@ struct AbstractWorld {
   std::unique_ptr<LinearGaussianModel> model;
   std::unique_ptr<LinearMotionModel> motion;
   Gmm prior;
-  std::vector<Action> actions;  // {u1 = up, u2 = right}
+  std::vector<Primitive> primitives;  // {u1 = up, u2 = right}
 };
 AbstractWorld makeAbstractWorld(Aliasing aliasing, const AbstractExampleOptions& options);
 
-// One row of Table 1: a configuration and an action, evaluated over the same sampled observations.
+// One row of Table 1: a configuration and an primitive, evaluated over the same sampled observations.
 struct TableRow {
   Aliasing aliasing;
-  std::string action;
+  std::string primitive;
   double worst = 0.0;       // E[tr Sigma] of the worst-case component
   double max_weight = 0.0;  // E[tr Sigma] of the heaviest component
   double kl_u = 0.0;        // E[KL_u of the posterior weights], over the samples with more than one mode
@@ -59,7 +59,7 @@ struct TableRow {
   double eps_bsp = 0.0;     // RMS error of the `ml` posterior mean against the true pose [m]
   double eps_da = 0.0;      // RMS error of the DA posterior mean (collapsed mixture) [m]
   double J = 0.0;           // DA-BSP expected cost
-  bool chosen = false;      // least J of this configuration's actions
+  bool chosen = false;      // least J of this configuration's primitives
 };
 std::vector<TableRow> runAbstractExample(const AbstractExampleOptions& options);
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/common/se2.h"
 
 namespace da_bsp {

@@ -35,7 +35,7 @@ struct EvalRow {
 };
 
 // Rows for every policy x primitive x mode, over `seeds` seeds (planning with `samples` observations).
-std::vector<EvalRow> evaluatePolicies(const EvalScenario& scenario, const std::vector<Action>& primitives,
+std::vector<EvalRow> evaluatePolicies(const EvalScenario& scenario, const std::vector<Primitive>& primitives,
                                       const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion,
                                       int seeds, int samples, const CostOptions& cost);
 
@@ -50,12 +50,12 @@ struct TrialOutcome {
   std::vector<double> true_weight;
   std::vector<Gmm> beliefs;
   std::vector<Pose2> truths;
-  std::vector<std::string> actions;
+  std::vector<std::string> primitives;
 };
 
 // scan at the start, then plan -> execute (the truth moves by the primitive exactly) -> infer, until the
 // belief is localised or max_steps.
-TrialOutcome closedLoopTrial(const EvalScenario& scenario, const std::vector<Action>& primitives, AssociationPolicy policy,
+TrialOutcome closedLoopTrial(const EvalScenario& scenario, const std::vector<Primitive>& primitives, AssociationPolicy policy,
                              const Se2MotionModel& motion, int max_steps, int samples, const CostOptions& cost,
                              std::uint64_t seed);
 

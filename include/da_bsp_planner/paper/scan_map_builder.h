@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/world/occupancy_map.h"
 #include "da_bsp_planner/core/common/se2.h"
 

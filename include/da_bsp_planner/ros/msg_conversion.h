@@ -1,15 +1,21 @@
 // Conversions between ROS messages and the core's types. Checks that a message is usable belong
-// to the core (checkScan); these only translate.
+// to the core (checkScan, input_checks.h); these only translate.
 #pragma once
 
 #include <Eigen/Core>
 #include <boost/array.hpp>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/LaserScan.h>
 
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/GmmBelief.h"
+#include "da_bsp_planner/PrimitiveEvaluation.h"
+#include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
 
@@ -30,5 +36,12 @@ void setPlanarCovariance(const Eigen::Matrix3d& planar, boost::array<double, 36>
 bool planarMount(double x, double y, double z, double w, double* yaw, bool* upside_down);
 // The scan as a laser mounted upright would have taken it (angles negated).
 da_bsp::LaserScan mirrored(da_bsp::LaserScan scan);
+
+da_bsp_planner::GmmBelief toBeliefMsg(const da_bsp::Gmm& belief, const da_bsp::World& world);
+// The evaluation, with the predicted path of the belief's heaviest component through the steps.
+da_bsp_planner::PrimitiveEvaluation toEvaluationMsg(const da_bsp::PrimitiveEvaluation& e, const da_bsp::Gmm& belief);
+
+// A floor's map as an OccupancyGrid in `frame` at the floor's elevation (100 occupied, 0 free, -1 unknown).
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::Floor& floor, const std::string& frame);
 
 }  // namespace da_bsp_ros

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <ros/node_handle.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <string>
@@ -23,6 +24,9 @@ void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& val
 // An XmlRpc value as a number / an integer; throws std::invalid_argument naming `name` otherwise.
 double toNumber(XmlRpc::XmlRpcValue& v, const std::string& name);
 int toInteger(XmlRpc::XmlRpcValue& v, const std::string& name);
+
+// An XmlRpc value (a parameter's list or map) as YAML, for the core's YAML parsers.
+YAML::Node toYaml(XmlRpc::XmlRpcValue& v);
 
 // The full name of a private parameter, for messages.
 std::string paramName(const ros::NodeHandle& nh, const std::string& name);

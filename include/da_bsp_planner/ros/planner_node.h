@@ -39,10 +39,11 @@
 #include <vector>
 
 #include "da_bsp_planner/PlanAction.h"
+#include "da_bsp_planner/ros/node_options.h"
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/laser/global_search.h"
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/belief/pose_report.h"
@@ -51,30 +52,6 @@
 
 namespace da_bsp_ros {
 
-struct PlannerNodeOptions {
-  std::string world, primitives;
-  std::string odom_frame = "odom", base_frame = "base_link";
-  double transform_tolerance = 0.1;  // [s] map->odom is stamped this far ahead (as AMCL)
-  double max_stamp_offset = 10.0;   // [s] scans and odometry stamped farther from now are dropped
-  double max_odom_jump = 0.5;       // [m] odometry moving more than this + max_odom_speed * dt between
-  double max_odom_speed = 3.0;      // [m/s]   two messages jumped: a kidnap
-  da_bsp::PlanRequestLimits plan_limits;  // max_samples, max_plan_primitives, max_plan_evaluations
-  int initialpose_floor = 0;
-  double initial_sigma_xy = 0.3;   // [m] of components given by initialpose without covariance
-  double initial_sigma_yaw = 0.1;  // [rad]
-  // initial_components (a list of {x, y, yaw, floor, sigma_xy, sigma_yaw, weight}) is read separately.
-  da_bsp::LaserModelOptions laser;
-  da_bsp::BeliefTrackerOptions tracker;  // gating, the update, global search, lost detection
-  da_bsp::PlannerOptions planner;  // planner.update is set from tracker.update
-  da_bsp::Se2MotionOptions motion;
-  da_bsp::SceneEventsOptions events;
-  da_bsp::PoseReportOptions report;
-
-  PlannerNodeOptions() { planner.time_budget = 5.0; }  // [s] plan_timeout: the node answers or says why
-
-  static PlannerNodeOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
-  void validate() const;
-};
 
 class PlannerNode {
  public:
@@ -94,14 +71,13 @@ class PlannerNode {
   std::string checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const;
   // Sets up laser_ for this scan's frame, mount and layout; empty, or why the scan cannot be used.
   std::string updateLaser(const sensor_msgs::LaserScan& msg, const da_bsp::LaserScan& scan);
-  void loadInitialBelief(const ros::NodeHandle& pnh);
 
   ros::NodeHandle nh_, pnh_;
   PlannerNodeOptions options_;
   da_bsp::World world_;
   da_bsp::SceneEvents events_;
   da_bsp::Se2MotionModel motion_;
-  std::vector<da_bsp::Action> primitives_;
+  std::vector<da_bsp::Primitive> primitives_;
   da_bsp::BeliefTracker tracker_;  // the belief and the inference loop; guarded by belief_mutex_
   // The model of the laser of the last scan: rebuilt when its frame, mount or layout change; shared
   // with a plan in flight.

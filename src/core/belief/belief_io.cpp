@@ -1,48 +1,68 @@
 #include "da_bsp_planner/core/belief/belief_io.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <stdexcept>
 
 namespace da_bsp {
+namespace {
 
-Gmm loadBelief(const std::string& path, int num_floors) {
+template <typename T>
+T field(const YAML::Node& n, const std::string& key, const std::string& where, T fallback) {
+  if (!n[key]) return fallback;
+  try {
+    return n[key].as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument(where + "." + key + " must be " + (std::is_same<T, int>::value ? "an integer" : "a number") +
+                                " (got '" + (n[key].IsScalar() ? n[key].Scalar() : std::string("a list or map")) + "')");
+  }
+}
+
+double positive(const YAML::Node& n, const std::string& key, const std::string& where, double fallback) {
+  const double v = field<double>(n, key, where, fallback);
+  if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(where + "." + key + " must be positive and finite");
+  return v;
+}
+
+}  // namespace
+
+Gmm parseBelief(const YAML::Node& list, int num_floors, const std::string& where, const BeliefDefaults& d) {
+  if (!list || !list.IsSequence()) throw std::invalid_argument(where + " must be a list");
+  Gmm out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string name = where + "[" + std::to_string(k) + "]";
+    const YAML::Node n = list[k];
+    if (!n.IsMap()) throw std::invalid_argument(name + " must be a map");
+    if (!n["x"] || !n["y"]) throw std::invalid_argument(name + " needs x and y");
+    const double sxy = positive(n, "sigma_xy", name, d.sigma_xy);
+    const double syaw = positive(n, "sigma_yaw", name, d.sigma_yaw);
+    const double sx = positive(n, "sigma_x", name, sxy);  // along-x drift, e.g. after a corridor
+    const double sy = positive(n, "sigma_y", name, sxy);
+    Component c;
+    c.mean = Eigen::Vector3d(field<double>(n, "x", name, NAN), field<double>(n, "y", name, NAN), field<double>(n, "yaw", name, 0.0));
+    if (!c.mean.allFinite()) throw std::invalid_argument(name + ": x, y and yaw must be finite");
+    c.cov = Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
+    c.weight = positive(n, "weight", name, 1.0);
+    c.floor = field<int>(n, "floor", name, 0);
+    if (c.floor < 0 || c.floor >= num_floors)
+      throw std::invalid_argument(name + ".floor " + std::to_string(c.floor) + " is not a floor of the world");
+    out.components.push_back(c);
+  }
+  if (!out.empty()) normalize(out);
+  return out;
+}
+
+Gmm loadBelief(const std::string& path, int num_floors, const BeliefDefaults& defaults) {
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": cannot read belief YAML: " + e.what());
   }
-  const YAML::Node list = doc["initial_components"];
-  if (!list || !list.IsSequence()) throw std::runtime_error(path + ": initial_components: needs a list");
-  Gmm out;
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const std::string field = path + ": initial_components[" + std::to_string(k) + "]";
-    const YAML::Node n = list[k];
-    if (!n["x"] || !n["y"]) throw std::runtime_error(field + ": needs x and y");
-    try {
-      const double sxy = n["sigma_xy"] ? n["sigma_xy"].as<double>() : 0.3;
-      const double syaw = n["sigma_yaw"] ? n["sigma_yaw"].as<double>() : 0.1;
-      const double sx = n["sigma_x"] ? n["sigma_x"].as<double>() : sxy;  // along-x drift, e.g. after a corridor
-      const double sy = n["sigma_y"] ? n["sigma_y"].as<double>() : sxy;
-      Component c;
-      c.mean = Eigen::Vector3d(n["x"].as<double>(), n["y"].as<double>(), n["yaw"] ? n["yaw"].as<double>() : 0.0);
-      c.cov = Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
-      c.weight = n["weight"] ? n["weight"].as<double>() : 1.0;
-      c.floor = n["floor"] ? n["floor"].as<int>() : 0;
-      if (!c.mean.allFinite()) throw std::runtime_error(field + ": x, y and yaw must be finite");
-      if (!(sx > 0.0) || !(sy > 0.0) || !(syaw > 0.0))
-        throw std::runtime_error(field + ": sigma_xy (sigma_x, sigma_y) and sigma_yaw must be > 0");
-      if (!(c.weight > 0.0) || !std::isfinite(c.weight)) throw std::runtime_error(field + ".weight must be > 0");
-      if (c.floor < 0 || c.floor >= num_floors) throw std::runtime_error(field + ".floor " + std::to_string(c.floor) + " is not a floor");
-      out.components.push_back(c);
-    } catch (const YAML::Exception&) {
-      throw std::runtime_error(field + ": a value has the wrong type");
-    }
+  try {
+    return parseBelief(doc["initial_components"], num_floors, "initial_components", defaults);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
   }
-  if (!out.empty()) normalize(out);
-  return out;
 }
 
 }  // namespace da_bsp

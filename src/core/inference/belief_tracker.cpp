@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/common/validation.h"
 
 namespace da_bsp {

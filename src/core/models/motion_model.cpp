@@ -6,7 +6,7 @@
 
 namespace da_bsp {
 
-double Action::controlCost() const {
+double Primitive::controlCost() const {
   double cost = 0.0;
   for (const Eigen::VectorXd& s : steps) cost += s.norm();
   return cost;
@@ -20,11 +20,11 @@ Gaussian LinearMotionModel::propagate(const Gaussian& g, const Eigen::VectorXd& 
   return {g.mean + step, g.cov + Q_};
 }
 
-Gmm propagate(const Gmm& belief, const MotionModel& model, const Action& action) {
+Gmm propagate(const Gmm& belief, const MotionModel& model, const Primitive& primitive) {
   Gmm out = belief;
   for (Component& c : out.components) {
     Gaussian g = c.gaussian();
-    for (const Eigen::VectorXd& step : action.steps) g = model.propagate(g, step);
+    for (const Eigen::VectorXd& step : primitive.steps) g = model.propagate(g, step);
     c.mean = g.mean;
     c.cov = g.cov;
   }

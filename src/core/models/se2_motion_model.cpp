@@ -30,7 +30,7 @@ Gaussian Se2MotionModel::propagate(const Gaussian& g, const Eigen::VectorXd& ste
   return {compose(x, u).vector(), composeCovariance(x, g.cov, u, Q)};
 }
 
-std::vector<Action> loadPrimitives(const std::string& path) {
+std::vector<Primitive> loadPrimitives(const std::string& path) {
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(path);
@@ -39,10 +39,10 @@ std::vector<Action> loadPrimitives(const std::string& path) {
   }
   const YAML::Node list = doc["primitives"];
   if (!list || !list.IsSequence() || list.size() == 0) throw std::runtime_error(path + ": primitives: needs at least one");
-  std::vector<Action> out;
+  std::vector<Primitive> out;
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::string field = path + ": primitives[" + std::to_string(k) + "]";
-    Action a;
+    Primitive a;
     try {
       a.name = list[k]["name"].as<std::string>();
       for (const auto& s : list[k]["steps"].as<std::vector<std::vector<double>>>()) {
@@ -58,7 +58,7 @@ std::vector<Action> loadPrimitives(const std::string& path) {
       throw std::runtime_error(field + ": needs a name and steps [[dx, dy, dyaw], ...]");
     }
     if (a.name.empty() || a.steps.empty()) throw std::runtime_error(field + ": needs a name and at least one step");
-    for (const Action& b : out)
+    for (const Primitive& b : out)
       if (b.name == a.name) throw std::runtime_error(field + ".name: duplicate '" + a.name + "'");
     out.push_back(a);
   }

@@ -57,25 +57,25 @@ Planner::Planner(const MotionModel& motion, const ObservationModel& observations
   options_.validate();
 }
 
-ActionEvaluation Planner::evaluate(const Gmm& belief, const Action& action,
+PrimitiveEvaluation Planner::evaluate(const Gmm& belief, const Primitive& primitive,
                                    const std::optional<Eigen::VectorXd>& goal) const {
-  return evaluateUntil(belief, action, goal, std::chrono::steady_clock::time_point::max());
+  return evaluateUntil(belief, primitive, goal, std::chrono::steady_clock::time_point::max());
 }
 
-ActionEvaluation Planner::evaluateUntil(const Gmm& belief, const Action& action, const std::optional<Eigen::VectorXd>& goal,
+PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
                                         std::chrono::steady_clock::time_point deadline) const {
   checkGmm(belief, space_.dim());
-  ActionEvaluation eval;
-  eval.action = action;
-  eval.propagated = propagate(belief, motion_, action);
+  PrimitiveEvaluation eval;
+  eval.primitive = primitive;
+  eval.propagated = propagate(belief, motion_, primitive);
   normalize(eval.propagated);
-  const double control = action.controlCost();
+  const double control = primitive.controlCost();
   const double n = options_.samples;
   for (int s = 0; s < options_.samples; ++s) {
     if (std::chrono::steady_clock::now() > deadline)
-      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.time_budget) + " s (" + action.name +
+      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.time_budget) + " s (" + primitive.name +
                         ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
-    // One generator per sample index, independent of the action: every candidate is scored on the
+    // One generator per sample index, independent of the primitive: every candidate is scored on the
     // same random numbers (common random numbers), so J differences are not sampling noise.
     std::seed_seq seq{static_cast<std::uint64_t>(options_.seed), static_cast<std::uint64_t>(s)};
     std::mt19937_64 rng(seq);
@@ -121,9 +121,9 @@ ActionEvaluation Planner::evaluateUntil(const Gmm& belief, const Action& action,
   return eval;
 }
 
-PlanResult Planner::plan(const Gmm& belief, const std::vector<Action>& candidates,
+PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candidates,
                          const std::optional<Eigen::VectorXd>& goal) const {
-  if (candidates.empty()) throw std::invalid_argument("no candidate actions to plan over");
+  if (candidates.empty()) throw std::invalid_argument("no candidate primitives to plan over");
   checkGmm(belief, space_.dim());
   PlanResult result;
   result.evaluations.resize(candidates.size());
@@ -151,8 +151,8 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Action>& candidate
     for (auto& e : errors)
       if (e) std::rethrow_exception(e);
   }
-  for (const ActionEvaluation& e : result.evaluations)
-    if (!std::isfinite(e.J)) throw std::runtime_error("the expected cost of " + e.action.name + " is not finite");
+  for (const PrimitiveEvaluation& e : result.evaluations)
+    if (!std::isfinite(e.J)) throw std::runtime_error("the expected cost of " + e.primitive.name + " is not finite");
   for (std::size_t a = 0; a < result.evaluations.size(); ++a)
     if (result.best < 0 || result.evaluations[a].J < result.evaluations[result.best].J) result.best = static_cast<int>(a);
   return result;

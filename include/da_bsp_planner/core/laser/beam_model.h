@@ -18,7 +18,7 @@
 #include <cstddef>
 
 #include "da_bsp_planner/core/world/distance_field.h"
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/world/raycaster.h"
 #include "da_bsp_planner/core/common/se2.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "da_bsp_planner/core/laser/beam_model.h"
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/models/observation_model.h"
 #include "da_bsp_planner/core/laser/scan_matcher.h"
 #include "da_bsp_planner/core/world/world.h"

@@ -12,7 +12,7 @@
 namespace da_bsp {
 
 // A named sequence of increments (world-frame for linear models, body-frame for SE(2)).
-struct Action {
+struct Primitive {
   std::string name;
   std::vector<Eigen::VectorXd> steps;
 
@@ -35,6 +35,6 @@ class LinearMotionModel final : public MotionModel {
   Eigen::MatrixXd Q_;
 };
 
-Gmm propagate(const Gmm& belief, const MotionModel& model, const Action& action);
+Gmm propagate(const Gmm& belief, const MotionModel& model, const Primitive& primitive);
 
 }  // namespace da_bsp

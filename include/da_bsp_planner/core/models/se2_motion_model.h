@@ -37,6 +37,6 @@ class Se2MotionModel final : public MotionModel {
 // Throws std::runtime_error naming the file and the field; a step longer than kMaxStepLength or
 // turning more than 2 pi is refused.
 constexpr double kMaxStepLength = 20.0;  // [m]
-std::vector<Action> loadPrimitives(const std::string& yaml_path);
+std::vector<Primitive> loadPrimitives(const std::string& yaml_path);
 
 }  // namespace da_bsp

@@ -1,4 +1,4 @@
-// Algorithm 1 (DA-BSP), myopic: for each candidate action, propagate the belief, simulate future
+// Algorithm 1 (DA-BSP), myopic: for each candidate primitive, propagate the belief, simulate future
 // observations (viewpoint from the propagated mixture, true scene by the event likelihood, noise),
 // update with the same `update` that inference runs, and average the cost of the posteriors.
 #pragma once
@@ -20,9 +20,9 @@
 namespace da_bsp {
 
 struct PlannerOptions {
-  int samples = 50;          // simulated observations per action, >= 1
+  int samples = 50;          // simulated observations per primitive, >= 1
   std::uint64_t seed = 1;    // same seed, same plan
-  int threads = 1;           // actions evaluated in parallel, >= 1
+  int threads = 1;           // primitives evaluated in parallel, >= 1
   double truth_gate2 = 11.34;  // squared Mahalanobis radius within which a component holds the true pose
   double lost_eta = 0.01;      // eta_da below this counts as the true mode lost (truth_lost)
   int max_draws = 20;          // draws of a simulated true pose until one is admissible (then the last)
@@ -46,8 +46,8 @@ struct SampleOutcome {
   double eta_da = 0.0;  // posterior weight of the component that holds the true pose (0 if none)
 };
 
-struct ActionEvaluation {
-  Action action;
+struct PrimitiveEvaluation {
+  Primitive primitive;
   double J = 0.0;        // expected cost: mean of the samples' costs
   CostTerms mean_terms;  // each term averaged over the samples
   double kl_u = 0.0;     // E[KL_u of the posterior's own weights] (0 for one component)
@@ -59,7 +59,7 @@ struct ActionEvaluation {
 };
 
 struct PlanResult {
-  std::vector<ActionEvaluation> evaluations;  // in the order of the candidates
+  std::vector<PrimitiveEvaluation> evaluations;  // in the order of the candidates
   int best = -1;                              // index of the least J
 };
 
@@ -76,15 +76,15 @@ class Planner {
 
   // Throws std::invalid_argument for an invalid belief or an empty candidate list, PlanTimeout past
   // the time budget, std::runtime_error when a candidate's expected cost is not finite.
-  PlanResult plan(const Gmm& belief, const std::vector<Action>& candidates,
+  PlanResult plan(const Gmm& belief, const std::vector<Primitive>& candidates,
                   const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
-  ActionEvaluation evaluate(const Gmm& belief, const Action& action,
+  PrimitiveEvaluation evaluate(const Gmm& belief, const Primitive& primitive,
                             const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
 
   const PlannerOptions& options() const { return options_; }
 
  private:
-  ActionEvaluation evaluateUntil(const Gmm& belief, const Action& action, const std::optional<Eigen::VectorXd>& goal,
+  PrimitiveEvaluation evaluateUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
                                  std::chrono::steady_clock::time_point deadline) const;
 
   const MotionModel& motion_;

@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/world/world.h"
 

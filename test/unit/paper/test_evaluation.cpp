@@ -20,7 +20,7 @@ class Evaluation : public ::testing::Test {
   LaserModel rooms_model{rooms, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents rooms_events{rooms};
   Se2MotionModel motion{Se2MotionOptions()};
-  std::vector<Action> prims = [this] {
+  std::vector<Primitive> prims = [this] {
     auto p = loadPrimitives(sourcePath("config/primitives.yaml"));
     p.resize(3);
     return p;
@@ -68,7 +68,7 @@ TEST_F(Evaluation, DaBeatsPointInPlanning) {
 TEST_F(Evaluation, PointFailsTheCounterExampleDaDoesNot) {
   const EvalScenario sc{&two_model, &two_events, loadBelief(sourcePath("config/two_corridors_start.yaml"), 1),
                         Pose2{10.0, 8.5, 0.0}, 0};
-  const Action stay{"stay", {Eigen::Vector3d::Zero()}};
+  const Primitive stay{"stay", {Eigen::Vector3d::Zero()}};
   const auto rows = evaluatePolicies(sc, {stay}, {AssociationPolicy::kDa, AssociationPolicy::kPoint}, motion, 4, 8, cost);
   EXPECT_GT(row(rows, "da", "infer", "stay").eta_da.mean, 0.8);
   EXPECT_LT(row(rows, "point", "infer", "stay").eta_da.mean, 0.2);
@@ -87,7 +87,7 @@ TEST_F(Evaluation, DaClosedLoopFindsEveryFloorWithoutConfidentWrongBeliefs) {
 // both: da splits it by the prior (0.35 / 0.65), ml keeps the likelier office only. In office_a that
 // throws the truth away, with weight 1 on the wrong office.
 TEST_F(Evaluation, AScanFittingTwoOfficesSplitsUnderDaAndLosesTheTruthUnderMl) {
-  const Action stay{"stay", {Eigen::Vector3d::Zero()}};
+  const Primitive stay{"stay", {Eigen::Vector3d::Zero()}};
   const auto rows =
       evaluatePolicies(twoRooms(true), {stay}, {AssociationPolicy::kDa, AssociationPolicy::kMl}, motion, 3, 4, cost);
   const EvalRow& da = row(rows, "da", "infer", "stay");
@@ -102,7 +102,7 @@ TEST_F(Evaluation, AScanFittingTwoOfficesSplitsUnderDaAndLosesTheTruthUnderMl) {
 // In planning too: over observations simulated from the spanning component, ml expects to drop the
 // truth's office far more often than da.
 TEST_F(Evaluation, InPlanningMlLosesTheTruthFarMoreOftenThanDa) {
-  const Action stay{"stay", {Eigen::Vector3d::Zero()}};
+  const Primitive stay{"stay", {Eigen::Vector3d::Zero()}};
   const auto rows =
       evaluatePolicies(twoRooms(true), {stay}, {AssociationPolicy::kDa, AssociationPolicy::kMl}, motion, 4, 10, cost);
   const double da = row(rows, "da", "plan", "stay").truth_lost.mean, ml = row(rows, "ml", "plan", "stay").truth_lost.mean;

@@ -1,4 +1,4 @@
-#include "da_bsp_planner/ros/marker_publisher.h"
+#include "da_bsp_planner/ros/markers.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -140,12 +140,13 @@ TEST(BeliefIo, ShippedStartBeliefsLoadAndBadOnesNameTheField) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  expectError("initial_components:\n  - {y: 1.0}\n", "initial_components[0]: needs x and y");
+  expectError("initial_components:\n  - {y: 1.0}\n", "initial_components[0] needs x and y");
+  expectError("initial_components:\n  - {x: 0, y: 0, floor: 1.7}\n", "initial_components[0].floor must be an integer");
   expectError("initial_components:\n  - {x: 0, y: 0, floor: 5}\n", ".floor 5");
   expectError("initial_components:\n  - {x: 0, y: 0, sigma_xy: -1}\n", "sigma_xy");
   expectError("initial_components:\n  - {x: 0, y: 0, weight: 0}\n", "weight");
   expectError("initial_components:\n  - {x: 0, y: 0, sigma_x: 0}\n", "sigma_x");
-  expectError("initial_components: 3\n", "needs a list");
+  expectError("initial_components: 3\n", "must be a list");
 }
 
 }  // namespace

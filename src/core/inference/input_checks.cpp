@@ -1,4 +1,4 @@
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -98,8 +98,8 @@ InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& po
   return c;
 }
 
-std::string checkPlanRequest(const PlanRequest& request, const std::vector<Action>& primitives, int configured_samples,
-                             const World& world, const PlanRequestLimits& limits, std::vector<Action>* candidates) {
+std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primitive>& primitives, int configured_samples,
+                             const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates) {
   candidates->clear();
   if (request.primitives.size() > static_cast<std::size_t>(limits.max_primitives))
     return "too many primitives: " + std::to_string(request.primitives.size()) + " (at most max_plan_primitives " +
@@ -108,7 +108,7 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Actio
     return "samples must be 0 (the parameter) to " + std::to_string(limits.max_samples) + ", got " + std::to_string(request.samples);
   if (request.primitives.empty()) *candidates = primitives;
   for (const std::string& name : request.primitives) {
-    const auto it = std::find_if(primitives.begin(), primitives.end(), [&](const Action& a) { return a.name == name; });
+    const auto it = std::find_if(primitives.begin(), primitives.end(), [&](const Primitive& a) { return a.name == name; });
     if (it == primitives.end()) return "unknown primitive '" + name + "'";
     candidates->push_back(*it);
   }

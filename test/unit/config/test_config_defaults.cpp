@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <functional>
 #include <iterator>
 #include <map>
 #include <set>
 
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/sim/diff_drive_sim.h"
 #include "da_bsp_planner/core/belief/pose_report.h"
@@ -93,19 +96,67 @@ TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
   EXPECT_DOUBLE_EQ(doc["effective_beams"].as<double>(), simulatedLaserOptions().beams.effective_beams);
 }
 
-// The README's parameter table names every parameter of config/planner.yaml.
-TEST(ConfigDefaults, ReadmeListsEveryPlannerParameter) {
-  std::ifstream in(sourcePath("README.md"));
-  ASSERT_TRUE(in) << "README.md";
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const YAML::Node doc = YAML::LoadFile(sourcePath("config/planner.yaml"));
-  int listed = 0;
+// docs/ros_api.md's parameter tables list every parameter of config/planner.yaml and config/sim.yaml
+// with the file's value: a row names parameters (`a`, `b`) and gives their defaults in order ("0.2 m,
+// 0.2 rad"); a value's first word is compared with the file's, as a number when it is one.
+std::map<std::string, std::string> documentedDefaults() {
+  std::ifstream in(sourcePath("docs/ros_api.md"));
+  std::map<std::string, std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const std::size_t bar = line.find(" | ", 2), bar2 = bar == std::string::npos ? bar : line.find(" | ", bar + 3);
+    if (bar2 == std::string::npos) continue;
+    const std::string names = line.substr(2, bar - 2), values = line.substr(bar + 3, bar2 - bar - 3);
+    std::vector<std::string> ns, vs;
+    for (std::size_t p = names.find('`'); p != std::string::npos;) {
+      const std::size_t q = names.find('`', p + 1);
+      if (q == std::string::npos) break;
+      ns.push_back(names.substr(p + 1, q - p - 1));
+      p = names.find('`', q + 1);
+    }
+    std::stringstream v(values);
+    for (std::string item; std::getline(v, item, ',');) {
+      std::stringstream w(item);
+      std::string first;
+      w >> first;
+      vs.push_back(first);
+    }
+    if (ns.size() != vs.size()) continue;  // "(launch file)" and the like
+    for (std::size_t k = 0; k < ns.size(); ++k) out[ns[k]] = vs[k];
+  }
+  return out;
+}
+
+void expectDocumented(const std::string& file, const std::map<std::string, std::string>& documented) {
+  const YAML::Node doc = YAML::LoadFile(sourcePath(file));
+  int checked = 0;
   for (const auto& kv : doc) {
     const std::string name = kv.first.as<std::string>();
-    EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << "README.md does not list the parameter " << name;
-    ++listed;
+    if (!kv.second.IsScalar()) continue;  // lists (initial_components) are described in prose
+    const auto it = documented.find(name);
+    if (it == documented.end()) {
+      ADD_FAILURE() << "docs/ros_api.md does not list " << name << " of " << file << " with its default";
+      continue;
+    }
+    const std::string value = kv.second.Scalar();
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && *end == '\0') {
+      EXPECT_DOUBLE_EQ(std::strtod(it->second.c_str(), nullptr), number)
+          << name << ": docs/ros_api.md says " << it->second << ", " << file << " " << value;
+    } else {
+      EXPECT_EQ(it->second, value) << name;
+    }
+    ++checked;
   }
-  EXPECT_GT(listed, 30);
+  EXPECT_GT(checked, 10) << file;
+}
+
+TEST(ConfigDefaults, TheRosApiPageListsEveryParameterWithItsValue) {
+  const std::map<std::string, std::string> documented = documentedDefaults();
+  expectDocumented("config/planner.yaml", documented);
+  expectDocumented("config/sim.yaml", documented);
 }
 
 }  // namespace

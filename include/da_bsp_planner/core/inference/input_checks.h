@@ -53,7 +53,7 @@ struct PlanRequest {
 };
 // A plan request against the configured primitives and the world; `configured_samples` is what
 // samples = 0 means. On success `candidates` holds the primitives to plan over.
-std::string checkPlanRequest(const PlanRequest& request, const std::vector<Action>& primitives, int configured_samples,
-                             const World& world, const PlanRequestLimits& limits, std::vector<Action>* candidates);
+std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primitive>& primitives, int configured_samples,
+                             const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates);
 
 }  // namespace da_bsp

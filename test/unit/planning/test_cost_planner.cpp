@@ -50,7 +50,7 @@ class PlannerTest : public ::testing::Test {
   AbstractWorld w = makeAbstractWorld(Aliasing::kA1A3, o);
 
   PlanResult plan(PlannerOptions p, const std::optional<Eigen::VectorXd>& goal = std::nullopt) const {
-    return Planner(*w.motion, *w.model, *w.events, kPlane, p).plan(w.prior, w.actions, goal);
+    return Planner(*w.motion, *w.model, *w.events, kPlane, p).plan(w.prior, w.primitives, goal);
   }
 };
 
@@ -74,7 +74,7 @@ TEST_F(PlannerTest, ChoosesTheDisambiguatingAction) {
   p.samples = 200;
   const PlanResult r = plan(p);
   ASSERT_EQ(r.evaluations.size(), 2u);
-  EXPECT_EQ(r.evaluations[r.best].action.name, "u2");
+  EXPECT_EQ(r.evaluations[r.best].primitive.name, "u2");
   EXPECT_GT(r.evaluations[0].mean_terms.ambiguity, r.evaluations[1].mean_terms.ambiguity);
   EXPECT_GT(r.evaluations[1].eta_da, 0.95);
 }
@@ -93,7 +93,7 @@ TEST_F(PlannerTest, RejectsAnEmptyCandidateList) {
   EXPECT_THROW(planner.plan(w.prior, {}), std::invalid_argument);
   Gmm bad = w.prior;
   bad.components[0].cov(1, 1) = -1.0;
-  EXPECT_THROW(planner.plan(bad, w.actions), std::invalid_argument);
+  EXPECT_THROW(planner.plan(bad, w.primitives), std::invalid_argument);
 }
 
 }  // namespace

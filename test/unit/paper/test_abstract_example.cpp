@@ -15,9 +15,9 @@ class AbstractExample : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { rows_ = new std::vector<TableRow>(runAbstractExample(AbstractExampleOptions())); }
   static void TearDownTestSuite() { delete rows_; }
-  static const TableRow& row(Aliasing a, const std::string& action) {
+  static const TableRow& row(Aliasing a, const std::string& primitive) {
     for (const TableRow& r : *rows_)
-      if (r.aliasing == a && r.action == action) return r;
+      if (r.aliasing == a && r.primitive == primitive) return r;
     throw std::runtime_error("no row");
   }
   static std::vector<TableRow>* rows_;
@@ -59,7 +59,7 @@ TEST(AbstractExampleWeights, WithAllObjectsAliasedTheWeightsFollowThePrior) {
   AbstractExampleOptions o;
   o.measurement_sigma = 1e-3;
   const AbstractWorld w = makeAbstractWorld(Aliasing::kAll, o);
-  const Gmm propagated = propagate(w.prior, *w.motion, w.actions[0]);
+  const Gmm propagated = propagate(w.prior, *w.motion, w.primitives[0]);
   const Gaussian prior = propagated.components[0].gaussian();
   for (double x_true : {-0.2, 0.0, 0.15, 0.3}) {
     const Eigen::Vector2d truth(x_true, 2.1);
@@ -81,7 +81,7 @@ TEST(AbstractExampleWeights, WithAllObjectsAliasedTheWeightsFollowThePrior) {
 
 TEST(AbstractExampleWeights, WithoutAliasingTheTrueSceneTakesAllTheWeight) {
   const AbstractWorld w = makeAbstractWorld(Aliasing::kNone, AbstractExampleOptions());
-  const Gmm propagated = propagate(w.prior, *w.motion, w.actions[0]);
+  const Gmm propagated = propagate(w.prior, *w.motion, w.primitives[0]);
   const auto z = w.model->bind(w.model->predict(Eigen::Vector2d(-0.7, 2.0), 0));
   const UpdateResult r = update(propagated, *z, *w.events, kPlane, UpdateOptions());
   ASSERT_EQ(r.posterior.size(), 1u);

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "da_bsp_planner/core/inference/belief_tracker.h"
-#include "da_bsp_planner/core/common/input_checks.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/world/map_io.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
@@ -26,7 +26,7 @@ struct Fixture {
   LaserModel model{world, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents events{world};
   Se2MotionModel motion{Se2MotionOptions()};
-  std::vector<Action> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
+  std::vector<Primitive> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
   std::mt19937_64 rng{5};
 };
 
@@ -119,7 +119,7 @@ TEST(BadInput, AnInitialPoseTheBeliefWouldRefuseIsRefusedByTheCheck) {
 TEST(BadInput, PlanRequestsBeyondTheCapsOrOffTheMapAreRefused) {
   Fixture& f = fixture();
   const PlanRequestLimits limits;
-  std::vector<Action> out;
+  std::vector<Primitive> out;
   PlanRequest many;
   many.primitives.assign(1000, "fwd_2");
   many.samples = 500;
@@ -154,7 +154,7 @@ TEST(BadInput, APlanPastItsTimeBudgetFailsWithTheReason) {
   o.time_budget = 0.05;
   const Planner planner(f.motion, f.model, f.events, StateSpace::se2(), o);
   const Gmm b = beliefAt(sampleFreePose(f.world, 0, f.rng, 0.8));
-  const std::vector<Action> many(20, f.primitives[0]);
+  const std::vector<Primitive> many(20, f.primitives[0]);
   const auto start = std::chrono::steady_clock::now();
   try {
     planner.plan(b, many);

@@ -1,4 +1,4 @@
-#include "da_bsp_planner/core/laser/laser_scan.h"
+#include "da_bsp_planner/core/common/laser_scan.h"
 
 #include <cmath>
 #include <limits>

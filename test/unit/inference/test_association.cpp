@@ -52,7 +52,7 @@ TEST(Association, WeightsAreNormalisedOverAllComponentsNotPerComponent) {
 TEST(Association, DaSplitsOverAliasedScenesMlKeepsOnePerComponent) {
   AbstractExampleOptions o;
   const AbstractWorld w = makeAbstractWorld(Aliasing::kAll, o);
-  const Gmm propagated = propagate(w.prior, *w.motion, w.actions[0]);
+  const Gmm propagated = propagate(w.prior, *w.motion, w.primitives[0]);
   const auto z = w.model->bind(w.model->predict(Eigen::Vector2d(0.1, 2.0), 1));
   UpdateOptions da;
   const UpdateResult rda = update(propagated, *z, *w.events, kPlane, da);
@@ -89,7 +89,7 @@ TEST(Association, ParsimoniousWhereThereIsNoAliasing) {
   // A belief well inside one stripe: only that scene is a candidate, one hypothesis is solved.
   AbstractExampleOptions o;
   const AbstractWorld w = makeAbstractWorld(Aliasing::kAll, o);
-  const Gmm propagated = propagate(w.prior, *w.motion, w.actions[1]);  // right: x ~ N(2, 0.26)
+  const Gmm propagated = propagate(w.prior, *w.motion, w.primitives[1]);  // right: x ~ N(2, 0.26)
   Gmm narrow = propagated;
   narrow.components[0].cov = Eigen::Matrix2d::Identity() * 0.04;
   const auto z = w.model->bind(w.model->predict(Eigen::Vector2d(2.0, 0.0), 2));

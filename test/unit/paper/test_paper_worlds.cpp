@@ -99,13 +99,13 @@ namespace da_bsp {
 namespace {
 
 TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
-  // Algorithm 1 on the laser model, from the elevator with one component per floor: the action that
+  // Algorithm 1 on the laser model, from the elevator with one component per floor: the primitive that
   // disambiguates the floors wins, with eta_da = 1.
   const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
   const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   const SceneEvents events(w);
   const Se2MotionModel motion{Se2MotionOptions()};
-  const std::vector<Action> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
+  const std::vector<Primitive> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
   const Gmm prior = loadBelief(sourcePath("config/four_floors_start.yaml"), 4);
   PlannerOptions o;
   o.samples = 12;
@@ -113,15 +113,15 @@ TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
   o.cost.ambiguity_weight = 10.0;
   const Planner planner(motion, model, events, StateSpace::se2(), o);
   const PlanResult r = planner.plan(prior, primitives);
-  for (const ActionEvaluation& e : r.evaluations)
-    std::printf("[plan] %-10s J %.3f  c_u %.2f  tr %.4f  c_w %.3f  modes %.2f  eta_da %.2f\n", e.action.name.c_str(), e.J,
+  for (const PrimitiveEvaluation& e : r.evaluations)
+    std::printf("[plan] %-10s J %.3f  c_u %.2f  tr %.4f  c_w %.3f  modes %.2f  eta_da %.2f\n", e.primitive.name.c_str(), e.J,
                 e.mean_terms.control, e.mean_terms.uncertainty, e.mean_terms.ambiguity, e.modes, e.eta_da);
   ASSERT_GE(r.best, 0);
-  EXPECT_EQ(r.evaluations[r.best].action.name, "fwd_2");
+  EXPECT_EQ(r.evaluations[r.best].primitive.name, "fwd_2");
   EXPECT_GT(r.evaluations[r.best].eta_da, 0.9);
-  for (const ActionEvaluation& e : r.evaluations)
-    if (e.action.name == "fwd_1" || e.action.name == "bwd_1") {
-      EXPECT_GT(e.modes, 3.0) << e.action.name;  // still one mode per floor
+  for (const PrimitiveEvaluation& e : r.evaluations)
+    if (e.primitive.name == "fwd_1" || e.primitive.name == "bwd_1") {
+      EXPECT_GT(e.modes, 3.0) << e.primitive.name;  // still one mode per floor
     }
 }
 
@@ -142,7 +142,7 @@ TEST(PaperWorlds, PlanningSimulatesTheRobotOnlyInFreeSpace) {
   o.keep_samples = true;
   const Planner planner(motion, model, events, StateSpace::se2(), o);
   const Gmm prior = loadBelief(sourcePath("config/two_rooms_start.yaml"), 1);
-  const ActionEvaluation e = planner.evaluate(prior, Action{"stay", {Eigen::Vector3d::Zero()}});
+  const PrimitiveEvaluation e = planner.evaluate(prior, Primitive{"stay", {Eigen::Vector3d::Zero()}});
   ASSERT_EQ(e.samples.size(), 40u);
   for (const SampleOutcome& s : e.samples) EXPECT_TRUE(model.admissible(s.true_pose, 0)) << s.true_pose.transpose();
 }

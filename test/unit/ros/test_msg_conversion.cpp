@@ -1,0 +1,112 @@
+// The ROS layer's translations (msg_conversion.h, params.h): what a user sees on the wire must be
+// what the core holds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/ros/msg_conversion.h"
+#include "da_bsp_planner/ros/params.h"
+#include "laser_fixtures.h"
+#include "test_helpers.h"
+
+namespace da_bsp_ros {
+namespace {
+
+TEST(MsgConversion, PlanarCovarianceRoundTripsThroughTheSixBySix) {
+  Eigen::Matrix3d c;
+  c << 0.04, 0.01, 0.002, 0.01, 0.09, 0.003, 0.002, 0.003, 0.01;
+  boost::array<double, 36> six{};
+  setPlanarCovariance(c, six);
+  EXPECT_DOUBLE_EQ(six[0], 0.04);
+  EXPECT_DOUBLE_EQ(six[1 * 6 + 5], 0.003);  // y-yaw
+  EXPECT_DOUBLE_EQ(six[5 * 6 + 5], 0.01);   // yaw-yaw
+  EXPECT_DOUBLE_EQ(six[2 * 6 + 2], 0.0);    // z untouched
+  EXPECT_TRUE(planarCovariance(six).isApprox(c));
+}
+
+TEST(MsgConversion, PoseAndYawRoundTrip) {
+  const geometry_msgs::Pose p = toPoseMsg(da_bsp::Pose2{1.0, -2.0, 2.5}, 3.0);
+  EXPECT_DOUBLE_EQ(p.position.z, 3.0);
+  double yaw = 0.0;
+  ASSERT_TRUE(yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw));
+  EXPECT_NEAR(yaw, 2.5, 1e-12);
+  EXPECT_FALSE(yawFromQuaternion(0.0, 0.0, 0.0, 0.5, &yaw));  // not unit
+  EXPECT_FALSE(yawFromQuaternion(NAN, 0.0, 0.0, 1.0, &yaw));
+}
+
+TEST(MsgConversion, AnUpsideDownLaserIsSeenAndATiltedOneRefused) {
+  double yaw = 0.0;
+  bool flipped = false;
+  // Level, yawed 0.3 rad.
+  ASSERT_TRUE(planarMount(0.0, 0.0, std::sin(0.15), std::cos(0.15), &yaw, &flipped));
+  EXPECT_NEAR(yaw, 0.3, 1e-12);
+  EXPECT_FALSE(flipped);
+  // Rolled by pi (upside down), yawed 0.3: q = Rz(0.3) * Rx(pi).
+  const double c = std::cos(0.15), s = std::sin(0.15);
+  ASSERT_TRUE(planarMount(c, s, 0.0, 0.0, &yaw, &flipped));
+  EXPECT_NEAR(yaw, 0.3, 1e-12);
+  EXPECT_TRUE(flipped);
+  // Pitched 30 degrees: no 2D model of it.
+  EXPECT_FALSE(planarMount(0.0, std::sin(M_PI / 12), 0.0, std::cos(M_PI / 12), &yaw, &flipped));
+  // A mirrored scan reads the same ranges at negated angles.
+  const da_bsp::LaserScan scan = da_bsp::sickLayout();
+  const da_bsp::LaserScan m = mirrored(scan);
+  EXPECT_DOUBLE_EQ(m.angle(10), -scan.angle(10));
+  EXPECT_EQ(m.ranges.size(), scan.ranges.size());
+}
+
+TEST(MsgConversion, BeliefAndGridMessagesHoldTheCoresValues) {
+  const da_bsp::World world = da_bsp::loadWorld(da_bsp::sourcePath("config/worlds/two_rooms.yaml"));
+  da_bsp::Gmm g;
+  g.components = {da_bsp::makeComponent(0.25, Eigen::Vector3d(3.0, 1.8, 0.1), Eigen::Vector3d(0.04, 0.09, 0.01).asDiagonal(), 0),
+                  da_bsp::makeComponent(0.75, Eigen::Vector3d(10.0, 5.0, -1.0), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal(), 0)};
+  g.components[1].scene = 1;
+  const da_bsp_planner::GmmBelief msg = toBeliefMsg(g, world);
+  ASSERT_EQ(msg.components.size(), 2u);
+  EXPECT_EQ(msg.header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(msg.components[1].weight, 0.75);
+  EXPECT_DOUBLE_EQ(msg.components[0].covariance[4], 0.09);
+  EXPECT_EQ(msg.components[1].scene_name, world.scenes[1].name);
+  EXPECT_EQ(msg.components[0].floor_name, "ground");
+  const da_bsp::Floor& f = world.floors[0];
+  const nav_msgs::OccupancyGrid grid = toOccupancyGridMsg(f, "map");
+  ASSERT_EQ(grid.data.size(), static_cast<std::size_t>(f.map->width()) * f.map->height());
+  int occupied = 0, free = 0;
+  for (int cy = 0; cy < f.map->height(); ++cy)
+    for (int cx = 0; cx < f.map->width(); ++cx) {
+      const int8_t v = grid.data[static_cast<std::size_t>(cy) * f.map->width() + cx];
+      const da_bsp::Cell c = f.map->at(cx, cy);
+      ASSERT_EQ(v, c == da_bsp::Cell::kOccupied ? 100 : (c == da_bsp::Cell::kFree ? 0 : -1));
+      occupied += v == 100;
+      free += v == 0;
+    }
+  EXPECT_GT(occupied, 0);
+  EXPECT_GT(free, 0);
+}
+
+// The node's initial_components go through the same parser as a start file: a floor of 1.7 or a
+// weight of 0 is refused the same way.
+TEST(Params, AParameterListParsesAsTheStartFileWouldAndRefusesTheSame) {
+  XmlRpc::XmlRpcValue list;
+  list.setSize(1);
+  list[0]["x"] = 3.0;
+  list[0]["y"] = 1.8;
+  list[0]["floor"] = 0;
+  const da_bsp::Gmm g = da_bsp::parseBelief(toYaml(list), 1, "initial_components");
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_DOUBLE_EQ(g.components[0].cov(0, 0), 0.09);  // the default sigma_xy 0.3
+  list[0]["floor"] = 1.7;
+  try {
+    da_bsp::parseBelief(toYaml(list), 2, "initial_components");
+    FAIL() << "floor 1.7 taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("initial_components[0].floor"), std::string::npos) << e.what();
+  }
+  list[0]["floor"] = 0;
+  list[0]["weight"] = 0.0;
+  EXPECT_THROW(da_bsp::parseBelief(toYaml(list), 1, "initial_components"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace da_bsp_ros
