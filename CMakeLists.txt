@@ -42,17 +42,17 @@ add_library(da_bsp_core
   src/core/belief/gmm.cpp
   src/core/belief/pose_report.cpp
   src/core/common/gaussian.cpp
-  src/core/inference/input_checks.cpp
+  src/core/common/laser_scan.cpp
   src/core/common/polygon.cpp
   src/core/common/se2.cpp
   src/core/common/state_space.cpp
   src/core/common/validation.cpp
   src/core/inference/association.cpp
   src/core/inference/belief_tracker.cpp
+  src/core/inference/input_checks.cpp
   src/core/laser/beam_model.cpp
   src/core/laser/global_search.cpp
   src/core/laser/laser_model.cpp
-  src/core/common/laser_scan.cpp
   src/core/laser/scan_matcher.cpp
   src/core/models/event_likelihood.cpp
   src/core/models/motion_model.cpp
