@@ -19,20 +19,24 @@ deps:
 # link, so that world files reach ../shared/data beside the repository.
 sync:
 	mkdir -p $(PKG)
-	rsync -a --checksum --delete --exclude /build --exclude /.git --exclude /config ./ $(PKG)/
-	ln -sfn $(CURDIR)/config $(PKG)/config
+	[ ! -L $(PKG)/config ] || rm $(PKG)/config  # a link in earlier workspaces
+	rsync -a --checksum --delete --exclude /build --exclude /.git ./ $(PKG)/
 
 build: deps sync
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 
 # The main job: the closed loop in the simulated four-floor building (simulator, DA-BSP planner,
 # executive; headless, on its own ROS master port), then the paper's abstract example (Table 1, Fig. 3).
-DEMO_PORT ?= 11611
+# A free ROS master port of its own, so that it never joins a master already running; it fails,
+# saying so, unless the closed loop found the true floor.
 demo: build
 	mkdir -p build/demo
-	source $(WS)/devel/setup.bash && export ROS_MASTER_URI=http://localhost:$(DEMO_PORT) && \
-	  timeout 600 roslaunch -p $(DEMO_PORT) da_bsp_planner sim_demo.launch 2>&1 | tee build/demo/sim_demo.log | \
-	  grep --line-buffered -E "plan_and_execute:|FATAL|ERROR"
+	port=$$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])') && \
+	  source $(WS)/devel/setup.bash && export ROS_MASTER_URI=http://localhost:$$port && \
+	  { timeout 600 roslaunch -p $$port da_bsp_planner sim_demo.launch 2>&1 | tee build/demo/sim_demo.log | \
+	    grep --line-buffered -E "plan_and_execute:|FATAL|ERROR" || true; }
+	@grep -qE "plan_and_execute: true floor .*: found$$" build/demo/sim_demo.log || \
+	  { echo "make demo: FAILED: the closed loop did not find the true floor (build/demo/sim_demo.log)"; exit 1; }
 	$(WS)/devel/lib/da_bsp_planner/abstract_example \
 	  --csv build/demo/table1.csv --figure-json build/demo/figure3.json
 	/usr/bin/python3 scripts/plot_abstract_example \

@@ -8,7 +8,9 @@
     primitives by the expected cost of the posterior mixture, ambiguity included.
   </description>
   <maintainer email="maintainers@da-bsp-planner.invalid">da_bsp_planner maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
+  <!-- The method's home (the paper's lab); the package has no public repository yet. -->
+  <url type="website">http://vindelman.net.technion.ac.il</url>
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
@@ -28,7 +30,7 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>eigen</depend>
-  <depend>ceres-solver</depend>
+  <depend>libceres-dev</depend>
   <depend>octomap</depend>
   <depend>yaml-cpp</depend>
   <depend>zlib</depend>
@@ -36,6 +38,8 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
 
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>

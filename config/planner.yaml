@@ -49,7 +49,7 @@ min_clearance: 0.15        # [m] planning simulates the robot only this far from
 # data association
 candidate_sigma: 3.0       # scenes meeting this many sigma of a component are hypotheses
 prune_relative: 0.001      # components below this fraction of the heaviest are dropped
-merge_gate2: 1.0           # squared Mahalanobis distance under which components merge
+merge_gate_squared: 1.0           # squared Mahalanobis distance under which components merge
 max_components: 32
 # planning (Algorithm 1)
 samples: 30                # simulated observations per primitive (code default: 50)
@@ -62,9 +62,9 @@ ambiguity_weight: 10.0     # M_w (code default: 1): makes a 4-way aliasing cost 
 ambiguity_epsilon: 0.1     # eps of c_w = 1 / (KL_u + eps)
 covariance_cost: worst     # worst, max_weight or collapsed
 # motion model (odometry increments)
-alpha_rot_rot: 0.05        # [rad/rad]
-alpha_rot_trans: 0.02      # [rad/m]
-alpha_trans_trans: 0.05    # [m/m]
-alpha_trans_rot: 0.01      # [m/rad]
+odom_alpha_rot_rot: 0.05        # [rad/rad]
+odom_alpha_rot_trans: 0.02      # [rad/m]
+odom_alpha_trans_trans: 0.05    # [m/m]
+odom_alpha_trans_rot: 0.01      # [m/rad]
 global_hypotheses: 32      # cap on global_localization's hypotheses (the mass beyond it is reported)
 global_evidence_ratio: 10000.0  # global_localization keeps every place within this evidence ratio of the best

@@ -3,12 +3,14 @@
 # robot circling, every scan updating the belief (update_min_d/a tiny), at 10 Hz and at 75 Hz scans.
 # Reads the node's own update-latency percentiles from /diagnostics and its resident memory from
 # /proc. Writes build/bench/node.json. Starts its own roscore on a free port and stops what it started.
-set -eo pipefail  # the ROS setup scripts read unset variables
+set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 OUT="$ROOT/build/bench"
 mkdir -p "$OUT"
+set +u  # the ROS setup scripts read unset variables
 source "$WS/devel/setup.bash"
+set -u
 PORT=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$PORT
 WORLD="$ROOT/config/worlds/willow_005.yaml"

@@ -3,6 +3,7 @@
 
 usage: bench_summary.py OUT_DIR BENCH.json [BENCH.json ...]
 The medians of the repetitions are reported."""
+import argparse
 import json
 import os
 import platform
@@ -104,4 +105,8 @@ def main(out_dir, files):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2:])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out_dir")
+    parser.add_argument("files", nargs="*")
+    args = parser.parse_args()
+    main(args.out_dir, args.files)

@@ -2,6 +2,7 @@
 """Counts the test cases of every JUnit XML under a folder and prints "N passed, N failed".
 
 Exits 1 when any case failed or errored, or when no test ran at all."""
+import argparse
 import os
 import sys
 import xml.etree.ElementTree as ET
@@ -39,4 +40,6 @@ def main(root):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "build/ws/build/test_results"))
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("root", nargs="?", default="build/ws/build/test_results", help="the folder of JUnit XML files")
+    sys.exit(main(parser.parse_args().root))

@@ -1,5 +1,6 @@
 """Seeds for the fuzz targets (fuzz/), from the test bags and the config files: the input layouts
 the targets read (fuzz/targets/*.cpp). Usage: python3 fuzz_seeds.py REPO OUT_DIR"""
+import argparse
 import glob
 import math
 import os
@@ -66,4 +67,8 @@ def main(root, out):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("repo")
+    parser.add_argument("out_dir")
+    args = parser.parse_args()
+    main(args.repo, args.out_dir)

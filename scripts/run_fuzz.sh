@@ -5,7 +5,7 @@
 # build/fuzz/corpus. Prints one line per target (executions, crashes) and exits non-zero on any crash;
 # a crash's input is left in build/fuzz/findings. With --junit DIR (make test's smoke), writes one
 # JUnit case per target there. Usage: run_fuzz.sh [SECONDS] [--junit DIR] [TARGET...]
-set -uo pipefail
+set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 OUT="$ROOT/build/fuzz"
 SECONDS_EACH=${FUZZ_SECONDS:-60}
@@ -29,17 +29,17 @@ status=0
 for t in "${TARGETS[@]}"; do
   mkdir -p "$OUT/corpus/$t" "$OUT/findings" "$ROOT/test/fuzz_corpus/$t"
   log="$OUT/fuzz_$t.log"
+  rc=0
   # Leaks are not findings here: Ceres and yaml-cpp keep static allocations.
   ASAN_OPTIONS=detect_leaks=0 "$OUT/fuzz_$t" -max_total_time="$SECONDS_EACH" -timeout=20 -rss_limit_mb=2560 \
     -print_final_stats=1 -artifact_prefix="$OUT/findings/$t-" \
-    "$OUT/corpus/$t" "$ROOT/test/fuzz_corpus/$t" "$OUT/seeds/$t" > "$log" 2>&1
-  rc=$?
-  execs=$(grep -o "stat::number_of_executed_units: *[0-9]*" "$log" | grep -o "[0-9]*$" || echo 0)
+    "$OUT/corpus/$t" "$ROOT/test/fuzz_corpus/$t" "$OUT/seeds/$t" > "$log" 2>&1 || rc=$?
+  execs=$(grep -o "stat::number_of_executed_units: *[0-9]*" "$log" | grep -o "[0-9]*$" || true)
   crashes=$([ $rc -eq 0 ] && echo 0 || echo 1)
   printf "fuzz_%-16s %4s s  %9s executions  %s crashes\n" "$t" "$SECONDS_EACH" "${execs:-0}" "$crashes"
   if [ $rc -ne 0 ]; then
     status=1
-    grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -5
+    grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -5 || true
   fi
   if [ -n "$JUNIT" ]; then
     /usr/bin/python3 "$ROOT/scripts/junit_case.py" "$JUNIT/fuzz_$t.xml" "fuzz_smoke_$t" "$rc" "$(tail -20 "$log")"

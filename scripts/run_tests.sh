@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every test of the workspace given as $1, checks catkin_lint, and ends with one line
 # "N passed, N failed" counted from the JUnit results. Exits non-zero on any failure.
-set -uo pipefail
+set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 RESULTS="$WS/build/test_results"
@@ -15,8 +15,8 @@ rm -rf "$RESULTS"
 mkdir -p "$RESULTS/da_bsp_planner"
 status=0
 
-(cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" tests)
-build_rc=$?
+build_rc=0
+(cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" tests) || build_rc=$?
 # Test failures show in the results below; run_tests' own exit code is not relied on.
 (cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" run_tests) || true
 # A test target that fails to build writes no result: record the build step, so it counts as failed.
@@ -26,18 +26,25 @@ build_rc=$?
 
 # After run_tests, which clears the results folder. catkin_lint: no errors and no warnings, recorded as a JUnit case so it is counted like the others.
 # Linted through the workspace link, whose folder name is the package name.
-lint_out=$(catkin_lint -W2 --strict "$WS/src/da_bsp_planner" 2>&1)
-lint_rc=$?
+lint_rc=0
+lint_out=$(catkin_lint -W2 --strict "$WS/src/da_bsp_planner" 2>&1) || lint_rc=$?
 /usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/catkin_lint.xml" catkin_lint "$lint_rc" "$lint_out"
 if [ "$lint_rc" -ne 0 ]; then
   echo "catkin_lint failed:"; echo "$lint_out"; status=1
 fi
 
 # The core's layering (scripts/check_layers.py), one case.
-layers_out=$(/usr/bin/python3 "$ROOT/scripts/check_layers.py" "$ROOT" 2>&1)
-layers_rc=$?
+layers_rc=0
+layers_out=$(/usr/bin/python3 "$ROOT/scripts/check_layers.py" "$ROOT" 2>&1) || layers_rc=$?
 /usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/check_layers.xml" check_layers "$layers_rc" "$layers_out"
 [ "$layers_rc" -eq 0 ] || { echo "$layers_out"; status=1; }
+
+# The package installed into a temporary prefix runs from there, one case.
+install_rc=0
+install_out=$(CATKIN_ARGS="${CATKIN_ARGS[*]}" bash "$ROOT/scripts/check_install.sh" "$WS" 2>&1) || install_rc=$?
+echo "$install_out" | tail -3
+/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/check_install.xml" check_install "$install_rc" "$install_out"
+[ "$install_rc" -eq 0 ] || status=1
 
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
 bash "$ROOT/scripts/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1

@@ -5,4 +5,4 @@ laser_height: 0.3
 scene_size: 4.0
 max_distance: 2.0
 floors:
-  - {name: mac1, elevation: 0.0, map: ../../../shared/data/maps/mac_1st_floor_final.yaml}
+  - {name: mac1, elevation: 0.0, map: "${DA_BSP_SHARED_DATA}/maps/mac_1st_floor_final.yaml"}

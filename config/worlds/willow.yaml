@@ -5,4 +5,4 @@ laser_height: 0.3
 scene_size: 4.0
 max_distance: 2.0
 floors:
-  - {name: willow, elevation: 0.0, map: ../../../shared/data/maps/willow-full.yaml}
+  - {name: willow, elevation: 0.0, map: "${DA_BSP_SHARED_DATA}/maps/willow-full.yaml"}

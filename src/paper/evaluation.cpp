@@ -22,7 +22,7 @@ Metric summarize(const std::vector<double>& v) {
 namespace {
 
 // The planner's own definitions of "holds the true pose" and "lost", so that plan and infer agree.
-const double kTruthGate2 = PlannerOptions().truth_gate2;
+const double kTruthGate2 = PlannerOptions().truth_gate_squared;
 const double kLost = PlannerOptions().lost_eta;
 
 // Localised: the heaviest mode holds > 0.9 and is tight (position sigma < 0.5 m); one wide

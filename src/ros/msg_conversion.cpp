@@ -115,6 +115,13 @@ da_bsp_planner::PrimitiveEvaluation toEvaluationMsg(const da_bsp::PrimitiveEvalu
   m.expected_modes = e.modes;
   m.eta_da = e.eta_da;
   m.truth_lost = e.truth_lost;
+  for (const Eigen::VectorXd& step : e.primitive.steps) {
+    geometry_msgs::Pose2D q;
+    q.x = step[0];
+    q.y = step[1];
+    q.theta = step.size() > 2 ? step[2] : 0.0;
+    m.steps.push_back(q);
+  }
   if (!belief.empty()) {
     da_bsp::Pose2 p = da_bsp::Pose2::fromVector(da_bsp::heaviest(belief).mean);
     for (const Eigen::VectorXd& step : e.primitive.steps) {

@@ -57,7 +57,7 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   t.update.policy = da_bsp::parsePolicy(policy);
   load(pnh, "candidate_sigma", t.update.candidate_sigma);
   load(pnh, "prune_relative", t.update.prune_relative);
-  load(pnh, "merge_gate2", t.update.merge_gate2);
+  load(pnh, "merge_gate_squared", t.update.merge_gate_squared);
   load(pnh, "max_components", t.update.max_components);
   load(pnh, "samples", o.planner.samples);
   load(pnh, "seed", o.planner.seed);
@@ -71,10 +71,10 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   std::string covariance = da_bsp::toString(c.covariance);
   load(pnh, "covariance_cost", covariance);
   c.covariance = da_bsp::parseCovarianceCost(covariance);
-  load(pnh, "alpha_rot_rot", o.motion.alpha_rot_rot);
-  load(pnh, "alpha_rot_trans", o.motion.alpha_rot_trans);
-  load(pnh, "alpha_trans_trans", o.motion.alpha_trans_trans);
-  load(pnh, "alpha_trans_rot", o.motion.alpha_trans_rot);
+  load(pnh, "odom_alpha_rot_rot", o.motion.odom_alpha_rot_rot);
+  load(pnh, "odom_alpha_rot_trans", o.motion.odom_alpha_rot_trans);
+  load(pnh, "odom_alpha_trans_trans", o.motion.odom_alpha_trans_trans);
+  load(pnh, "odom_alpha_trans_rot", o.motion.odom_alpha_trans_rot);
   load(pnh, "global_hypotheses", t.global.max_hypotheses);
   load(pnh, "global_evidence_ratio", t.global.evidence_ratio);
   load(pnh, "mode_switch_margin", o.report.switch_margin);

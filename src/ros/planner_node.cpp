@@ -38,20 +38,6 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
     tracker_.setBelief(start);
     start_belief_ = tracker_.belief();
   }
-  // The primitives' steps, for executives ({name: [[dx, dy, dyaw], ...]}).
-  XmlRpc::XmlRpcValue steps;
-  for (const da_bsp::Primitive& a : primitives_) {
-    XmlRpc::XmlRpcValue list;
-    list.setSize(static_cast<int>(a.steps.size()));
-    for (std::size_t k = 0; k < a.steps.size(); ++k) {
-      XmlRpc::XmlRpcValue step;
-      step.setSize(3);
-      for (int i = 0; i < 3; ++i) step[i] = a.steps[k][i];
-      list[static_cast<int>(k)] = step;
-    }
-    steps[a.name] = list;
-  }
-  pnh_.setParam("primitive_steps", steps);
   belief_pub_ = nh_.advertise<da_bsp_planner::GmmBelief>("belief", 5);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5);
   belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);

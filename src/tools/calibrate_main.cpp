@@ -10,6 +10,7 @@
 // each scan localised in a map built from the other half of the log; olin, the real robot bag on the
 // Olin College floor (converted by scripts/bag_to_carmen), its truth the run as the BeliefTracker
 // tracks it from the global localization of its first scan, kept where the scan fits the map.
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -230,7 +231,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (shared.empty()) shared = root + "/../shared/data";
+  if (shared.empty()) shared = std::getenv("DA_BSP_SHARED_DATA") ? std::getenv("DA_BSP_SHARED_DATA") : root + "/../shared/data";
   std::vector<double> beams;
   for (const std::string& b : split(sweep)) beams.push_back(std::stod(b));
   if (beams.empty()) beams.push_back(std::nan(""));  // each data set's configured tempering

@@ -31,11 +31,10 @@ def binary(name):
 class TestCalibration(unittest.TestCase):
     def test_olin_bag_weights_are_honest(self):
         root = rospkg.RosPack().get_path(PKG)
-        # config/ is the repository's (a link in the workspace): ../shared lies beside the repository.
-        repo = os.path.realpath(os.path.join(root, "config", ".."))
-        bag = os.path.join(repo, "..", "shared", "data", "recordings", "macfirst_floor_take_2.bag")
-        if not os.path.exists(bag):
-            self.skipTest("no ../shared/data beside the repository")
+        shared = os.environ.get("DA_BSP_SHARED_DATA", "")
+        bag = os.path.join(shared, "recordings", "macfirst_floor_take_2.bag")
+        if not shared or not os.path.exists(bag):
+            self.skipTest("no shared data (DA_BSP_SHARED_DATA=%r): the real bag is not there" % shared)
         tmp = tempfile.mkdtemp()
         log = os.path.join(tmp, "olin.log")
         subprocess.check_call(["/usr/bin/python3", os.path.join(root, "scripts", "bag_to_carmen"), bag, log])
@@ -43,7 +42,7 @@ class TestCalibration(unittest.TestCase):
         for name, beams in (("configured", []), ("independent", ["--effective-beams", "0"])):
             result = os.path.join(tmp, name + ".json")
             subprocess.check_call([binary("calibrate"), "--data", "olin", "--olin-log", log, "--trials", str(TRIALS),
-                                   "--crop", "180,8", "--root", repo, "--json", result] + beams)
+                                   "--crop", "180,8", "--root", root, "--json", result] + beams)
             with open(result) as f:
                 out[name] = json.load(f)
             print("[calibration] olin, %s: %s" % (name, out[name]))

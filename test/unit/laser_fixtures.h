@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -13,7 +15,25 @@
 namespace da_bsp {
 
 inline std::string sourcePath(const std::string& relative) { return std::string(DA_BSP_SOURCE_DIR) + "/" + relative; }
-inline std::string sharedPath(const std::string& relative) { return std::string(DA_BSP_SHARED_DATA) + "/" + relative; }
+// The shared data: $DA_BSP_SHARED_DATA (setup.bash sets it), else ../shared/data beside the repository.
+inline std::string sharedDir() {
+  const char* env = std::getenv("DA_BSP_SHARED_DATA");
+  return env && *env ? std::string(env) : std::string(DA_BSP_SHARED_DATA);
+}
+inline std::string sharedPath(const std::string& relative) { return sharedDir() + "/" + relative; }
+inline bool sharedDataPresent() { return std::ifstream(sharedPath("PROVENANCE.md")).good(); }
+
+}  // namespace da_bsp
+
+// Tests of real data (the shared maps and recordings) skip, saying why, when it is absent.
+#define SKIP_WITHOUT_SHARED_DATA()                                                                       \
+  do {                                                                                                    \
+    if (!::da_bsp::sharedDataPresent()) GTEST_SKIP() << "no shared data at " << ::da_bsp::sharedDir()    \
+                                                     << " (set DA_BSP_SHARED_DATA to ../shared/data)";   \
+    setenv("DA_BSP_SHARED_DATA", ::da_bsp::sharedDir().c_str(), 0);                                      \
+  } while (0)
+
+namespace da_bsp {
 
 // SICK LMS200: 181 beams over 180 degrees, 8 m.
 inline LaserScan sickLayout() { return makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0); }

@@ -40,7 +40,7 @@ const char* toString(SolveStatus status) {
 void UpdateOptions::validate() const {
   requirePositive("candidate_sigma", candidate_sigma);
   requireOpenUnit("prune_relative", prune_relative);
-  requireNonNegative("merge_gate2", merge_gate2);
+  requireNonNegative("merge_gate_squared", merge_gate_squared);
   requireAtLeast("max_components", max_components, 1);
   requireOpenUnit("min_event_probability", min_event_probability);
 }
@@ -134,7 +134,7 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
   }
   normalize(result.posterior);
   result.pruned_mass = pruneRelative(result.posterior, options.prune_relative);
-  mergeWithin(result.posterior, space, options.merge_gate2);
+  mergeWithin(result.posterior, space, options.merge_gate_squared);
   capComponents(result.posterior, static_cast<std::size_t>(options.max_components));
   result.informative = true;
   return result;

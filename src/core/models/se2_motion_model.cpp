@@ -10,10 +10,10 @@
 namespace da_bsp {
 
 void Se2MotionOptions::validate() const {
-  requireNonNegative("alpha_rot_rot", alpha_rot_rot);
-  requireNonNegative("alpha_rot_trans", alpha_rot_trans);
-  requireNonNegative("alpha_trans_trans", alpha_trans_trans);
-  requireNonNegative("alpha_trans_rot", alpha_trans_rot);
+  requireNonNegative("odom_alpha_rot_rot", odom_alpha_rot_rot);
+  requireNonNegative("odom_alpha_rot_trans", odom_alpha_rot_trans);
+  requireNonNegative("odom_alpha_trans_trans", odom_alpha_trans_trans);
+  requireNonNegative("odom_alpha_trans_rot", odom_alpha_trans_rot);
   requirePositive("min_sigma", min_sigma);
 }
 
@@ -24,8 +24,8 @@ Gaussian Se2MotionModel::propagate(const Gaussian& g, const Eigen::VectorXd& ste
   const Pose2 x = Pose2::fromVector(g.mean);
   const Pose2 u = Pose2::fromVector(step);
   const double trans = std::hypot(u.x, u.y), rot = std::abs(u.yaw);
-  const double st = std::max(options_.min_sigma, options_.alpha_trans_trans * trans + options_.alpha_trans_rot * rot);
-  const double sr = std::max(options_.min_sigma, options_.alpha_rot_rot * rot + options_.alpha_rot_trans * trans);
+  const double st = std::max(options_.min_sigma, options_.odom_alpha_trans_trans * trans + options_.odom_alpha_trans_rot * rot);
+  const double sr = std::max(options_.min_sigma, options_.odom_alpha_rot_rot * rot + options_.odom_alpha_rot_trans * trans);
   const Eigen::Matrix3d Q = Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
   return {compose(x, u).vector(), composeCovariance(x, g.cov, u, Q)};
 }

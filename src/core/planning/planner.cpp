@@ -13,7 +13,7 @@ namespace da_bsp {
 void PlannerOptions::validate() const {
   requireAtLeast("samples", samples, 1);
   requireAtLeast("threads", threads, 1);
-  requirePositive("truth_gate2", truth_gate2);
+  requirePositive("truth_gate_squared", truth_gate_squared);
   if (!(lost_eta >= 0.0 && lost_eta < 1.0)) throw std::invalid_argument("lost_eta must be in [0, 1)");
   requireAtLeast("max_draws", max_draws, 1);
   requireNonNegative("time_budget", time_budget);
@@ -101,7 +101,7 @@ PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& p
                               options_.cost);
     }
     out.modes = out.posterior.size();
-    out.eta_da = weightHolding(out.posterior, out.true_pose, out.true_floor, space_, options_.truth_gate2);
+    out.eta_da = weightHolding(out.posterior, out.true_pose, out.true_floor, space_, options_.truth_gate_squared);
     // Algorithm 1 line 22 adds w_s * c per sample. Our z are drawn from P(z | H, u) itself, so the
     // Monte Carlo estimate of eq:cost_function is the plain mean; weighting by w_s again would count
     // p(z) twice.

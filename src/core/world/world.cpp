@@ -16,7 +16,32 @@ namespace {
 }
 
 // A path in a world file, relative to the world file's real location (through links).
-std::string resolve(const std::string& file, const std::string& relative) {
+// ${NAME} in a path is the environment variable NAME: world files reach data kept outside the package
+// (the shared maps, ${DA_BSP_SHARED_DATA}) wherever the package is built or installed.
+std::string expandEnvironment(const std::string& file, const std::string& path) {
+  std::string out;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (path.compare(k, 2, "${") != 0) {
+      out += path[k];
+      continue;
+    }
+    const std::size_t end = path.find('}', k);
+    if (end == std::string::npos) throw std::runtime_error(file + ": '" + path + "': an unclosed ${");
+    const std::string name = path.substr(k + 2, end - k - 2);
+    const char* value = std::getenv(name.c_str());
+    if (!value || !*value)
+      throw std::runtime_error(file + ": '" + path + "' needs the environment variable " + name +
+                               (name == "DA_BSP_SHARED_DATA" ? " (the folder with maps/ and recordings/, ../shared/data beside the repository; "
+                                                               "the workspace's setup.bash sets it)"
+                                                             : ""));
+    out += value;
+    k = end;
+  }
+  return out;
+}
+
+std::string resolve(const std::string& file, const std::string& given) {
+  const std::string relative = expandEnvironment(file, given);
   if (!relative.empty() && relative[0] == '/') return relative;
   char* real = ::realpath(file.c_str(), nullptr);
   const std::string path = real ? std::string(real) : file;

@@ -72,13 +72,13 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"max_iterations", l.matcher.max_iterations}, {"degenerate_sigma", l.matcher.degenerate_sigma},
                   {"min_clearance", l.min_clearance},
                   {"candidate_sigma", u.candidate_sigma}, {"prune_relative", u.prune_relative},
-                  {"merge_gate2", u.merge_gate2}, {"max_components", u.max_components},
+                  {"merge_gate_squared", u.merge_gate_squared}, {"max_components", u.max_components},
                   {"samples", p.samples}, {"seed", static_cast<double>(p.seed)}, {"threads", p.threads},
                   {"control_weight", p.cost.control_weight}, {"goal_weight", p.cost.goal_weight},
                   {"uncertainty_weight", p.cost.uncertainty_weight}, {"ambiguity_weight", p.cost.ambiguity_weight},
-                  {"ambiguity_epsilon", p.cost.ambiguity_epsilon}, {"alpha_rot_rot", m.alpha_rot_rot},
-                  {"alpha_rot_trans", m.alpha_rot_trans}, {"alpha_trans_trans", m.alpha_trans_trans},
-                  {"alpha_trans_rot", m.alpha_trans_rot}, {"global_hypotheses", g.max_hypotheses},
+                  {"ambiguity_epsilon", p.cost.ambiguity_epsilon}, {"odom_alpha_rot_rot", m.odom_alpha_rot_rot},
+                  {"odom_alpha_rot_trans", m.odom_alpha_rot_trans}, {"odom_alpha_trans_trans", m.odom_alpha_trans_trans},
+                  {"odom_alpha_trans_rot", m.odom_alpha_trans_rot}, {"global_hypotheses", g.max_hypotheses},
                   {"global_evidence_ratio", g.evidence_ratio}, {"update_min_d", t.update_min_d},
                   {"update_min_a", t.update_min_a}, {"fit_distance", t.fit_distance},
                   {"explained_smoothing", t.explained_smoothing}, {"lost_explained", t.lost_explained},
@@ -99,12 +99,15 @@ TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
 // docs/ros_api.md's parameter tables list every parameter of config/planner.yaml and config/sim.yaml
 // with the file's value: a row names parameters (`a`, `b`) and gives their defaults in order ("0.2 m,
 // 0.2 rad"); a value's first word is compared with the file's, as a number when it is one.
-std::map<std::string, std::string> documentedDefaults() {
+// The tables of the section whose heading starts with `section`.
+std::map<std::string, std::string> documentedDefaults(const std::string& section) {
   std::ifstream in(sourcePath("docs/ros_api.md"));
   std::map<std::string, std::string> out;
   std::string line;
+  bool inside = false;
   while (std::getline(in, line)) {
-    if (line.rfind("| `", 0) != 0) continue;
+    if (line.rfind("## ", 0) == 0) inside = line.rfind(section, 0) == 0;
+    if (!inside || line.rfind("| `", 0) != 0) continue;
     const std::size_t bar = line.find(" | ", 2), bar2 = bar == std::string::npos ? bar : line.find(" | ", bar + 3);
     if (bar2 == std::string::npos) continue;
     const std::string names = line.substr(2, bar - 2), values = line.substr(bar + 3, bar2 - bar - 3);
@@ -154,9 +157,8 @@ void expectDocumented(const std::string& file, const std::map<std::string, std::
 }
 
 TEST(ConfigDefaults, TheRosApiPageListsEveryParameterWithItsValue) {
-  const std::map<std::string, std::string> documented = documentedDefaults();
-  expectDocumented("config/planner.yaml", documented);
-  expectDocumented("config/sim.yaml", documented);
+  expectDocumented("config/planner.yaml", documentedDefaults("## The node"));
+  expectDocumented("config/sim.yaml", documentedDefaults("## The simulator"));
 }
 
 }  // namespace

@@ -44,8 +44,8 @@ TEST(Options, UpdateOptionsRejectBadValues) {
   o.max_components = 0;
   expectRejectedNaming([&] { o.validate(); }, "max_components");
   o = UpdateOptions();
-  o.merge_gate2 = nan;
-  expectRejectedNaming([&] { o.validate(); }, "merge_gate2");
+  o.merge_gate_squared = nan;
+  expectRejectedNaming([&] { o.validate(); }, "merge_gate_squared");
 }
 
 TEST(Options, CostAndPlannerOptionsRejectBadValues) {

@@ -53,6 +53,7 @@ struct Fixture {
 };
 
 TEST(BeliefTracker, TracksADrivenRobotWithoutRaisingLost) {
+  SKIP_WITHOUT_SHARED_DATA();
   Fixture f("willow");
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
   Drive d{f.world, 0, sampleFreePose(f.world, 0, f.rng, 0.8), Pose2{}};
@@ -72,6 +73,7 @@ TEST(BeliefTracker, TracksADrivenRobotWithoutRaisingLost) {
 }
 
 TEST(BeliefTracker, KidnappedToADistinctPlaceRecoversWithinTwentyScans) {
+  SKIP_WITHOUT_SHARED_DATA();
   // Ten kidnappings in willow, each at least 10 m away: the heaviest mode is back within 0.5 m of the
   // truth within 20 scans (0.25 m each) every time.
   Fixture f("willow");

@@ -20,6 +20,7 @@ bool holds(const Gmm& g, const Pose2& truth, int floor, double tol_xy, double to
 }
 
 TEST(GlobalSearch, FindsTheTruePoseOnWillow) {
+  SKIP_WITHOUT_SHARED_DATA();
   // 360-degree scans ray-cast at random free poses: the truth is among the K = 8 hypotheses (within
   // 0.3 m and 0.1 rad) in at least 80% of the trials.
   const World w = loadWorld(sourcePath("config/worlds/willow.yaml"));
@@ -62,6 +63,7 @@ class EveryWorld : public ::testing::TestWithParam<std::pair<const char*, int>> 
 
 TEST_P(EveryWorld, TheTruthIsAmongTheHypotheses) {
   const auto [name, trials] = GetParam();
+  if (std::string(name).rfind("willow", 0) == 0 || std::string(name).rfind("mac", 0) == 0) SKIP_WITHOUT_SHARED_DATA();
   const World w = loadWorld(sourcePath(std::string("config/worlds/") + name + ".yaml"));
   const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   const SceneEvents events(w);

@@ -68,6 +68,7 @@ TEST(ScanMatcher, RecoversKnownOffsetsOnTwoRooms) {
 }
 
 TEST(ScanMatcher, RecoversKnownOffsetsOnWillow) {
+  SKIP_WITHOUT_SHARED_DATA();
   const auto [rate, median] = recovery(loadWorld(sourcePath("config/worlds/willow.yaml")), 100, 2);
   std::printf("[recovery] willow (0.1 m cells): %.2f within 0.1 m / 0.03 rad, median error %.4f m\n", rate, median);
   EXPECT_GE(rate, 0.90);

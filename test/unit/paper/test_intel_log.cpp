@@ -56,6 +56,7 @@ void report(const char* what, Distribution& t, Distribution& r) {
 }
 
 TEST(IntelLog, ReadsEveryScan) {
+  SKIP_WITHOUT_SHARED_DATA();
   const auto& log = intelLog();
   ASSERT_EQ(log.size(), 910u);
   EXPECT_EQ(log[0].scan.ranges.size(), 180u);
@@ -63,6 +64,7 @@ TEST(IntelLog, ReadsEveryScan) {
 }
 
 TEST(IntelLog, ConsecutiveScansMatchTheCorrectedRelativePoses) {
+  SKIP_WITHOUT_SHARED_DATA();
   // Scan k+1 against a map of scan k, started from the raw odometry. Tolerance: median error under
   // 5 cm and 1 degree, 90% under 15 cm and 3 degrees.
   const auto& log = intelLog();
@@ -91,6 +93,7 @@ TEST(IntelLog, ConsecutiveScansMatchTheCorrectedRelativePoses) {
 }
 
 TEST(IntelLog, ScansMatchAMapOfTheOtherScans) {
+  SKIP_WITHOUT_SHARED_DATA();
   // Even scans against a map rasterised from the odd ones, started 0.2 m and 3 degrees (1 sigma) off
   // the corrected pose. Tolerance: median under 5 cm and 1 degree, 90% under 10 cm and 2 degrees.
   const auto& log = intelLog();

@@ -85,6 +85,23 @@ TEST(MsgConversion, BeliefAndGridMessagesHoldTheCoresValues) {
   EXPECT_GT(free, 0);
 }
 
+// An executive drives the steps of the response's evaluation (not a parameter of the node's name).
+TEST(MsgConversion, AnEvaluationCarriesItsPrimitivesStepsAndPath) {
+  da_bsp::PrimitiveEvaluation e;
+  e.primitive.name = "fwd_2";
+  e.primitive.steps = {Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d(2.0, 0.0, 0.5)};
+  e.J = 2.5;
+  da_bsp::Gmm g;
+  g.components = {da_bsp::makeComponent(1.0, Eigen::Vector3d(1.0, 1.0, 0.0), Eigen::Matrix3d::Identity() * 0.01, 0)};
+  const da_bsp_planner::PrimitiveEvaluation m = toEvaluationMsg(e, g);
+  EXPECT_EQ(m.name, "fwd_2");
+  ASSERT_EQ(m.steps.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.steps[1].x, 2.0);
+  EXPECT_DOUBLE_EQ(m.steps[1].theta, 0.5);
+  ASSERT_EQ(m.predicted_path.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.predicted_path[1].x, 5.0);
+}
+
 // The node's initial_components go through the same parser as a start file: a floor of 1.7 or a
 // weight of 0 is refused the same way.
 TEST(Params, AParameterListParsesAsTheStartFileWouldAndRefusesTheSame) {

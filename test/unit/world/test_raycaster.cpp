@@ -78,6 +78,7 @@ TEST(Raycaster, BoxDistancesWithinHalfACell) {
 }
 
 TEST(Raycaster, AgreesWithBruteForceOnWillow) {
+  SKIP_WITHOUT_SHARED_DATA();
   const World w = loadWorld(sourcePath("config/worlds/willow.yaml"));
   const Floor& floor = w.floors[0];
   std::mt19937_64 rng(4);

@@ -24,7 +24,15 @@ TEST(World, EveryShippedWorldLoads) {
     const std::string name = e->d_name;
     if (name.size() < 6 || name.compare(name.size() - 5, 5, ".yaml") != 0) continue;
     SCOPED_TRACE(name);
-    const World w = loadWorld(sourcePath("config/worlds/" + name));
+    const std::string path = sourcePath("config/worlds/" + name);
+    std::ifstream text(path);
+    const std::string body((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
+    if (body.find("${DA_BSP_SHARED_DATA}") != std::string::npos && !sharedDataPresent()) {
+      std::printf("[world] %s skipped: no shared data at %s\n", name.c_str(), sharedDir().c_str());
+      continue;
+    }
+    if (sharedDataPresent()) setenv("DA_BSP_SHARED_DATA", sharedDir().c_str(), 0);
+    const World w = loadWorld(path);
     EXPECT_FALSE(w.floors.empty());
     EXPECT_FALSE(w.scenes.empty());
     ++loaded;
@@ -57,6 +65,7 @@ TEST(World, TwoRoomsScenesAndEvents) {
 }
 
 TEST(World, WillowIsPartitionedAutomatically) {
+  SKIP_WITHOUT_SHARED_DATA();
   const World w = loadWorld(sourcePath("config/worlds/willow.yaml"));
   ASSERT_EQ(w.floors.size(), 1u);
   EXPECT_EQ(w.floors[0].map->width(), 584);

@@ -29,7 +29,7 @@ struct UpdateOptions {
   AssociationPolicy policy = AssociationPolicy::kDa;
   double candidate_sigma = 3.0;       // scenes meeting this many sigma of a component are candidates
   double prune_relative = 1e-3;       // drop components below this fraction of the heaviest, (0, 1)
-  double merge_gate2 = 1.0;           // squared Mahalanobis distance under which components merge
+  double merge_gate_squared = 1.0;           // squared Mahalanobis distance under which components merge
   int max_components = 32;            // keep at most this many (the heaviest)
   double min_event_probability = 1e-6;  // E[P(A_i|x)] below this: the hypothesis is impossible
 

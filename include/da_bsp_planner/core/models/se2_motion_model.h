@@ -12,10 +12,10 @@
 namespace da_bsp {
 
 struct Se2MotionOptions {
-  double alpha_rot_rot = 0.05;      // [rad/rad] rotation noise per unit of rotation
-  double alpha_rot_trans = 0.02;    // [rad/m]   rotation noise per unit of translation
-  double alpha_trans_trans = 0.05;  // [m/m]     translation noise per unit of translation
-  double alpha_trans_rot = 0.01;    // [m/rad]   translation noise per unit of rotation
+  double odom_alpha_rot_rot = 0.05;      // [rad/rad] rotation noise per unit of rotation
+  double odom_alpha_rot_trans = 0.02;    // [rad/m]   rotation noise per unit of translation
+  double odom_alpha_trans_trans = 0.05;  // [m/m]     translation noise per unit of translation
+  double odom_alpha_trans_rot = 0.01;    // [m/rad]   translation noise per unit of rotation
   double min_sigma = 1e-3;          // [m, rad]  floor, so a standstill keeps the covariance proper
 
   void validate() const;
