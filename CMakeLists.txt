@@ -24,7 +24,7 @@ generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 # The shared data beside the repository, for the env hook (setup.bash exports DA_BSP_SHARED_DATA).
 get_filename_component(DA_BSP_DEFAULT_SHARED_DATA "${${PROJECT_NAME}_REPO_ROOT}/../shared/data" ABSOLUTE)
-catkin_add_env_hooks(50.da_bsp_planner SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cmake/env-hooks)
+catkin_add_env_hooks(50.${PROJECT_NAME} SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cmake/env-hooks)
 
 catkin_package(
   INCLUDE_DIRS include
