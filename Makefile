@@ -45,17 +45,17 @@ demo: build
 
 # Every test; exits non-zero on any failure and ends with one line "N passed, N failed".
 test: build
-	CATKIN_ARGS="$(CATKIN_ARGS)" bash scripts/run_tests.sh $(WS)
+	CATKIN_ARGS="$(CATKIN_ARGS)" bash scripts/dev/run_tests.sh $(WS)
 
 # Every libFuzzer target for FUZZ_SECONDS each (default 60): executions and crashes per target; a
 # crash's input is left in build/fuzz/findings (keep it in test/fuzz_corpus/<target> once fixed).
 FUZZ_SECONDS ?= 60
 fuzz: deps build
-	source $(WS)/devel/setup.bash && bash scripts/run_fuzz.sh $(FUZZ_SECONDS)
+	source $(WS)/devel/setup.bash && bash scripts/dev/run_fuzz.sh $(FUZZ_SECONDS)
 
 bench: build
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core bench_laser
-	bash scripts/run_benchmarks.sh $(WS)
+	bash scripts/dev/run_benchmarks.sh $(WS)
 
 # The paper's evaluation over seeds (docs/evaluation.md) and its plots (docs/evaluation_*.png).
 evaluation: build
@@ -71,7 +71,7 @@ evaluation: build
 # About 10 minutes on 2 cores. CALIBRATION_TRIALS overrides the count.
 CALIBRATION_TRIALS ?= 500
 calibration: build
-	bash scripts/run_calibration.sh $(WS) $(CALIBRATION_TRIALS)
+	bash scripts/dev/run_calibration.sh $(WS) $(CALIBRATION_TRIALS)
 
 # The same closed loop live: simulator, node and executive per run (about 5 min: 36 runs; docs/evaluation_live.md).
 evaluation-live: build

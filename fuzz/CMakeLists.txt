@@ -2,7 +2,7 @@
 # requests (through the same checks and BeliefTracker the node runs) and the file loaders. Built on
 # its own with clang-14 (-fsanitize=fuzzer,address,undefined), apart from the catkin workspace:
 #   cmake -S fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14 && cmake --build build/fuzz
-# `make fuzz` builds and runs every target; scripts/run_fuzz.sh has the details.
+# `make fuzz` builds and runs every target; scripts/dev/run_fuzz.sh has the details.
 cmake_minimum_required(VERSION 3.16)
 project(da_bsp_fuzz CXX)
 set(CMAKE_CXX_STANDARD 17)

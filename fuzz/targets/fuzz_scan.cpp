@@ -1,4 +1,4 @@
-// A scan as the node receives it: metadata and ranges (the layout of scripts/fuzz_seeds), through
+// A scan as the node receives it: metadata and ranges (the layout of scripts/dev/fuzz_seeds), through
 // checkScan and the BeliefTracker's update (or its global localization), as onScan runs them.
 #include "fuzz_common.h"
 

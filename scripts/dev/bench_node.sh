@@ -5,7 +5,7 @@
 # /proc. Writes build/bench/node.json. Starts its own roscore on a free port and stops what it started.
 set -euo pipefail
 WS=${1:-build/ws}
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/bench"
 mkdir -p "$OUT"
 set +u  # the ROS setup scripts read unset variables

@@ -6,7 +6,7 @@
 # a crash's input is left in build/fuzz/findings. With --junit DIR (make test's smoke), writes one
 # JUnit case per target there. Usage: run_fuzz.sh [SECONDS] [--junit DIR] [TARGET...]
 set -euo pipefail
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/fuzz"
 SECONDS_EACH=${FUZZ_SECONDS:-60}
 JUNIT=""
@@ -23,7 +23,7 @@ done
 cmake -S "$ROOT/fuzz" -B "$OUT" -DCMAKE_CXX_COMPILER=clang++-14 > "$OUT.configure.log" 2>&1 || { cat "$OUT.configure.log"; exit 1; }
 cmake --build "$OUT" -j"${JOBS:-2}" > "$OUT.build.log" 2>&1 || { tail -40 "$OUT.build.log"; exit 1; }
 rm -rf "$OUT/seeds"
-/usr/bin/python3 "$ROOT/scripts/fuzz_seeds.py" "$ROOT" "$OUT/seeds" || exit 1
+/usr/bin/python3 "$ROOT/scripts/dev/fuzz_seeds.py" "$ROOT" "$OUT/seeds" || exit 1
 
 status=0
 for t in "${TARGETS[@]}"; do
@@ -42,7 +42,7 @@ for t in "${TARGETS[@]}"; do
     grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -5 || true
   fi
   if [ -n "$JUNIT" ]; then
-    /usr/bin/python3 "$ROOT/scripts/junit_case.py" "$JUNIT/fuzz_$t.xml" "fuzz_smoke_$t" "$rc" "$(tail -20 "$log")"
+    /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$JUNIT/fuzz_$t.xml" "fuzz_smoke_$t" "$rc" "$(tail -20 "$log")"
   fi
 done
 exit $status

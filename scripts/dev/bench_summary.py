@@ -77,7 +77,7 @@ def main(out_dir, files):
     if "da_update_1c_no_alias_ms" in results and "scan_match_181_ms" in results:
         results["da_no_alias_over_scan_match_ratio"] = round(
             results["da_update_1c_no_alias_ms"] / results["scan_match_181_ms"], 3)
-    node = os.path.join(out_dir, "node.json")  # from scripts/bench_node.sh
+    node = os.path.join(out_dir, "node.json")  # from scripts/dev/bench_node.sh
     if os.path.exists(node):
         with open(node) as f:
             results.update(json.load(f))
@@ -85,7 +85,7 @@ def main(out_dir, files):
         for k in ("p50", "p99"):
             results["node_update_%s_ms" % k] = results["node_update_75hz_%s_ms" % k]
         results["node_rss_willow005_mb"] = results["node_rss_willow005_75hz_mb"]
-    calibration = os.path.join(out_dir, "..", "calib", "calibration.json")  # from scripts/run_calibration.sh
+    calibration = os.path.join(out_dir, "..", "calib", "calibration.json")  # from scripts/dev/run_calibration.sh
     if os.path.exists(calibration):
         with open(calibration) as f:
             results.update({k: round(v, 4) for k, v in json.load(f).items()})

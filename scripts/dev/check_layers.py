@@ -13,7 +13,7 @@ ORDER = ["common", "belief", "models", "world", "laser", "inference", "planning"
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("repo", nargs="?", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    parser.add_argument("repo", nargs="?", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
     root = parser.parse_args().repo
     rank = {s: i for i, s in enumerate(ORDER)}
     files = glob.glob(os.path.join(root, "include/da_bsp_planner/core/*/*.h")) + glob.glob(os.path.join(root, "src/core/*/*.cpp"))

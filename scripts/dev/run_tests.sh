@@ -3,7 +3,7 @@
 # "N passed, N failed" counted from the JUnit results. Exits non-zero on any failure.
 set -euo pipefail
 WS=${1:-build/ws}
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 RESULTS="$WS/build/test_results"
 # The Makefile passes its arguments; these are the same, for a direct call.
 read -r -a CATKIN_ARGS <<< "${CATKIN_ARGS:--DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -Dda_bsp_planner_REPO_ROOT=$ROOT}"
@@ -20,7 +20,7 @@ build_rc=0
 # Test failures show in the results below; run_tests' own exit code is not relied on.
 (cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" run_tests) || true
 # A test target that fails to build writes no result: record the build step, so it counts as failed.
-/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/build_tests.xml" \
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/build_tests.xml" \
   build_tests "$build_rc" "catkin_make tests exited $build_rc"
 [ "$build_rc" -eq 0 ] || status=1
 
@@ -28,27 +28,27 @@ build_rc=0
 # Linted through the workspace link, whose folder name is the package name.
 lint_rc=0
 lint_out=$(catkin_lint -W2 --strict "$WS/src/da_bsp_planner" 2>&1) || lint_rc=$?
-/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/catkin_lint.xml" catkin_lint "$lint_rc" "$lint_out"
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/catkin_lint.xml" catkin_lint "$lint_rc" "$lint_out"
 if [ "$lint_rc" -ne 0 ]; then
   echo "catkin_lint failed:"; echo "$lint_out"; status=1
 fi
 
-# The core's layering (scripts/check_layers.py), one case.
+# The core's layering (scripts/dev/check_layers.py), one case.
 layers_rc=0
-layers_out=$(/usr/bin/python3 "$ROOT/scripts/check_layers.py" "$ROOT" 2>&1) || layers_rc=$?
-/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/check_layers.xml" check_layers "$layers_rc" "$layers_out"
+layers_out=$(/usr/bin/python3 "$ROOT/scripts/dev/check_layers.py" "$ROOT" 2>&1) || layers_rc=$?
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_layers.xml" check_layers "$layers_rc" "$layers_out"
 [ "$layers_rc" -eq 0 ] || { echo "$layers_out"; status=1; }
 
 # The package installed into a temporary prefix runs from there, one case.
 install_rc=0
-install_out=$(CATKIN_ARGS="${CATKIN_ARGS[*]}" bash "$ROOT/scripts/check_install.sh" "$WS" 2>&1) || install_rc=$?
+install_out=$(CATKIN_ARGS="${CATKIN_ARGS[*]}" bash "$ROOT/scripts/dev/check_install.sh" "$WS" 2>&1) || install_rc=$?
 echo "$install_out" | tail -3
-/usr/bin/python3 "$ROOT/scripts/junit_case.py" "$RESULTS/da_bsp_planner/check_install.xml" check_install "$install_rc" "$install_out"
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_install.xml" check_install "$install_rc" "$install_out"
 [ "$install_rc" -eq 0 ] || status=1
 
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
-bash "$ROOT/scripts/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
+bash "$ROOT/scripts/dev/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
 
 catkin_test_results --all "$RESULTS" || status=1
-/usr/bin/python3 "$ROOT/scripts/count_results.py" "$RESULTS" || status=1
+/usr/bin/python3 "$ROOT/scripts/dev/count_results.py" "$RESULTS" || status=1
 exit $status

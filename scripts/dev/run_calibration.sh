@@ -4,7 +4,7 @@
 set -euo pipefail
 WS=${1:-build/ws}
 TRIALS=${2:-500}
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/calib"
 mkdir -p "$OUT"
 BAG="$ROOT/../shared/data/recordings/macfirst_floor_take_2.bag"
