@@ -55,11 +55,13 @@ add_library(da_bsp_core
   src/core/inference/belief_tracker.cpp
   src/core/inference/input_checks.cpp
   src/core/laser/beam_model.cpp
+  src/core/laser/beam_set.cpp
   src/core/laser/global_search.cpp
   src/core/laser/laser_model.cpp
   src/core/laser/scan_matcher.cpp
   src/core/models/event_likelihood.cpp
   src/core/models/motion_model.cpp
+  src/core/models/primitive.cpp
   src/core/models/se2_motion_model.cpp
   src/core/planning/cost.cpp
   src/core/planning/planner.cpp
@@ -84,6 +86,7 @@ add_library(da_bsp_paper
   src/paper/carmen_log.cpp
   src/paper/evaluation.cpp
   src/paper/linear_gaussian_model.cpp
+  src/paper/linear_motion_model.cpp
   src/paper/range_bearing_model.cpp
   src/paper/scan_map_builder.cpp
   src/paper/stripe_events.cpp)

@@ -7,7 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "da_bsp_planner/core/laser/ceres_residuals.h"
+#include "da_bsp_planner/core/common/se2_prior_residual.h"
+#include "da_bsp_planner/paper/range_bearing_residual.h"
 #include "da_bsp_planner/core/common/gaussian.h"
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/validation.h"

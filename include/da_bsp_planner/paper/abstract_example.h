@@ -13,6 +13,7 @@
 
 #include "da_bsp_planner/paper/linear_gaussian_model.h"
 #include "da_bsp_planner/core/models/motion_model.h"
+#include "da_bsp_planner/paper/linear_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/paper/stripe_events.h"
 

@@ -6,7 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "da_bsp_planner/core/laser/ceres_residuals.h"
+#include "da_bsp_planner/core/common/se2_prior_residual.h"
+#include "da_bsp_planner/core/laser/scan_cost.h"
 #include "da_bsp_planner/core/common/validation.h"
 
 namespace da_bsp {

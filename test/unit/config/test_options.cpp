@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 
+#include "da_bsp_planner/paper/linear_motion_model.h"
 #include "da_bsp_planner/paper/abstract_example.h"
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/planning/cost.h"

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "da_bsp_planner/core/laser/ceres_residuals.h"
+#include "da_bsp_planner/core/common/se2_prior_residual.h"
+#include "da_bsp_planner/core/laser/scan_cost.h"
+#include "da_bsp_planner/paper/range_bearing_residual.h"
 #include "da_bsp_planner/core/common/se2.h"
 
 namespace da_bsp {

@@ -2,7 +2,6 @@
 // laser frame. Readings that are NaN, inf, or outside [range_min, range_max] are "no return".
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -34,15 +33,5 @@ bool isReturn(const LaserScan& scan, std::size_t k);
 // What a narrower, shorter laser would have seen of `scan`: the readings within +-fov/2 of angle 0,
 // with range_max lowered to `range_max` (longer readings become no return).
 LaserScan cropScan(const LaserScan& scan, double fov, double range_max);
-
-// The returns of a scan, subsampled to at most max_beams (evenly), in the base frame given the
-// base->laser offset.
-struct BeamSet {
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // the laser in the base frame [m]
-  std::vector<Eigen::Vector2d> points;  // beam endpoints in the base frame [m]
-  std::size_t total_beams = 0;          // readings in the scan
-  std::size_t no_return = 0;            // readings that were no return
-};
-BeamSet extractBeams(const LaserScan& scan, const Pose2& base_to_laser, std::size_t max_beams);
 
 }  // namespace da_bsp

@@ -19,6 +19,7 @@
 
 #include "da_bsp_planner/core/world/distance_field.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
+#include "da_bsp_planner/core/laser/beam_set.h"
 #include "da_bsp_planner/core/world/raycaster.h"
 #include "da_bsp_planner/core/common/se2.h"
 

@@ -12,6 +12,7 @@
 
 #include "da_bsp_planner/core/laser/beam_model.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
+#include "da_bsp_planner/core/laser/beam_set.h"
 #include "da_bsp_planner/core/models/observation_model.h"
 #include "da_bsp_planner/core/laser/scan_matcher.h"
 #include "da_bsp_planner/core/world/world.h"

@@ -7,6 +7,7 @@
 #include "da_bsp_planner/core/world/distance_field.h"
 #include "da_bsp_planner/core/common/gaussian.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
+#include "da_bsp_planner/core/laser/beam_set.h"
 #include "da_bsp_planner/core/models/observation_model.h"
 
 namespace da_bsp {
