@@ -32,12 +32,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   PlanRequestLimits limits;
   limits.max_samples = 8;  // small, so that an accepted request plans in milliseconds
-  limits.max_evaluations = 40;
+  limits.max_plan_evaluations = 40;
   std::vector<Primitive> candidates;
   if (!checkPlanRequest(request, primitives, 4, m.world, limits, &candidates).empty()) return 0;
   PlannerOptions o;
   o.samples = request.samples > 0 ? request.samples : 4;
-  o.time_budget = 2.0;
+  o.plan_timeout = 2.0;
   const Planner planner(m.motion, m.laser, m.events, StateSpace::se2(), o);
   std::optional<Eigen::VectorXd> goal;
   if (request.has_goal) goal = Eigen::VectorXd(request.goal);

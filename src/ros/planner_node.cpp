@@ -170,7 +170,7 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
   const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(world_, options_.initialpose_floor, pose, cov);
   if (!check.error.empty()) return drop(check.error);
   if (check.no_covariance) {
-    const double sxy = options_.initial.sigma_xy, syaw = options_.initial.sigma_yaw;
+    const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
     cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
     ROS_WARN("da_bsp_planner: initialpose without covariance: sigma %.2f m, %.2f rad (initial_sigma_xy, initial_sigma_yaw)", sxy, syaw);
   }
@@ -284,7 +284,7 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   }
   if (step.global_dropped_mass > 0.0)
     ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass",
-             options_.tracker.global.max_hypotheses, step.global_dropped_mass);
+             options_.tracker.global.global_hypotheses, step.global_dropped_mass);
   if (step.recovered) {
     ++recoveries_;
     ROS_WARN("da_bsp_planner: %s", step.message.c_str());

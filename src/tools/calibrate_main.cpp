@@ -109,7 +109,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
     partitionScenes(world, 4.0);
     LaserModelOptions lo;
     lo.beams.effective_beams = effective_beams;
-    lo.beams.range_max = g_fov > 0.0 ? g_range : 50.0;  // the log's laser
+    lo.beams.laser_range_max = g_fov > 0.0 ? g_range : 50.0;  // the log's laser
     const LaserModel model(world, Pose2{}, crop(log.front().scan), lo);
     const SceneEvents events(world);
     TrialOptions to;
@@ -136,11 +136,11 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   const World world = loadWorld(root + "/config/worlds/mac_1st_floor.yaml");
   // The truth comes from tracking the whole scans with the configured model, whatever is swept.
   LaserModelOptions lo;
-  lo.beams.range_max = co.range_max;
+  lo.beams.laser_range_max = co.range_max;
   const LaserModel model(world, Pose2{}, log.front().scan, lo);
   LaserModelOptions trial = lo;
   trial.beams.effective_beams = effective_beams;
-  if (g_fov > 0.0) trial.beams.range_max = g_range;
+  if (g_fov > 0.0) trial.beams.laser_range_max = g_range;
   const LaserModel trial_model(world, Pose2{}, crop(log.front().scan), trial);
   const SceneEvents events(world);
   const Se2MotionModel motion{Se2MotionOptions()};

@@ -137,7 +137,9 @@ class TestPlannerLive(unittest.TestCase):
     def test_4_a_bad_parameter_stops_startup_naming_it(self):
         world = rospy.get_param("/da_bsp_planner/world")
         prims = rospy.get_param("/da_bsp_planner/primitives")
-        for name, value in (("prune_relative", 2.0), ("sigma_hit", -0.1), ("policy", "greedy")):
+        # global_hypotheses and mode_switch_margin once reported the fields max_hypotheses and switch_margin.
+        for name, value in (("prune_relative", 2.0), ("sigma_hit", -0.1), ("policy", "greedy"), ("global_hypotheses", 0),
+                            ("mode_switch_margin", -1.0), ("laser_range_max", 0.0)):
             proc = subprocess.run(["rosrun", PKG, "da_bsp_planner", "__name:=bad_%s" % name, "_world:=%s" % world,
                                    "_primitives:=%s" % prims, "_%s:=%s" % (name, value)],
                                   capture_output=True, text=True, timeout=60)

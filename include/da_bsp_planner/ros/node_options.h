@@ -37,11 +37,26 @@ struct PlannerNodeOptions {
   da_bsp::SceneEventsOptions events;
   da_bsp::PoseReportOptions report;
 
-  PlannerNodeOptions() { planner.time_budget = 5.0; }  // [s] plan_timeout: the node answers or says why
+  PlannerNodeOptions() { planner.plan_timeout = 5.0; }  // [s] plan_timeout: the node answers or says why
 
   static PlannerNodeOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
   void validate() const;
 };
+
+// Each Options struct from the private parameters named as its fields (as fuse's loadFromROS); a
+// parameter not set keeps the field's default, one of the wrong type throws naming it.
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeamModelOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::LaserModelOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::UpdateOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::GlobalSearchOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::CostOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::Se2MotionOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::SceneEventsOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PoseReportOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlanRequestLimits& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o);
 
 // The parameter initial_components (the format of config/*_start.yaml, core/belief/belief_io.h, one
 // parser for both); empty when it is not set or an empty list. Throws naming the component and field.

@@ -33,8 +33,8 @@ Gmm parseBelief(const YAML::Node& list, int num_floors, const std::string& where
     const YAML::Node n = list[k];
     if (!n.IsMap()) throw std::invalid_argument(name + " must be a map");
     if (!n["x"] || !n["y"]) throw std::invalid_argument(name + " needs x and y");
-    const double sxy = positive(n, "sigma_xy", name, d.sigma_xy);
-    const double syaw = positive(n, "sigma_yaw", name, d.sigma_yaw);
+    const double sxy = positive(n, "sigma_xy", name, d.initial_sigma_xy);
+    const double syaw = positive(n, "sigma_yaw", name, d.initial_sigma_yaw);
     const double sx = positive(n, "sigma_x", name, sxy);  // along-x drift, e.g. after a corridor
     const double sy = positive(n, "sigma_y", name, sxy);
     Component c;

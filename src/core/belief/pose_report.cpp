@@ -9,7 +9,7 @@
 namespace da_bsp {
 
 void PoseReportOptions::validate() const {
-  requireNonNegative("switch_margin", switch_margin);
+  requireNonNegative("mode_switch_margin", mode_switch_margin);
   requirePositive("same_mode_xy", same_mode_xy);
   requirePositive("same_mode_yaw", same_mode_yaw);
   requireOpenUnit("localized_weight", localized_weight);
@@ -64,7 +64,7 @@ PoseReport PoseReporter::report(const Gmm& belief, const std::optional<Pose2>& p
       if (near(c, prev, previous_floor, options_) && (!incumbent || c.weight > incumbent->weight)) incumbent = &c;
     if (incumbent) {
       const double w = modeWeight(belief, *incumbent, options_);
-      if (!(best_w > w + options_.switch_margin)) {
+      if (!(best_w > w + options_.mode_switch_margin)) {
         best = incumbent;
         best_w = w;
       }

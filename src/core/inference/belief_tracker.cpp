@@ -37,7 +37,7 @@ double expectedReturnLogLikelihood(const BeamModel& model) {
     const double u = -6.0 + (k + 0.5) * h;
     hit += h * std::exp(-0.5 * u * u) / std::sqrt(2.0 * M_PI) * model.logBeam(u * o.sigma_hit);
   }
-  const double random = std::log(o.z_rand / o.range_max);
+  const double random = std::log(o.z_rand / o.laser_range_max);
   const double share_hit = o.z_hit / (o.z_hit + o.z_rand);  // among returns (z_max is no return)
   return share_hit * hit + (1.0 - share_hit) * random;
 }
@@ -92,7 +92,7 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
   step.scan_fit = static_cast<double>(near) / beams.points.size();
   const double n = static_cast<double>(beams.points.size());
   const double per_return = bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
-  const double random = std::log(bm.options().z_rand / bm.options().range_max);
+  const double random = std::log(bm.options().z_rand / bm.options().laser_range_max);
   const double right = expectedReturnLogLikelihood(bm);
   step.explained = std::clamp((per_return - random) / (right - random), 0.0, 2.0);
 }

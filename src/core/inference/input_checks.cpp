@@ -101,9 +101,9 @@ InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& po
 std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primitive>& primitives, int configured_samples,
                              const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates) {
   candidates->clear();
-  if (request.primitives.size() > static_cast<std::size_t>(limits.max_primitives))
+  if (request.primitives.size() > static_cast<std::size_t>(limits.max_plan_primitives))
     return "too many primitives: " + std::to_string(request.primitives.size()) + " (at most max_plan_primitives " +
-           std::to_string(limits.max_primitives) + ")";
+           std::to_string(limits.max_plan_primitives) + ")";
   if (request.samples < 0 || request.samples > limits.max_samples)
     return "samples must be 0 (the parameter) to " + std::to_string(limits.max_samples) + ", got " + std::to_string(request.samples);
   if (request.primitives.empty()) *candidates = primitives;
@@ -113,9 +113,9 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primi
     candidates->push_back(*it);
   }
   const long samples = request.samples > 0 ? request.samples : configured_samples;
-  if (static_cast<long>(candidates->size()) * samples > limits.max_evaluations)
+  if (static_cast<long>(candidates->size()) * samples > limits.max_plan_evaluations)
     return std::to_string(candidates->size()) + " primitives x " + std::to_string(samples) + " samples is more than max_plan_evaluations " +
-           std::to_string(limits.max_evaluations);
+           std::to_string(limits.max_plan_evaluations);
   if (request.has_goal) {
     if (!request.goal_frame.empty() && request.goal_frame != world.frame)
       return "goal in unknown frame '" + request.goal_frame + "' (only " + world.frame + ")";

@@ -15,7 +15,7 @@ void BeamModelOptions::validate() const {
   if (std::abs(z_hit + z_rand + z_max - 1.0) > 1e-6)
     throw std::invalid_argument("z_hit + z_rand + z_max must sum to 1");
   if (!(z_hit > 0.0)) throw std::invalid_argument("z_hit must be positive");
-  requirePositive("range_max", range_max);
+  requirePositive("laser_range_max", laser_range_max);
   requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
   requireNonNegative("see_through_margin", see_through_margin);
   requireNonNegative("effective_beams", effective_beams);
@@ -24,7 +24,7 @@ void BeamModelOptions::validate() const {
 BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
   options_.validate();
   hit_norm_ = options_.z_hit / (std::sqrt(2.0 * M_PI) * options_.sigma_hit);
-  rand_ = options_.z_rand / options_.range_max;
+  rand_ = options_.z_rand / options_.laser_range_max;
 }
 
 double BeamModel::logBeam(double d) const {

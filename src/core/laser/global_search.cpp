@@ -13,9 +13,9 @@
 namespace da_bsp {
 
 void GlobalSearchOptions::validate() const {
-  requirePositive("evidence_ratio", evidence_ratio);
-  if (!(evidence_ratio >= 1.0)) throw std::invalid_argument("evidence_ratio must be at least 1");
-  requireAtLeast("max_hypotheses", max_hypotheses, 1);
+  requirePositive("global_evidence_ratio", global_evidence_ratio);
+  if (!(global_evidence_ratio >= 1.0)) throw std::invalid_argument("global_evidence_ratio must be at least 1");
+  requireAtLeast("global_hypotheses", global_hypotheses, 1);
   requirePositive("search_resolution", search_resolution);
   requirePositive("search_sigma", search_sigma);
   requireAtLeast("search_beams", search_beams, 3);
@@ -62,7 +62,7 @@ GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& event
   bo.sigma_hit = options_.search_sigma;
   const BeamModel scorer(bo);
   const double res = options_.search_resolution;
-  reach_ = std::max(model.beamModel().options().range_max, model.layout().range_max);
+  reach_ = std::max(model.beamModel().options().laser_range_max, model.layout().range_max);
   const double min_presence = events.options().unknown_prior;
   // sqrt(2)/2 cells for the pose's position, half a cell for half a yaw step at the longest return
   // (search() spaces the yaws so), sqrt(2)/2 for the return's own cell.
@@ -186,7 +186,7 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     return temper * sum + prior;
   };
 
-  const double log_ratio = std::log(o.evidence_ratio);
+  const double log_ratio = std::log(o.global_evidence_ratio);
   constexpr int kDepthFirstLevel = 2;     // blocks of 4 x 4 cells are searched depth first
   constexpr double kLaplaceMargin = 3.0;  // the Laplace term moves a weight by a few nats at most
   const double margin = log_ratio + kLaplaceMargin;
@@ -375,7 +375,7 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   result.dropped_mass = left_out / total;
   for (std::size_t r = 0; r < order.size(); ++r) {
     const double w = std::exp(log_weights[order[r]] - best_log) / total;
-    if (static_cast<int>(r) >= o.max_hypotheses) {
+    if (static_cast<int>(r) >= o.global_hypotheses) {
       result.dropped_mass += w;
       continue;
     }

@@ -16,7 +16,7 @@ void PlannerOptions::validate() const {
   requirePositive("truth_gate_squared", truth_gate_squared);
   if (!(lost_eta >= 0.0 && lost_eta < 1.0)) throw std::invalid_argument("lost_eta must be in [0, 1)");
   requireAtLeast("max_draws", max_draws, 1);
-  requireNonNegative("time_budget", time_budget);
+  requireNonNegative("plan_timeout", plan_timeout);
   update.validate();
   cost.validate();
 }
@@ -73,7 +73,7 @@ PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& p
   const double n = options_.samples;
   for (int s = 0; s < options_.samples; ++s) {
     if (std::chrono::steady_clock::now() > deadline)
-      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.time_budget) + " s (" + primitive.name +
+      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" + primitive.name +
                         ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
     // One generator per sample index, independent of the primitive: every candidate is scored on the
     // same random numbers (common random numbers), so J differences are not sampling noise.
@@ -127,9 +127,9 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
   checkGmm(belief, space_.dim());
   PlanResult result;
   result.evaluations.resize(candidates.size());
-  const auto deadline = options_.time_budget > 0.0
+  const auto deadline = options_.plan_timeout > 0.0
                             ? std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                                     std::chrono::duration<double>(options_.time_budget))
+                                                                     std::chrono::duration<double>(options_.plan_timeout))
                             : std::chrono::steady_clock::time_point::max();
   const std::size_t workers = std::min<std::size_t>(options_.threads, candidates.size());
   if (workers <= 1) {

@@ -64,7 +64,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
   const PlanRequestLimits pl;
   expectDefaults("config/planner.yaml",
                  {{"sigma_hit", l.beams.sigma_hit}, {"z_hit", l.beams.z_hit}, {"z_rand", l.beams.z_rand},
-                  {"z_max", l.beams.z_max}, {"laser_range_max", l.beams.range_max},
+                  {"z_max", l.beams.z_max}, {"laser_range_max", l.beams.laser_range_max},
                   {"max_beams", static_cast<double>(l.beams.max_beams)}, {"see_through_margin", l.beams.see_through_margin},
                   {"effective_beams", l.beams.effective_beams}, {"unknown_prior", e.unknown_prior},
                   {"occupied_prior", e.occupied_prior},
@@ -78,15 +78,15 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"uncertainty_weight", p.cost.uncertainty_weight}, {"ambiguity_weight", p.cost.ambiguity_weight},
                   {"ambiguity_epsilon", p.cost.ambiguity_epsilon}, {"odom_alpha_rot_rot", m.odom_alpha_rot_rot},
                   {"odom_alpha_rot_trans", m.odom_alpha_rot_trans}, {"odom_alpha_trans_trans", m.odom_alpha_trans_trans},
-                  {"odom_alpha_trans_rot", m.odom_alpha_trans_rot}, {"global_hypotheses", g.max_hypotheses},
-                  {"global_evidence_ratio", g.evidence_ratio}, {"update_min_d", t.update_min_d},
+                  {"odom_alpha_trans_rot", m.odom_alpha_trans_rot}, {"global_hypotheses", g.global_hypotheses},
+                  {"global_evidence_ratio", g.global_evidence_ratio}, {"update_min_d", t.update_min_d},
                   {"update_min_a", t.update_min_a}, {"fit_distance", t.fit_distance},
                   {"explained_smoothing", t.explained_smoothing}, {"lost_explained", t.lost_explained},
                   {"explained_slow_smoothing", t.explained_slow_smoothing}, {"explained_drop", t.explained_drop},
                   {"recovery_share", t.recovery_share}, {"recovery_cooldown", t.recovery_cooldown},
-                  {"mode_switch_margin", r.switch_margin}, {"localized_weight", r.localized_weight},
+                  {"mode_switch_margin", r.mode_switch_margin}, {"localized_weight", r.localized_weight},
                   {"localized_sigma_xy", r.localized_sigma_xy}, {"max_samples", pl.max_samples},
-                  {"max_plan_primitives", pl.max_primitives}, {"max_plan_evaluations", static_cast<double>(pl.max_evaluations)}},
+                  {"max_plan_primitives", pl.max_plan_primitives}, {"max_plan_evaluations", static_cast<double>(pl.max_plan_evaluations)}},
                  {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
 }
 

@@ -151,7 +151,7 @@ TEST(BadInput, APlanPastItsTimeBudgetFailsWithTheReason) {
   Fixture& f = fixture();
   PlannerOptions o;
   o.samples = 500;
-  o.time_budget = 0.05;
+  o.plan_timeout = 0.05;
   const Planner planner(f.motion, f.model, f.events, StateSpace::se2(), o);
   const Gmm b = beliefAt(sampleFreePose(f.world, 0, f.rng, 0.8));
   const std::vector<Primitive> many(20, f.primitives[0]);

@@ -35,7 +35,7 @@ TEST(GlobalSearch, FindsTheTruePoseOnWillow) {
     found += holds(g, truth, 0, 0.3, 0.1);
   }
   std::printf("[global] willow: true pose among the %d hypotheses in %d of %d trials\n",
-              GlobalSearchOptions().max_hypotheses, found, trials);
+              GlobalSearchOptions().global_hypotheses, found, trials);
   EXPECT_GE(found, trials * 8 / 10) << found << " of " << trials;
 }
 

@@ -43,7 +43,7 @@ struct Distribution {
 BeamModelOptions intelBeams() {
   BeamModelOptions o;
   o.sigma_hit = 0.05;
-  o.range_max = 50.0;
+  o.laser_range_max = 50.0;
   o.max_beams = 180;
   return o;
 }

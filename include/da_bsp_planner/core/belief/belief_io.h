@@ -16,8 +16,8 @@ namespace da_bsp {
 
 // What a component leaves out.
 struct BeliefDefaults {
-  double sigma_xy = 0.3;   // [m]
-  double sigma_yaw = 0.1;  // [rad]
+  double initial_sigma_xy = 0.3;   // [m]
+  double initial_sigma_yaw = 0.1;  // [rad]
 };
 
 // The components of a YAML list; throws std::invalid_argument naming `where`[k] and the field (a

@@ -3,7 +3,7 @@
 // covariance is the mixture's second moment about that mode,
 //   Sigma = sum_k w_k (Sigma_k + (mu_k - m)(mu_k - m)^T),
 // so two modes 7 m apart at 0.5 / 0.5 report metres of sigma, not the few cm of either mode.
-// The reported mode changes only when another one outweighs it by `switch_margin` (hysteresis), so
+// The reported mode changes only when another one outweighs it by `mode_switch_margin` (hysteresis), so
 // near-ties (0.5003 / 0.4997) do not flip map->odom back and forth.
 #pragma once
 
@@ -15,7 +15,7 @@
 namespace da_bsp {
 
 struct PoseReportOptions {
-  double switch_margin = 0.1;  // weight by which another mode must outweigh the reported one
+  double mode_switch_margin = 0.1;  // weight by which another mode must outweigh the reported one
   double same_mode_xy = 1.0;   // [m] the reported mode is the component this close to the last report
   double same_mode_yaw = 0.5;  // [rad]
   double localized_weight = 0.9;     // the state is `localized` above this weight ...

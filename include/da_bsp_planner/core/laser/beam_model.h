@@ -1,5 +1,5 @@
 // The likelihood-field beam model (Thrun et al., as AMCL's likelihood_field): each return's endpoint
-// is scored by the distance d to the nearest obstacle, p = z_hit N(d; 0, sigma_hit) + z_rand / range_max.
+// is scored by the distance d to the nearest obstacle, p = z_hit N(d; 0, sigma_hit) + z_rand / laser_range_max.
 // No-return readings contribute the constant max-range term and carry no information on the pose.
 // A likelihood field alone never sees that a beam went through an obstacle of the map, so a map with
 // more obstacles explains any scan as well as the right one (a floor with shelves explains the scan of
@@ -30,7 +30,7 @@ struct BeamModelOptions {
   double z_hit = 0.9;       // mixture weights of the hit, random and max-range parts; sum to 1
   double z_rand = 0.05;
   double z_max = 0.05;
-  double range_max = 8.0;   // [m] range of the random part's uniform density
+  double laser_range_max = 8.0;   // [m] range of the random part's uniform density
   std::size_t max_beams = 60;  // returns used per scan (evenly subsampled), >= 1
   double see_through_margin = 0.3;  // [m]; 0 turns the free-space check off
   double effective_beams = 8.0;     // independent returns a scan is worth; 0: every return independent
@@ -54,7 +54,7 @@ class BeamModel {
  private:
   BeamModelOptions options_;
   double hit_norm_;  // z_hit / (sqrt(2 pi) sigma_hit)
-  double rand_;      // z_rand / range_max
+  double rand_;      // z_rand / laser_range_max
 };
 
 }  // namespace da_bsp

@@ -8,11 +8,11 @@
 // block, so whole blocks are discarded at once; at the finest level the bound covers every pose within
 // half a cell and half a yaw step of the lattice pose. Nodes are expanded best first; the bar is the
 // best score reached exactly at a visited pose. Guarantee: every pose (not just lattice pose) whose
-// score is within log(evidence_ratio) (+ a margin for the Laplace term) of the best is in a visited
+// score is within log(global_evidence_ratio) (+ a margin for the Laplace term) of the best is in a visited
 // leaf, unless the node budget runs out first (`complete` says which); then the best ones were. Visited poses are kept per place (1 m x 0.5 rad buckets), refined
 // by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model and
-// the presence prior. Every distinct optimum within evidence_ratio of the best becomes a component,
-// up to max_hypotheses; the mass beyond the cap is reported.
+// the presence prior. Every distinct optimum within global_evidence_ratio of the best becomes a component,
+// up to global_hypotheses; the mass beyond the cap is reported.
 #pragma once
 
 #include <cstddef>
@@ -26,8 +26,8 @@
 namespace da_bsp {
 
 struct GlobalSearchOptions {
-  double evidence_ratio = 1e4;      // keep every optimum whose evidence is at least 1/ratio of the best's
-  int max_hypotheses = 32;          // cap on the components; the mass beyond it is dropped and reported
+  double global_evidence_ratio = 1e4;      // keep every optimum whose evidence is at least 1/ratio of the best's
+  int global_hypotheses = 32;          // cap on the components; the mass beyond it is dropped and reported
   double search_resolution = 0.1;   // [m] of the lattice
   double search_sigma = 0.15;       // [m] sigma of the beam model that scores lattice poses
   int search_beams = 48;            // returns scored in the search
@@ -44,8 +44,8 @@ struct GlobalSearchOptions {
 
 struct GlobalHypotheses {
   Gmm belief;                    // empty when the scan has too few returns to localise
-  std::size_t within_ratio = 0;  // distinct optima within evidence_ratio of the best (kept or not)
-  double dropped_mass = 0.0;     // weight of those beyond max_hypotheses or max_refine, before renormalising
+  std::size_t within_ratio = 0;  // distinct optima within global_evidence_ratio of the best (kept or not)
+  double dropped_mass = 0.0;     // weight of those beyond global_hypotheses or max_refine, before renormalising
   bool complete = true;          // false: the node budget ran out before the search ended
   long nodes = 0;                // search nodes scored
 };

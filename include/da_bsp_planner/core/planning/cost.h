@@ -30,7 +30,7 @@ struct CostOptions {
   double uncertainty_weight = 1.0;  // M_Sigma, per unit of covariance trace
   double ambiguity_weight = 1.0;    // M_w
   double ambiguity_epsilon = 0.1;   // eps of c_w = 1 / (KL_u + eps), > 0
-  CovarianceCost covariance = CovarianceCost::kWorstCase;
+  CovarianceCost covariance_cost = CovarianceCost::kWorstCase;
 
   void validate() const;
 };

@@ -27,7 +27,7 @@ struct PlannerOptions {
   double lost_eta = 0.01;      // eta_da below this counts as the true mode lost (truth_lost)
   int max_draws = 20;          // draws of a simulated true pose until one is admissible (then the last)
   bool keep_samples = false;   // keep every sample's posterior in the result
-  double time_budget = 0.0;    // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
+  double plan_timeout = 0.0;    // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
   UpdateOptions update;
   CostOptions cost;
 
@@ -63,7 +63,7 @@ struct PlanResult {
   int best = -1;                              // index of the least J
 };
 
-// A plan that ran past PlannerOptions::time_budget.
+// A plan that ran past PlannerOptions::plan_timeout.
 struct PlanTimeout : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
