@@ -56,6 +56,19 @@ struct Reader {
     return v;
   }
   std::size_t left() const { return at < size ? size - at : 0; }
+  // A pose (x, y, yaw) and a row-major 3x3 covariance, as the seeds lay them out.
+  da_bsp::Pose2 pose() {
+    da_bsp::Pose2 p;
+    p.x = next<double>();
+    p.y = next<double>();
+    p.yaw = next<double>();
+    return p;
+  }
+  Eigen::Matrix3d covariance() {
+    Eigen::Matrix3d c;
+    for (int i = 0; i < 9; ++i) c(i / 3, i % 3) = next<double>();
+    return c;
+  }
 };
 
 // The invariant: finite, normalised, valid covariances. A violation is a finding.

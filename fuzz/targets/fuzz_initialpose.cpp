@@ -11,12 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   da_bsp_fuzz::Models& m = da_bsp_fuzz::models();
   static const LaserScan scan = m.laser.expectedScan(Pose2{3.0, 1.8, 0.0}, 0);
   da_bsp_fuzz::Reader in{data, size};
-  Pose2 p;
-  p.x = in.next<double>();
-  p.y = in.next<double>();
-  p.yaw = in.next<double>();
-  Eigen::Matrix3d cov;
-  for (int i = 0; i < 9; ++i) cov(i / 3, i % 3) = in.next<double>();
+  const Pose2 p = in.pose();
+  Eigen::Matrix3d cov = in.covariance();
   const InitialPoseCheck check = checkInitialPose(m.world, 0, p, cov);
   if (!check.error.empty()) return 0;
   if (check.no_covariance) cov = Eigen::Vector3d(0.09, 0.09, 0.01).asDiagonal();

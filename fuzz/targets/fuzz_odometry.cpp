@@ -15,12 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   tracker.setBelief(da_bsp_fuzz::startBelief());
   std::optional<Pose2> last;
   for (int k = 0; k < 4 && in.left() > 0; ++k) {
-    Pose2 p;
-    p.x = in.next<double>();
-    p.y = in.next<double>();
-    p.yaw = in.next<double>();
-    Eigen::Matrix3d cov;
-    for (int i = 0; i < 9; ++i) cov(i / 3, i % 3) = in.next<double>();
+    const Pose2 p = in.pose();
+    const Eigen::Matrix3d cov = in.covariance();
     const double dt = in.next<double>();
     if (!checkOdometry(p, cov).empty()) continue;
     if (last && !checkOdometryStep(*last, p, dt, 0.5, 3.0).empty()) tracker.reportKidnap();

@@ -315,15 +315,31 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
         return static_cast<int>(k);
     return -1;
   };
-  int refined = 0;
-  for (const Leaf& l : distinct_leaves) {
+  // The share of the mass that the places from `next` on would hold, at their unrefined scores (an
+  // underestimate: a refine only raises a place).
+  auto unrefinedShare = [&](std::size_t next) {
+    if (found.empty()) return 1.0;
+    double kept = 0.0, left = 0.0;
+    for (double w : log_weights)
+      if (w >= best_log - log_ratio) kept += std::exp(w - best_log);
+    for (std::size_t k = next; k < distinct_leaves.size(); ++k)
+      if (distinct_leaves[k].score - best_leaf_refined >= -log_ratio) left += std::exp(distinct_leaves[k].score - best_leaf_refined);
+    return left / (kept + left);
+  };
+  // The refine budget: max_refine places, and more, in batches up to four times that, while the
+  // places left would hold more than 1% of the mass (a building aliased in many places).
+  constexpr int kBatch = 32;
+  int refined = 0, budget = o.max_refine;
+  for (std::size_t index = 0; index < distinct_leaves.size(); ++index) {
+    const Leaf& l = distinct_leaves[index];
     // A start beside an optimum already found converges to it: not worth a refine.
     const bool known = std::any_of(found.begin(), found.end(), [&](const Component& c) {
       return c.floor == l.floor && std::hypot(c.mean[0] - l.pose.x, c.mean[1] - l.pose.y) < kBucket &&
              std::abs(wrapAngle(c.mean[2] - l.pose.yaw)) < kBucketYaw;
     });
     if (known) continue;
-    if (refined >= o.max_refine) {
+    if (refined >= budget && budget < 4 * o.max_refine && unrefinedShare(index) > 0.01) budget += kBatch;
+    if (refined >= budget) {
       unrefined.push_back(l.score);
       continue;
     }

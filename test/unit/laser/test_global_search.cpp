@@ -83,9 +83,15 @@ TEST_P(EveryWorld, TheTruthIsAmongTheHypotheses) {
     const GlobalHypotheses g = searcher.search(scan);
     incomplete += !g.complete;
     found += weightOnTruth(g.belief, truth, f) > 0.0;
-    if (getenv("DA_BSP_DEBUG") && !(weightOnTruth(g.belief, truth, f) > 0.0))
+    if (getenv("DA_BSP_DEBUG") && !(weightOnTruth(g.belief, truth, f) > 0.0)) {
       std::printf("missed: floor %d (%.2f, %.2f, %.2f): %zu hypotheses, %zu within the ratio, %.3f dropped, complete %d\n", f,
                   truth.x, truth.y, truth.yaw, g.belief.size(), g.within_ratio, g.dropped_mass, g.complete);
+      const auto z = model.bind(scan);
+      std::printf("  truth ll %.1f\n", z->logLikelihood(truth.vector(), events.sceneAt(f, Eigen::Vector2d(truth.x, truth.y))));
+      for (const Component& c : g.belief.components)
+        std::printf("  hyp f%d (%.2f, %.2f, %.2f) w %.3f ll %.1f\n", c.floor, c.mean[0], c.mean[1], c.mean[2], c.weight,
+                    z->logLikelihood(c.mean, c.scene));
+    }
   }
   std::printf("[global] %s: the truth among the hypotheses at %d of %d random poses (%d searches incomplete; %d poses "
               "redrawn, their scan too empty to localise)\n", name, found, trials, incomplete, blind);

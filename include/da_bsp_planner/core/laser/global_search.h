@@ -33,7 +33,7 @@ struct GlobalSearchOptions {
   int search_beams = 48;            // returns scored in the search
   int max_levels = 6;               // of the block pyramid (blocks of up to 2^6 cells)
   long max_search_nodes = 2000000;  // budget of scored search nodes; past it the search is incomplete
-  int max_refine = 96;              // places refined by Ceres, best first
+  int max_refine = 96;              // places refined by Ceres, best first; up to 4x as many while the rest would hold > 1%
   double min_separation = 1.0;      // [m] hypotheses closer than this (and in yaw) are one
   double min_separation_yaw = 0.5;  // [rad]
   double prior_sigma_xy = 10.0;     // [m] the uninformative prior of the final match
