@@ -2,25 +2,27 @@
 // belief, a byte reader, and the invariant every update must keep.
 #pragma once
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
-#include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/belief/gmm.h"
-#include "da_bsp_planner/core/laser/laser_model.h"
-#include "da_bsp_planner/core/world/scene_events.h"
-#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_fuzz {
 
-inline std::string sourcePath(const std::string& relative) { return std::string(DA_BSP_SOURCE_DIR) + "/" + relative; }
+inline std::string sourcePath(const std::string& relative) {
+  return std::string(DA_BSP_SOURCE_DIR) + "/" + relative;
+}
 
 struct Models {
   da_bsp::World world = da_bsp::loadWorld(sourcePath("config/worlds/two_rooms.yaml"));

@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   c.cov = cov;
   // One tracker for every input (its global search grids are built once), reset per input.
   static BeliefTracker tracker(m.events, m.motion, BeliefTrackerOptions());
-  const double sigma_xy = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov.topLeftCorner<2, 2>()).eigenvalues().maxCoeff());
+  const double sigma_xy =
+      std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov.topLeftCorner<2, 2>()).eigenvalues().maxCoeff());
   if (sigma_xy > 1.0 || std::sqrt(cov(2, 2)) > 0.5) {
     tracker.clear();
     tracker.requestGlobalLocalization(c);

@@ -11,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     yaml = da_bsp_fuzz::writeInput(data + 1, size - 1, "map.yaml");
   } else {
     const std::string pgm = da_bsp_fuzz::writeInput(data + 1, size - 1, "map.pgm");
-    const std::string text = "image: " + pgm + "\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    const std::string text =
+        "image: " + pgm + "\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
     yaml = da_bsp_fuzz::writeInput(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "fixed.yaml");
   }
   try {

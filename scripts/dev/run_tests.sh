@@ -39,6 +39,12 @@ layers_out=$(/usr/bin/python3 "$ROOT/scripts/dev/check_layers.py" "$ROOT" 2>&1) 
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_layers.xml" check_layers "$layers_rc" "$layers_out"
 [ "$layers_rc" -eq 0 ] || { echo "$layers_out"; status=1; }
 
+# The C++ sources are formatted by .clang-format, one case.
+format_rc=0
+format_out=$(cd "$ROOT" && git ls-files '*.cpp' '*.h' | xargs clang-format-14 --dry-run -Werror 2>&1) || format_rc=$?
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/clang_format.xml" clang_format "$format_rc" "$format_out"
+[ "$format_rc" -eq 0 ] || { echo "$format_out" | head -20; status=1; }
+
 # The package installed into a temporary prefix runs from there, one case.
 install_rc=0
 install_out=$(CATKIN_ARGS="${CATKIN_ARGS[*]}" bash "$ROOT/scripts/dev/check_install.sh" "$WS" 2>&1) || install_rc=$?

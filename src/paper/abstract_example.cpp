@@ -8,14 +8,20 @@
 
 namespace da_bsp {
 
-std::vector<Aliasing> allAliasings() { return {Aliasing::kNone, Aliasing::kAll, Aliasing::kA1A2, Aliasing::kA1A3}; }
+std::vector<Aliasing> allAliasings() {
+  return {Aliasing::kNone, Aliasing::kAll, Aliasing::kA1A2, Aliasing::kA1A3};
+}
 
 std::string toString(Aliasing a) {
   switch (a) {
-    case Aliasing::kNone: return "none";
-    case Aliasing::kAll: return "{A1,A2,A3}";
-    case Aliasing::kA1A2: return "{A1,A2}";
-    case Aliasing::kA1A3: return "{A1,A3}";
+    case Aliasing::kNone:
+      return "none";
+    case Aliasing::kAll:
+      return "{A1,A2,A3}";
+    case Aliasing::kA1A2:
+      return "{A1,A2}";
+    case Aliasing::kA1A3:
+      return "{A1,A3}";
   }
   return "?";
 }
@@ -39,10 +45,18 @@ AbstractWorld makeAbstractWorld(Aliasing aliasing, const AbstractExampleOptions&
   // Alias group per object: objects of one group share their shift s_i.
   std::vector<int> group;
   switch (aliasing) {
-    case Aliasing::kNone: group = {0, 1, 2}; break;
-    case Aliasing::kAll: group = {0, 0, 0}; break;
-    case Aliasing::kA1A2: group = {0, 0, 1}; break;
-    case Aliasing::kA1A3: group = {0, 1, 0}; break;
+    case Aliasing::kNone:
+      group = {0, 1, 2};
+      break;
+    case Aliasing::kAll:
+      group = {0, 0, 0};
+      break;
+    case Aliasing::kA1A2:
+      group = {0, 0, 1};
+      break;
+    case Aliasing::kA1A3:
+      group = {0, 1, 0};
+      break;
   }
   LinearGaussianSpec spec;
   spec.H = Eigen::Matrix2d::Identity();

@@ -13,8 +13,9 @@ void listIfConfidentWrong(const char* kind, const World& world, const Gmm& belie
   if (belief.empty()) return;
   const Component& h = heaviest(belief);
   if (h.weight <= TruthBounds().confident || holdsTruth(h, c.truth, c.floor)) return;
-  std::fprintf(stderr, "confident wrong (%s): truth %s (%.2f, %.2f, %.2f); claimed %s (%.2f, %.2f, %.2f) at %.3f, %zu components\n",
-               kind, world.floors[c.floor].name.c_str(), c.truth.x, c.truth.y, c.truth.yaw, world.floors[h.floor].name.c_str(),
+  std::fprintf(stderr,
+               "confident wrong (%s): truth %s (%.2f, %.2f, %.2f); claimed %s (%.2f, %.2f, %.2f) at %.3f, %zu components\n", kind,
+               world.floors[c.floor].name.c_str(), c.truth.x, c.truth.y, c.truth.yaw, world.floors[h.floor].name.c_str(),
                h.mean[0], h.mean[1], h.mean[2], h.weight, belief.size());
 }
 
@@ -32,8 +33,8 @@ Pose2 sampleFreePose(const World& world, int floor, std::mt19937_64& rng, double
   throw std::runtime_error("no free pose found on floor " + f.name);
 }
 
-void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases,
-               const TrialOptions& o, TrialRecorders& out) {
+void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases, const TrialOptions& o,
+               TrialRecorders& out) {
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> n01;
   const int floors = static_cast<int>(model.world().floors.size());
@@ -57,7 +58,8 @@ void runTrials(const LaserModel& model, const SceneEvents& events, const std::ve
       comp.weight = 1.0 / floors;
       comp.mean = mean;
       comp.cov = Eigen::Vector3d(o.prior_sigma_xy * o.prior_sigma_xy, o.prior_sigma_xy * o.prior_sigma_xy,
-                                 o.prior_sigma_yaw * o.prior_sigma_yaw).asDiagonal();
+                                 o.prior_sigma_yaw * o.prior_sigma_yaw)
+                     .asDiagonal();
       comp.floor = f;
       prior.components.push_back(comp);
     }

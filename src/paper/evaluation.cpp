@@ -54,8 +54,8 @@ UpdateResult inferAfter(const EvalScenario& sc, const Gmm& belief, const Pose2& 
 }  // namespace
 
 std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<Primitive>& primitives,
-                                      const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion,
-                                      int seeds, int samples, const CostOptions& cost) {
+                                      const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion, int seeds,
+                                      int samples, const CostOptions& cost) {
   std::vector<EvalRow> rows;
   for (AssociationPolicy policy : policies)
     for (const Primitive& a : primitives) {

@@ -16,8 +16,7 @@ void LinearGaussianSpec::validate() const {
   requireCovariance("R", R);
   if (offsets.empty()) throw std::invalid_argument("offsets must give one vector per scene");
   for (std::size_t i = 0; i < offsets.size(); ++i) {
-    if (offsets[i].size() != H.rows())
-      throw std::invalid_argument("offsets[" + std::to_string(i) + "] must have the rows of H");
+    if (offsets[i].size() != H.rows()) throw std::invalid_argument("offsets[" + std::to_string(i) + "] must have the rows of H");
     requireFinite("offsets[" + std::to_string(i) + "]", offsets[i]);
   }
 }

@@ -6,7 +6,9 @@
 
 namespace da_bsp {
 
-LinearMotionModel::LinearMotionModel(Eigen::MatrixXd Q) : Q_(std::move(Q)) { requireCovariance("process noise Q", Q_); }
+LinearMotionModel::LinearMotionModel(Eigen::MatrixXd Q) : Q_(std::move(Q)) {
+  requireCovariance("process noise Q", Q_);
+}
 
 Gaussian LinearMotionModel::propagate(const Gaussian& g, const Eigen::VectorXd& step) const {
   if (step.size() != g.mean.size() || Q_.rows() != g.mean.size())

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "da_bsp_planner/core/common/se2_prior_residual.h"
-#include "da_bsp_planner/paper/range_bearing_residual.h"
 #include "da_bsp_planner/core/common/gaussian.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/common/se2_prior_residual.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/paper/range_bearing_residual.h"
 
 namespace da_bsp {
 namespace {
@@ -49,8 +49,7 @@ LocalPosterior RangeBearingLikelihood::solve(const Gaussian& prior, int scene) c
   ceres::Problem::Options problem_options;
   ceres::Problem problem(problem_options);
   problem.AddResidualBlock(Se2PriorResidual::create(prior.mean, prior_sqrt_info), nullptr, x.data());
-  problem.AddResidualBlock(RangeBearingResidual::create(spec_->landmarks.at(scene), z_, sqrt_info_), nullptr,
-                           x.data());
+  problem.AddResidualBlock(RangeBearingResidual::create(spec_->landmarks.at(scene), z_, sqrt_info_), nullptr, x.data());
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = spec_->max_iterations;
@@ -81,8 +80,7 @@ LocalPosterior RangeBearingLikelihood::solve(const Gaussian& prior, int scene) c
   return out;
 }
 
-RangeBearingModel::RangeBearingModel(RangeBearingSpec spec)
-    : spec_(std::make_shared<const RangeBearingSpec>(std::move(spec))) {
+RangeBearingModel::RangeBearingModel(RangeBearingSpec spec) : spec_(std::make_shared<const RangeBearingSpec>(std::move(spec))) {
   spec_->validate();
 }
 

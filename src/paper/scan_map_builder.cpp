@@ -60,8 +60,10 @@ OccupancyMap buildScanMap(const std::vector<PosedScan>& scans, const ScanMapOpti
   std::vector<Cell> cells(hits.size(), Cell::kUnknown);
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const double seen = static_cast<double>(hits[k]) + misses[k];
-    if (hits[k] > 0 && hits[k] >= o.occupied_ratio * seen) cells[k] = Cell::kOccupied;
-    else if (misses[k] > 0) cells[k] = Cell::kFree;
+    if (hits[k] > 0 && hits[k] >= o.occupied_ratio * seen)
+      cells[k] = Cell::kOccupied;
+    else if (misses[k] > 0)
+      cells[k] = Cell::kFree;
   }
   return OccupancyMap(w, h, o.resolution, lo, std::move(cells));
 }

@@ -8,7 +8,9 @@
 namespace da_bsp {
 namespace {
 
-double normalCdf(double t) { return 0.5 * std::erfc(-t / std::sqrt(2.0)); }
+double normalCdf(double t) {
+  return 0.5 * std::erfc(-t / std::sqrt(2.0));
+}
 
 }  // namespace
 

@@ -25,7 +25,9 @@ double elevation(const da_bsp::World& world, int floor) {
   return floor >= 0 && floor < static_cast<int>(world.floors.size()) ? world.floors[floor].elevation : 0.0;
 }
 
-bool finite(const da_bsp::Component& c) { return c.mean.allFinite() && c.cov.allFinite() && std::isfinite(c.weight); }
+bool finite(const da_bsp::Component& c) {
+  return c.mean.allFinite() && c.cov.allFinite() && std::isfinite(c.weight);
+}
 
 }  // namespace
 
@@ -88,8 +90,8 @@ visualization_msgs::MarkerArray beliefMarkers(const da_bsp::Gmm& belief, const d
 }
 
 visualization_msgs::MarkerArray planMarkers(const std::vector<da_bsp_planner::PrimitiveEvaluation>& evaluations,
-                                            const std::string& best, const da_bsp::Gmm& belief,
-                                            const da_bsp::World& world, const ros::Time& stamp) {
+                                            const std::string& best, const da_bsp::Gmm& belief, const da_bsp::World& world,
+                                            const ros::Time& stamp) {
   visualization_msgs::MarkerArray out;
   visualization_msgs::Marker clear;
   clear.action = visualization_msgs::Marker::DELETEALL;

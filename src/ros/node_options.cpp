@@ -145,7 +145,8 @@ void PlannerNodeOptions::validate() const {
   requireAtLeast("max_samples", plan_limits.max_samples, 1);
   requireAtLeast("max_plan_primitives", plan_limits.max_plan_primitives, 1);
   requireAtLeast("max_plan_evaluations", plan_limits.max_plan_evaluations, 1);
-  if (!(planner.plan_timeout > 0.0)) throw std::invalid_argument("plan_timeout must be positive (got " + std::to_string(planner.plan_timeout) + ")");
+  if (!(planner.plan_timeout > 0.0))
+    throw std::invalid_argument("plan_timeout must be positive (got " + std::to_string(planner.plan_timeout) + ")");
   requireAtLeast("initialpose_floor", initialpose_floor, 0);
   requirePositive("initial_sigma_xy", initial.initial_sigma_xy);
   requirePositive("initial_sigma_yaw", initial.initial_sigma_yaw);

@@ -7,13 +7,20 @@ namespace {
 
 const char* typeName(const XmlRpc::XmlRpcValue& v) {
   switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeBoolean: return "a boolean";
-    case XmlRpc::XmlRpcValue::TypeInt: return "an integer";
-    case XmlRpc::XmlRpcValue::TypeDouble: return "a number with a fraction";
-    case XmlRpc::XmlRpcValue::TypeString: return "a string";
-    case XmlRpc::XmlRpcValue::TypeArray: return "a list";
-    case XmlRpc::XmlRpcValue::TypeStruct: return "a map";
-    default: return "of another type";
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return "a boolean";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return "an integer";
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return "a number with a fraction";
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "a string";
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return "a map";
+    default:
+      return "of another type";
   }
 }
 
@@ -25,7 +32,9 @@ const char* typeName(const XmlRpc::XmlRpcValue& v) {
 }
 
 // The parameter's value, or false when it is not set.
-bool fetch(const ros::NodeHandle& nh, const std::string& name, XmlRpc::XmlRpcValue& v) { return nh.getParam(name, v); }
+bool fetch(const ros::NodeHandle& nh, const std::string& name, XmlRpc::XmlRpcValue& v) {
+  return nh.getParam(name, v);
+}
 
 }  // namespace
 
@@ -79,10 +88,14 @@ void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& val
 
 YAML::Node toYaml(XmlRpc::XmlRpcValue& v) {
   switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeBoolean: return YAML::Node(static_cast<bool>(v));
-    case XmlRpc::XmlRpcValue::TypeInt: return YAML::Node(static_cast<int>(v));
-    case XmlRpc::XmlRpcValue::TypeDouble: return YAML::Node(static_cast<double>(v));
-    case XmlRpc::XmlRpcValue::TypeString: return YAML::Node(static_cast<std::string>(v));
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return YAML::Node(static_cast<bool>(v));
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return YAML::Node(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return YAML::Node(static_cast<double>(v));
+    case XmlRpc::XmlRpcValue::TypeString:
+      return YAML::Node(static_cast<std::string>(v));
     case XmlRpc::XmlRpcValue::TypeArray: {
       YAML::Node n(YAML::NodeType::Sequence);
       for (int i = 0; i < v.size(); ++i) n.push_back(toYaml(v[i]));
@@ -93,10 +106,13 @@ YAML::Node toYaml(XmlRpc::XmlRpcValue& v) {
       for (auto& kv : v) n[kv.first] = toYaml(kv.second);
       return n;
     }
-    default: return YAML::Node();
+    default:
+      return YAML::Node();
   }
 }
 
-std::string paramName(const ros::NodeHandle& nh, const std::string& name) { return nh.resolveName(name); }
+std::string paramName(const ros::NodeHandle& nh, const std::string& name) {
+  return nh.resolveName(name);
+}
 
 }  // namespace da_bsp_ros

@@ -13,8 +13,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/ros/markers.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
@@ -33,8 +33,10 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
       tf_listener_(tf_buffer_),
       reporter_(options_.report) {
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
-    throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " + options_.world);
-  if (const da_bsp::Gmm start = loadInitialBelief(pnh_, static_cast<int>(world_.floors.size()), options_.initial); !start.empty()) {
+    throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " +
+                                options_.world);
+  if (const da_bsp::Gmm start = loadInitialBelief(pnh_, static_cast<int>(world_.floors.size()), options_.initial);
+      !start.empty()) {
     tracker_.setBelief(start);
     start_belief_ = tracker_.belief();
   }
@@ -57,19 +59,22 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
   }
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   scan_sub_.subscribe(nh_, "scan", 5);
-  scan_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame, 10, nh_);
+  scan_filter_ =
+      std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame, 10, nh_);
   scan_filter_->registerCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(m); });
-  scan_filter_->registerFailureCallback([this](const sensor_msgs::LaserScan::ConstPtr& m, tf2_ros::filter_failure_reasons::FilterFailureReason) {
-    std::lock_guard<std::mutex> lock(belief_mutex_);
-    drop("no transform " + options_.base_frame + " -> '" + m->header.frame_id + "' at the scan's stamp");
-  });
+  scan_filter_->registerFailureCallback(
+      [this](const sensor_msgs::LaserScan::ConstPtr& m, tf2_ros::filter_failure_reasons::FilterFailureReason) {
+        std::lock_guard<std::mutex> lock(belief_mutex_);
+        drop("no transform " + options_.base_frame + " -> '" + m->header.frame_id + "' at the scan's stamp");
+      });
   odom_sub_ = nh_.subscribe("odom", 50, &PlannerNode::onOdom, this);
   initialpose_sub_ = nh_.subscribe("initialpose", 2, &PlannerNode::onInitialPose, this);
   global_srv_ = nh_.advertiseService("global_localization", &PlannerNode::onGlobalLocalization, this);
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &PlannerNode::publishDiagnostics, this);
 
   ros::AdvertiseServiceOptions plan_options = ros::AdvertiseServiceOptions::create<da_bsp_planner::PlanAction>(
-      "plan_action", [this](da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) { return onPlan(req, res); },
+      "plan_action",
+      [this](da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) { return onPlan(req, res); },
       ros::VoidPtr(), &plan_queue_);
   plan_srv_ = nh_.advertiseService(plan_options);
   plan_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &plan_queue_);
@@ -172,7 +177,8 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
   if (check.no_covariance) {
     const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
     cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
-    ROS_WARN("da_bsp_planner: initialpose without covariance: sigma %.2f m, %.2f rad (initial_sigma_xy, initial_sigma_yaw)", sxy, syaw);
+    ROS_WARN("da_bsp_planner: initialpose without covariance: sigma %.2f m, %.2f rad (initial_sigma_xy, initial_sigma_yaw)", sxy,
+             syaw);
   }
   da_bsp::Component c;
   c.mean = pose.vector();
@@ -191,8 +197,10 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
       return drop(std::string("initialpose: ") + e.what());
     }
     tracker_.clear();  // after the request's check: a refused pose loses nothing
-    ROS_INFO("da_bsp_planner: initialpose (%.2f, %.2f, %.2f) with sigma %.2f m, %.2f rad is wider than one place: "
-             "global hypotheses inside it at the next scan", c.mean[0], c.mean[1], c.mean[2], sigma_xy, sigma_yaw);
+    ROS_INFO(
+        "da_bsp_planner: initialpose (%.2f, %.2f, %.2f) with sigma %.2f m, %.2f rad is wider than one place: "
+        "global hypotheses inside it at the next scan",
+        c.mean[0], c.mean[1], c.mean[2], sigma_xy, sigma_yaw);
     return;
   }
   da_bsp::Gmm belief;
@@ -220,7 +228,8 @@ std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, const da
   da_bsp::Pose2 mount;
   bool upside_down = false;
   if (msg.header.frame_id == options_.base_frame) {
-    ROS_WARN_ONCE("da_bsp_planner: scans are in base_frame %s: the laser is taken to sit at the base's origin", options_.base_frame.c_str());
+    ROS_WARN_ONCE("da_bsp_planner: scans are in base_frame %s: the laser is taken to sit at the base's origin",
+                  options_.base_frame.c_str());
   } else {
     geometry_msgs::TransformStamped t;
     try {
@@ -236,13 +245,15 @@ std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, const da
     if (!std::isfinite(mount.x) || !std::isfinite(mount.y) || std::hypot(mount.x, mount.y) > 10.0)
       return "the laser mount is not on the robot (more than 10 m from the base)";
   }
-  if (scan.angle_increment < 0.0) ROS_WARN_ONCE("da_bsp_planner: the scans' angle_increment is negative (readings taken clockwise)");
+  if (scan.angle_increment < 0.0)
+    ROS_WARN_ONCE("da_bsp_planner: the scans' angle_increment is negative (readings taken clockwise)");
   const da_bsp::LaserScan layout = upside_down ? mirrored(scan) : scan;
   const bool same = laser_ && laser_frame_ == msg.header.frame_id && laser_upside_down_ == upside_down &&
-                    std::abs(da_bsp::wrapAngle(laser_mount_.yaw - mount.yaw)) < 1e-3 && std::hypot(laser_mount_.x - mount.x, laser_mount_.y - mount.y) < 1e-3 &&
+                    std::abs(da_bsp::wrapAngle(laser_mount_.yaw - mount.yaw)) < 1e-3 &&
+                    std::hypot(laser_mount_.x - mount.x, laser_mount_.y - mount.y) < 1e-3 &&
                     laser_->layout().ranges.size() == layout.ranges.size() && laser_->layout().angle_min == layout.angle_min &&
-                    laser_->layout().angle_increment == layout.angle_increment && laser_->layout().range_min == layout.range_min &&
-                    laser_->layout().range_max == layout.range_max;
+                    laser_->layout().angle_increment == layout.angle_increment &&
+                    laser_->layout().range_min == layout.range_min && laser_->layout().range_max == layout.range_max;
   if (same) return {};
   if (laser_) {
     ++laser_changes_;
@@ -278,7 +289,8 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   global_dropped_mass_ = step.global ? step.global_dropped_mass : global_dropped_mass_;
   if (step.global) {
     map_to_odom_.reset();  // a new belief: no incumbent mode
-    ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(), da_bsp::heaviest(tracker_.belief()).weight);
+    ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(),
+             da_bsp::heaviest(tracker_.belief()).weight);
   } else if (tracker_.globalPending() || (!step.updated && !step.message.empty())) {
     ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s", step.message.c_str());
   }
@@ -334,8 +346,8 @@ void PlannerNode::publish(const ros::Time& stamp) {
   pose_pub_.publish(pose);
   const da_bsp::LocalizationState state = reporter_.state(report, tracker_.lost());
   if (state != state_) {
-    ROS_INFO("da_bsp_planner: localization state %s -> %s (mode weight %.3f)", da_bsp::toString(state_),
-             da_bsp::toString(state), report.weight);
+    ROS_INFO("da_bsp_planner: localization state %s -> %s (mode weight %.3f)", da_bsp::toString(state_), da_bsp::toString(state),
+             report.weight);
     state_ = state;
     std_msgs::String msg;
     msg.data = da_bsp::toString(state_);
@@ -372,7 +384,8 @@ bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planne
   request.goal = Eigen::Vector2d(req.goal.x, req.goal.y);
   request.goal_frame = req.goal_frame;
   std::vector<da_bsp::Primitive> candidates;
-  res.message = da_bsp::checkPlanRequest(request, primitives_, options_.planner.samples, world_, options_.plan_limits, &candidates);
+  res.message =
+      da_bsp::checkPlanRequest(request, primitives_, options_.planner.samples, world_, options_.plan_limits, &candidates);
   if (!res.message.empty()) return true;
   std::optional<Eigen::VectorXd> goal;
   if (req.has_goal) goal = Eigen::VectorXd(request.goal);
@@ -382,7 +395,7 @@ bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planne
     std::lock_guard<std::mutex> lock(belief_mutex_);
     if (!tracker_.hasBelief() || !laser_) {
       res.message = !tracker_.hasBelief() ? "no belief yet (set initial_components, send initialpose or call global_localization)"
-                                    : "no scan yet: the laser model is not set up";
+                                          : "no scan yet: the laser model is not set up";
       return true;
     }
     belief = tracker_.belief();

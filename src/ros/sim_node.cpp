@@ -78,18 +78,20 @@ void SimNodeOptions::validate() const {
   requireNonNegative("laser_range_min", laser_range_min);
   if (!(laser_range_min < laser_range_max)) throw std::invalid_argument("laser_range_min must be below laser_range_max");
   robot.validate();
-  if (odom_frame.empty() || base_frame.empty() || laser_frame.empty()) throw std::invalid_argument("frame names must not be empty");
+  if (odom_frame.empty() || base_frame.empty() || laser_frame.empty())
+    throw std::invalid_argument("frame names must not be empty");
 }
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimNodeOptions options)
     : nh_(nh), pnh_(pnh), options_(std::move(options)), world_(da_bsp::loadWorld(options_.world)) {
-  const da_bsp::LaserScan layout = da_bsp::makeScanLayout(static_cast<std::size_t>(options_.laser_beams), options_.laser_angle_min,
-                                                          options_.laser_angle_max, options_.laser_range_min, options_.laser_range_max);
+  const da_bsp::LaserScan layout =
+      da_bsp::makeScanLayout(static_cast<std::size_t>(options_.laser_beams), options_.laser_angle_min, options_.laser_angle_max,
+                             options_.laser_range_min, options_.laser_range_max);
   if (options_.start_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("start_floor " + std::to_string(options_.start_floor) + " is not a floor of " + options_.world);
-  sim_ = std::make_unique<da_bsp::DiffDriveSim>(world_, layout, da_bsp::Pose2{options_.laser_x, options_.laser_y, options_.laser_yaw},
-                                                options_.robot, da_bsp::Pose2{options_.start_x, options_.start_y, options_.start_yaw},
-                                                options_.start_floor);
+  sim_ = std::make_unique<da_bsp::DiffDriveSim>(
+      world_, layout, da_bsp::Pose2{options_.laser_x, options_.laser_y, options_.laser_yaw}, options_.robot,
+      da_bsp::Pose2{options_.start_x, options_.start_y, options_.start_yaw}, options_.start_floor);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::onCmdVel, this);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
@@ -109,7 +111,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimNodeOptions options
            options_.publish_clock ? ", publishing /clock" : "");
 }
 
-ros::Time SimNode::now() const { return options_.publish_clock ? ros::Time(sim_time_) : ros::Time::now(); }
+ros::Time SimNode::now() const {
+  return options_.publish_clock ? ros::Time(sim_time_) : ros::Time::now();
+}
 
 void SimNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
   bool clamped = false;

@@ -10,9 +10,9 @@
 // each scan localised in a map built from the other half of the log; olin, the real robot bag on the
 // Olin College floor (converted by scripts/bag_to_carmen), its truth the run as the BeliefTracker
 // tracks it from the global localization of its first scan, kept where the scan fits the map.
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <future>
 #include <iostream>
@@ -23,10 +23,10 @@
 #include <vector>
 
 #include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/world/world.h"
 #include "da_bsp_planner/paper/calibration_trials.h"
 #include "da_bsp_planner/paper/carmen_log.h"
 #include "da_bsp_planner/paper/scan_map_builder.h"
-#include "da_bsp_planner/core/world/world.h"
 
 namespace {
 
@@ -58,10 +58,12 @@ void finish(Result& r, const TrialRecorders& rec) {
 }
 
 // The shipped worlds, `trials` cases in all.
-bool g_list = false;  // --list-confident-wrong
+bool g_list = false;                // --list-confident-wrong
 double g_fov = 0.0, g_range = 0.0;  // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
 
-LaserScan crop(const LaserScan& s) { return g_fov > 0.0 ? cropScan(s, g_fov, g_range) : s; }
+LaserScan crop(const LaserScan& s) {
+  return g_fov > 0.0 ? cropScan(s, g_fov, g_range) : s;
+}
 
 Result runSim(const std::string& root, int trials, double effective_beams, std::uint64_t seed) {
   Result r{"sim", std::isnan(effective_beams) ? simulatedLaserOptions().beams.effective_beams : effective_beams, {}, {}};
@@ -93,8 +95,10 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
     std::vector<PosedScan> mapped;
     std::vector<TrialCase> cases;
     for (std::size_t k = 0; k < log.size(); ++k) {
-      if (static_cast<int>(k % 2) != half) mapped.push_back({log[k].pose, log[k].scan});
-      else cases.push_back({log[k].pose, 0, crop(log[k].scan)});
+      if (static_cast<int>(k % 2) != half)
+        mapped.push_back({log[k].pose, log[k].scan});
+      else
+        cases.push_back({log[k].pose, 0, crop(log[k].scan)});
     }
     const int n = trials / 2 + (half < trials % 2);
     if (static_cast<int>(cases.size()) > n) {
@@ -122,8 +126,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
 }
 
 // The Olin bag's scans, at the poses the tracker gives them.
-Result runOlin(const std::string& root, const std::string& log_path, int trials, double effective_beams,
-               std::uint64_t seed) {
+Result runOlin(const std::string& root, const std::string& log_path, int trials, double effective_beams, std::uint64_t seed) {
   if (std::isnan(effective_beams)) effective_beams = BeamModelOptions().effective_beams;
   Result r{"olin", effective_beams, {}, {}};
   std::ifstream head(log_path);
@@ -165,8 +168,10 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
     tracked.push_back({compose(at_update, between(*tracker.odomAtUpdate(), s.odometry)), 0, crop(s.scan)});
   }
   fit /= std::max(1, updates);
-  std::fprintf(stderr, "olin: %d updates, scan_fit mean %.3f; %zu of %zu scans kept as truth (their update's scan_fit >= 0.7); "
-               "lost on %d scans, %d recoveries\n", updates, fit, tracked.size(), log.size(), lost, recoveries);
+  std::fprintf(stderr,
+               "olin: %d updates, scan_fit mean %.3f; %zu of %zu scans kept as truth (their update's scan_fit >= 0.7); "
+               "lost on %d scans, %d recoveries\n",
+               updates, fit, tracked.size(), log.size(), lost, recoveries);
   std::vector<TrialCase> cases;
   for (int k = 0; k < trials && !tracked.empty(); ++k)
     cases.push_back(tracked[static_cast<std::size_t>(k) * tracked.size() / trials]);
@@ -180,10 +185,11 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
 }
 
 void print(const Result& r, const char* kind, const CalibrationSummary& s) {
-  std::printf("%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f  "
-              "Brier %.3f  weight on truth %.3f",
-              r.data.c_str(), kind, r.effective_beams, s.trials, s.right, s.truth_missing, s.confident_wrong, s.ece,
-              s.brier, s.mean_weight_on_truth);
+  std::printf(
+      "%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f  "
+      "Brier %.3f  weight on truth %.3f",
+      r.data.c_str(), kind, r.effective_beams, s.trials, s.right, s.truth_missing, s.confident_wrong, s.ece, s.brier,
+      s.mean_weight_on_truth);
   if (std::string(kind) == "global") std::printf("  incomplete %zu  %.3f s/search", r.incomplete, r.search_s);
   std::printf("\n");
   std::fflush(stdout);
@@ -196,27 +202,37 @@ int main(int argc, char** argv) {
   int trials = 500;
   std::uint64_t seed = 1;
   for (int a = 1; a < argc; ++a) {
- const std::string k = argv[a];
+    const std::string k = argv[a];
     if (k == "--list-confident-wrong") {
       g_list = true;
       continue;
     }
     if (k == "--help" || k == "-h" || a + 1 >= argc) {
-      std::cerr << "usage: calibrate [--data sim,intel,olin] [--olin-log FILE] [--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
-                   "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--seed S]\n"
-                   "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
+      std::cerr
+          << "usage: calibrate [--data sim,intel,olin] [--olin-log FILE] [--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
+             "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--seed S]\n"
+             "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
       return k == "--help" || k == "-h" ? 0 : 2;
     }
     const std::string v = argv[++a];
-    if (k == "--data") data = v;
-    else if (k == "--trials") trials = std::stoi(v);
-    else if (k == "--effective-beams") sweep = v;
-    else if (k == "--root") root = v;
-    else if (k == "--shared") shared = v;
-    else if (k == "--json") json_path = v;
-    else if (k == "--bins-csv") bins_path = v;
-    else if (k == "--seed") seed = std::stoull(v);
-    else if (k == "--olin-log") olin_log = v;
+    if (k == "--data")
+      data = v;
+    else if (k == "--trials")
+      trials = std::stoi(v);
+    else if (k == "--effective-beams")
+      sweep = v;
+    else if (k == "--root")
+      root = v;
+    else if (k == "--shared")
+      shared = v;
+    else if (k == "--json")
+      json_path = v;
+    else if (k == "--bins-csv")
+      bins_path = v;
+    else if (k == "--seed")
+      seed = std::stoull(v);
+    else if (k == "--olin-log")
+      olin_log = v;
     else if (k == "--crop") {
       const auto parts = split(v);
       if (parts.size() != 2) {
@@ -225,8 +241,7 @@ int main(int argc, char** argv) {
       }
       g_fov = std::stod(parts[0]) * M_PI / 180.0;
       g_range = std::stod(parts[1]);
-    }
-    else {
+    } else {
       std::cerr << "calibrate: unknown option " << k << "\n";
       return 2;
     }
@@ -267,7 +282,8 @@ int main(int argc, char** argv) {
     std::ofstream out(bins_path);
     out << "data,kind,effective_beams,lo,hi,count,mean_confidence,frequency\n";
     for (const Result& r : results)
-      for (const auto& [kind, s] : {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}})
+      for (const auto& [kind, s] :
+           {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}})
         for (const ReliabilityBin& b : s->bins)
           out << r.data << "," << kind << "," << r.effective_beams << "," << b.lo << "," << b.hi << "," << b.count << ","
               << b.mean_confidence << "," << b.frequency << "\n";

@@ -36,13 +36,20 @@ int main(int argc, char** argv) {
   std::string out_path = "docs/evaluation.md", root = ".", weights_path, mixture_path;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
-    if (k == "--seeds") seeds = std::stoi(v);
-    else if (k == "--samples") samples = std::stoi(v);
-    else if (k == "--trials") trials = std::stoi(v);
-    else if (k == "--out") out_path = v;
-    else if (k == "--root") root = v;
-    else if (k == "--weights-csv") weights_path = v;
-    else if (k == "--mixture-csv") mixture_path = v;
+    if (k == "--seeds")
+      seeds = std::stoi(v);
+    else if (k == "--samples")
+      samples = std::stoi(v);
+    else if (k == "--trials")
+      trials = std::stoi(v);
+    else if (k == "--out")
+      out_path = v;
+    else if (k == "--root")
+      root = v;
+    else if (k == "--weights-csv")
+      weights_path = v;
+    else if (k == "--mixture-csv")
+      mixture_path = v;
     else {
       std::cerr << "usage: evaluate [--seeds N] [--samples M] [--trials T] [--out FILE] [--root REPO] [--weights-csv FILE]\n"
                    "                [--mixture-csv FILE]\n";
@@ -60,13 +67,13 @@ int main(int argc, char** argv) {
   const World four = loadWorld(root + "/config/worlds/four_floors.yaml");
   const LaserModel four_model(four, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents four_events(four);
-  const EvalScenario ff{&four_model, &four_events, loadBelief(root + "/config/four_floors_start.yaml", 4),
-                        Pose2{2.0, 0.0, 0.0}, 1};
+  const EvalScenario ff{&four_model, &four_events, loadBelief(root + "/config/four_floors_start.yaml", 4), Pose2{2.0, 0.0, 0.0},
+                        1};
   const World two = loadWorld(root + "/config/worlds/two_corridors.yaml");
   const LaserModel two_model(two, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents two_events(two);
-  const EvalScenario tc{&two_model, &two_events, loadBelief(root + "/config/two_corridors_start.yaml", 1),
-                        Pose2{10.0, 8.5, 0.0}, 0};
+  const EvalScenario tc{&two_model, &two_events, loadBelief(root + "/config/two_corridors_start.yaml", 1), Pose2{10.0, 8.5, 0.0},
+                        0};
 
   const World rooms = loadWorld(root + "/config/worlds/two_rooms.yaml");
   const LaserModel rooms_model(rooms, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
@@ -115,8 +122,8 @@ int main(int argc, char** argv) {
         steps.push_back(o.steps);
         dist.push_back(o.distance);
         for (std::size_t k = 0; k < o.beliefs.size(); ++k) {
-          const std::string key = name + ',' + toString(policy) + ',' + std::to_string(t) + ',' + std::to_string(k) + ',' +
-                                  o.primitives[k] + ',';
+          const std::string key =
+              name + ',' + toString(policy) + ',' + std::to_string(t) + ',' + std::to_string(k) + ',' + o.primitives[k] + ',';
           if (weights_csv.is_open()) weights_csv << key << o.true_weight[k] << '\n';
           if (!mixture_csv.is_open()) continue;
           const Pose2& p = o.truths[k];

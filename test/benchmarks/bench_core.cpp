@@ -7,7 +7,6 @@
 namespace da_bsp {
 namespace {
 
-
 // One DA update of the abstract example under full aliasing (3 hypotheses).
 void BM_AbstractUpdate(benchmark::State& state) {
   const AbstractWorld w = makeAbstractWorld(Aliasing::kAll, AbstractExampleOptions());

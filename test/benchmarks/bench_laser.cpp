@@ -7,23 +7,25 @@
 #include <memory>
 #include <random>
 
-#include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/belief/belief_io.h"
-#include "da_bsp_planner/paper/calibration_trials.h"
+#include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/laser/global_search.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/scene_events.h"
-#include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/paper/calibration_trials.h"
 
 namespace da_bsp {
 namespace {
 
-std::string worldPath() { return std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/willow_005.yaml"; }
+std::string worldPath() {
+  return std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/willow_005.yaml";
+}
 
 struct Fixture {
   World world = loadWorld(worldPath());
-  LaserModel sick;     // 181 beams over 180 degrees, 8 m, every beam used
-  LaserModel global;   // 360 beams over 360 degrees, 10 m
+  LaserModel sick;    // 181 beams over 180 degrees, 8 m, every beam used
+  LaserModel global;  // 360 beams over 360 degrees, 10 m
   SceneEvents events{world};
   std::vector<Pose2> poses;
 
@@ -79,7 +81,8 @@ void BM_Raycast(benchmark::State& state) {
   Fixture& f = fixture();
   const LaserScan layout = makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
   std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(f.world.floors[0].raycaster->castScan(f.poses[k++ % f.poses.size()], Pose2{}, layout));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(f.world.floors[0].raycaster->castScan(f.poses[k++ % f.poses.size()], Pose2{}, layout));
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 181);
 }
 BENCHMARK(BM_Raycast)->Unit(benchmark::kMicrosecond);
@@ -185,7 +188,9 @@ void planFourFloors(benchmark::State& state, std::size_t primitives, int samples
 }
 
 // 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/planner.yaml: 2).
-void BM_Plan3x50x4c(benchmark::State& state) { planFourFloors(state, 3, 50, static_cast<int>(state.range(0))); }
+void BM_Plan3x50x4c(benchmark::State& state) {
+  planFourFloors(state, 3, 50, static_cast<int>(state.range(0)));
+}
 BENCHMARK(BM_Plan3x50x4c)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Scaling of the update with the number of components (range(0)) on willow-0.05, each at one of the

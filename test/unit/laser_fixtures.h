@@ -8,35 +8,43 @@
 #include <random>
 #include <string>
 
-#include "da_bsp_planner/paper/calibration_trials.h"  // sampleFreePose
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/world/world.h"
+#include "da_bsp_planner/paper/calibration_trials.h"  // sampleFreePose
 
 namespace da_bsp {
 
-inline std::string sourcePath(const std::string& relative) { return std::string(DA_BSP_SOURCE_DIR) + "/" + relative; }
+inline std::string sourcePath(const std::string& relative) {
+  return std::string(DA_BSP_SOURCE_DIR) + "/" + relative;
+}
 // The shared data: $DA_BSP_SHARED_DATA (setup.bash sets it), else ../shared/data beside the repository.
 inline std::string sharedDir() {
   const char* env = std::getenv("DA_BSP_SHARED_DATA");
   return env && *env ? std::string(env) : std::string(DA_BSP_SHARED_DATA);
 }
-inline std::string sharedPath(const std::string& relative) { return sharedDir() + "/" + relative; }
-inline bool sharedDataPresent() { return std::ifstream(sharedPath("PROVENANCE.md")).good(); }
+inline std::string sharedPath(const std::string& relative) {
+  return sharedDir() + "/" + relative;
+}
+inline bool sharedDataPresent() {
+  return std::ifstream(sharedPath("PROVENANCE.md")).good();
+}
 
 }  // namespace da_bsp
 
 // Tests of real data (the shared maps and recordings) skip, saying why, when it is absent.
-#define SKIP_WITHOUT_SHARED_DATA()                                                                       \
-  do {                                                                                                    \
-    if (!::da_bsp::sharedDataPresent()) GTEST_SKIP() << "no shared data at " << ::da_bsp::sharedDir()    \
-                                                     << " (set DA_BSP_SHARED_DATA to ../shared/data)";   \
-    setenv("DA_BSP_SHARED_DATA", ::da_bsp::sharedDir().c_str(), 0);                                      \
+#define SKIP_WITHOUT_SHARED_DATA()                                                                                    \
+  do {                                                                                                                \
+    if (!::da_bsp::sharedDataPresent())                                                                               \
+      GTEST_SKIP() << "no shared data at " << ::da_bsp::sharedDir() << " (set DA_BSP_SHARED_DATA to ../shared/data)"; \
+    setenv("DA_BSP_SHARED_DATA", ::da_bsp::sharedDir().c_str(), 0);                                                   \
   } while (0)
 
 namespace da_bsp {
 
 // SICK LMS200: 181 beams over 180 degrees, 8 m.
-inline LaserScan sickLayout() { return makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0); }
+inline LaserScan sickLayout() {
+  return makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
+}
 
 // A scan with Gaussian range noise from base pose x.
 inline LaserScan noisyScan(const LaserModel& model, const Pose2& x, int floor, double sigma, std::mt19937_64& rng) {

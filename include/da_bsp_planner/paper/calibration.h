@@ -16,8 +16,8 @@
 namespace da_bsp {
 
 struct TruthBounds {
-  double xy = 1.0;   // [m]
-  double yaw = 0.5;  // [rad]
+  double xy = 1.0;         // [m]
+  double yaw = 0.5;        // [rad]
   double confident = 0.9;  // a weight above this is a confident claim
 };
 
@@ -34,8 +34,8 @@ struct ReliabilityBin {
 
 struct CalibrationSummary {
   std::size_t trials = 0;
-  std::size_t right = 0;            // the heaviest holds the truth
-  std::size_t truth_missing = 0;    // no component holds the truth
+  std::size_t right = 0;          // the heaviest holds the truth
+  std::size_t truth_missing = 0;  // no component holds the truth
   std::size_t confident_wrong = 0;
   double ece = 0.0;
   double brier = 0.0;

@@ -10,10 +10,10 @@
 
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
-#include "da_bsp_planner/paper/calibration.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/paper/calibration.h"
 
 namespace da_bsp {
 
@@ -60,8 +60,8 @@ std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double
 // the heaviest mode holds the truth within 0.5 m and 0.5 rad (-1: not within `max_scans`).
 struct KidnapOutcome {
   int scans_to_recover = -1;
-  int lost_scans = 0;   // scans on which the tracker said lost
-  int recoveries = 0;   // global hypotheses added
+  int lost_scans = 0;  // scans on which the tracker said lost
+  int recoveries = 0;  // global hypotheses added
 };
 KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events, int floor, double distance, int before,
                              int max_scans, std::uint64_t seed);

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/scene_events.h"
-#include "da_bsp_planner/core/models/se2_motion_model.h"
 
 namespace da_bsp {
 
@@ -24,7 +24,7 @@ struct EvalScenario {
   const LaserModel* model;
   const SceneEvents* events;
   Gmm prior;
-  Pose2 truth;     // the true start pose
+  Pose2 truth;  // the true start pose
   int true_floor = 0;
 };
 
@@ -36,15 +36,15 @@ struct EvalRow {
 
 // Rows for every policy x primitive x mode, over `seeds` seeds (planning with `samples` observations).
 std::vector<EvalRow> evaluatePolicies(const EvalScenario& scenario, const std::vector<Primitive>& primitives,
-                                      const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion,
-                                      int seeds, int samples, const CostOptions& cost);
+                                      const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion, int seeds,
+                                      int samples, const CostOptions& cost);
 
 struct TrialOutcome {
   // Localised: the heaviest mode has weight > 0.9 and position sigma < 0.5 m.
   bool success = false;          // localised on the true floor, within 0.5 m of the truth
   bool confident_wrong = false;  // localised on a wrong mode (another floor or > 1 m off)
   int steps = 0;
-  double distance = 0.0;         // [m] travelled
+  double distance = 0.0;  // [m] travelled
   // Per step (0: after the scan at the start), for plots: the weight of the modes holding the true
   // pose, the belief, the true pose and the primitive executed.
   std::vector<double> true_weight;

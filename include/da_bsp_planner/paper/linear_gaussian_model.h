@@ -35,8 +35,7 @@ class LinearGaussianModel final : public ObservationModel {
   explicit LinearGaussianModel(LinearGaussianSpec spec);
   Eigen::VectorXd predict(const Eigen::VectorXd& x, int scene) const;  // h(x, A_scene)
   std::unique_ptr<ObservationLikelihood> bind(const Eigen::VectorXd& z) const;
-  std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene,
-                                                  std::mt19937_64& rng) const override;
+  std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene, std::mt19937_64& rng) const override;
   const LinearGaussianSpec& spec() const { return *spec_; }
 
  private:

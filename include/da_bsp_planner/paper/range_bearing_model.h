@@ -12,7 +12,7 @@
 namespace da_bsp {
 
 struct RangeBearingSpec {
-  std::vector<Eigen::Vector2d> landmarks;  // [m], one per scene
+  std::vector<Eigen::Vector2d> landmarks;                                        // [m], one per scene
   Eigen::Matrix2d R = (Eigen::Vector2d(0.05 * 0.05, 0.02 * 0.02)).asDiagonal();  // [m^2, rad^2]
   int max_iterations = 50;
 
@@ -36,8 +36,7 @@ class RangeBearingModel final : public ObservationModel {
   explicit RangeBearingModel(RangeBearingSpec spec);
   Eigen::Vector2d predict(const Eigen::VectorXd& x, int scene) const;
   std::unique_ptr<ObservationLikelihood> bind(const Eigen::Vector2d& z) const;
-  std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene,
-                                                  std::mt19937_64& rng) const override;
+  std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene, std::mt19937_64& rng) const override;
 
  private:
   std::shared_ptr<const RangeBearingSpec> spec_;

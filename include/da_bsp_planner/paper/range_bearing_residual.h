@@ -39,8 +39,7 @@ struct RangeBearingResidual {
 
   static ceres::CostFunction* create(const Eigen::Vector2d& landmark, const Eigen::Vector2d& z,
                                      const Eigen::Matrix2d& sqrt_info) {
-    return new ceres::AutoDiffCostFunction<RangeBearingResidual, 2, 3>(
-        new RangeBearingResidual(landmark, z, sqrt_info));
+    return new ceres::AutoDiffCostFunction<RangeBearingResidual, 2, 3>(new RangeBearingResidual(landmark, z, sqrt_info));
   }
 
  private:

@@ -7,16 +7,16 @@
 #include <vector>
 
 #include "da_bsp_planner/core/common/laser_scan.h"
-#include "da_bsp_planner/core/world/occupancy_map.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/world/occupancy_map.h"
 
 namespace da_bsp {
 
 struct ScanMapOptions {
-  double resolution = 0.05;     // [m]
-  double max_range = 20.0;      // [m] returns beyond this are not used
-  double occupied_ratio = 0.25; // hits / (hits + misses) from which a cell is occupied
-  double margin = 2.0;          // [m] around the returns
+  double resolution = 0.05;      // [m]
+  double max_range = 20.0;       // [m] returns beyond this are not used
+  double occupied_ratio = 0.25;  // hits / (hits + misses) from which a cell is occupied
+  double margin = 2.0;           // [m] around the returns
 
   void validate() const;
 };

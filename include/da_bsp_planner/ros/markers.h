@@ -15,7 +15,7 @@ namespace da_bsp_ros {
 
 visualization_msgs::MarkerArray beliefMarkers(const da_bsp::Gmm& belief, const da_bsp::World& world, const ros::Time& stamp);
 visualization_msgs::MarkerArray planMarkers(const std::vector<da_bsp_planner::PrimitiveEvaluation>& evaluations,
-                                            const std::string& best, const da_bsp::Gmm& belief,
-                                            const da_bsp::World& world, const ros::Time& stamp);
+                                            const std::string& best, const da_bsp::Gmm& belief, const da_bsp::World& world,
+                                            const ros::Time& stamp);
 
 }  // namespace da_bsp_ros

@@ -2,18 +2,18 @@
 // to the core (checkScan, input_checks.h); these only translate.
 #pragma once
 
-#include <Eigen/Core>
-#include <boost/array.hpp>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/LaserScan.h>
+#include <Eigen/Core>
+#include <boost/array.hpp>
 
 #include "da_bsp_planner/GmmBelief.h"
 #include "da_bsp_planner/PrimitiveEvaluation.h"
 #include "da_bsp_planner/core/belief/gmm.h"
-#include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
+#include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/world.h"
 

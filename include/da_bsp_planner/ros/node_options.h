@@ -8,23 +8,23 @@
 #include <string>
 
 #include "da_bsp_planner/core/belief/belief_io.h"
-#include "da_bsp_planner/core/inference/input_checks.h"
-#include "da_bsp_planner/core/inference/belief_tracker.h"
-#include "da_bsp_planner/core/laser/laser_model.h"
-#include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/belief/pose_report.h"
-#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 
 namespace da_bsp_ros {
 
 struct PlannerNodeOptions {
   std::string world, primitives;
   std::string odom_frame = "odom", base_frame = "base_link";
-  double transform_tolerance = 0.1;  // [s] map->odom is stamped this far ahead (as AMCL)
-  double max_stamp_offset = 10.0;   // [s] scans and odometry stamped farther from now are dropped
-  double max_odom_jump = 0.5;       // [m] odometry moving more than this + max_odom_speed * dt between
-  double max_odom_speed = 3.0;      // [m/s]   two messages jumped: a kidnap
+  double transform_tolerance = 0.1;       // [s] map->odom is stamped this far ahead (as AMCL)
+  double max_stamp_offset = 10.0;         // [s] scans and odometry stamped farther from now are dropped
+  double max_odom_jump = 0.5;             // [m] odometry moving more than this + max_odom_speed * dt between
+  double max_odom_speed = 3.0;            // [m/s]   two messages jumped: a kidnap
   da_bsp::PlanRequestLimits plan_limits;  // max_samples, max_plan_primitives, max_plan_evaluations
   int initialpose_floor = 0;
   // initial_sigma_xy [m], initial_sigma_yaw [rad]: of initial components and initial poses that give none
@@ -32,7 +32,7 @@ struct PlannerNodeOptions {
   // initial_components (a list of {x, y, yaw, floor, sigma_xy, sigma_yaw, weight}): loadInitialBelief.
   da_bsp::LaserModelOptions laser;
   da_bsp::BeliefTrackerOptions tracker;  // gating, the update, global search, lost detection
-  da_bsp::PlannerOptions planner;  // planner.update is set from tracker.update
+  da_bsp::PlannerOptions planner;        // planner.update is set from tracker.update
   da_bsp::Se2MotionOptions motion;
   da_bsp::SceneEventsOptions events;
   da_bsp::PoseReportOptions report;

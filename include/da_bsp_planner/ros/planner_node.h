@@ -20,13 +20,13 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <message_filters/subscriber.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Empty.h>
-#include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -39,19 +39,18 @@
 #include <vector>
 
 #include "da_bsp_planner/PlanAction.h"
-#include "da_bsp_planner/ros/node_options.h"
+#include "da_bsp_planner/core/belief/pose_report.h"
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
-#include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
-#include "da_bsp_planner/core/planning/planner.h"
-#include "da_bsp_planner/core/belief/pose_report.h"
-#include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/ros/node_options.h"
 
 namespace da_bsp_ros {
-
 
 class PlannerNode {
  public:
@@ -87,15 +86,15 @@ class PlannerNode {
   bool laser_upside_down_ = false;
   da_bsp::Gmm start_belief_;  // initial_components, restored when time jumps back
 
-  std::mutex belief_mutex_;  // guards everything below
-  std::optional<da_bsp::Pose2> odom_;          // the latest odometry pose
+  std::mutex belief_mutex_;            // guards everything below
+  std::optional<da_bsp::Pose2> odom_;  // the latest odometry pose
   ros::Time last_scan_stamp_, last_odom_stamp_;
   ros::Time last_now_;  // the clock at the last message, to see it jump back
   std::size_t odom_jumps_ = 0, time_jumps_ = 0, rejected_updates_ = 0, laser_changes_ = 0;
   std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
   std::size_t recoveries_ = 0;
-  double pruned_mass_ = 0.0;        // weight the last update pruned, before renormalising
-  double explained_ = 0.0;          // the last scan's (BeliefTracker)
+  double pruned_mass_ = 0.0;          // weight the last update pruned, before renormalising
+  double explained_ = 0.0;            // the last scan's (BeliefTracker)
   double global_dropped_mass_ = 0.0;  // weight the last global localization's cap dropped
   std::string last_drop_;
   double last_update_ms_ = 0.0;

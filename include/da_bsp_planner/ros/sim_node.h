@@ -34,14 +34,14 @@ struct SimNodeOptions {
   std::string world;
   double start_x = 2.0, start_y = 0.0, start_yaw = 0.0;  // [m, m, rad]
   int start_floor = 0;
-  double odom_rate = 50.0;        // [Hz]
-  double scan_rate = 10.0;        // [Hz]
-  double sim_step = 0.005;        // [s] physics step
+  double odom_rate = 50.0;  // [Hz]
+  double scan_rate = 10.0;  // [Hz]
+  double sim_step = 0.005;  // [s] physics step
   bool publish_clock = false;
   double real_time_factor = 1.0;  // with publish_clock: simulated seconds per wall second (0: as fast as possible)
   std::string odom_frame = "odom", base_frame = "base_link", laser_frame = "laser";
-  double laser_x = 0.1, laser_y = 0.0, laser_yaw = 0.0;  // base->laser [m, m, rad]
-  int laser_beams = 181;          // SICK LMS200
+  double laser_x = 0.1, laser_y = 0.0, laser_yaw = 0.0;            // base->laser [m, m, rad]
+  int laser_beams = 181;                                           // SICK LMS200
   double laser_angle_min = -M_PI / 2, laser_angle_max = M_PI / 2;  // [rad]
   double laser_range_min = 0.05, laser_range_max = 8.0;            // [m]
   da_bsp::DiffDriveSimOptions robot;

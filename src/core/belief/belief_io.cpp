@@ -38,7 +38,8 @@ Gmm parseBelief(const YAML::Node& list, int num_floors, const std::string& where
     const double sx = positive(n, "sigma_x", name, sxy);  // along-x drift, e.g. after a corridor
     const double sy = positive(n, "sigma_y", name, sxy);
     Component c;
-    c.mean = Eigen::Vector3d(field<double>(n, "x", name, NAN), field<double>(n, "y", name, NAN), field<double>(n, "yaw", name, 0.0));
+    c.mean =
+        Eigen::Vector3d(field<double>(n, "x", name, NAN), field<double>(n, "y", name, NAN), field<double>(n, "yaw", name, 0.0));
     if (!c.mean.allFinite()) throw std::invalid_argument(name + ": x, y and yaw must be finite");
     c.cov = Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
     c.weight = positive(n, "weight", name, 1.0);

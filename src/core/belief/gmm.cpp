@@ -42,8 +42,7 @@ double pruneRelative(Gmm& gmm, double relative) {
     total += c.weight;
     if (c.weight < relative * top) dropped += c.weight;
   }
-  cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const Component& c) { return c.weight < relative * top; }),
-           cs.end());
+  cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const Component& c) { return c.weight < relative * top; }), cs.end());
   normalize(gmm);
   return dropped / total;
 }
@@ -129,11 +128,13 @@ double klFromUniform(const std::vector<double>& w, std::size_t support) {
   return std::max(0.0, kl);  // rounding can leave -1e-17 for a uniform distribution
 }
 
-double klFromUniform(const Gmm& gmm) { return klFromUniform(weights(gmm), gmm.size()); }
+double klFromUniform(const Gmm& gmm) {
+  return klFromUniform(weights(gmm), gmm.size());
+}
 
 std::size_t modeCount(const Gmm& gmm, double min_weight) {
-  return static_cast<std::size_t>(std::count_if(gmm.components.begin(), gmm.components.end(),
-                                                [&](const Component& c) { return c.weight >= min_weight; }));
+  return static_cast<std::size_t>(
+      std::count_if(gmm.components.begin(), gmm.components.end(), [&](const Component& c) { return c.weight >= min_weight; }));
 }
 
 std::vector<double> weights(const Gmm& gmm) {

@@ -18,15 +18,21 @@ void PoseReportOptions::validate() const {
 
 const char* toString(LocalizationState state) {
   switch (state) {
-    case LocalizationState::kUninitialized: return "uninitialized";
-    case LocalizationState::kLocalized: return "localized";
-    case LocalizationState::kAmbiguous: return "ambiguous";
-    case LocalizationState::kLost: return "lost";
+    case LocalizationState::kUninitialized:
+      return "uninitialized";
+    case LocalizationState::kLocalized:
+      return "localized";
+    case LocalizationState::kAmbiguous:
+      return "ambiguous";
+    case LocalizationState::kLost:
+      return "lost";
   }
   return "?";
 }
 
-PoseReporter::PoseReporter(PoseReportOptions options) : options_(options) { options_.validate(); }
+PoseReporter::PoseReporter(PoseReportOptions options) : options_(options) {
+  options_.validate();
+}
 
 namespace {
 
@@ -86,9 +92,10 @@ PoseReport PoseReporter::report(const Gmm& belief, const std::optional<Pose2>& p
 
 LocalizationState PoseReporter::state(const PoseReport& r, bool lost) const {
   if (lost) return LocalizationState::kLost;
-  const double sigma = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(r.cov.topLeftCorner<2, 2>()).eigenvalues().maxCoeff());
+  const double sigma =
+      std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(r.cov.topLeftCorner<2, 2>()).eigenvalues().maxCoeff());
   return r.weight > options_.localized_weight && sigma < options_.localized_sigma_xy ? LocalizationState::kLocalized
-                                                                                       : LocalizationState::kAmbiguous;
+                                                                                     : LocalizationState::kAmbiguous;
 }
 
 }  // namespace da_bsp

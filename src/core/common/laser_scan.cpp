@@ -10,7 +10,8 @@ std::string checkScan(const LaserScan& scan) {
   std::ostringstream why;
   if (scan.ranges.empty()) return "scan has no ranges";
   if (scan.ranges.size() > kMaxReadings)
-    return "scan has " + std::to_string(scan.ranges.size()) + " ranges, more than a planar laser's " + std::to_string(kMaxReadings);
+    return "scan has " + std::to_string(scan.ranges.size()) + " ranges, more than a planar laser's " +
+           std::to_string(kMaxReadings);
   if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_max) || !std::isfinite(scan.angle_increment))
     return "scan angles are not finite";
   if (scan.angle_increment == 0.0) return "scan angle_increment is 0";

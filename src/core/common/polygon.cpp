@@ -7,7 +7,9 @@
 namespace da_bsp {
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
@@ -30,8 +32,8 @@ Polygon::Polygon(std::vector<Eigen::Vector2d> vertices) : vertices_(std::move(ve
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
       if (segmentsCross(vertices_[i], vertices_[(i + 1) % n], vertices_[j], vertices_[(j + 1) % n]))
-        throw std::invalid_argument("polygon is self-intersecting (edges " + std::to_string(i) + " and " +
-                                    std::to_string(j) + ")");
+        throw std::invalid_argument("polygon is self-intersecting (edges " + std::to_string(i) + " and " + std::to_string(j) +
+                                    ")");
     }
   if (!(area() > 0.0)) throw std::invalid_argument("polygon has zero area");
 }
@@ -70,6 +72,8 @@ Eigen::Vector2d Polygon::centroid() const {
   return c / (3.0 * a);
 }
 
-Eigen::Vector2d Polygon::clampToBox(const Eigen::Vector2d& p) const { return p.cwiseMax(min_).cwiseMin(max_); }
+Eigen::Vector2d Polygon::clampToBox(const Eigen::Vector2d& p) const {
+  return p.cwiseMax(min_).cwiseMin(max_);
+}
 
 }  // namespace da_bsp

@@ -21,7 +21,9 @@ Pose2 inverse(const Pose2& p) {
   return {-c * p.x - s * p.y, s * p.x - c * p.y, wrapAngle(-p.yaw)};
 }
 
-Pose2 between(const Pose2& a, const Pose2& b) { return compose(inverse(a), b); }
+Pose2 between(const Pose2& a, const Pose2& b) {
+  return compose(inverse(a), b);
+}
 
 Eigen::Matrix3d composeJacobianFirst(const Pose2& a, const Pose2& b) {
   const double c = std::cos(a.yaw), s = std::sin(a.yaw);
@@ -38,8 +40,7 @@ Eigen::Matrix3d composeJacobianSecond(const Pose2& a) {
   return J;
 }
 
-Eigen::Matrix3d composeCovariance(const Pose2& a, const Eigen::Matrix3d& cov_a, const Pose2& b,
-                                  const Eigen::Matrix3d& cov_b) {
+Eigen::Matrix3d composeCovariance(const Pose2& a, const Eigen::Matrix3d& cov_a, const Pose2& b, const Eigen::Matrix3d& cov_b) {
   const Eigen::Matrix3d Ja = composeJacobianFirst(a, b);
   const Eigen::Matrix3d Jb = composeJacobianSecond(a);
   const Eigen::Matrix3d cov = Ja * cov_a * Ja.transpose() + Jb * cov_b * Jb.transpose();

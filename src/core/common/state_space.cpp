@@ -11,7 +11,9 @@ StateSpace StateSpace::euclidean(int dim) {
   return StateSpace(std::vector<bool>(dim, false));
 }
 
-StateSpace StateSpace::se2() { return StateSpace({false, false, true}); }
+StateSpace StateSpace::se2() {
+  return StateSpace({false, false, true});
+}
 
 Eigen::VectorXd StateSpace::difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
   Eigen::VectorXd d = a - b;

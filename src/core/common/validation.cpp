@@ -38,15 +38,13 @@ void requireFinite(const std::string& name, const Eigen::MatrixXd& value) {
 bool isCovariance(const Eigen::MatrixXd& cov) {
   if (cov.rows() == 0 || cov.rows() != cov.cols() || !cov.allFinite()) return false;
   const double scale = std::max(1.0, cov.cwiseAbs().maxCoeff());
-  if (!cov.isApprox(cov.transpose(), 1e-9) && (cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
-    return false;
+  if (!cov.isApprox(cov.transpose(), 1e-9) && (cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) return false;
   Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (cov + cov.transpose()));
   return llt.info() == Eigen::Success;
 }
 
 void requireCovariance(const std::string& name, const Eigen::MatrixXd& cov) {
-  if (cov.rows() != cov.cols() || cov.rows() == 0)
-    throw std::invalid_argument(name + " must be a non-empty square matrix");
+  if (cov.rows() != cov.cols() || cov.rows() == 0) throw std::invalid_argument(name + " must be a non-empty square matrix");
   requireFinite(name, cov);
   if (!isCovariance(cov)) throw std::invalid_argument(name + " must be symmetric positive definite");
 }

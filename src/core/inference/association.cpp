@@ -19,20 +19,28 @@ AssociationPolicy parsePolicy(const std::string& name) {
 
 const char* toString(AssociationPolicy policy) {
   switch (policy) {
-    case AssociationPolicy::kDa: return "da";
-    case AssociationPolicy::kMl: return "ml";
-    case AssociationPolicy::kPoint: return "point";
+    case AssociationPolicy::kDa:
+      return "da";
+    case AssociationPolicy::kMl:
+      return "ml";
+    case AssociationPolicy::kPoint:
+      return "point";
   }
   return "?";
 }
 
 const char* toString(SolveStatus status) {
   switch (status) {
-    case SolveStatus::kConverged: return "converged";
-    case SolveStatus::kNotConverged: return "not converged";
-    case SolveStatus::kDegenerate: return "degenerate";
-    case SolveStatus::kFailed: return "failed";
-    case SolveStatus::kNoInformation: return "no information";
+    case SolveStatus::kConverged:
+      return "converged";
+    case SolveStatus::kNotConverged:
+      return "not converged";
+    case SolveStatus::kDegenerate:
+      return "degenerate";
+    case SolveStatus::kFailed:
+      return "failed";
+    case SolveStatus::kNoInformation:
+      return "no information";
   }
   return "?";
 }
@@ -68,8 +76,8 @@ double logWeight(AssociationPolicy policy, const Component& prior, int scene, co
   const double p = events.expectedProbability(scene, local.posterior);
   if (!(p >= min_event_probability)) return minus_inf;
   // Laplace's method for the integral of eq:wi_def around the MAP x*.
-  return local.log_likelihood + logDensity(prior.gaussian(), local.posterior.mean, space) +
-         0.5 * logDet2Pi(local.posterior.cov) + std::log(p);
+  return local.log_likelihood + logDensity(prior.gaussian(), local.posterior.mean, space) + 0.5 * logDet2Pi(local.posterior.cov) +
+         std::log(p);
 }
 
 }  // namespace
@@ -96,16 +104,14 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
       for (const LocalPosterior& local : locals) {
         ++result.hypotheses;
         if (!local.usable() || !local.posterior.mean.allFinite() || !isCovariance(local.posterior.cov)) continue;
-        const double log_w =
-            logWeight(options.policy, c, i, local, likelihood, events, space, options.min_event_probability);
+        const double log_w = logWeight(options.policy, c, i, local, likelihood, events, space, options.min_event_probability);
         if (!std::isfinite(log_w)) continue;
         from_j.push_back({static_cast<int>(j), i, std::log(c.weight) + log_w, local.posterior});
       }
     }
     if (options.policy == AssociationPolicy::kMl && from_j.size() > 1) {
-      const auto best = std::max_element(from_j.begin(), from_j.end(), [](const Hypothesis& a, const Hypothesis& b) {
-        return a.log_weight < b.log_weight;
-      });
+      const auto best = std::max_element(from_j.begin(), from_j.end(),
+                                         [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight < b.log_weight; });
       from_j = {*best};
     }
     hypotheses.insert(hypotheses.end(), from_j.begin(), from_j.end());

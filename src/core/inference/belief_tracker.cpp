@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 
 namespace da_bsp {
 
@@ -91,7 +91,8 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
   }
   step.scan_fit = static_cast<double>(near) / beams.points.size();
   const double n = static_cast<double>(beams.points.size());
-  const double per_return = bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
+  const double per_return =
+      bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
   const double random = std::log(bm.options().z_rand / bm.options().laser_range_max);
   const double right = expectedReturnLogLikelihood(bm);
   step.explained = std::clamp((per_return - random) / (right - random), 0.0, 2.0);

@@ -16,16 +16,20 @@ std::string str(double v) {
   return s.str();
 }
 
-bool allZero(const Eigen::Matrix3d& m) { return (m.array() == 0.0).all(); }
+bool allZero(const Eigen::Matrix3d& m) {
+  return (m.array() == 0.0).all();
+}
 
 // Finite, symmetric, and positive semi-definite (a driver's odometry may report a zero variance);
 // variances past kMaxCoordinate^2 are no measurement.
 std::string checkCovariance(const Eigen::Matrix3d& cov, bool definite) {
   if (!cov.allFinite()) return "its covariance has NaN or inf";
-  if (cov.cwiseAbs().maxCoeff() > kMaxCoordinate * kMaxCoordinate) return "its covariance exceeds " + str(kMaxCoordinate) + " m squared";
+  if (cov.cwiseAbs().maxCoeff() > kMaxCoordinate * kMaxCoordinate)
+    return "its covariance exceeds " + str(kMaxCoordinate) + " m squared";
   if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, cov.cwiseAbs().maxCoeff()))
     return "its covariance is not symmetric";
-  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (cov + cov.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::Vector3d eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (cov + cov.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
   if (!definite) {
     if (eig.minCoeff() < -1e-9 * std::max(1.0, eig.maxCoeff()))
       return "its covariance is not positive semi-definite (eigenvalue " + str(eig.minCoeff()) + ")";
@@ -52,7 +56,8 @@ std::string checkStamp(double stamp, double now, double max_offset) {
   if (!std::isfinite(stamp) || stamp <= 0.0) return "stamp is zero";
   const double offset = stamp - now;
   if (std::abs(offset) > max_offset)
-    return "stamped " + str(offset) + " s from now (more than max_stamp_offset " + str(max_offset) + " s; play bags with --clock)";
+    return "stamped " + str(offset) + " s from now (more than max_stamp_offset " + str(max_offset) +
+           " s; play bags with --clock)";
   return {};
 }
 
@@ -66,7 +71,8 @@ std::string checkOdometryStep(const Pose2& a, const Pose2& b, double dt, double 
   const double d = std::hypot(b.x - a.x, b.y - a.y);
   const double bound = max_jump + max_speed * std::max(0.0, dt);
   if (!(d <= bound))
-    return "odometry jumped " + str(d) + " m in " + str(dt) + " s (more than max_odom_jump + max_odom_speed * dt = " + str(bound) + " m)";
+    return "odometry jumped " + str(d) + " m in " + str(dt) +
+           " s (more than max_odom_jump + max_odom_speed * dt = " + str(bound) + " m)";
   return {};
 }
 
@@ -105,7 +111,8 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primi
     return "too many primitives: " + std::to_string(request.primitives.size()) + " (at most max_plan_primitives " +
            std::to_string(limits.max_plan_primitives) + ")";
   if (request.samples < 0 || request.samples > limits.max_samples)
-    return "samples must be 0 (the parameter) to " + std::to_string(limits.max_samples) + ", got " + std::to_string(request.samples);
+    return "samples must be 0 (the parameter) to " + std::to_string(limits.max_samples) + ", got " +
+           std::to_string(request.samples);
   if (request.primitives.empty()) *candidates = primitives;
   for (const std::string& name : request.primitives) {
     const auto it = std::find_if(primitives.begin(), primitives.end(), [&](const Primitive& a) { return a.name == name; });
@@ -114,8 +121,8 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primi
   }
   const long samples = request.samples > 0 ? request.samples : configured_samples;
   if (static_cast<long>(candidates->size()) * samples > limits.max_plan_evaluations)
-    return std::to_string(candidates->size()) + " primitives x " + std::to_string(samples) + " samples is more than max_plan_evaluations " +
-           std::to_string(limits.max_plan_evaluations);
+    return std::to_string(candidates->size()) + " primitives x " + std::to_string(samples) +
+           " samples is more than max_plan_evaluations " + std::to_string(limits.max_plan_evaluations);
   if (request.has_goal) {
     if (!request.goal_frame.empty() && request.goal_frame != world.frame)
       return "goal in unknown frame '" + request.goal_frame + "' (only " + world.frame + ")";

@@ -12,8 +12,7 @@ void BeamModelOptions::validate() const {
   requireNonNegative("z_hit", z_hit);
   requireNonNegative("z_rand", z_rand);
   requireNonNegative("z_max", z_max);
-  if (std::abs(z_hit + z_rand + z_max - 1.0) > 1e-6)
-    throw std::invalid_argument("z_hit + z_rand + z_max must sum to 1");
+  if (std::abs(z_hit + z_rand + z_max - 1.0) > 1e-6) throw std::invalid_argument("z_hit + z_rand + z_max must sum to 1");
   if (!(z_hit > 0.0)) throw std::invalid_argument("z_hit must be positive");
   requirePositive("laser_range_max", laser_range_max);
   requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
@@ -38,10 +37,11 @@ double BeamModel::tempering(std::size_t n) const {
 }
 
 double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
-                                 const Raycaster* raycaster) const {
+                                const Raycaster* raycaster) const {
   const double c = std::cos(x.yaw), s = std::sin(x.yaw);
   const bool check = raycaster && options_.see_through_margin > 0.0;
-  const Eigen::Vector2d origin(x.x + c * beams.origin.x() - s * beams.origin.y(), x.y + s * beams.origin.x() + c * beams.origin.y());
+  const Eigen::Vector2d origin(x.x + c * beams.origin.x() - s * beams.origin.y(),
+                               x.y + s * beams.origin.x() + c * beams.origin.y());
   const double random = std::log(rand_);
   double sum = 0.0;
   for (const Eigen::Vector2d& p : beams.points) {

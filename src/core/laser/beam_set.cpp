@@ -10,8 +10,10 @@ BeamSet extractBeams(const LaserScan& scan, const Pose2& base_to_laser, std::siz
   out.total_beams = scan.ranges.size();
   std::vector<std::size_t> valid;
   for (std::size_t k = 0; k < scan.ranges.size(); ++k) {
-    if (isReturn(scan, k)) valid.push_back(k);
-    else ++out.no_return;
+    if (isReturn(scan, k))
+      valid.push_back(k);
+    else
+      ++out.no_return;
   }
   if (valid.empty() || max_beams == 0) return out;
   const std::size_t n = std::min(max_beams, valid.size());

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <stdexcept>
 #include <cstdint>
+#include <limits>
 #include <queue>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "da_bsp_planner/core/common/validation.h"
@@ -95,15 +95,15 @@ GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& event
             static_cast<float>(scorer.logBeam(std::max(0.0, floor.field->bilinear(c.x(), c.y()) - slack)));
         g->low[g->scoreIndex(i, j)] = static_cast<float>(scorer.logBeam(floor.field->bilinear(c.x(), c.y()) + M_SQRT1_2 * res));
         const double p = events.presence(static_cast<int>(f), c);
-        g->presence[0][static_cast<std::size_t>(j) * g->width + i] = p >= min_presence ? static_cast<float>(std::log(p)) : kImpossible;
+        g->presence[0][static_cast<std::size_t>(j) * g->width + i] =
+            p >= min_presence ? static_cast<float>(std::log(p)) : kImpossible;
       }
     for (int h = 1; h < g->levels; ++h) {
       const int s = 1 << (h - 1);
       for (int j = -g->pad; j < g->height + g->pad; ++j)
         for (int i = -g->pad; i < g->width + g->pad; ++i)
-          g->score[h][g->scoreIndex(i, j)] =
-              std::max({g->scoreAt(h - 1, i, j), g->scoreAt(h - 1, i + s, j), g->scoreAt(h - 1, i, j + s),
-                        g->scoreAt(h - 1, i + s, j + s)});
+          g->score[h][g->scoreIndex(i, j)] = std::max({g->scoreAt(h - 1, i, j), g->scoreAt(h - 1, i + s, j),
+                                                       g->scoreAt(h - 1, i, j + s), g->scoreAt(h - 1, i + s, j + s)});
       for (int j = 0; j < g->height; ++j)
         for (int i = 0; i < g->width; ++i)
           g->presence[h][static_cast<std::size_t>(j) * g->width + i] =
@@ -210,9 +210,11 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     const double yaw = -M_PI + n.yaw * yaw_step;
     const double score = exact(n);
     best = std::max(best, score);
-    const long long key = ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
-                           static_cast<long long>(std::floor(p.y() / kBucket))) * 256 +
-                          static_cast<long long>((yaw + M_PI) / kBucketYaw);
+    const long long key =
+        ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
+         static_cast<long long>(std::floor(p.y() / kBucket))) *
+            256 +
+        static_cast<long long>((yaw + M_PI) / kBucketYaw);
     auto it = places.find(key);
     if (it == places.end() || it->second.score < score) places[key] = {n.floor, {p.x(), p.y(), yaw}, score};
   };
@@ -221,11 +223,13 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   auto expand = [&](const Node& n, auto&& keep) {
     const FloorGrids& g = *floors_[n.floor];
     const int s = 1 << (n.level - 1);
-    for (const Eigen::Vector2i& c : {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+    for (const Eigen::Vector2i& c :
+         {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
       if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
       const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
       ++result.nodes;
-      if (b >= best - margin) keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
+      if (b >= best - margin)
+        keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
     }
   };
 
@@ -240,7 +244,8 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
         for (int k = 0; k < n_yaw; ++k) {
           const double b = bound(static_cast<int>(f), top, i, j, k);
           ++result.nodes;
-          if (std::isfinite(b)) open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
+          if (std::isfinite(b))
+            open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
         }
   }
   while (!open.empty()) {
@@ -261,8 +266,10 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
       while (!stack.empty()) {
         const Node m = stack.back();
         stack.pop_back();
-        if (m.level == 0) record(m);
-        else expand(m, [&](const Node& c) { stack.push_back(c); });
+        if (m.level == 0)
+          record(m);
+        else
+          expand(m, [&](const Node& c) { stack.push_back(c); });
       }
       continue;
     }
@@ -301,7 +308,8 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   // Ceres on each place, best first; its evidence weighs it.
   Gaussian broad;
   broad.cov = Eigen::Vector3d(o.prior_sigma_xy * o.prior_sigma_xy, o.prior_sigma_xy * o.prior_sigma_xy,
-                              o.prior_sigma_yaw * o.prior_sigma_yaw).asDiagonal();
+                              o.prior_sigma_yaw * o.prior_sigma_yaw)
+                  .asDiagonal();
   std::vector<Component> found;
   std::vector<double> log_weights;
   double best_log = -std::numeric_limits<double>::infinity();
@@ -323,7 +331,8 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     for (double w : log_weights)
       if (w >= best_log - log_ratio) kept += std::exp(w - best_log);
     for (std::size_t k = next; k < distinct_leaves.size(); ++k)
-      if (distinct_leaves[k].score - best_leaf_refined >= -log_ratio) left += std::exp(distinct_leaves[k].score - best_leaf_refined);
+      if (distinct_leaves[k].score - best_leaf_refined >= -log_ratio)
+        left += std::exp(distinct_leaves[k].score - best_leaf_refined);
     return left / (kept + left);
   };
   // The refine budget: max_refine places, and more, in batches up to four times that, while the

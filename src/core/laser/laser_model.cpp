@@ -110,7 +110,8 @@ LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, cons
   for (const Solved& done : solved_) {
     if (done.floor != s.floor || done.prior.mean != prior.mean || done.prior.cov != prior.cov) continue;
     const Eigen::VectorXd& m = done.local.posterior.mean;
-    if (std::hypot(m[0] - start.x, m[1] - start.y) <= o.search_step && std::abs(wrapAngle(m[2] - start.yaw)) <= 2.0 * o.search_yaw_step)
+    if (std::hypot(m[0] - start.x, m[1] - start.y) <= o.search_step &&
+        std::abs(wrapAngle(m[2] - start.yaw)) <= 2.0 * o.search_yaw_step)
       return done.local;
   }
   const ScanMatch m = model_.matcher().match(beams_, *floor.field, prior, start);
@@ -126,8 +127,8 @@ LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
   if (!error_.empty() || prior.mean.size() != 3) return LocalPosterior();  // kNoInformation
   // A plain scan match from the mean, when the mean is in this scene and the component is tight
   // enough for the match's basin; otherwise the search finds where in the scene to start.
-  const Pose2 start = matchFromMean(prior, scene) ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]}
-                                                  : searchStarts(prior, scene, 1).front();
+  const Pose2 start =
+      matchFromMean(prior, scene) ? Pose2{prior.mean[0], prior.mean[1], prior.mean[2]} : searchStarts(prior, scene, 1).front();
   return solveFrom(prior, scene, start);
 }
 
@@ -179,8 +180,7 @@ bool LaserModel::admissible(const Eigen::VectorXd& x, int floor) const {
          f.field->atCell(c.x(), c.y()) >= options_.min_clearance;
 }
 
-std::unique_ptr<ObservationLikelihood> LaserModel::simulate(const Eigen::VectorXd& x, int scene,
-                                                            std::mt19937_64& rng) const {
+std::unique_ptr<ObservationLikelihood> LaserModel::simulate(const Eigen::VectorXd& x, int scene, std::mt19937_64& rng) const {
   LaserScan scan = expectedScan(Pose2{x[0], x[1], x[2]}, world_.scenes.at(scene).floor);
   std::normal_distribution<double> noise(0.0, options_.range_noise);
   for (float& r : scan.ranges)

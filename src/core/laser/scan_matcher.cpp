@@ -7,8 +7,8 @@
 #include <Eigen/LU>
 
 #include "da_bsp_planner/core/common/se2_prior_residual.h"
-#include "da_bsp_planner/core/laser/scan_cost.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/laser/scan_cost.h"
 
 namespace da_bsp {
 
@@ -38,9 +38,9 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   Eigen::Vector3d x = initial.vector();
 
   ceres::Problem problem;
-  problem.AddResidualBlock(new ScanCost(field, beams.points, model_.options().sigma_hit, options_.robust_scale,
-                                        model_.tempering(beams.points.size())), nullptr,
-                           x.data());
+  problem.AddResidualBlock(
+      new ScanCost(field, beams.points, model_.options().sigma_hit, options_.robust_scale, model_.tempering(beams.points.size())),
+      nullptr, x.data());
   problem.AddResidualBlock(Se2PriorResidual::create(prior.mean, prior_sqrt_info), nullptr, x.data());
 
   ceres::Solver::Options solver;
@@ -77,9 +77,12 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   // What the scan alone pins down in translation: the information it adds over the prior.
   const Eigen::Matrix2d scan_info = (H - prior_cov.inverse()).topLeftCorner<2, 2>();
   const double weakest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scan_info).eigenvalues().minCoeff();
-  if (weakest < 1.0 / (options_.degenerate_sigma * options_.degenerate_sigma)) out.status = SolveStatus::kDegenerate;
-  else if (summary.termination_type == ceres::CONVERGENCE) out.status = SolveStatus::kConverged;
-  else out.status = SolveStatus::kNotConverged;
+  if (weakest < 1.0 / (options_.degenerate_sigma * options_.degenerate_sigma))
+    out.status = SolveStatus::kDegenerate;
+  else if (summary.termination_type == ceres::CONVERGENCE)
+    out.status = SolveStatus::kConverged;
+  else
+    out.status = SolveStatus::kNotConverged;
   return out;
 }
 

@@ -4,7 +4,9 @@
 
 namespace da_bsp {
 
-double EventLikelihood::expectedProbability(int scene, const Gaussian& g) const { return probability(scene, g.mean); }
+double EventLikelihood::expectedProbability(int scene, const Gaussian& g) const {
+  return probability(scene, g.mean);
+}
 
 std::vector<int> EventLikelihood::candidateScenes(const Component& c, double) const {
   std::vector<int> all;

@@ -1,6 +1,5 @@
 #include "da_bsp_planner/core/models/motion_model.h"
 
-
 namespace da_bsp {
 
 Gmm propagate(const Gmm& belief, const MotionModel& model, const Primitive& primitive) {

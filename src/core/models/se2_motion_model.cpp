@@ -17,7 +17,9 @@ void Se2MotionOptions::validate() const {
   requirePositive("min_sigma", min_sigma);
 }
 
-Se2MotionModel::Se2MotionModel(Se2MotionOptions options) : options_(options) { options_.validate(); }
+Se2MotionModel::Se2MotionModel(Se2MotionOptions options) : options_(options) {
+  options_.validate();
+}
 
 Gaussian Se2MotionModel::propagate(const Gaussian& g, const Eigen::VectorXd& step) const {
   if (g.mean.size() != 3 || step.size() != 3) throw std::invalid_argument("SE(2) motion needs 3D states and steps");

@@ -15,9 +15,12 @@ CovarianceCost parseCovarianceCost(const std::string& name) {
 
 const char* toString(CovarianceCost c) {
   switch (c) {
-    case CovarianceCost::kWorstCase: return "worst";
-    case CovarianceCost::kMaxWeight: return "max_weight";
-    case CovarianceCost::kCollapsed: return "collapsed";
+    case CovarianceCost::kWorstCase:
+      return "worst";
+    case CovarianceCost::kMaxWeight:
+      return "max_weight";
+    case CovarianceCost::kCollapsed:
+      return "collapsed";
   }
   return "?";
 }
@@ -32,16 +35,18 @@ void CostOptions::validate() const {
 
 double covarianceTrace(const Gmm& gmm, CovarianceCost which, const StateSpace& space) {
   switch (which) {
-    case CovarianceCost::kWorstCase: return worstCovariance(gmm).cov.trace();
-    case CovarianceCost::kMaxWeight: return heaviest(gmm).cov.trace();
-    case CovarianceCost::kCollapsed: return collapse(gmm, space).cov.trace();
+    case CovarianceCost::kWorstCase:
+      return worstCovariance(gmm).cov.trace();
+    case CovarianceCost::kMaxWeight:
+      return heaviest(gmm).cov.trace();
+    case CovarianceCost::kCollapsed:
+      return collapse(gmm, space).cov.trace();
   }
   throw std::invalid_argument("unknown covariance cost");
 }
 
-CostTerms evaluateCost(const Gmm& posterior, std::size_t support, double control_cost,
-                       const std::optional<Eigen::VectorXd>& goal, const StateSpace& space,
-                       const CostOptions& options) {
+CostTerms evaluateCost(const Gmm& posterior, std::size_t support, double control_cost, const std::optional<Eigen::VectorXd>& goal,
+                       const StateSpace& space, const CostOptions& options) {
   CostTerms t;
   t.control = control_cost;
   if (goal) {
@@ -52,8 +57,8 @@ CostTerms evaluateCost(const Gmm& posterior, std::size_t support, double control
   t.uncertainty = covarianceTrace(posterior, options.covariance_cost, space);
   t.kl_u = klFromUniform(weights(posterior), std::max(support, posterior.size()));
   t.ambiguity = 1.0 / (t.kl_u + options.ambiguity_epsilon);
-  t.total = options.control_weight * t.control + options.goal_weight * t.goal +
-            options.uncertainty_weight * t.uncertainty + options.ambiguity_weight * t.ambiguity;
+  t.total = options.control_weight * t.control + options.goal_weight * t.goal + options.uncertainty_weight * t.uncertainty +
+            options.ambiguity_weight * t.ambiguity;
   return t;
 }
 

@@ -51,19 +51,20 @@ double weightHolding(const Gmm& gmm, const Eigen::VectorXd& x, int floor, const 
   return weight;
 }
 
-Planner::Planner(const MotionModel& motion, const ObservationModel& observations, const EventLikelihood& events,
-                 StateSpace space, PlannerOptions options)
+Planner::Planner(const MotionModel& motion, const ObservationModel& observations, const EventLikelihood& events, StateSpace space,
+                 PlannerOptions options)
     : motion_(motion), observations_(observations), events_(events), space_(std::move(space)), options_(options) {
   options_.validate();
 }
 
 PrimitiveEvaluation Planner::evaluate(const Gmm& belief, const Primitive& primitive,
-                                   const std::optional<Eigen::VectorXd>& goal) const {
+                                      const std::optional<Eigen::VectorXd>& goal) const {
   return evaluateUntil(belief, primitive, goal, std::chrono::steady_clock::time_point::max());
 }
 
-PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
-                                        std::chrono::steady_clock::time_point deadline) const {
+PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& primitive,
+                                           const std::optional<Eigen::VectorXd>& goal,
+                                           std::chrono::steady_clock::time_point deadline) const {
   checkGmm(belief, space_.dim());
   PrimitiveEvaluation eval;
   eval.primitive = primitive;
@@ -73,8 +74,8 @@ PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& p
   const double n = options_.samples;
   for (int s = 0; s < options_.samples; ++s) {
     if (std::chrono::steady_clock::now() > deadline)
-      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" + primitive.name +
-                        ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
+      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" +
+                        primitive.name + ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
     // One generator per sample index, independent of the primitive: every candidate is scored on the
     // same random numbers (common random numbers), so J differences are not sampling noise.
     std::seed_seq seq{static_cast<std::uint64_t>(options_.seed), static_cast<std::uint64_t>(s)};
@@ -97,8 +98,7 @@ PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& p
     } else {
       // Nothing observable from there: the posterior is the propagated belief.
       out.posterior = eval.propagated;
-      out.cost = evaluateCost(out.posterior, events_.numScenes() * eval.propagated.size(), control, goal, space_,
-                              options_.cost);
+      out.cost = evaluateCost(out.posterior, events_.numScenes() * eval.propagated.size(), control, goal, space_, options_.cost);
     }
     out.modes = out.posterior.size();
     out.eta_da = weightHolding(out.posterior, out.true_pose, out.true_floor, space_, options_.truth_gate_squared);
@@ -133,7 +133,8 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
                             : std::chrono::steady_clock::time_point::max();
   const std::size_t workers = std::min<std::size_t>(options_.threads, candidates.size());
   if (workers <= 1) {
-    for (std::size_t a = 0; a < candidates.size(); ++a) result.evaluations[a] = evaluateUntil(belief, candidates[a], goal, deadline);
+    for (std::size_t a = 0; a < candidates.size(); ++a)
+      result.evaluations[a] = evaluateUntil(belief, candidates[a], goal, deadline);
   } else {
     std::vector<std::thread> pool;
     std::vector<std::exception_ptr> errors(workers);

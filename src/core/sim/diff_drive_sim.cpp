@@ -1,8 +1,8 @@
 #include "da_bsp_planner/core/sim/diff_drive_sim.h"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/common/validation.h"
@@ -111,8 +111,7 @@ void DiffDriveSim::step(double dt, double now) {
   const double sigma_rot = options_.odom_alpha_rot_rot * rot + options_.odom_alpha_rot_trans * trans;
   const double sigma_trans = options_.odom_alpha_trans_trans * trans + options_.odom_alpha_trans_rot * rot;
   const double scale = (1.0 + options_.odom_scale_error) * (1.0 + (trans > 0 ? sigma_trans / trans : 0.0) * n01(rng_));
-  const Pose2 measured{delta.x * scale, delta.y * scale,
-                       delta.yaw + options_.odom_yaw_bias * trans + sigma_rot * n01(rng_)};
+  const Pose2 measured{delta.x * scale, delta.y * scale, delta.yaw + options_.odom_yaw_bias * trans + sigma_rot * n01(rng_)};
   odom_ = compose(odom_, measured);
 }
 

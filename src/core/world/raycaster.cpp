@@ -7,7 +7,10 @@
 namespace da_bsp {
 
 Raycaster::Raycaster(const OccupancyMap& map, const DistanceField& field)
-    : width_(map.width()), height_(map.height()), resolution_(map.resolution()), origin_(map.origin()),
+    : width_(map.width()),
+      height_(map.height()),
+      resolution_(map.resolution()),
+      origin_(map.origin()),
       clearance_(static_cast<std::size_t>(map.width()) * map.height()) {
   for (int cy = 0; cy < height_; ++cy)
     for (int cx = 0; cx < width_; ++cx) {
@@ -85,8 +88,7 @@ std::vector<float> Raycaster::castScan(const Pose2& base, const Pose2& base_to_l
   const double c = std::cos(layout.angle_increment), s = std::sin(layout.angle_increment);
   for (std::size_t k = 0; k < ranges.size(); ++k) {
     const double r = cast({laser.x, laser.y}, direction, layout.range_max);
-    ranges[k] = (r >= layout.range_min && r <= layout.range_max) ? static_cast<float>(r)
-                                                                   : std::numeric_limits<float>::infinity();
+    ranges[k] = (r >= layout.range_min && r <= layout.range_max) ? static_cast<float>(r) : std::numeric_limits<float>::infinity();
     direction = Eigen::Vector2d(c * direction.x() - s * direction.y(), s * direction.x() + c * direction.y());
   }
   return ranges;

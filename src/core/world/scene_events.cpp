@@ -25,9 +25,12 @@ double SceneEvents::presence(int floor, const Eigen::Vector2d& p) const {
   const Eigen::Vector2i c = map.cellOf(p);
   if (!map.contains(c.x(), c.y())) return 0.0;
   switch (map.at(c.x(), c.y())) {
-    case Cell::kFree: return 1.0;
-    case Cell::kUnknown: return options_.unknown_prior;
-    case Cell::kOccupied: return options_.occupied_prior;
+    case Cell::kFree:
+      return 1.0;
+    case Cell::kUnknown:
+      return options_.unknown_prior;
+    case Cell::kOccupied:
+      return options_.occupied_prior;
   }
   return 0.0;
 }
@@ -66,8 +69,7 @@ std::vector<int> SceneEvents::candidateScenes(const Component& c, double n_sigma
   for (int i = 0; i < numScenes(); ++i) {
     const Scene& s = world_.scenes[i];
     if (s.floor != c.floor) continue;
-    if (s.region.max().x() < lo.x() || s.region.min().x() > hi.x() || s.region.max().y() < lo.y() ||
-        s.region.min().y() > hi.y())
+    if (s.region.max().x() < lo.x() || s.region.min().x() > hi.x() || s.region.max().y() < lo.y() || s.region.min().y() > hi.y())
       continue;
     out.push_back(i);
   }

@@ -31,9 +31,10 @@ std::string expandEnvironment(const std::string& file, const std::string& path) 
     const char* value = std::getenv(name.c_str());
     if (!value || !*value)
       throw std::runtime_error(file + ": '" + path + "' needs the environment variable " + name +
-                               (name == "DA_BSP_SHARED_DATA" ? " (the folder with maps/ and recordings/, ../shared/data beside the repository; "
-                                                               "the workspace's setup.bash sets it)"
-                                                             : ""));
+                               (name == "DA_BSP_SHARED_DATA"
+                                    ? " (the folder with maps/ and recordings/, ../shared/data beside the repository; "
+                                      "the workspace's setup.bash sets it)"
+                                    : ""));
     out += value;
     k = end;
   }
@@ -109,8 +110,8 @@ void partitionScenes(World& world, double size) {
       for (int i = 0; i < nx; ++i) {
         if (!has_free[static_cast<std::size_t>(j) * nx + i]) continue;
         const Eigen::Vector2d lo = map.minCorner() + size * Eigen::Vector2d(i, j);
-        world.scenes.push_back({world.floors[f].name + "/" + std::to_string(i) + "_" + std::to_string(j),
-                                static_cast<int>(f), Polygon::box(lo, lo + Eigen::Vector2d(size, size))});
+        world.scenes.push_back({world.floors[f].name + "/" + std::to_string(i) + "_" + std::to_string(j), static_cast<int>(f),
+                                Polygon::box(lo, lo + Eigen::Vector2d(size, size))});
       }
   }
 }
@@ -144,8 +145,9 @@ World loadWorld(const std::string& file) {
     if (!std::isfinite(elevation)) fail(file, field + ".elevation", "must be finite");
     if (!f["map"] && !f["octomap"]) fail(file, field, "needs 'map' (map_server YAML) or 'octomap' (.bt/.ot)");
     try {
-      OccupancyMap map = f["map"] ? loadMapServerMap(resolve(file, get<std::string>(f, "map", file, field)))
-                                  : sliceOctoMap(resolve(file, get<std::string>(f, "octomap", file, field)), elevation + world.laser_height);
+      OccupancyMap map =
+          f["map"] ? loadMapServerMap(resolve(file, get<std::string>(f, "map", file, field)))
+                   : sliceOctoMap(resolve(file, get<std::string>(f, "octomap", file, field)), elevation + world.laser_height);
       addFloor(world, name, elevation, std::move(map), options.max_distance);
     } catch (const std::exception& e) {
       fail(file, field, e.what());

@@ -103,8 +103,7 @@ TEST(Gmm, KlFromUniformAtItsExtremes) {
   Gmm one;
   one.components = {makeComponent(1.0, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity())};
   EXPECT_EQ(klFromUniform(one), 0.0);
-  EXPECT_NEAR(klFromUniform(threeComponents()),
-              0.6 * std::log(1.8) + 0.3 * std::log(0.9) + 0.1 * std::log(0.3), 1e-12);
+  EXPECT_NEAR(klFromUniform(threeComponents()), 0.6 * std::log(1.8) + 0.3 * std::log(0.9) + 0.1 * std::log(0.3), 1e-12);
   EXPECT_THROW(klFromUniform({0.5, 0.5}, 1), std::invalid_argument);
 }
 

@@ -10,14 +10,15 @@ namespace {
 Gmm twoOffices(double wa) {
   Gmm g;
   const Eigen::Matrix3d tight = Eigen::Vector3d(0.02 * 0.02, 0.02 * 0.02, 0.01 * 0.01).asDiagonal();
-  g.components = {makeComponent(wa, Eigen::Vector3d(3.0, 5.5, 1.2), tight), makeComponent(1.0 - wa, Eigen::Vector3d(10.0, 5.5, 1.2), tight)};
+  g.components = {makeComponent(wa, Eigen::Vector3d(3.0, 5.5, 1.2), tight),
+                  makeComponent(1.0 - wa, Eigen::Vector3d(10.0, 5.5, 1.2), tight)};
   return g;
 }
 
 TEST(PoseReport, TwoModesReportTheirSpreadNotEitherModesSigma) {
   PoseReporter reporter;
   const PoseReport r = reporter.report(twoOffices(0.5003), std::nullopt, 0);
-  EXPECT_NEAR(r.mean.x(), 3.0, 1e-9);  // a real mode, not the blend at 6.5
+  EXPECT_NEAR(r.mean.x(), 3.0, 1e-9);      // a real mode, not the blend at 6.5
   EXPECT_GT(std::sqrt(r.cov(0, 0)), 3.0);  // 7 m apart at 0.5 / 0.5: 3.5 m about either mode
   EXPECT_LT(std::sqrt(r.cov(1, 1)), 0.05);
   EXPECT_EQ(reporter.state(r, false), LocalizationState::kAmbiguous);

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/common/gaussian.h"
+#include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/paper/linear_gaussian_model.h"
 #include "da_bsp_planner/paper/range_bearing_model.h"
 #include "test_helpers.h"
@@ -12,7 +12,6 @@ namespace da_bsp {
 namespace {
 
 const StateSpace kPlane = StateSpace::euclidean(2);
-
 
 TEST(Gaussian, LogDensityOfStandardNormal) {
   const Gaussian g{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity()};
@@ -79,8 +78,7 @@ TEST(Gaussian, NonlinearLaplaceEvidenceIsCloseToGridIntegral) {
   const RangeBearingModel model(spec);
   const StateSpace se2 = StateSpace::se2();
   Gmm prior;
-  prior.components = {makeComponent(1.0, Eigen::Vector3d(0.0, 0.0, 0.1),
-                                    Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal())};
+  prior.components = {makeComponent(1.0, Eigen::Vector3d(0.0, 0.0, 0.1), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal())};
   const Eigen::Vector2d z = model.predict(Eigen::Vector3d(0.1, -0.05, 0.05), 0);
   const UniformEvents events(1);
   const auto lik = model.bind(z);
@@ -92,8 +90,7 @@ TEST(Gaussian, NonlinearLaplaceEvidenceIsCloseToGridIntegral) {
     for (double y = -0.8; y <= 0.8; y += hx)
       for (double t = -0.4; t <= 0.6; t += ht) {
         const Eigen::Vector3d v(x, y, t);
-        integral += std::exp(lik->logLikelihood(v, 0) + logDensity(prior.components[0].gaussian(), v, se2)) *
-                    hx * hx * ht;
+        integral += std::exp(lik->logLikelihood(v, 0) + logDensity(prior.components[0].gaussian(), v, se2)) * hx * hx * ht;
       }
   // Laplace is exact only for linear models; for range-bearing at this noise it is within 5%.
   EXPECT_NEAR(r.log_evidence, std::log(integral), 0.05);

@@ -6,21 +6,21 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
-#include <vector>
 #include <functional>
 #include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
+#include <vector>
 
-#include "da_bsp_planner/core/inference/input_checks.h"
-#include "da_bsp_planner/core/inference/belief_tracker.h"
-#include "da_bsp_planner/core/sim/diff_drive_sim.h"
 #include "da_bsp_planner/core/belief/pose_report.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
-#include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/sim/diff_drive_sim.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {
@@ -42,13 +42,20 @@ void expectDefaults(const std::string& file, const std::map<std::string, double>
 TEST(ConfigDefaults, SimYamlHoldsTheSimulatorDefaults) {
   const DiffDriveSimOptions o;
   expectDefaults("config/sim.yaml",
-                 {{"max_linear_speed", o.max_linear_speed}, {"max_angular_speed", o.max_angular_speed},
-                  {"max_linear_accel", o.max_linear_accel}, {"max_angular_accel", o.max_angular_accel},
-                  {"robot_radius", o.robot_radius}, {"command_timeout", o.command_timeout},
-                  {"odom_alpha_rot_rot", o.odom_alpha_rot_rot}, {"odom_alpha_rot_trans", o.odom_alpha_rot_trans},
-                  {"odom_alpha_trans_trans", o.odom_alpha_trans_trans}, {"odom_alpha_trans_rot", o.odom_alpha_trans_rot},
-                  {"odom_scale_error", o.odom_scale_error}, {"odom_yaw_bias", o.odom_yaw_bias},
-                  {"range_noise", o.range_noise}, {"seed", static_cast<double>(o.seed)}},
+                 {{"max_linear_speed", o.max_linear_speed},
+                  {"max_angular_speed", o.max_angular_speed},
+                  {"max_linear_accel", o.max_linear_accel},
+                  {"max_angular_accel", o.max_angular_accel},
+                  {"robot_radius", o.robot_radius},
+                  {"command_timeout", o.command_timeout},
+                  {"odom_alpha_rot_rot", o.odom_alpha_rot_rot},
+                  {"odom_alpha_rot_trans", o.odom_alpha_rot_trans},
+                  {"odom_alpha_trans_trans", o.odom_alpha_trans_trans},
+                  {"odom_alpha_trans_rot", o.odom_alpha_trans_rot},
+                  {"odom_scale_error", o.odom_scale_error},
+                  {"odom_yaw_bias", o.odom_yaw_bias},
+                  {"range_noise", o.range_noise},
+                  {"seed", static_cast<double>(o.seed)}},
                  {});
 }
 
@@ -63,30 +70,55 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
   const PoseReportOptions r;
   const PlanRequestLimits pl;
   expectDefaults("config/planner.yaml",
-                 {{"sigma_hit", l.beams.sigma_hit}, {"z_hit", l.beams.z_hit}, {"z_rand", l.beams.z_rand},
-                  {"z_max", l.beams.z_max}, {"laser_range_max", l.beams.laser_range_max},
-                  {"max_beams", static_cast<double>(l.beams.max_beams)}, {"see_through_margin", l.beams.see_through_margin},
-                  {"effective_beams", l.beams.effective_beams}, {"unknown_prior", e.unknown_prior},
+                 {{"sigma_hit", l.beams.sigma_hit},
+                  {"z_hit", l.beams.z_hit},
+                  {"z_rand", l.beams.z_rand},
+                  {"z_max", l.beams.z_max},
+                  {"laser_range_max", l.beams.laser_range_max},
+                  {"max_beams", static_cast<double>(l.beams.max_beams)},
+                  {"see_through_margin", l.beams.see_through_margin},
+                  {"effective_beams", l.beams.effective_beams},
+                  {"unknown_prior", e.unknown_prior},
                   {"occupied_prior", e.occupied_prior},
-                  {"match_basin", l.match_basin}, {"search_step", l.search_step}, {"robust_scale", l.matcher.robust_scale},
-                  {"max_iterations", l.matcher.max_iterations}, {"degenerate_sigma", l.matcher.degenerate_sigma},
+                  {"match_basin", l.match_basin},
+                  {"search_step", l.search_step},
+                  {"robust_scale", l.matcher.robust_scale},
+                  {"max_iterations", l.matcher.max_iterations},
+                  {"degenerate_sigma", l.matcher.degenerate_sigma},
                   {"min_clearance", l.min_clearance},
-                  {"candidate_sigma", u.candidate_sigma}, {"prune_relative", u.prune_relative},
-                  {"merge_gate_squared", u.merge_gate_squared}, {"max_components", u.max_components},
-                  {"samples", p.samples}, {"seed", static_cast<double>(p.seed)}, {"threads", p.threads},
-                  {"control_weight", p.cost.control_weight}, {"goal_weight", p.cost.goal_weight},
-                  {"uncertainty_weight", p.cost.uncertainty_weight}, {"ambiguity_weight", p.cost.ambiguity_weight},
-                  {"ambiguity_epsilon", p.cost.ambiguity_epsilon}, {"odom_alpha_rot_rot", m.odom_alpha_rot_rot},
-                  {"odom_alpha_rot_trans", m.odom_alpha_rot_trans}, {"odom_alpha_trans_trans", m.odom_alpha_trans_trans},
-                  {"odom_alpha_trans_rot", m.odom_alpha_trans_rot}, {"global_hypotheses", g.global_hypotheses},
-                  {"global_evidence_ratio", g.global_evidence_ratio}, {"update_min_d", t.update_min_d},
-                  {"update_min_a", t.update_min_a}, {"fit_distance", t.fit_distance},
-                  {"explained_smoothing", t.explained_smoothing}, {"lost_explained", t.lost_explained},
-                  {"explained_slow_smoothing", t.explained_slow_smoothing}, {"explained_drop", t.explained_drop},
-                  {"recovery_share", t.recovery_share}, {"recovery_cooldown", t.recovery_cooldown},
-                  {"mode_switch_margin", r.mode_switch_margin}, {"localized_weight", r.localized_weight},
-                  {"localized_sigma_xy", r.localized_sigma_xy}, {"max_samples", pl.max_samples},
-                  {"max_plan_primitives", pl.max_plan_primitives}, {"max_plan_evaluations", static_cast<double>(pl.max_plan_evaluations)}},
+                  {"candidate_sigma", u.candidate_sigma},
+                  {"prune_relative", u.prune_relative},
+                  {"merge_gate_squared", u.merge_gate_squared},
+                  {"max_components", u.max_components},
+                  {"samples", p.samples},
+                  {"seed", static_cast<double>(p.seed)},
+                  {"threads", p.threads},
+                  {"control_weight", p.cost.control_weight},
+                  {"goal_weight", p.cost.goal_weight},
+                  {"uncertainty_weight", p.cost.uncertainty_weight},
+                  {"ambiguity_weight", p.cost.ambiguity_weight},
+                  {"ambiguity_epsilon", p.cost.ambiguity_epsilon},
+                  {"odom_alpha_rot_rot", m.odom_alpha_rot_rot},
+                  {"odom_alpha_rot_trans", m.odom_alpha_rot_trans},
+                  {"odom_alpha_trans_trans", m.odom_alpha_trans_trans},
+                  {"odom_alpha_trans_rot", m.odom_alpha_trans_rot},
+                  {"global_hypotheses", g.global_hypotheses},
+                  {"global_evidence_ratio", g.global_evidence_ratio},
+                  {"update_min_d", t.update_min_d},
+                  {"update_min_a", t.update_min_a},
+                  {"fit_distance", t.fit_distance},
+                  {"explained_smoothing", t.explained_smoothing},
+                  {"lost_explained", t.lost_explained},
+                  {"explained_slow_smoothing", t.explained_slow_smoothing},
+                  {"explained_drop", t.explained_drop},
+                  {"recovery_share", t.recovery_share},
+                  {"recovery_cooldown", t.recovery_cooldown},
+                  {"mode_switch_margin", r.mode_switch_margin},
+                  {"localized_weight", r.localized_weight},
+                  {"localized_sigma_xy", r.localized_sigma_xy},
+                  {"max_samples", pl.max_samples},
+                  {"max_plan_primitives", pl.max_plan_primitives},
+                  {"max_plan_evaluations", static_cast<double>(pl.max_plan_evaluations)}},
                  {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
 }
 

@@ -4,12 +4,12 @@
 #include <functional>
 #include <limits>
 
-#include "da_bsp_planner/paper/linear_motion_model.h"
-#include "da_bsp_planner/paper/abstract_example.h"
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/planning/cost.h"
-#include "da_bsp_planner/paper/linear_gaussian_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/paper/abstract_example.h"
+#include "da_bsp_planner/paper/linear_gaussian_model.h"
+#include "da_bsp_planner/paper/linear_motion_model.h"
 #include "da_bsp_planner/paper/range_bearing_model.h"
 
 namespace da_bsp {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "da_bsp_planner/paper/abstract_example.h"
 #include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/paper/abstract_example.h"
 #include "da_bsp_planner/paper/linear_gaussian_model.h"
 #include "da_bsp_planner/paper/range_bearing_model.h"
 #include "test_helpers.h"
@@ -14,7 +14,6 @@ namespace da_bsp {
 namespace {
 
 const StateSpace kPlane = StateSpace::euclidean(2);
-
 
 LinearGaussianModel identityModel(std::vector<Eigen::VectorXd> offsets, double sigma) {
   LinearGaussianSpec spec;
@@ -121,9 +120,7 @@ TEST(Association, CeresMapMatchesNumericOptimumAndHessian) {
   const auto lik = model.bind(model.predict(Eigen::Vector3d(0.2, -0.1, 0.25), 0));
   const LocalPosterior local = lik->solve(prior, 0);
   ASSERT_TRUE(local.usable()) << toString(local.status);
-  auto neg_log_post = [&](const Eigen::Vector3d& x) {
-    return -(lik->logLikelihood(x, 0) + logDensity(prior, x, se2));
-  };
+  auto neg_log_post = [&](const Eigen::Vector3d& x) { return -(lik->logLikelihood(x, 0) + logDensity(prior, x, se2)); };
   // Gradient zero at the MAP; the numeric Hessian's inverse is the Laplace covariance. Ceres' is the
   // Gauss-Newton J^T J, which drops the residuals' second derivatives: within 5% here.
   const double h = 1e-4;
@@ -136,8 +133,9 @@ TEST(Association, CeresMapMatchesNumericOptimumAndHessian) {
     for (int b = 0; b < 3; ++b) {
       Eigen::Vector3d eb = Eigen::Vector3d::Zero();
       eb[b] = h;
-      H(a, b) = (neg_log_post(x0 + ea + eb) - neg_log_post(x0 + ea - eb) - neg_log_post(x0 - ea + eb) +
-                 neg_log_post(x0 - ea - eb)) / (4 * h * h);
+      H(a, b) =
+          (neg_log_post(x0 + ea + eb) - neg_log_post(x0 + ea - eb) - neg_log_post(x0 - ea + eb) + neg_log_post(x0 - ea - eb)) /
+          (4 * h * h);
     }
   }
   const Eigen::Matrix3d numeric_cov = H.inverse();

@@ -9,9 +9,9 @@
 
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
-#include "da_bsp_planner/core/world/map_io.h"
-#include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/map_io.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 
@@ -212,8 +212,9 @@ TEST(BadInput, AWorldFieldOfTheWrongTypeNamesFileAndField) {
 TEST(BadInput, APgmHeaderLargerThanItsFileIsRefusedBeforeAllocating) {
   for (const char* size : {"30000 30000", "200000 200000"}) {
     const std::string pgm = writeFile("huge.pgm", std::string("P5\n") + size + "\n255\n" + std::string(100000, '\xfe'));
-    const std::string yaml = writeFile("huge.yaml", "image: " + pgm + "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
-                                                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+    const std::string yaml = writeFile("huge.yaml", "image: " + pgm +
+                                                        "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                                        "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
     const auto start = std::chrono::steady_clock::now();
     const std::string why = loadError([&] { loadMapServerMap(yaml); });
     EXPECT_NE(why.find("truncated"), std::string::npos) << why;
@@ -251,7 +252,8 @@ TEST(BadInput, AReportedKidnapBringsTheGlobalHypothesesIn) {
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
   const Pose2 believed = sampleFreePose(f.world, 0, f.rng, 0.8);
   Pose2 truth = sampleFreePose(f.world, 0, f.rng, 0.8);
-  for (int k = 0; k < 20 && std::hypot(truth.x - believed.x, truth.y - believed.y) < 3.0; ++k) truth = sampleFreePose(f.world, 0, f.rng, 0.8);
+  for (int k = 0; k < 20 && std::hypot(truth.x - believed.x, truth.y - believed.y) < 3.0; ++k)
+    truth = sampleFreePose(f.world, 0, f.rng, 0.8);
   tracker.setBelief(beliefAt(believed));
   tracker.onScan(f.model, noisyScan(f.model, believed, 0, 0.01, f.rng), Pose2{});
   tracker.reportKidnap();
@@ -266,7 +268,8 @@ TEST(BadInput, AWideInitialPoseBecomesTheGlobalHypothesesInsideIt) {
   Fixture& f = fixture();
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
   const Pose2 truth = sampleFreePose(f.world, 0, f.rng, 0.8);
-  Component prior = makeComponent(1.0, Eigen::Vector3d(truth.x + 1.5, truth.y, truth.yaw), Eigen::Vector3d(9.0, 9.0, 0.01).asDiagonal(), 0);
+  Component prior =
+      makeComponent(1.0, Eigen::Vector3d(truth.x + 1.5, truth.y, truth.yaw), Eigen::Vector3d(9.0, 9.0, 0.01).asDiagonal(), 0);
   tracker.requestGlobalLocalization(prior);
   const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, f.rng), Pose2{});
   EXPECT_TRUE(s.global) << s.message;

@@ -111,8 +111,10 @@ TEST(BeliefTracker, KidnappedToTheLookAlikeFloorIsNotConfidentlyWrongOnceTheFloo
     if (truth.x >= 11.5) worst_after = std::max(worst_after, on_floor2);
     if (switched_at < 0.0 && on_floor2 < 0.5) switched_at = truth.x;
   }
-  std::printf("[kidnap] four_floors, floor2 -> floor3: most weight off floor2 from x = %.2f m; largest on floor2 from "
-              "x = 11.5 m: %.3f\n", switched_at, worst_after);
+  std::printf(
+      "[kidnap] four_floors, floor2 -> floor3: most weight off floor2 from x = %.2f m; largest on floor2 from "
+      "x = 11.5 m: %.3f\n",
+      switched_at, worst_after);
   EXPECT_LE(worst_after, 0.9);
 }
 

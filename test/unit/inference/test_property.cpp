@@ -18,7 +18,6 @@ namespace {
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-
 double pick(std::mt19937_64& rng, std::initializer_list<double> values) {
   std::uniform_int_distribution<std::size_t> d(0, values.size() - 1);
   return *(values.begin() + d(rng));
@@ -46,8 +45,8 @@ Gmm randomGmm(std::mt19937_64& rng, int dim, bool allow_invalid) {
   return g;
 }
 
-void checkOne(const Gmm& prior, const ObservationLikelihood& lik, const EventLikelihood& events,
-              const StateSpace& space, AssociationPolicy policy) {
+void checkOne(const Gmm& prior, const ObservationLikelihood& lik, const EventLikelihood& events, const StateSpace& space,
+              AssociationPolicy policy) {
   UpdateOptions o;
   o.policy = policy;
   bool prior_valid = true;

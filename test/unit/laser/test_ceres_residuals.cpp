@@ -1,14 +1,14 @@
 #include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <random>
 
+#include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/se2_prior_residual.h"
 #include "da_bsp_planner/core/laser/scan_cost.h"
 #include "da_bsp_planner/paper/range_bearing_residual.h"
-#include "da_bsp_planner/core/common/se2.h"
 
 namespace da_bsp {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "da_bsp_planner/paper/calibration.h"
 #include "da_bsp_planner/core/laser/global_search.h"
+#include "da_bsp_planner/paper/calibration.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {
@@ -34,8 +34,8 @@ TEST(GlobalSearch, FindsTheTruePoseOnWillow) {
     ASSERT_FALSE(g.empty());
     found += holds(g, truth, 0, 0.3, 0.1);
   }
-  std::printf("[global] willow: true pose among the %d hypotheses in %d of %d trials\n",
-              GlobalSearchOptions().global_hypotheses, found, trials);
+  std::printf("[global] willow: true pose among the %d hypotheses in %d of %d trials\n", GlobalSearchOptions().global_hypotheses,
+              found, trials);
   EXPECT_GE(found, trials * 8 / 10) << found << " of " << trials;
 }
 
@@ -93,8 +93,10 @@ TEST_P(EveryWorld, TheTruthIsAmongTheHypotheses) {
                     z->logLikelihood(c.mean, c.scene));
     }
   }
-  std::printf("[global] %s: the truth among the hypotheses at %d of %d random poses (%d searches incomplete; %d poses "
-              "redrawn, their scan too empty to localise)\n", name, found, trials, incomplete, blind);
+  std::printf(
+      "[global] %s: the truth among the hypotheses at %d of %d random poses (%d searches incomplete; %d poses "
+      "redrawn, their scan too empty to localise)\n",
+      name, found, trials, incomplete, blind);
   // The 99%, but for two worlds that meet 98% (196 of 200; the README says why): in
   // four_floors the cap of 32 drops some of up to 66 places within the ratio, and in both a refine
   // can converge to a neighbouring optimum instead of the truth's.

@@ -24,7 +24,8 @@ TEST_F(LaserAssociation, AComponentSpanningTwoAliasedOfficesSplitsInTwo) {
   const auto z = model.bind(noisyScan(model, truth, 0, 0.01, rng));
   Gmm prior;
   // Centred between the offices, wide enough along x to hold both.
-  prior.components = {makeComponent(1.0, Eigen::Vector3d(6.5, 5.5, 1.2), Eigen::Vector3d(4.0 * 4.0, 0.3 * 0.3, 0.05 * 0.05).asDiagonal())};
+  prior.components = {
+      makeComponent(1.0, Eigen::Vector3d(6.5, 5.5, 1.2), Eigen::Vector3d(4.0 * 4.0, 0.3 * 0.3, 0.05 * 0.05).asDiagonal())};
   const UpdateResult r = update(prior, *z, events, se2, UpdateOptions());
   ASSERT_TRUE(r.informative) << r.message;
   ASSERT_TRUE(isValidBelief(r.posterior, 3));

@@ -77,7 +77,9 @@ TEST(ScanMatcher, RecoversKnownOffsetsOnWillow) {
 
 // Wilson-Hilferty approximation of the chi-square quantile with k degrees of freedom at standard
 // normal quantile z.
-double chi2Quantile(double k, double z) { return k * std::pow(1.0 - 2.0 / (9.0 * k) + z * std::sqrt(2.0 / (9.0 * k)), 3); }
+double chi2Quantile(double k, double z) {
+  return k * std::pow(1.0 - 2.0 / (9.0 * k) + z * std::sqrt(2.0 / (9.0 * k)), 3);
+}
 
 TEST(ScanMatcher, CovarianceIsConsistent) {
   // NEES over trials where the truth is drawn from the prior. Over the matches that converged to the
@@ -136,9 +138,9 @@ TEST(ScanMatcher, ACorridorAlongItsAxisIsDegenerate) {
   const Gaussian prior{truth.vector(), Eigen::Vector3d(1.0, 1.0, 0.1).asDiagonal()};
   const ScanMatch m = model.matcher().match(lik->beams(), *world.floors[0].field, prior, truth);
   EXPECT_EQ(m.status, SolveStatus::kDegenerate);
-  EXPECT_GT(m.posterior.cov(0, 0), 0.5);   // along the corridor: about the prior's
+  EXPECT_GT(m.posterior.cov(0, 0), 0.5);  // along the corridor: about the prior's
   EXPECT_LT(m.posterior.cov(1, 1), 0.01 * 60.0 / LaserModelOptions().beams.effective_beams);  // across it: pinned
-                                                                                           // by the walls (tempered)
+                                                                                              // by the walls (tempered)
 }
 
 }  // namespace

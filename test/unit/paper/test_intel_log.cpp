@@ -49,10 +49,11 @@ BeamModelOptions intelBeams() {
 }
 
 void report(const char* what, Distribution& t, Distribution& r) {
-  std::printf("[intel] %s: %zu matches; translation error [m] p50 %.4f p90 %.4f p95 %.4f max %.4f; "
-              "yaw error [rad] p50 %.4f p90 %.4f p95 %.4f max %.4f\n",
-              what, t.values.size(), t.quantile(0.5), t.quantile(0.9), t.quantile(0.95), t.quantile(1.0),
-              r.quantile(0.5), r.quantile(0.9), r.quantile(0.95), r.quantile(1.0));
+  std::printf(
+      "[intel] %s: %zu matches; translation error [m] p50 %.4f p90 %.4f p95 %.4f max %.4f; "
+      "yaw error [rad] p50 %.4f p90 %.4f p95 %.4f max %.4f\n",
+      what, t.values.size(), t.quantile(0.5), t.quantile(0.9), t.quantile(0.95), t.quantile(1.0), r.quantile(0.5),
+      r.quantile(0.9), r.quantile(0.95), r.quantile(1.0));
 }
 
 TEST(IntelLog, ReadsEveryScan) {

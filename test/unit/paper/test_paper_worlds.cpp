@@ -4,11 +4,11 @@
 
 #include <cstdio>
 
-#include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/scene_events.h"
-#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 
@@ -23,8 +23,10 @@ double floorDifference(const LaserModel& model, const Pose2& x) {
     const LaserScan other = model.expectedScan(x, f);
     for (std::size_t k = 0; k < first.ranges.size(); ++k) {
       const bool a = std::isfinite(first.ranges[k]), b = std::isfinite(other.ranges[k]);
-      if (a != b) worst = std::max(worst, 8.0);
-      else if (a) worst = std::max(worst, static_cast<double>(std::abs(first.ranges[k] - other.ranges[k])));
+      if (a != b)
+        worst = std::max(worst, 8.0);
+      else if (a)
+        worst = std::max(worst, static_cast<double>(std::abs(first.ranges[k] - other.ranges[k])));
     }
   }
   return worst;
@@ -51,17 +53,15 @@ TEST(PaperWorlds, FourFloorsSplitsAtTheElevatorAndResolvesAfterFwd2) {
     prior.components.push_back(c);
   }
   const int truth_floor = 1;
-  const UpdateResult at_elevator =
-      update(prior, *model.bind(noisyScan(model, Pose2{2.0, 0.0, 0.0}, truth_floor, 0.01, rng)), events, StateSpace::se2(),
-             UpdateOptions());
+  const UpdateResult at_elevator = update(prior, *model.bind(noisyScan(model, Pose2{2.0, 0.0, 0.0}, truth_floor, 0.01, rng)),
+                                          events, StateSpace::se2(), UpdateOptions());
   ASSERT_TRUE(isValidBelief(at_elevator.posterior, 3));
   EXPECT_EQ(at_elevator.posterior.size(), 4u);  // still one mode per floor
   EXPECT_LT(heaviest(at_elevator.posterior).weight, 0.4);
   Gmm moved = at_elevator.posterior;
   for (Component& c : moved.components) c.mean[0] += 4.0;  // fwd_2, as odometry would say
-  const UpdateResult after =
-      update(moved, *model.bind(noisyScan(model, Pose2{6.0, 0.0, 0.0}, truth_floor, 0.01, rng)), events, StateSpace::se2(),
-             UpdateOptions());
+  const UpdateResult after = update(moved, *model.bind(noisyScan(model, Pose2{6.0, 0.0, 0.0}, truth_floor, 0.01, rng)), events,
+                                    StateSpace::se2(), UpdateOptions());
   EXPECT_EQ(heaviest(after.posterior).floor, truth_floor);
   EXPECT_GT(heaviest(after.posterior).weight, 0.9);
 }
@@ -76,8 +76,9 @@ TEST(PaperWorlds, TwoCorridorsDefeatsPointHypotheses) {
   const Pose2 truth{10.0, 8.5, 0.0};
   const auto z = model.bind(noisyScan(model, truth, 0, 0.01, rng));
   Gmm prior;
-  prior.components = {makeComponent(0.5, Eigen::Vector3d(10.7, 2.5, 0.0), Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.01 * 0.01).asDiagonal()),
-                      makeComponent(0.5, Eigen::Vector3d(11.5, 8.5, 0.0), Eigen::Vector3d(1.0, 0.09, 0.0025).asDiagonal())};
+  prior.components = {
+      makeComponent(0.5, Eigen::Vector3d(10.7, 2.5, 0.0), Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.01 * 0.01).asDiagonal()),
+      makeComponent(0.5, Eigen::Vector3d(11.5, 8.5, 0.0), Eigen::Vector3d(1.0, 0.09, 0.0025).asDiagonal())};
   UpdateOptions da;
   UpdateOptions point;
   point.policy = AssociationPolicy::kPoint;

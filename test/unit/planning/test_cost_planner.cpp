@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "da_bsp_planner/paper/abstract_example.h"
 #include "da_bsp_planner/core/planning/cost.h"
 #include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/paper/abstract_example.h"
 #include "test_helpers.h"
 
 namespace da_bsp {
@@ -21,7 +21,9 @@ TEST(Cost, TermsOfASingleCertainMode) {
   EXPECT_NEAR(t.ambiguity, 1.0 / (std::log(3.0) + o.ambiguity_epsilon), 1e-12);
   EXPECT_NEAR(t.goal, 5.0, 1e-12);
   EXPECT_NEAR(t.uncertainty, 1.0, 1e-12);
-  EXPECT_NEAR(t.total, o.control_weight * 2.0 + o.goal_weight * 5.0 + o.uncertainty_weight * 1.0 + o.ambiguity_weight * t.ambiguity, 1e-12);
+  EXPECT_NEAR(t.total,
+              o.control_weight * 2.0 + o.goal_weight * 5.0 + o.uncertainty_weight * 1.0 + o.ambiguity_weight * t.ambiguity,
+              1e-12);
 }
 
 TEST(Cost, AmbiguityGrowsAsWeightsSpread) {

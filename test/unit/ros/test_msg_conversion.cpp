@@ -59,8 +59,9 @@ TEST(MsgConversion, AnUpsideDownLaserIsSeenAndATiltedOneRefused) {
 TEST(MsgConversion, BeliefAndGridMessagesHoldTheCoresValues) {
   const da_bsp::World world = da_bsp::loadWorld(da_bsp::sourcePath("config/worlds/two_rooms.yaml"));
   da_bsp::Gmm g;
-  g.components = {da_bsp::makeComponent(0.25, Eigen::Vector3d(3.0, 1.8, 0.1), Eigen::Vector3d(0.04, 0.09, 0.01).asDiagonal(), 0),
-                  da_bsp::makeComponent(0.75, Eigen::Vector3d(10.0, 5.0, -1.0), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal(), 0)};
+  g.components = {
+      da_bsp::makeComponent(0.25, Eigen::Vector3d(3.0, 1.8, 0.1), Eigen::Vector3d(0.04, 0.09, 0.01).asDiagonal(), 0),
+      da_bsp::makeComponent(0.75, Eigen::Vector3d(10.0, 5.0, -1.0), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal(), 0)};
   g.components[1].scene = 1;
   const da_bsp_planner::GmmBelief msg = toBeliefMsg(g, world);
   ASSERT_EQ(msg.components.size(), 2u);

@@ -47,7 +47,7 @@ TEST_F(Sim, RespectsSpeedAndAccelerationLimits) {
   EXPECT_TRUE(sim.command(50.0, -30.0, t, &clamped));
   EXPECT_TRUE(clamped);
   sim.step(0.1, t);
-  EXPECT_NEAR(sim.linearVelocity(), 0.05, 1e-12);   // 0.5 m/s^2 for 0.1 s
+  EXPECT_NEAR(sim.linearVelocity(), 0.05, 1e-12);  // 0.5 m/s^2 for 0.1 s
   EXPECT_NEAR(sim.angularVelocity(), -0.175, 1e-12);
   drive(50.0, 0.0, 3.0, &t);
   EXPECT_NEAR(sim.linearVelocity(), 0.75, 1e-12);

@@ -17,7 +17,9 @@ std::string tempDir() {
   return d;
 }
 
-void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
 
 // A 4 x 1 PGM with the pixel values 0, 100, 205, 254.
 void writeStripPgm(const std::string& path) {
@@ -75,7 +77,8 @@ TEST(MapIo, BadFilesNameTheFileAndField) {
   expectError("resolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n", "image");
   expectError("image: strip.pgm\nresolution: 0.1\norigin: [0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n", "origin");
   expectError(mapYaml("").replace(mapYaml("").find("free_thresh: 0.196"), 18, "free_thresh: 0.9"), "free_thresh");
-  writeFile(dir + "/missing.yaml", "image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+  writeFile(dir + "/missing.yaml",
+            "image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
   try {
     loadMapServerMap(dir + "/missing.yaml");
     ADD_FAILURE() << "accepted a missing image";

@@ -91,8 +91,10 @@ TEST(Raycaster, AgreesWithBruteForceOnWillow) {
     const double ref = bruteForce(*floor.map, {p.x, p.y}, a, 8.0);
     ++total;
     // The caster returns half a cell past the face the reference finds.
-    if ((std::isinf(fast) && std::isinf(ref)) || std::abs(fast - 0.5 * floor.map->resolution() - ref) <= 0.01) ++agree;
-    else if (getenv("DA_BSP_DEBUG")) std::printf("ray %d: from %.17g %.17g at %.17g: fast %.4f ref %.4f\n", k, p.x, p.y, a, fast, ref);
+    if ((std::isinf(fast) && std::isinf(ref)) || std::abs(fast - 0.5 * floor.map->resolution() - ref) <= 0.01)
+      ++agree;
+    else if (getenv("DA_BSP_DEBUG"))
+      std::printf("ray %d: from %.17g %.17g at %.17g: fast %.4f ref %.4f\n", k, p.x, p.y, a, fast, ref);
   }
   EXPECT_GT(static_cast<double>(agree) / total, 0.99);
 }

@@ -109,9 +109,9 @@ TEST(World, BadWorldFilesNameTheFileAndField) {
   expectWorldError("floors:\n  - {name: f1}\n", "floors[0]");
   expectWorldError("floors:\n  - {name: f1, map: " + map + "}\nscenes:\n  - {name: s, floor: f9, polygon: [[0,0],[1,0],[1,1]]}\n",
                    "scenes[0].floor");
-  expectWorldError("floors:\n  - {name: f1, map: " + map +
-                       "}\nscenes:\n  - {name: s, floor: f1, polygon: [[0,0],[2,2],[2,0],[0,2]]}\n",
-                   "self-intersecting");
+  expectWorldError(
+      "floors:\n  - {name: f1, map: " + map + "}\nscenes:\n  - {name: s, floor: f1, polygon: [[0,0],[2,2],[2,0],[0,2]]}\n",
+      "self-intersecting");
   expectWorldError("floors:\n  - {name: f1, map: " + map + "}\nscene_size: 0\n", "scene_size");
   const std::string dir = tempDir();
   std::ofstream(dir + "/zero.yaml") << "image: " << sourcePath("config/worlds/maps/two_rooms.pgm")

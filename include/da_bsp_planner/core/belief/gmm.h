@@ -15,8 +15,8 @@ struct Component {
   double weight = 1.0;
   Eigen::VectorXd mean;
   Eigen::MatrixXd cov;
-  int floor = 0;    // index of the floor the component lies on
-  int scene = -1;   // scene A_i of the last update that produced it (-1: none yet)
+  int floor = 0;   // index of the floor the component lies on
+  int scene = -1;  // scene A_i of the last update that produced it (-1: none yet)
 
   Gaussian gaussian() const { return {mean, cov}; }
 };

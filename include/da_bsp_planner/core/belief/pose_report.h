@@ -16,10 +16,10 @@ namespace da_bsp {
 
 struct PoseReportOptions {
   double mode_switch_margin = 0.1;  // weight by which another mode must outweigh the reported one
-  double same_mode_xy = 1.0;   // [m] the reported mode is the component this close to the last report
-  double same_mode_yaw = 0.5;  // [rad]
-  double localized_weight = 0.9;     // the state is `localized` above this weight ...
-  double localized_sigma_xy = 0.5;   // [m] ... and below this position sigma (of the reported covariance)
+  double same_mode_xy = 1.0;        // [m] the reported mode is the component this close to the last report
+  double same_mode_yaw = 0.5;       // [rad]
+  double localized_weight = 0.9;    // the state is `localized` above this weight ...
+  double localized_sigma_xy = 0.5;  // [m] ... and below this position sigma (of the reported covariance)
 
   void validate() const;
 };

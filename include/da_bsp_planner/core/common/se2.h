@@ -28,7 +28,6 @@ Eigen::Matrix3d composeJacobianFirst(const Pose2& a, const Pose2& b);
 Eigen::Matrix3d composeJacobianSecond(const Pose2& a);
 
 // Covariance of compose(a, b) for independent a ~ (a, cov_a) and b ~ (b, cov_b), to first order.
-Eigen::Matrix3d composeCovariance(const Pose2& a, const Eigen::Matrix3d& cov_a, const Pose2& b,
-                                  const Eigen::Matrix3d& cov_b);
+Eigen::Matrix3d composeCovariance(const Pose2& a, const Eigen::Matrix3d& cov_a, const Pose2& b, const Eigen::Matrix3d& cov_b);
 
 }  // namespace da_bsp

@@ -22,8 +22,7 @@ T wrapAngleT(const T& a) {
 
 // Prior on an SE(2) pose x = (x, y, yaw): r = sqrt_info * (x - mean), yaw wrapped.
 struct Se2PriorResidual {
-  Se2PriorResidual(const Eigen::Vector3d& mean, const Eigen::Matrix3d& sqrt_info)
-      : mean_(mean), sqrt_info_(sqrt_info) {}
+  Se2PriorResidual(const Eigen::Vector3d& mean, const Eigen::Matrix3d& sqrt_info) : mean_(mean), sqrt_info_(sqrt_info) {}
 
   template <typename T>
   bool operator()(const T* const x, T* residual) const {

@@ -10,10 +10,10 @@
 #include <cstddef>
 #include <string>
 
-#include "da_bsp_planner/core/models/event_likelihood.h"
 #include "da_bsp_planner/core/belief/gmm.h"
-#include "da_bsp_planner/core/models/observation_model.h"
 #include "da_bsp_planner/core/common/state_space.h"
+#include "da_bsp_planner/core/models/event_likelihood.h"
+#include "da_bsp_planner/core/models/observation_model.h"
 
 namespace da_bsp {
 
@@ -27,10 +27,10 @@ const char* toString(AssociationPolicy policy);
 
 struct UpdateOptions {
   AssociationPolicy policy = AssociationPolicy::kDa;
-  double candidate_sigma = 3.0;       // scenes meeting this many sigma of a component are candidates
-  double prune_relative = 1e-3;       // drop components below this fraction of the heaviest, (0, 1)
-  double merge_gate_squared = 1.0;           // squared Mahalanobis distance under which components merge
-  int max_components = 32;            // keep at most this many (the heaviest)
+  double candidate_sigma = 3.0;         // scenes meeting this many sigma of a component are candidates
+  double prune_relative = 1e-3;         // drop components below this fraction of the heaviest, (0, 1)
+  double merge_gate_squared = 1.0;      // squared Mahalanobis distance under which components merge
+  int max_components = 32;              // keep at most this many (the heaviest)
   double min_event_probability = 1e-6;  // E[P(A_i|x)] below this: the hypothesis is impossible
 
   void validate() const;

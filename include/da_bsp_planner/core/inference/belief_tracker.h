@@ -24,22 +24,22 @@
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
-#include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 
 namespace da_bsp {
 
 struct BeliefTrackerOptions {
-  double update_min_d = 0.2;   // [m] odometry translation since the last update that triggers one
-  double update_min_a = 0.2;   // [rad] rotation that triggers one
-  double fit_distance = 0.2;   // [m] scan_fit counts the returns this close to an obstacle
-  double explained_smoothing = 0.3;       // weight of the newest scan in the fast average, (0, 1]
+  double update_min_d = 0.2;               // [m] odometry translation since the last update that triggers one
+  double update_min_a = 0.2;               // [rad] rotation that triggers one
+  double fit_distance = 0.2;               // [m] scan_fit counts the returns this close to an obstacle
+  double explained_smoothing = 0.3;        // weight of the newest scan in the fast average, (0, 1]
   double explained_slow_smoothing = 0.05;  // in the slow average, (0, 1]
-  double lost_explained = 0.45;           // lost below this fast average, [0, 1)
-  double explained_drop = 0.15;           // lost this far below the slow average, > 0
-  bool recover = true;               // when lost, add the scan's global hypotheses to the mixture
-  double recovery_share = 0.5;       // the weight they get, (0, 1)
-  int recovery_cooldown = 5;         // updates to wait after a recovery before the next one
+  double lost_explained = 0.45;            // lost below this fast average, [0, 1)
+  double explained_drop = 0.15;            // lost this far below the slow average, > 0
+  bool recover = true;                     // when lost, add the scan's global hypotheses to the mixture
+  double recovery_share = 0.5;             // the weight they get, (0, 1)
+  int recovery_cooldown = 5;               // updates to wait after a recovery before the next one
   UpdateOptions update;
   GlobalSearchOptions global;
 
@@ -54,11 +54,11 @@ struct TrackStep {
   std::size_t hypotheses = 0;
   double pruned_mass = 0.0;          // weight the update's pruning dropped
   double global_dropped_mass = 0.0;  // weight the global search's cap dropped
-  double scan_fit = 0.0;     // share of returns within fit_distance of an obstacle at the heaviest mode
-  double explained = 0.0;    // this scan's (see above), before smoothing; above 1 for a scan that fits
-                             // better than the sensor model expects of a right pose
-  bool rejected = false;     // the update gave a non-finite or invalid belief: the previous one is kept
-  std::string message;       // why the scan was not informative, or what the global search found
+  double scan_fit = 0.0;             // share of returns within fit_distance of an obstacle at the heaviest mode
+  double explained = 0.0;            // this scan's (see above), before smoothing; above 1 for a scan that fits
+                                     // better than the sensor model expects of a right pose
+  bool rejected = false;             // the update gave a non-finite or invalid belief: the previous one is kept
+  std::string message;               // why the scan was not informative, or what the global search found
 };
 
 class BeliefTracker {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "da_bsp_planner/core/models/motion_model.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/models/motion_model.h"
 #include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp {
@@ -32,7 +32,7 @@ std::string checkOdometry(const Pose2& pose, const Eigen::Matrix3d& cov);
 std::string checkOdometryStep(const Pose2& a, const Pose2& b, double dt, double max_jump, double max_speed);
 
 struct InitialPoseCheck {
-  std::string error;       // non-empty: refuse the pose
+  std::string error;           // non-empty: refuse the pose
   bool no_covariance = false;  // all zeros: use the configured default sigmas
 };
 // An initial pose on `floor` of `world` with its x, y, yaw covariance: in the map, not in an
@@ -40,7 +40,7 @@ struct InitialPoseCheck {
 InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& pose, const Eigen::Matrix3d& cov);
 
 struct PlanRequestLimits {
-  int max_samples = 500;         // per primitive
+  int max_samples = 500;              // per primitive
   int max_plan_primitives = 64;       // names in one request
   long max_plan_evaluations = 20000;  // primitives x samples in one request
 };
@@ -49,7 +49,7 @@ struct PlanRequest {
   int samples = 0;                      // 0: the configured number
   bool has_goal = false;
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // [m]
-  std::string goal_frame;               // empty: the world's frame
+  std::string goal_frame;                          // empty: the world's frame
 };
 // A plan request against the configured primitives and the world; `configured_samples` is what
 // samples = 0 means. On success `candidates` holds the primitives to plan over.

@@ -17,21 +17,21 @@
 
 #include <cstddef>
 
-#include "da_bsp_planner/core/world/distance_field.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
-#include "da_bsp_planner/core/laser/beam_set.h"
-#include "da_bsp_planner/core/world/raycaster.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/laser/beam_set.h"
+#include "da_bsp_planner/core/world/distance_field.h"
+#include "da_bsp_planner/core/world/raycaster.h"
 
 namespace da_bsp {
 
 struct BeamModelOptions {
-  double sigma_hit = 0.1;   // [m] std. dev. of the endpoint's distance to the obstacle
-  double z_hit = 0.9;       // mixture weights of the hit, random and max-range parts; sum to 1
+  double sigma_hit = 0.1;  // [m] std. dev. of the endpoint's distance to the obstacle
+  double z_hit = 0.9;      // mixture weights of the hit, random and max-range parts; sum to 1
   double z_rand = 0.05;
   double z_max = 0.05;
-  double laser_range_max = 8.0;   // [m] range of the random part's uniform density
-  std::size_t max_beams = 60;  // returns used per scan (evenly subsampled), >= 1
+  double laser_range_max = 8.0;     // [m] range of the random part's uniform density
+  std::size_t max_beams = 60;       // returns used per scan (evenly subsampled), >= 1
   double see_through_margin = 0.3;  // [m]; 0 turns the free-space check off
   double effective_beams = 8.0;     // independent returns a scan is worth; 0: every return independent
 

@@ -15,9 +15,9 @@ namespace da_bsp {
 // base->laser offset.
 struct BeamSet {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // the laser in the base frame [m]
-  std::vector<Eigen::Vector2d> points;  // beam endpoints in the base frame [m]
-  std::size_t total_beams = 0;          // readings in the scan
-  std::size_t no_return = 0;            // readings that were no return
+  std::vector<Eigen::Vector2d> points;               // beam endpoints in the base frame [m]
+  std::size_t total_beams = 0;                       // readings in the scan
+  std::size_t no_return = 0;                         // readings that were no return
 };
 BeamSet extractBeams(const LaserScan& scan, const Pose2& base_to_laser, std::size_t max_beams);
 

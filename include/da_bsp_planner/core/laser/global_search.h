@@ -9,10 +9,10 @@
 // half a cell and half a yaw step of the lattice pose. Nodes are expanded best first; the bar is the
 // best score reached exactly at a visited pose. Guarantee: every pose (not just lattice pose) whose
 // score is within log(global_evidence_ratio) (+ a margin for the Laplace term) of the best is in a visited
-// leaf, unless the node budget runs out first (`complete` says which); then the best ones were. Visited poses are kept per place (1 m x 0.5 rad buckets), refined
-// by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model and
-// the presence prior. Every distinct optimum within global_evidence_ratio of the best becomes a component,
-// up to global_hypotheses; the mass beyond the cap is reported.
+// leaf, unless the node budget runs out first (`complete` says which); then the best ones were. Visited poses are kept per place
+// (1 m x 0.5 rad buckets), refined by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model
+// and the presence prior. Every distinct optimum within global_evidence_ratio of the best becomes a component, up to
+// global_hypotheses; the mass beyond the cap is reported.
 #pragma once
 
 #include <cstddef>
@@ -26,18 +26,18 @@
 namespace da_bsp {
 
 struct GlobalSearchOptions {
-  double global_evidence_ratio = 1e4;      // keep every optimum whose evidence is at least 1/ratio of the best's
+  double global_evidence_ratio = 1e4;  // keep every optimum whose evidence is at least 1/ratio of the best's
   int global_hypotheses = 32;          // cap on the components; the mass beyond it is dropped and reported
-  double search_resolution = 0.1;   // [m] of the lattice
-  double search_sigma = 0.15;       // [m] sigma of the beam model that scores lattice poses
-  int search_beams = 48;            // returns scored in the search
-  int max_levels = 6;               // of the block pyramid (blocks of up to 2^6 cells)
-  long max_search_nodes = 2000000;  // budget of scored search nodes; past it the search is incomplete
-  int max_refine = 96;              // places refined by Ceres, best first; up to 4x as many while the rest would hold > 1%
-  double min_separation = 1.0;      // [m] hypotheses closer than this (and in yaw) are one
-  double min_separation_yaw = 0.5;  // [rad]
-  double prior_sigma_xy = 10.0;     // [m] the uninformative prior of the final match
-  double prior_sigma_yaw = 3.0;     // [rad]
+  double search_resolution = 0.1;      // [m] of the lattice
+  double search_sigma = 0.15;          // [m] sigma of the beam model that scores lattice poses
+  int search_beams = 48;               // returns scored in the search
+  int max_levels = 6;                  // of the block pyramid (blocks of up to 2^6 cells)
+  long max_search_nodes = 2000000;     // budget of scored search nodes; past it the search is incomplete
+  int max_refine = 96;                 // places refined by Ceres, best first; up to 4x as many while the rest would hold > 1%
+  double min_separation = 1.0;         // [m] hypotheses closer than this (and in yaw) are one
+  double min_separation_yaw = 0.5;     // [rad]
+  double prior_sigma_xy = 10.0;        // [m] the uninformative prior of the final match
+  double prior_sigma_yaw = 3.0;        // [rad]
 
   void validate() const;
 };

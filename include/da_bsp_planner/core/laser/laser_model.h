@@ -2,19 +2,19 @@
 // the floor of scene A_i, and the per-hypothesis posterior is a Ceres scan match. A tight component
 // whose mean lies in scene i starts the match there (a plain scan match: no extra cost without
 // aliasing); for another scene, or a component wider than a match's basin, a coarse correlative
-// search over the scene's region within the component's gate finds the start, so a component spanning two aliased rooms splits into one mode per room;
-// a start that lands on an optimum already found is not solved again.
+// search over the scene's region within the component's gate finds the start, so a component spanning two aliased rooms splits
+// into one mode per room; a start that lands on an optimum already found is not solved again.
 #pragma once
 
 #include <memory>
 #include <random>
 #include <string>
 
-#include "da_bsp_planner/core/laser/beam_model.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
+#include "da_bsp_planner/core/laser/beam_model.h"
 #include "da_bsp_planner/core/laser/beam_set.h"
-#include "da_bsp_planner/core/models/observation_model.h"
 #include "da_bsp_planner/core/laser/scan_matcher.h"
+#include "da_bsp_planner/core/models/observation_model.h"
 #include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp {
@@ -81,8 +81,7 @@ class LaserModel final : public ObservationModel {
   LaserModel(const World& world, const Pose2& base_to_laser, LaserScan layout, LaserModelOptions options);
 
   std::unique_ptr<LaserLikelihood> bind(const LaserScan& scan) const;
-  std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene,
-                                                  std::mt19937_64& rng) const override;
+  std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene, std::mt19937_64& rng) const override;
   // The base on a known free cell of its floor, at least min_clearance from the nearest obstacle.
   bool admissible(const Eigen::VectorXd& x, int floor) const override;
   // The noise-free scan from base pose x on a floor.

@@ -23,7 +23,10 @@ class ScanCost final : public ceres::CostFunction {
   // `tempering` scales the cost (BeamModel::tempering): residuals and Jacobians by its square root.
   ScanCost(const DistanceField& field, std::vector<Eigen::Vector2d> points, double sigma, double robust_scale,
            double tempering = 1.0)
-      : field_(field), points_(std::move(points)), inv_sigma_(1.0 / sigma), a2_(robust_scale * robust_scale),
+      : field_(field),
+        points_(std::move(points)),
+        inv_sigma_(1.0 / sigma),
+        a2_(robust_scale * robust_scale),
         scale_(std::sqrt(tempering)) {
     set_num_residuals(static_cast<int>(points_.size()));
     mutable_parameter_block_sizes()->push_back(3);

@@ -3,22 +3,22 @@
 // at the optimum. The status says whether the scan constrained every direction.
 #pragma once
 
-#include "da_bsp_planner/core/laser/beam_model.h"
-#include "da_bsp_planner/core/world/distance_field.h"
 #include "da_bsp_planner/core/common/gaussian.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
+#include "da_bsp_planner/core/laser/beam_model.h"
 #include "da_bsp_planner/core/laser/beam_set.h"
 #include "da_bsp_planner/core/models/observation_model.h"
+#include "da_bsp_planner/core/world/distance_field.h"
 
 namespace da_bsp {
 
 struct ScanMatcherOptions {
-  double robust_scale = 2.0;      // Cauchy loss scale, in units of sigma_hit
+  double robust_scale = 2.0;  // Cauchy loss scale, in units of sigma_hit
   int max_iterations = 15;
   double function_tolerance = 1e-5;   // relative cost change at which the solve stops
   double parameter_tolerance = 1e-5;  // relative step at which the solve stops
-  double degenerate_sigma = 0.5;  // [m] a scan leaving a direction looser than this is degenerate
-  int min_returns = 10;           // fewer returns: no information
+  double degenerate_sigma = 0.5;      // [m] a scan leaving a direction looser than this is degenerate
+  int min_returns = 10;               // fewer returns: no information
 
   void validate() const;
 };

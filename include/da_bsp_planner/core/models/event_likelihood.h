@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "da_bsp_planner/core/common/gaussian.h"
 #include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/common/gaussian.h"
 
 namespace da_bsp {
 

@@ -4,9 +4,9 @@
 
 #include <Eigen/Core>
 
+#include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/gaussian.h"
 #include "da_bsp_planner/core/models/primitive.h"
-#include "da_bsp_planner/core/belief/gmm.h"
 
 namespace da_bsp {
 

@@ -47,8 +47,7 @@ class ObservationModel {
  public:
   virtual ~ObservationModel() = default;
   // Draws z = h(x, A_scene) + v and returns p(z | ., .) bound to it.
-  virtual std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene,
-                                                          std::mt19937_64& rng) const = 0;
+  virtual std::unique_ptr<ObservationLikelihood> simulate(const Eigen::VectorXd& x, int scene, std::mt19937_64& rng) const = 0;
   // Whether the robot can be at x on `floor` at all (not inside a wall): planning draws its simulated
   // true poses only where this holds. Without a map: everywhere.
   virtual bool admissible(const Eigen::VectorXd& /*x*/, int /*floor*/) const { return true; }

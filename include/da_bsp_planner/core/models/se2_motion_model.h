@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "da_bsp_planner/core/models/motion_model.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/models/motion_model.h"
 
 namespace da_bsp {
 
@@ -16,7 +16,7 @@ struct Se2MotionOptions {
   double odom_alpha_rot_trans = 0.02;    // [rad/m]   rotation noise per unit of translation
   double odom_alpha_trans_trans = 0.05;  // [m/m]     translation noise per unit of translation
   double odom_alpha_trans_rot = 0.01;    // [m/rad]   translation noise per unit of rotation
-  double min_sigma = 1e-3;          // [m, rad]  floor, so a standstill keeps the covariance proper
+  double min_sigma = 1e-3;               // [m, rad]  floor, so a standstill keeps the covariance proper
 
   void validate() const;
 };

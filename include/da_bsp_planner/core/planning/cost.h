@@ -48,8 +48,7 @@ double covarianceTrace(const Gmm& gmm, CovarianceCost which, const StateSpace& s
 
 // `support`: the size of the association space (UpdateResult::support; >= gmm.size()).
 // `goal`: a target for the first goal->size() coordinates, or none.
-CostTerms evaluateCost(const Gmm& posterior, std::size_t support, double control_cost,
-                       const std::optional<Eigen::VectorXd>& goal, const StateSpace& space,
-                       const CostOptions& options);
+CostTerms evaluateCost(const Gmm& posterior, std::size_t support, double control_cost, const std::optional<Eigen::VectorXd>& goal,
+                       const StateSpace& space, const CostOptions& options);
 
 }  // namespace da_bsp

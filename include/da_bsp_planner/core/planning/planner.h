@@ -10,24 +10,24 @@
 #include <stdexcept>
 #include <vector>
 
-#include "da_bsp_planner/core/inference/association.h"
-#include "da_bsp_planner/core/planning/cost.h"
-#include "da_bsp_planner/core/models/event_likelihood.h"
 #include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/models/event_likelihood.h"
 #include "da_bsp_planner/core/models/motion_model.h"
 #include "da_bsp_planner/core/models/observation_model.h"
+#include "da_bsp_planner/core/planning/cost.h"
 
 namespace da_bsp {
 
 struct PlannerOptions {
-  int samples = 50;          // simulated observations per primitive, >= 1
-  std::uint64_t seed = 1;    // same seed, same plan
-  int threads = 1;           // primitives evaluated in parallel, >= 1
+  int samples = 50;                   // simulated observations per primitive, >= 1
+  std::uint64_t seed = 1;             // same seed, same plan
+  int threads = 1;                    // primitives evaluated in parallel, >= 1
   double truth_gate_squared = 11.34;  // squared Mahalanobis radius within which a component holds the true pose
-  double lost_eta = 0.01;      // eta_da below this counts as the true mode lost (truth_lost)
-  int max_draws = 20;          // draws of a simulated true pose until one is admissible (then the last)
-  bool keep_samples = false;   // keep every sample's posterior in the result
-  double plan_timeout = 0.0;    // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
+  double lost_eta = 0.01;             // eta_da below this counts as the true mode lost (truth_lost)
+  int max_draws = 20;                 // draws of a simulated true pose until one is admissible (then the last)
+  bool keep_samples = false;          // keep every sample's posterior in the result
+  double plan_timeout = 0.0;          // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
   UpdateOptions update;
   CostOptions cost;
 
@@ -48,19 +48,19 @@ struct SampleOutcome {
 
 struct PrimitiveEvaluation {
   Primitive primitive;
-  double J = 0.0;        // expected cost: mean of the samples' costs
-  CostTerms mean_terms;  // each term averaged over the samples
-  double kl_u = 0.0;     // E[KL_u of the posterior's own weights] (0 for one component)
-  double modes = 0.0;    // E[number of posterior components]
-  double eta_da = 0.0;   // E[eta_da]
-  double truth_lost = 0.0;  // P(eta_da < lost_eta): the true mode pruned or negligible (the catastrophic case)
-  Gmm propagated;        // b[X_{k+1}^-]
+  double J = 0.0;                      // expected cost: mean of the samples' costs
+  CostTerms mean_terms;                // each term averaged over the samples
+  double kl_u = 0.0;                   // E[KL_u of the posterior's own weights] (0 for one component)
+  double modes = 0.0;                  // E[number of posterior components]
+  double eta_da = 0.0;                 // E[eta_da]
+  double truth_lost = 0.0;             // P(eta_da < lost_eta): the true mode pruned or negligible (the catastrophic case)
+  Gmm propagated;                      // b[X_{k+1}^-]
   std::vector<SampleOutcome> samples;  // only with keep_samples
 };
 
 struct PlanResult {
   std::vector<PrimitiveEvaluation> evaluations;  // in the order of the candidates
-  int best = -1;                              // index of the least J
+  int best = -1;                                 // index of the least J
 };
 
 // A plan that ran past PlannerOptions::plan_timeout.
@@ -71,21 +71,21 @@ struct PlanTimeout : std::runtime_error {
 class Planner {
  public:
   // The models are borrowed and must outlive the planner; they are used from several threads.
-  Planner(const MotionModel& motion, const ObservationModel& observations, const EventLikelihood& events,
-          StateSpace space, PlannerOptions options);
+  Planner(const MotionModel& motion, const ObservationModel& observations, const EventLikelihood& events, StateSpace space,
+          PlannerOptions options);
 
   // Throws std::invalid_argument for an invalid belief or an empty candidate list, PlanTimeout past
   // the time budget, std::runtime_error when a candidate's expected cost is not finite.
   PlanResult plan(const Gmm& belief, const std::vector<Primitive>& candidates,
                   const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
   PrimitiveEvaluation evaluate(const Gmm& belief, const Primitive& primitive,
-                            const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
+                               const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
 
   const PlannerOptions& options() const { return options_; }
 
  private:
   PrimitiveEvaluation evaluateUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
-                                 std::chrono::steady_clock::time_point deadline) const;
+                                    std::chrono::steady_clock::time_point deadline) const;
 
   const MotionModel& motion_;
   const ObservationModel& observations_;

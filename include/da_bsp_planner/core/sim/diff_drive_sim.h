@@ -15,21 +15,21 @@
 namespace da_bsp {
 
 struct DiffDriveSimOptions {
-  double max_linear_speed = 0.75;    // [m/s]   (P3-DX: 1.2 peak; 0.75 as ARIA's default limit)
-  double max_angular_speed = 1.75;   // [rad/s] (100 deg/s)
-  double max_linear_accel = 0.5;     // [m/s^2]
-  double max_angular_accel = 1.75;   // [rad/s^2]
-  double robot_radius = 0.25;        // [m] the body, for collisions
-  double command_timeout = 0.5;      // [s] without cmd_vel the robot stops
+  double max_linear_speed = 0.75;   // [m/s]   (P3-DX: 1.2 peak; 0.75 as ARIA's default limit)
+  double max_angular_speed = 1.75;  // [rad/s] (100 deg/s)
+  double max_linear_accel = 0.5;    // [m/s^2]
+  double max_angular_accel = 1.75;  // [rad/s^2]
+  double robot_radius = 0.25;       // [m] the body, for collisions
+  double command_timeout = 0.5;     // [s] without cmd_vel the robot stops
   // Odometry: each increment's noise std. dev. grows with the motion (as AMCL's alphas), and a
   // systematic drift: a wheel-scale error and a yaw bias per metre.
-  double odom_alpha_rot_rot = 0.02;    // [rad/rad]
-  double odom_alpha_rot_trans = 0.01;  // [rad/m]
+  double odom_alpha_rot_rot = 0.02;      // [rad/rad]
+  double odom_alpha_rot_trans = 0.01;    // [rad/m]
   double odom_alpha_trans_trans = 0.02;  // [m/m]
   double odom_alpha_trans_rot = 0.005;   // [m/rad]
-  double odom_scale_error = 0.01;       // relative
-  double odom_yaw_bias = 0.005;         // [rad/m]
-  double range_noise = 0.01;            // [m] laser range noise std. dev.
+  double odom_scale_error = 0.01;        // relative
+  double odom_yaw_bias = 0.005;          // [rad/m]
+  double range_noise = 0.01;             // [m] laser range noise std. dev.
   std::uint64_t seed = 1;
 
   void validate() const;
@@ -39,8 +39,8 @@ class DiffDriveSim {
  public:
   // The world is borrowed. `layout` gives the laser's beams and limits; base_to_laser its mount.
   // Throws std::invalid_argument for bad options, a bad layout or an invalid start (see teleport).
-  DiffDriveSim(const World& world, LaserScan layout, Pose2 base_to_laser, DiffDriveSimOptions options,
-               const Pose2& start, int floor);
+  DiffDriveSim(const World& world, LaserScan layout, Pose2 base_to_laser, DiffDriveSimOptions options, const Pose2& start,
+               int floor);
 
   // Sets the commanded velocity [m/s, rad/s]. Non-finite commands are dropped (false, with why);
   // finite ones are clamped to the speed limits (true; `clamped` says whether they were).

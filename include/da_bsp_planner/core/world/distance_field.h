@@ -36,8 +36,8 @@ class DistanceField {
   // CubicHermiteSpline it was a fifth of a scan match.
   double distance(double x, double y, double* d_dx, double* d_dy) const {
     double value, d_drow, d_dcol;
-    evaluate((y - origin_.y()) / resolution_ - (0.5 - kPad), (x - origin_.x()) / resolution_ - (0.5 - kPad), &value,
-             &d_drow, &d_dcol);
+    evaluate((y - origin_.y()) / resolution_ - (0.5 - kPad), (x - origin_.x()) / resolution_ - (0.5 - kPad), &value, &d_drow,
+             &d_dcol);
     *d_dx = d_dcol / resolution_;
     *d_dy = d_drow / resolution_;
     return value;
@@ -89,8 +89,8 @@ class DistanceField {
   double max_distance_;
   double resolution_;
   Eigen::Vector2d origin_;
-  int width_;   // padded
-  int height_;  // padded
+  int width_;                  // padded
+  int height_;                 // padded
   std::vector<float> values_;  // row-major, padded; float: half the memory traffic of the hot bicubic
   std::unique_ptr<Grid> grid_;
   std::unique_ptr<ceres::BiCubicInterpolator<Grid>> interpolator_;

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "da_bsp_planner/core/world/distance_field.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
-#include "da_bsp_planner/core/world/occupancy_map.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/world/distance_field.h"
+#include "da_bsp_planner/core/world/occupancy_map.h"
 
 namespace da_bsp {
 

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "da_bsp_planner/core/common/polygon.h"
 #include "da_bsp_planner/core/world/distance_field.h"
 #include "da_bsp_planner/core/world/occupancy_map.h"
-#include "da_bsp_planner/core/common/polygon.h"
 #include "da_bsp_planner/core/world/raycaster.h"
 
 namespace da_bsp {
