@@ -142,7 +142,7 @@ install(TARGETS da_bsp_core da_bsp_paper da_bsp_ros
 install(TARGETS abstract_example aliased_world_sim calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
+catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/grade_run scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
   scripts/evaluate_live scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
   test/rostest/test_bags.py test/rostest/test_planner_bag.py
   test/rostest/test_closed_loop.py test/rostest/test_planner_live.py test/rostest/test_sim.py

@@ -34,8 +34,8 @@ demo: build
 	port=$$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])') && \
 	  source $(WS)/devel/setup.bash && export ROS_MASTER_URI=http://localhost:$$port && \
 	  { timeout 600 roslaunch -p $$port da_bsp_planner sim_demo.launch 2>&1 | tee build/demo/sim_demo.log | \
-	    grep --line-buffered -E "plan_and_execute:|FATAL|ERROR" || true; }
-	@grep -qE "plan_and_execute: true floor .*: found$$" build/demo/sim_demo.log || \
+	    grep --line-buffered -E "plan_and_execute:|grade_run:|FATAL|ERROR" || true; }
+	@grep -qE "grade_run: true floor .*: found$$" build/demo/sim_demo.log || \
 	  { echo "make demo: FAILED: the closed loop did not find the true floor (build/demo/sim_demo.log)"; exit 1; }
 	$(WS)/devel/lib/da_bsp_planner/abstract_example \
 	  --csv build/demo/table1.csv --figure-json build/demo/figure3.json

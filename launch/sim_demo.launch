@@ -33,7 +33,9 @@
     <arg name="policy" value="$(arg policy)"/>
     <arg name="initial_belief" value="$(arg initial_belief)"/>
   </include>
-  <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen" required="true">
+  <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen"/>
+  <!-- Grades the run against the simulator's ground truth and ends the launch. -->
+  <node pkg="da_bsp_planner" type="grade_run" name="grade_run" output="screen" required="true">
     <param name="outcome_file" value="$(arg outcome_file)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

@@ -1,5 +1,7 @@
 #include "da_bsp_planner/paper/evaluation.h"
 
+#include "da_bsp_planner/core/belief/pose_report.h"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -25,12 +27,16 @@ namespace {
 const double kTruthGate2 = PlannerOptions().truth_gate_squared;
 const double kLost = PlannerOptions().lost_eta;
 
-// Localised: the heaviest mode holds > 0.9 and is tight (position sigma < 0.5 m); one wide
-// component is not a localisation. scripts/plan_and_execute stops on the same rule.
-bool localized(const Component& c) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(c.cov.topLeftCorner<2, 2>());
-  return c.weight > 0.9 && std::sqrt(std::max(xy.eigenvalues()[1], 0.0)) < 0.5;
+// Localised: the node's rule (PoseReporter: the reported mode above localized_weight, the mixture's
+// spread about it under localized_sigma_xy), which scripts/plan_and_execute stops on too.
+bool localized(const Gmm& belief) {
+  PoseReporter reporter;
+  return reporter.state(reporter.report(belief, std::nullopt, heaviest(belief).floor), false) == LocalizationState::kLocalized;
 }
+
+// How a run ended: the bounds of src/da_bsp_planner/grading.py, which grades the live runs.
+constexpr double kFoundDistance = 0.5;  // [m]
+constexpr double kWrongDistance = 1.0;  // [m]
 
 Pose2 execute(const Pose2& start, const Primitive& a) {
   Pose2 p = start;
@@ -106,7 +112,7 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Primitive
   Pose2 moved;
   belief = inferAfter(sc, belief, truth, Primitive{"stay", {Eigen::Vector3d::Zero()}}, policy, motion, rng, &moved).posterior;
   record("scan at start");
-  for (int step = 0; step < max_steps && !localized(heaviest(belief)); ++step) {
+  for (int step = 0; step < max_steps && !localized(belief); ++step) {
     PlannerOptions po;
     po.samples = samples;
     po.seed = seed * 100 + static_cast<std::uint64_t>(step);
@@ -122,10 +128,10 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Primitive
     record(a.name);
   }
   const Component& h = heaviest(belief);
-  const bool right = h.floor == sc.true_floor && std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) < 0.5;
-  const bool far = h.floor != sc.true_floor || std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) > 1.0;
-  out.success = right && localized(h);
-  out.confident_wrong = far && localized(h);
+  const bool right = h.floor == sc.true_floor && std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) < kFoundDistance;
+  const bool far = h.floor != sc.true_floor || std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) > kWrongDistance;
+  out.success = right && localized(belief);
+  out.confident_wrong = far && localized(belief);
   return out;
 }
 

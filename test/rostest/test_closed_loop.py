@@ -9,6 +9,8 @@ import unittest
 
 import rospy
 import rostest
+from da_bsp_planner.grading import describe, grade
+from da_bsp_planner.msg import GroundTruth
 
 PKG = "da_bsp_planner"
 
@@ -16,6 +18,8 @@ PKG = "da_bsp_planner"
 class TestClosedLoop(unittest.TestCase):
     def test_outcome(self):
         rospy.init_node("test_closed_loop")
+        truths = []
+        rospy.Subscriber("ground_truth", GroundTruth, truths.append)
         expect = rospy.get_param("~expect", "found")
         max_steps = rospy.get_param("~max_steps", 2)
         deadline = time.time() + rospy.get_param("~timeout", 120.0)
@@ -23,7 +27,10 @@ class TestClosedLoop(unittest.TestCase):
             time.sleep(0.2)
         self.assertTrue(rospy.has_param("/plan_and_execute/outcome"), "the executive did not finish")
         outcome = rospy.get_param("/plan_and_execute/outcome")
-        rospy.loginfo("outcome: %s", outcome)
+        self.assertTrue(truths, "no ground truth")
+        t = truths[-1]
+        outcome.update(grade(outcome, t.floor, t.pose.position.x, t.pose.position.y))
+        rospy.loginfo("outcome: %s (%s)", outcome, describe(outcome))
         self.assertIn(expect, ("found", "confident_wrong"))
         self.assertTrue(outcome[expect], "expected %s, got %s" % (expect, outcome))
         self.assertGreater(outcome["weight"], 0.9)
