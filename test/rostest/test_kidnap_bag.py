@@ -8,6 +8,7 @@ import time
 import unittest
 
 import rospy
+from da_bsp_planner.waiting import wait_for_newer
 import rostest
 from da_bsp_planner.msg import GmmBelief, GroundTruth
 from diagnostic_msgs.msg import DiagnosticArray
@@ -49,11 +50,7 @@ class TestKidnapBag(unittest.TestCase):
         self.assertLess(on_a, 0.99, "all the weight in office_a, the robot in office_b")
         self.assertGreater(near, 0.3, "the truth's office holds too little")
         # A diagnostics message published after the bag ended (they come at 1 Hz).
-        seen = len(diagnostics)
-        deadline = time.time() + 10.0
-        while len(diagnostics) <= seen and time.time() < deadline:
-            time.sleep(0.05)
-        self.assertGreater(len(diagnostics), seen, "no diagnostics after the bag")
+        self.assertTrue(wait_for_newer(diagnostics), "no diagnostics after the bag")
         values = {v.key: v.value for v in diagnostics[-1].status[0].values}
         self.assertGreaterEqual(int(values["recoveries"]), 1, "the kidnapping was not noticed")
         self.assertIn("lost", states)

@@ -8,6 +8,7 @@ import time
 import unittest
 
 import rospy
+from da_bsp_planner.waiting import wait_for_newer
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
 from sensor_msgs.msg import LaserScan
@@ -44,11 +45,7 @@ class TestRealBag(unittest.TestCase):
         for b in beliefs:
             self.assertAlmostEqual(sum(c.weight for c in b.components), 1.0, places=6)
         # A diagnostics message published after the bag ended (they come at 1 Hz).
-        seen = len(diagnostics)
-        deadline = time.time() + 10.0
-        while len(diagnostics) <= seen and time.time() < deadline:
-            time.sleep(0.05)
-        self.assertGreater(len(diagnostics), seen, "no diagnostics after the bag")
+        self.assertTrue(wait_for_newer(diagnostics), "no diagnostics after the bag")
         values = {v.key: v.value for v in diagnostics[-1].status[0].values}
         handled = int(values["scans"])
         print("[real bag] the node handled %d of %d scans; update p50 %s ms, p99 %s ms" %
