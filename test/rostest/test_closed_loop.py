@@ -27,6 +27,11 @@ class TestClosedLoop(unittest.TestCase):
             time.sleep(0.2)
         self.assertTrue(rospy.has_param("/plan_and_execute/outcome"), "the executive did not finish")
         outcome = rospy.get_param("/plan_and_execute/outcome")
+        # The simulator's ground truth at 50 Hz: an executive that stops at once can finish before
+        # the first one reached this subscriber.
+        deadline = time.time() + 10.0
+        while not truths and time.time() < deadline:
+            time.sleep(0.05)
         self.assertTrue(truths, "no ground truth")
         t = truths[-1]
         outcome.update(grade(outcome, t.floor, t.pose.position.x, t.pose.position.y))
