@@ -11,8 +11,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
-
 #include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/ros/markers.h"
@@ -185,30 +183,17 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
   c.cov = cov;
   c.floor = options_.initialpose_floor;
   map_to_odom_.reset();
-  // A prior wider than two distinct places (the global search's separation) holds several places: one
-  // Gaussian would slide to the nearest match. Split it by a global search inside its region.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(cov.topLeftCorner<2, 2>());
-  const double sigma_xy = std::sqrt(xy.eigenvalues().maxCoeff()), sigma_yaw = std::sqrt(cov(2, 2));
-  const da_bsp::GlobalSearchOptions& g = options_.tracker.global;
-  if (sigma_xy > g.min_separation || sigma_yaw > g.min_separation_yaw) {
-    try {
-      tracker_.requestGlobalLocalization(c);
-    } catch (const std::exception& e) {
-      return drop(std::string("initialpose: ") + e.what());
-    }
-    tracker_.clear();  // after the request's check: a refused pose loses nothing
-    ROS_INFO(
-        "da_bsp_planner: initialpose (%.2f, %.2f, %.2f) with sigma %.2f m, %.2f rad is wider than one place: "
-        "global hypotheses inside it at the next scan",
-        c.mean[0], c.mean[1], c.mean[2], sigma_xy, sigma_yaw);
-    return;
-  }
-  da_bsp::Gmm belief;
-  belief.components = {c};
+  bool split = false;
   try {
-    tracker_.setBelief(belief);
+    split = tracker_.setInitialPose(c);
   } catch (const std::exception& e) {
     return drop(std::string("initialpose: ") + e.what());
+  }
+  if (split) {
+    ROS_INFO(
+        "da_bsp_planner: initialpose (%.2f, %.2f, %.2f) is wider than one place: global hypotheses inside it at the next scan",
+        c.mean[0], c.mean[1], c.mean[2]);
+    return;
   }
   ROS_INFO("da_bsp_planner: belief set from initialpose (%.2f, %.2f, %.2f) on %s", c.mean[0], c.mean[1], c.mean[2],
            world_.floors[c.floor].name.c_str());
@@ -221,7 +206,7 @@ bool PlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empt
   return true;
 }
 
-std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, const da_bsp::LaserScan& scan) {
+std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan) {
   // The mount is looked up at every scan (a re-calibrated static transform, a new frame take effect),
   // and the model rebuilt when the mount or the scan's layout changed: planning simulates the laser
   // the robot has now, not the first scan's.
@@ -247,7 +232,8 @@ std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, const da
   }
   if (scan.angle_increment < 0.0)
     ROS_WARN_ONCE("da_bsp_planner: the scans' angle_increment is negative (readings taken clockwise)");
-  const da_bsp::LaserScan layout = upside_down ? mirrored(scan) : scan;
+  if (upside_down) scan = mirrored(std::move(scan));  // as an upright laser would have taken it
+  const da_bsp::LaserScan& layout = scan;
   const bool same = laser_ && laser_frame_ == msg.header.frame_id && laser_upside_down_ == upside_down &&
                     std::abs(da_bsp::wrapAngle(laser_mount_.yaw - mount.yaw)) < 1e-3 &&
                     std::hypot(laser_mount_.x - mount.x, laser_mount_.y - mount.y) < 1e-3 &&
@@ -277,7 +263,6 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   if (const std::string why = da_bsp::checkScan(scan); !why.empty()) return drop(why);
   if (const std::string why = checkStamp(msg->header.stamp, last_scan_stamp_, "scan"); !why.empty()) return drop(why);
   if (const std::string why = updateLaser(*msg, scan); !why.empty()) return drop(why);
-  if (laser_upside_down_) scan = mirrored(std::move(scan));
   last_scan_stamp_ = msg->header.stamp;
   if (!odom_) return drop("no odometry yet");
   if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update

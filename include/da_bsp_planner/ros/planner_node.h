@@ -68,8 +68,9 @@ class PlannerNode {
   void drop(const std::string& why);
   bool timeJumpedBack();  // with belief_mutex_ held; resets the belief when the clock went back
   std::string checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const;
-  // Sets up laser_ for this scan's frame, mount and layout; empty, or why the scan cannot be used.
-  std::string updateLaser(const sensor_msgs::LaserScan& msg, const da_bsp::LaserScan& scan);
+  // Sets up laser_ for this scan's frame, mount and layout, and mirrors `scan` when the laser is upside
+  // down; empty, or why the scan cannot be used.
+  std::string updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan);
 
   ros::NodeHandle nh_, pnh_;
   PlannerNodeOptions options_;

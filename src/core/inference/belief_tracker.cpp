@@ -1,5 +1,6 @@
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -53,34 +54,34 @@ void BeliefTracker::setBelief(Gmm belief) {
   for (const Component& c : belief.components)
     if (c.floor < 0 || c.floor >= static_cast<int>(events_.world().floors.size()))
       throw std::invalid_argument("belief component on floor " + std::to_string(c.floor) + ", not a floor of the world");
-  belief_ = std::move(belief);
-  odom_at_update_.reset();
-  explained_count_ = 0;
-  since_recovery_ = options_.recovery_cooldown;
+  state_.belief = std::move(belief);
+  state_.odom_at_update.reset();
+  state_.explained_count = 0;
+  state_.since_recovery = options_.recovery_cooldown;
   // A belief the user sets supersedes a pending global localization or kidnap.
-  global_pending_ = kidnapped_ = false;
-  global_prior_.reset();
+  state_.global_pending = state_.kidnapped = false;
+  state_.global_prior.reset();
 }
 
 void BeliefTracker::clear() {
-  belief_ = Gmm();
-  odom_at_update_.reset();
-  explained_count_ = 0;
-  kidnapped_ = false;
+  state_.belief = Gmm();
+  state_.odom_at_update.reset();
+  state_.explained_count = 0;
+  state_.kidnapped = false;
 }
 
 bool BeliefTracker::lost() const {
-  if (!hasBelief() || explained_count_ == 0) return false;
+  if (!hasBelief() || state_.explained_count == 0) return false;
   // The slow average needs a few scans before a drop from it means anything.
   constexpr int kWarmUp = 5;
-  return explained_ < options_.lost_explained ||
-         (explained_count_ >= kWarmUp && explained_ < explained_slow_ - options_.explained_drop);
+  return state_.explained < options_.lost_explained ||
+         (state_.explained_count >= kWarmUp && state_.explained < state_.explained_slow - options_.explained_drop);
 }
 
-void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const {
+void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) {
   const BeamSet& beams = z.beams();
-  if (beams.points.empty() || belief_.empty()) return;
-  const Component& h = heaviest(belief_);
+  if (beams.points.empty() || state_.belief.empty()) return;
+  const Component& h = heaviest(state_.belief);
   const Floor& floor = laser.world().floors[h.floor];
   const Pose2 x = Pose2::fromVector(h.mean);
   const BeamModel& bm = laser.beamModel();
@@ -94,7 +95,11 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
   const double per_return =
       bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
   const double random = std::log(bm.options().z_rand / bm.options().laser_range_max);
-  const double right = expectedReturnLogLikelihood(bm);
+  if (!right_explained_ || explained_laser_ != &laser) {  // once per laser model, not per scan
+    right_explained_ = expectedReturnLogLikelihood(bm);
+    explained_laser_ = &laser;
+  }
+  const double right = *right_explained_;
   step.explained = std::clamp((per_return - random) / (right - random), 0.0, 2.0);
 }
 
@@ -109,13 +114,28 @@ void BeliefTracker::requestGlobalLocalization(std::optional<Component> prior) {
     check.components = {*prior};
     checkGmm(check, 3);
   }
-  global_pending_ = true;
-  global_prior_ = std::move(prior);
+  state_.global_pending = true;
+  state_.global_prior = std::move(prior);
+}
+
+bool BeliefTracker::setInitialPose(const Component& pose) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(pose.cov.topLeftCorner<2, 2>());
+  const bool wide = std::sqrt(std::max(xy.eigenvalues().maxCoeff(), 0.0)) > options_.global.min_separation ||
+                    std::sqrt(std::max(pose.cov(2, 2), 0.0)) > options_.global.min_separation_yaw;
+  if (!wide) {
+    Gmm g;
+    g.components = {pose};
+    setBelief(std::move(g));
+    return false;
+  }
+  requestGlobalLocalization(pose);  // checks the component first: a refused pose loses nothing
+  clear();
+  return true;
 }
 
 void BeliefTracker::reportKidnap() {
-  odom_at_update_.reset();
-  kidnapped_ = true;
+  state_.odom_at_update.reset();
+  state_.kidnapped = true;
 }
 
 namespace {
@@ -138,15 +158,15 @@ bool usable(const Gmm& gmm) {
 TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom) {
   // Transactional: an update that throws or leaves a belief that is not finite and valid changes
   // nothing but the odometry reference (sensor data must never abort the node or poison the belief).
-  const Gmm before = belief_;
-  const std::optional<Pose2> odom_before = odom_at_update_;
+  const State before = state_;
   TrackStep result;
   try {
     result = step(laser, scan, odom);
-    if (result.updated && !usable(belief_)) throw std::runtime_error("the update gave an invalid belief");
+    if (result.updated && !usable(state_.belief)) throw std::runtime_error("the update gave an invalid belief");
   } catch (const std::exception& e) {
-    belief_ = before;
-    odom_at_update_ = odom_before ? std::optional<Pose2>(odom) : std::nullopt;
+    const bool anchored = before.odom_at_update.has_value();
+    state_ = before;
+    if (anchored) state_.odom_at_update = odom;
     result = TrackStep();
     result.rejected = true;
     result.message = std::string("update rejected, previous belief kept: ") + e.what();
@@ -155,12 +175,12 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
 }
 
 void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step) {
-  global_pending_ = false;
+  state_.global_pending = false;
   GlobalHypotheses found = searchGlobally(laser, scan);
   step.global_dropped_mass = found.dropped_mass;
-  if (global_prior_) {
+  if (state_.global_prior) {
     // Weighted by the prior's density; outside its 99.9% region (chi2, 3 dof) left out.
-    const Component& p = *global_prior_;
+    const Component& p = *state_.global_prior;
     const Eigen::Matrix3d info = p.cov.inverse();
     Gmm inside;
     for (Component c : found.belief.components) {
@@ -181,7 +201,7 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
     }
     normalize(inside);
     found.belief = std::move(inside);
-    global_prior_.reset();
+    state_.global_prior.reset();
   } else if (found.belief.empty()) {
     step.message = "global localization found nothing in this scan";
     return;
@@ -189,11 +209,11 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
     step.message = std::to_string(found.belief.size()) + " global hypotheses (" + std::to_string(found.within_ratio) +
                    " within the evidence ratio)";
   }
-  belief_ = found.belief;
-  odom_at_update_ = odom;
-  explained_count_ = 0;
-  since_recovery_ = options_.recovery_cooldown;
-  kidnapped_ = false;
+  state_.belief = found.belief;
+  state_.odom_at_update = odom;
+  state_.explained_count = 0;
+  state_.since_recovery = options_.recovery_cooldown;
+  state_.kidnapped = false;
   step.updated = step.global = step.informative = true;
   const auto z = laser.bind(scan);
   measureFit(laser, *z, step);
@@ -206,15 +226,16 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
     step.message = why;
     return step;
   }
-  if (global_pending_) {
+  if (state_.global_pending) {
     globalStep(laser, scan, odom, step);
     if (step.updated) return step;
   }
-  if (belief_.empty()) return step;
-  const Pose2 delta = odom_at_update_ ? between(*odom_at_update_, odom) : Pose2{};
-  if (odom_at_update_ && std::hypot(delta.x, delta.y) < options_.update_min_d && std::abs(delta.yaw) < options_.update_min_a)
+  if (state_.belief.empty()) return step;
+  const Pose2 delta = state_.odom_at_update ? between(*state_.odom_at_update, odom) : Pose2{};
+  if (state_.odom_at_update && std::hypot(delta.x, delta.y) < options_.update_min_d &&
+      std::abs(delta.yaw) < options_.update_min_a)
     return step;
-  Gmm propagated = belief_;
+  Gmm propagated = state_.belief;
   for (Component& c : propagated.components) {
     const Gaussian g = motion_.propagate(c.gaussian(), delta.vector());
     c.mean = g.mean;
@@ -222,8 +243,8 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   }
   const auto z = laser.bind(scan);
   const UpdateResult r = update(propagated, *z, events_, StateSpace::se2(), options_.update);
-  belief_ = r.posterior;  // the propagated prior when no hypothesis explained the scan
-  odom_at_update_ = odom;
+  state_.belief = r.posterior;  // the propagated prior when no hypothesis explained the scan
+  state_.odom_at_update = odom;
   step.updated = true;
   step.informative = r.informative;
   step.hypotheses = r.hypotheses;
@@ -233,29 +254,29 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   // A scan nothing explains counts as explaining nothing.
   const double explained = r.informative ? step.explained : 0.0;
   // Plain averages until the exponential ones' windows fill, so that the first scans set the level.
-  ++explained_count_;
-  const double fast = std::max(1.0 / explained_count_, options_.explained_smoothing);
-  const double slow = std::max(1.0 / explained_count_, options_.explained_slow_smoothing);
-  explained_ = (1.0 - fast) * explained_ + fast * explained;
-  explained_slow_ = (1.0 - slow) * explained_slow_ + slow * explained;
-  ++since_recovery_;
-  if (options_.recover && (kidnapped_ || (lost() && since_recovery_ > options_.recovery_cooldown))) {
-    const bool kidnapped = kidnapped_;
-    kidnapped_ = false;
+  ++state_.explained_count;
+  const double fast = std::max(1.0 / state_.explained_count, options_.explained_smoothing);
+  const double slow = std::max(1.0 / state_.explained_count, options_.explained_slow_smoothing);
+  state_.explained = (1.0 - fast) * state_.explained + fast * explained;
+  state_.explained_slow = (1.0 - slow) * state_.explained_slow + slow * explained;
+  ++state_.since_recovery;
+  if (options_.recover && (state_.kidnapped || (lost() && state_.since_recovery > options_.recovery_cooldown))) {
+    const bool kidnapped = state_.kidnapped;
+    state_.kidnapped = false;
     const GlobalHypotheses found = searchGlobally(laser, scan);
     step.global_dropped_mass = found.dropped_mass;
     if (!found.belief.empty()) {
-      for (Component& c : belief_.components) c.weight *= 1.0 - options_.recovery_share;
+      for (Component& c : state_.belief.components) c.weight *= 1.0 - options_.recovery_share;
       for (Component c : found.belief.components) {
         c.weight *= options_.recovery_share;
-        belief_.components.push_back(std::move(c));
+        state_.belief.components.push_back(std::move(c));
       }
-      capComponents(belief_, static_cast<std::size_t>(options_.update.max_components));
-      normalize(belief_);
+      capComponents(state_.belief, static_cast<std::size_t>(options_.update.max_components));
+      normalize(state_.belief);
       step.recovered = true;
-      step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(explained_) + ")") + ": " +
+      step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(state_.explained) + ")") + ": " +
                      std::to_string(found.belief.size()) + " global hypotheses joined the belief";
-      since_recovery_ = 0;
+      state_.since_recovery = 0;
     }
   }
   return step;

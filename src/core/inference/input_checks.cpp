@@ -25,7 +25,7 @@ bool allZero(const Eigen::Matrix3d& m) {
 std::string checkCovariance(const Eigen::Matrix3d& cov, bool definite) {
   if (!cov.allFinite()) return "its covariance has NaN or inf";
   if (cov.cwiseAbs().maxCoeff() > kMaxCoordinate * kMaxCoordinate)
-    return "its covariance exceeds " + str(kMaxCoordinate) + " m squared";
+    return "its covariance exceeds (" + str(kMaxCoordinate) + " m)^2";
   if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, cov.cwiseAbs().maxCoeff()))
     return "its covariance is not symmetric";
   const Eigen::Vector3d eig =

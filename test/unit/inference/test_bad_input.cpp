@@ -237,12 +237,21 @@ TEST(BadInput, AnUpdateThatWouldLeaveANonFiniteBeliefIsRejectedAndTheBeliefKept)
   tracker.setBelief(beliefAt(x));
   const LaserScan scan = noisyScan(f.model, x, 0, 0.01, f.rng);
   tracker.onScan(f.model, scan, Pose2{0, 0, 0});
-  const Gmm before = tracker.belief();
-  const TrackStep s = tracker.onScan(f.model, scan, Pose2{1e200, 0.0, 0.0});
-  EXPECT_TRUE(s.rejected) << s.message;
-  EXPECT_FALSE(s.message.empty());
-  ASSERT_EQ(tracker.belief().size(), before.size());
-  EXPECT_TRUE(tracker.belief().components[0].mean.isApprox(before.components[0].mean));
+  // 1e200 m: the propagation throws; 2e6 m: the update runs, and leaves a belief off any map.
+  for (const double x_odom : {1e200, 2e6}) {
+    const Gmm before = tracker.belief();
+    const double fast = tracker.smoothedExplained(), slow = tracker.usualExplained();
+    const TrackStep s = tracker.onScan(f.model, scan, Pose2{x_odom, 0.0, 0.0});
+    EXPECT_TRUE(s.rejected) << s.message;
+    EXPECT_FALSE(s.message.empty());
+    ASSERT_EQ(tracker.belief().size(), before.size());
+    EXPECT_TRUE(tracker.belief().components[0].mean.isApprox(before.components[0].mean));
+    // The lost detection's averages are kept too: a rejected scan is not a scan that explained nothing.
+    EXPECT_DOUBLE_EQ(tracker.smoothedExplained(), fast) << x_odom;
+    EXPECT_DOUBLE_EQ(tracker.usualExplained(), slow) << x_odom;
+    tracker.resetOdometry();
+    tracker.onScan(f.model, scan, Pose2{0, 0, 0});  // re-anchored where the robot is
+  }
   EXPECT_TRUE(isValidBelief(tracker.belief(), 3));
 }
 
@@ -270,7 +279,8 @@ TEST(BadInput, AWideInitialPoseBecomesTheGlobalHypothesesInsideIt) {
   const Pose2 truth = sampleFreePose(f.world, 0, f.rng, 0.8);
   Component prior =
       makeComponent(1.0, Eigen::Vector3d(truth.x + 1.5, truth.y, truth.yaw), Eigen::Vector3d(9.0, 9.0, 0.01).asDiagonal(), 0);
-  tracker.requestGlobalLocalization(prior);
+  EXPECT_TRUE(tracker.setInitialPose(prior));  // 3 m of sigma: wider than one place
+  EXPECT_FALSE(tracker.hasBelief());
   const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, f.rng), Pose2{});
   EXPECT_TRUE(s.global) << s.message;
   EXPECT_GT(weightHolding(tracker.belief(), truth.vector(), 0, StateSpace::se2(), 11.34), 0.5) << s.message;

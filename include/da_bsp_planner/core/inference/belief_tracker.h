@@ -75,28 +75,37 @@ class BeliefTracker {
   // the prior itself is the belief.
   void requestGlobalLocalization(std::optional<Component> prior = std::nullopt);
   // Forget the odometry reference (odometry restarted, time jumped): the next scan re-anchors it.
-  void resetOdometry() { odom_at_update_.reset(); }
+  void resetOdometry() { state_.odom_at_update.reset(); }
+  // An initial pose (a user's, e.g. RViz's initialpose): one component when it is narrower than two
+  // distinct places (the global search's min_separation, min_separation_yaw); wider, it holds
+  // several places and one Gaussian would slide to the nearest match, so it becomes the global
+  // hypotheses of the next scan inside it. Throws std::invalid_argument for an invalid component.
+  // Returns true when it was split.
+  bool setInitialPose(const Component& pose);
   // The robot moved in a way odometry did not follow (odometry jumped, a kidnap): forget the odometry
   // reference, and at the next scan add the global hypotheses as a lost belief does (with `recover`).
   void reportKidnap();
   // The laser model passed to onScan is a new one: the global search's grids are rebuilt for it.
-  void laserChanged() { searcher_.reset(); }
+  void laserChanged() {
+    searcher_.reset();
+    right_explained_.reset();
+  }
 
   // One scan with the odometry pose at its time, through `laser` (the model of this scan's laser).
   TrackStep onScan(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
 
-  const Gmm& belief() const { return belief_; }
-  bool hasBelief() const { return !belief_.empty(); }
-  bool globalPending() const { return global_pending_; }
-  const std::optional<Pose2>& odomAtUpdate() const { return odom_at_update_; }
-  double smoothedExplained() const { return explained_; }
-  double usualExplained() const { return explained_slow_; }
+  const Gmm& belief() const { return state_.belief; }
+  bool hasBelief() const { return !state_.belief.empty(); }
+  bool globalPending() const { return state_.global_pending; }
+  const std::optional<Pose2>& odomAtUpdate() const { return state_.odom_at_update; }
+  double smoothedExplained() const { return state_.explained; }
+  double usualExplained() const { return state_.explained_slow; }
   bool lost() const;
   const BeliefTrackerOptions& options() const { return options_; }
 
  private:
   // The scan's `explained` and scan_fit at the heaviest mode.
-  void measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step) const;
+  void measureFit(const LaserModel& laser, const LaserLikelihood& z, TrackStep& step);
   // The global search of `laser`, its grids built at the first use.
   GlobalHypotheses searchGlobally(const LaserModel& laser, const LaserScan& scan);
   TrackStep step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
@@ -105,15 +114,21 @@ class BeliefTracker {
   const SceneEvents& events_;
   const Se2MotionModel& motion_;
   BeliefTrackerOptions options_;
-  Gmm belief_;
-  std::optional<Pose2> odom_at_update_;
-  bool global_pending_ = false;
-  std::optional<Component> global_prior_;  // of the pending global localization
-  bool kidnapped_ = false;                 // recover at the next update, lost or not
-  double explained_ = 1.0, explained_slow_ = 1.0;
-  int explained_count_ = 0;  // scans in the averages since the belief was set
-  int since_recovery_ = 0;
+  // Everything a scan changes, so that a rejected update can restore all of it.
+  struct State {
+    Gmm belief;
+    std::optional<Pose2> odom_at_update;
+    bool global_pending = false;
+    std::optional<Component> global_prior;  // of the pending global localization
+    bool kidnapped = false;                 // recover at the next update, lost or not
+    double explained = 1.0, explained_slow = 1.0;
+    int explained_count = 0;  // scans in the averages since the belief was set
+    int since_recovery = 0;
+  };
+  State state_;
   std::unique_ptr<GlobalSearcher> searcher_;
+  std::optional<double> right_explained_;        // expectedReturnLogLikelihood of the laser's beam model,
+  const LaserModel* explained_laser_ = nullptr;  // of this laser
 };
 
 // E[log p(z_k | x)] of one return from a right pose under the beam model: the hit part's distance
