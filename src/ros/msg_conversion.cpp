@@ -66,12 +66,10 @@ void setPlanarCovariance(const Eigen::Matrix3d& planar, boost::array<double, 36>
 }
 
 bool planarMount(double x, double y, double z, double w, double* yaw, bool* upside_down) {
-  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(w)) return false;
-  if (std::abs(x * x + y * y + z * z + w * w - 1.0) > 1e-3) return false;
-  const double zz = 1.0 - 2.0 * (x * x + y * y);  // the z component of the laser's z axis
+  if (!yawFromQuaternion(x, y, z, w, yaw)) return false;  // the heading of the laser's x axis
+  const double zz = 1.0 - 2.0 * (x * x + y * y);          // the z component of the laser's z axis
   if (std::abs(zz) < 0.99) return false;
   *upside_down = zz < 0.0;
-  *yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
   return true;
 }
 
