@@ -144,13 +144,10 @@ install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/grade_run scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
   scripts/evaluate_live scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
-  test/rostest/test_bags.py test/rostest/test_planner_bag.py
-  test/rostest/test_closed_loop.py test/rostest/test_planner_live.py test/rostest/test_sim.py
-  test/rostest/test_real_bag.py test/rostest/test_two_corridors.py test/rostest/test_calibration.py test/rostest/test_kidnap_bag.py
-  test/rostest/test_bad_input.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS scripts/install_deps.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Not installed: the rostests' nodes (rostest runs them from the package's test/rostest), the
+# benchmarks and scripts/install_deps.sh (the repository's tools).
 
 # ---- tests (gtest, no ROS master) ----
 if(CATKIN_ENABLE_TESTING)
@@ -213,5 +210,4 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(bench_laser PRIVATE da_bsp_paper benchmark::benchmark)
   target_compile_options(bench_laser PRIVATE ${DA_BSP_WARNINGS})
   target_compile_definitions(bench_laser PRIVATE DA_BSP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  install(TARGETS bench_core bench_laser RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
