@@ -138,6 +138,19 @@ void BM_GlobalHypothesesWillow005(benchmark::State& state) {
 }
 BENCHMARK(BM_GlobalHypothesesWillow005)->Unit(benchmark::kMillisecond)->Iterations(5);
 
+// The same on one thread (the default is GlobalSearchOptions::threads, 2).
+void BM_GlobalHypothesesWillow005OneThread(benchmark::State& state) {
+  Fixture& f = fixture();
+  const LaserScan scan = f.global.expectedScan(f.poses[3], 0);
+  GlobalSearchOptions options;
+  options.threads = 1;
+  const GlobalSearcher searcher(f.global, f.events, options);
+  GlobalHypotheses g;
+  for (auto _ : state) benchmark::DoNotOptimize(g = searcher.search(scan));
+  state.counters["nodes"] = static_cast<double>(g.nodes);
+}
+BENCHMARK(BM_GlobalHypothesesWillow005OneThread)->Unit(benchmark::kMillisecond)->Iterations(5);
+
 // Building the search's grids (once per world and laser).
 void BM_GlobalSearchGridsWillow005(benchmark::State& state) {
   Fixture& f = fixture();
@@ -169,7 +182,7 @@ void BM_KidnapRecovery(benchmark::State& state) {
 BENCHMARK(BM_KidnapRecovery)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Algorithm 1 on four_floors from the elevator (config/four_floors_start.yaml: 4 components), over
-// the first `primitives` of config/primitives.yaml, with config/planner.yaml's ambiguity weight.
+// the first `primitives` of config/primitives.yaml, with config/da_bsp_planner.yaml's ambiguity weight.
 void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
@@ -187,7 +200,7 @@ void planFourFloors(benchmark::State& state, std::size_t primitives, int samples
   for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, candidates));
 }
 
-// 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/planner.yaml: 2).
+// 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/da_bsp_planner.yaml: 2).
 void BM_Plan3x50x4c(benchmark::State& state) {
   planFourFloors(state, 3, 50, static_cast<int>(state.range(0)));
 }

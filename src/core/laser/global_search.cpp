@@ -1,11 +1,14 @@
 #include "da_bsp_planner/core/laser/global_search.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <queue>
 #include <stdexcept>
+#include <thread>
+#include <tuple>
 #include <unordered_map>
 
 #include "da_bsp_planner/core/common/validation.h"
@@ -23,6 +26,7 @@ void GlobalSearchOptions::validate() const {
   if (max_levels > 12) throw std::invalid_argument("max_levels must be at most 12");
   requireAtLeast("max_search_nodes", max_search_nodes, 1);
   requireAtLeast("max_refine", max_refine, 1);
+  requireAtLeast("threads", threads, 1);
   requirePositive("min_separation", min_separation);
   requirePositive("min_separation_yaw", min_separation_yaw);
   requirePositive("prior_sigma_xy", prior_sigma_xy);
@@ -64,6 +68,7 @@ GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& event
   const double res = options_.search_resolution;
   reach_ = std::max(model.beamModel().options().laser_range_max, model.layout().range_max);
   const double min_presence = events.options().unknown_prior;
+  peak_ = static_cast<float>(scorer.logBeam(0.0));
   // sqrt(2)/2 cells for the pose's position, half a cell for half a yaw step at the longest return
   // (search() spaces the yaws so), sqrt(2)/2 for the return's own cell.
   const double slack = (std::sqrt(2.0) + 0.5) * res;
@@ -134,6 +139,13 @@ struct Leaf {
   double score;
 };
 
+// Higher score first, ties by pose: a total order, so that the result does not depend on which
+// thread recorded a leaf first (symmetric maps tie often).
+bool better(const Leaf& a, const Leaf& b) {
+  if (a.score != b.score) return a.score > b.score;
+  return std::tie(a.floor, a.pose.x, a.pose.y, a.pose.yaw) < std::tie(b.floor, b.pose.x, b.pose.y, b.pose.yaw);
+}
+
 }  // namespace
 
 GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
@@ -150,6 +162,19 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   for (const Eigen::Vector2d& p : extractBeams(scan, model_.baseToLaser(), static_cast<std::size_t>(o.search_beams)).points)
     if (p.norm() < reach_) beams.push_back(p);
   if (beams.size() < 3) return result;
+  // In golden-ratio order along the scan, so that the first returns of a bound already sample the
+  // whole scan and the sum of a hopeless node stops early.
+  {
+    std::vector<std::size_t> idx(beams.size());
+    for (std::size_t b = 0; b < idx.size(); ++b) idx[b] = b;
+    const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+      return std::fmod(static_cast<double>(a) * phi, 1.0) < std::fmod(static_cast<double>(b) * phi, 1.0);
+    });
+    std::vector<Eigen::Vector2d> spread;
+    for (std::size_t b : idx) spread.push_back(beams[b]);
+    beams.swap(spread);
+  }
   const double temper = fine.tempering(beams.size());
   const double res = o.search_resolution;
 
@@ -176,13 +201,22 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
       for (std::size_t b = 0; b < beams.size(); ++b)
         linear[f][k][b] = static_cast<std::ptrdiff_t>(offsets[k][b].y()) * floors_[f]->stride + offsets[k][b].x();
   }
-  auto bound = [&](int f, int h, int i, int j, int k) {
+  // The bound of a node, or -inf as soon as it provably falls below `bar`: no return scores above
+  // peak_, so a partial sum that the returns left cannot lift to the bar ends the sum.
+  auto bound = [&](int f, int h, int i, int j, int k, double bar) {
     const FloorGrids& g = *floors_[f];
     const float prior = g.presenceAt(h, i, j);
     if (prior == kImpossible) return -std::numeric_limits<double>::infinity();
     const float* base = g.score[h].data() + g.scoreIndex(i, j);
+    const std::vector<std::ptrdiff_t>& offsets = linear[f][k];
+    const std::size_t n = offsets.size();
+    const double need = (bar - prior) / temper - 1e-3;  // the margin covers float rounding
+    constexpr std::size_t kChunk = 8;
     float sum = 0.0f;
-    for (const std::ptrdiff_t d : linear[f][k]) sum += base[d];
+    for (std::size_t b = 0; b < n;) {
+      for (const std::size_t end = std::min(n, b + kChunk); b < end; ++b) sum += base[offsets[b]];
+      if (b < n && sum + static_cast<float>(n - b) * peak_ < need) return -std::numeric_limits<double>::infinity();
+    }
     return temper * sum + prior;
   };
 
@@ -190,11 +224,13 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   constexpr int kDepthFirstLevel = 2;     // blocks of 4 x 4 cells are searched depth first
   constexpr double kLaplaceMargin = 3.0;  // the Laplace term moves a weight by a few nats at most
   const double margin = log_ratio + kLaplaceMargin;
-  double best = -std::numeric_limits<double>::infinity();
+  // The bar, shared by the threads: it only rises, so a thread that reads it late prunes less, never
+  // more than it should.
+  std::atomic<double> best{-std::numeric_limits<double>::infinity()};
   // The best leaf per bucket, buckets about the scan matcher's basin: a coarser one would keep a
   // better-scoring neighbour from which the match does not reach the place's optimum.
   constexpr double kBucket = 0.35, kBucketYaw = 0.15;
-  std::unordered_map<long long, Leaf> places;
+  using Places = std::unordered_map<long long, Leaf>;
   // A leaf's score at its lattice pose, from below (each return anywhere in its cell): a score that pose
   // surely reaches, so the bar it sets never prunes a place that beats it (its bound covers its cell).
   auto exact = [&](const Node& n) {
@@ -204,76 +240,114 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     for (const std::ptrdiff_t d : linear[n.floor][n.yaw]) sum += base[d];
     return temper * sum + g.presenceAt(0, n.i, n.j);
   };
-  auto record = [&](const Node& n) {
+  auto record = [&](const Node& n, Places& places) {
     const FloorGrids& g = *floors_[n.floor];
     const Eigen::Vector2d p = g.origin + res * Eigen::Vector2d(n.i + 0.5, n.j + 0.5);
     const double yaw = -M_PI + n.yaw * yaw_step;
     const double score = exact(n);
-    best = std::max(best, score);
+    for (double b = best.load(std::memory_order_relaxed); score > b && !best.compare_exchange_weak(b, score);) {
+    }
     const long long key =
         ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
          static_cast<long long>(std::floor(p.y() / kBucket))) *
             256 +
         static_cast<long long>((yaw + M_PI) / kBucketYaw);
+    const Leaf leaf{n.floor, {p.x(), p.y(), yaw}, score};
     auto it = places.find(key);
-    if (it == places.end() || it->second.score < score) places[key] = {n.floor, {p.x(), p.y(), yaw}, score};
-  };
-
-  // The children of a node that can still beat the bar, to `keep`.
-  auto expand = [&](const Node& n, auto&& keep) {
-    const FloorGrids& g = *floors_[n.floor];
-    const int s = 1 << (n.level - 1);
-    for (const Eigen::Vector2i& c :
-         {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
-      if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
-      const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw);
-      ++result.nodes;
-      if (b >= best - margin)
-        keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
-    }
+    if (it == places.end() || better(leaf, it->second)) places[key] = leaf;
   };
 
   // Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
   // lattice score) come out best first, and when the budget ends the search the best places are in.
-  std::priority_queue<Node, std::vector<Node>, LowerBound> open;
-  for (std::size_t f = 0; f < floors_.size(); ++f) {
-    const FloorGrids& g = *floors_[f];
-    const int top = g.levels - 1, step = 1 << top;
-    for (int j = 0; j < g.height; j += step)
-      for (int i = 0; i < g.width; i += step)
-        for (int k = 0; k < n_yaw; ++k) {
-          const double b = bound(static_cast<int>(f), top, i, j, k);
-          ++result.nodes;
-          if (std::isfinite(b))
-            open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
-        }
-  }
-  while (!open.empty()) {
-    const Node n = open.top();
-    if (n.bound < best - margin) break;  // every node left is worse: the search is complete
-    if (result.nodes > o.max_search_nodes) {
-      result.complete = false;
-      break;
-    }
-    open.pop();
-    if (n.level == 0) {
-      record(n);
-      continue;
-    }
-    if (n.level <= kDepthFirstLevel) {
-      // A small block: its leaves by depth first, without the queue's cost per node.
-      std::vector<Node> stack = {n};
-      while (!stack.empty()) {
-        const Node m = stack.back();
-        stack.pop_back();
-        if (m.level == 0)
-          record(m);
-        else
-          expand(m, [&](const Node& c) { stack.push_back(c); });
+  // With several threads, each takes every threads-th yaw of the top level into its own queue (the
+  // yaws near the truth's are shared out alike); they share the node budget.
+  const int threads = std::max(1, o.threads);
+  std::atomic<long> spent{0};  // nodes scored by all threads, flushed every kFlush of a thread's
+  constexpr long kFlush = 1024;
+  struct Run {
+    Places places;
+    long nodes = 0, unflushed = 0;
+    bool complete = true;
+  };
+  auto run = [&](int t, Run& out) {
+    // The children of a node that can still beat the bar, to `keep`.
+    auto expand = [&](const Node& n, auto&& keep) {
+      const FloorGrids& g = *floors_[n.floor];
+      const int s = 1 << (n.level - 1);
+      for (const Eigen::Vector2i& c :
+           {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+        if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
+        const double bar = best.load(std::memory_order_relaxed) - margin;
+        const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw, bar);
+        ++out.nodes;
+        ++out.unflushed;
+        if (b >= bar)
+          keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
       }
-      continue;
+    };
+    std::priority_queue<Node, std::vector<Node>, LowerBound> open;
+    for (std::size_t f = 0; f < floors_.size(); ++f) {
+      const FloorGrids& g = *floors_[f];
+      const int top = g.levels - 1, step = 1 << top;
+      for (int j = 0; j < g.height; j += step)
+        for (int i = 0; i < g.width; i += step)
+          for (int k = t; k < n_yaw; k += threads) {
+            const double b = bound(static_cast<int>(f), top, i, j, k, -std::numeric_limits<double>::infinity());
+            ++out.nodes;
+            ++out.unflushed;
+            if (std::isfinite(b))
+              open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
+          }
     }
-    expand(n, [&](const Node& c) { open.push(c); });
+    std::vector<Node> stack;
+    while (!open.empty()) {
+      const Node n = open.top();
+      if (n.bound < best.load(std::memory_order_relaxed) - margin) break;  // every node left is worse
+      if (out.unflushed >= kFlush) {
+        spent.fetch_add(out.unflushed, std::memory_order_relaxed);
+        out.unflushed = 0;
+      }
+      if (spent.load(std::memory_order_relaxed) + out.unflushed > o.max_search_nodes) {
+        out.complete = false;
+        break;
+      }
+      open.pop();
+      if (n.level == 0) {
+        record(n, out.places);
+        continue;
+      }
+      if (n.level <= kDepthFirstLevel) {
+        // A small block: its leaves by depth first, without the queue's cost per node.
+        stack.assign(1, n);
+        while (!stack.empty()) {
+          const Node m = stack.back();
+          stack.pop_back();
+          if (m.level == 0)
+            record(m, out.places);
+          else
+            expand(m, [&](const Node& c) { stack.push_back(c); });
+        }
+        continue;
+      }
+      expand(n, [&](const Node& c) { open.push(c); });
+    }
+  };
+  std::vector<Run> runs(threads);
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(run, t, std::ref(runs[t]));
+    run(0, runs[0]);
+    for (std::thread& th : pool) th.join();
+  }
+  Places places = std::move(runs[0].places);
+  for (int t = 0; t < threads; ++t) {
+    result.nodes += runs[t].nodes;
+    result.complete = result.complete && runs[t].complete;
+    if (t == 0) continue;
+    for (const auto& [key, leaf] : runs[t].places) {
+      auto it = places.find(key);
+      if (it == places.end() || better(leaf, it->second)) places[key] = leaf;
+    }
   }
   if (places.empty()) return result;
 
@@ -285,15 +359,15 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   constexpr std::size_t kRanked = 4000;
   std::vector<Leaf> leaves;
   for (const auto& [key, leaf] : places)
-    if (leaf.score >= best - margin) leaves.push_back(leaf);
-  std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
+    if (leaf.score >= best.load() - margin) leaves.push_back(leaf);
+  std::sort(leaves.begin(), leaves.end(), better);
   if (leaves.size() > kRanked) leaves.resize(kRanked);
   for (Leaf& l : leaves) {
     const Floor& floor = world.floors[l.floor];
     l.score = fine.logLikelihood(fine_beams, l.pose, *floor.field, floor.raycaster.get()) +
               std::log(events_.presence(l.floor, Eigen::Vector2d(l.pose.x, l.pose.y)));
   }
-  std::sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) { return a.score > b.score; });
+  std::sort(leaves.begin(), leaves.end(), better);
   auto apart = [&](int floor, const Eigen::Vector3d& m, const std::vector<Leaf>& kept) {
     for (const Leaf& k : kept)
       if (k.floor == floor && std::hypot(k.pose.x - m.x(), k.pose.y - m.y()) < kBucket &&

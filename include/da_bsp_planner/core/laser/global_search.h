@@ -7,7 +7,8 @@
 // prior of the pose's cell) max-pooled over 2^h x 2^h blocks bound the score of every pose in a
 // block, so whole blocks are discarded at once; at the finest level the bound covers every pose within
 // half a cell and half a yaw step of the lattice pose. Nodes are expanded best first; the bar is the
-// best score reached exactly at a visited pose. Guarantee: every pose (not just lattice pose) whose
+// best score reached exactly at a visited pose; a bound's sum stops once the returns left cannot lift
+// it to the bar. The threads share the top nodes out by yaw and keep one bar. Guarantee: every pose (not just lattice pose) whose
 // score is within log(global_evidence_ratio) (+ a margin for the Laplace term) of the best is in a visited
 // leaf, unless the node budget runs out first (`complete` says which); then the best ones were. Visited poses are kept per place
 // (1 m x 0.5 rad buckets), refined by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model
@@ -38,6 +39,7 @@ struct GlobalSearchOptions {
   double min_separation_yaw = 0.5;     // [rad]
   double prior_sigma_xy = 10.0;        // [m] the uninformative prior of the final match
   double prior_sigma_yaw = 3.0;        // [rad]
+  int threads = 2;                     // of the branch and bound (the result does not depend on it)
 
   void validate() const;
 };
@@ -66,6 +68,7 @@ class GlobalSearcher {
   const SceneEvents& events_;
   GlobalSearchOptions options_;
   double reach_ = 0.0;  // [m] returns farther from the base are left out of the search (not of the refine)
+  float peak_ = 0.0f;   // the highest score of one return (on an obstacle)
   std::vector<std::unique_ptr<FloorGrids>> floors_;
 };
 
