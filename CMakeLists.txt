@@ -97,12 +97,12 @@ set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- da_bsp_ros: the ROS layer (conversions, params, node classes) ----
 add_library(da_bsp_ros
+  src/ros/aliased_world_sim_node.cpp
+  src/ros/da_bsp_planner_node.cpp
   src/ros/markers.cpp
   src/ros/msg_conversion.cpp
   src/ros/node_options.cpp
-  src/ros/params.cpp
-  src/ros/planner_node.cpp
-  src/ros/sim_node.cpp)
+  src/ros/params.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)
 target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES} yaml-cpp)
 target_compile_options(da_bsp_ros PRIVATE ${DA_BSP_WARNINGS})
@@ -147,7 +147,7 @@ catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/grade_run scripts/p
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Not installed: the rostests' nodes (rostest runs them from the package's test/rostest), the
-# benchmarks and scripts/install_deps.sh (the repository's tools).
+# benchmarks and scripts/install_deps.sh (the repository's tools; make runs it with bash).
 
 # ---- tests (gtest, no ROS master) ----
 if(CATKIN_ENABLE_TESTING)
@@ -203,6 +203,9 @@ endif()
 # ---- benchmarks (make bench; they measure and never fail on time) ----
 if(CATKIN_ENABLE_TESTING)
   find_package(benchmark REQUIRED)
+  # The benchmarks run from the devel space (make bench); they are not installed (every other
+  # target is, and check_install runs the installed node).
+  #catkin_lint: ignore uninstalled_target
   add_executable(bench_core test/benchmarks/bench_core.cpp)
   target_link_libraries(bench_core PRIVATE da_bsp_paper benchmark::benchmark)
   target_compile_options(bench_core PRIVATE ${DA_BSP_WARNINGS})

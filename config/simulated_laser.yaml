@@ -1,6 +1,6 @@
 # The laser of the package's own simulator (aliased_world_sim, and the bags it recorded): ray-cast on
 # the exact map with independent range noise, so every return is independent evidence. Loaded on top
-# of planner.yaml by da_bsp_planner.launch with simulated_laser:=true. The value is the one the
+# of da_bsp_planner.yaml by da_bsp_planner.launch with simulated_laser:=true. The value is the one the
 # calibrate tool measures on the simulated worlds (README, "Calibrated evidence"); a real laser on a
-# real map keeps planner.yaml's tempering. Same as simulatedLaserOptions() in laser_model.h.
+# real map keeps da_bsp_planner.yaml's tempering. Same as simulatedLaserOptions() in laser_model.h.
 effective_beams: 0.0

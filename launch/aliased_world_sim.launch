@@ -10,7 +10,7 @@
   <arg name="seed" default="1"/>
 
   <node pkg="da_bsp_planner" type="aliased_world_sim" name="aliased_world_sim" output="screen" required="true">
-    <rosparam command="load" file="$(find da_bsp_planner)/config/sim.yaml"/>
+    <rosparam command="load" file="$(find da_bsp_planner)/config/aliased_world_sim.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="start_x" value="$(arg start_x)"/>
     <param name="start_y" value="$(arg start_y)"/>

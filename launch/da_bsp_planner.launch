@@ -2,7 +2,7 @@
 <launch>
   <arg name="world" default="$(find da_bsp_planner)/config/worlds/four_floors.yaml"/>
   <arg name="primitives" default="$(find da_bsp_planner)/config/primitives.yaml"/>
-  <arg name="params" default="$(find da_bsp_planner)/config/planner.yaml"/>
+  <arg name="params" default="$(find da_bsp_planner)/config/da_bsp_planner.yaml"/>
   <arg name="initial_belief" default="$(find da_bsp_planner)/config/four_floors_start.yaml"/>
   <arg name="policy" default="da"/>
   <arg name="scan" default="scan"/>

@@ -4,7 +4,7 @@ float64 J                       # expected cost
 float64 control_cost            # c_u
 float64 goal_cost               # c_G (0 without a goal)
 float64 uncertainty_cost        # c_Sigma: trace of the worst-case (or collapsed) covariance
-float64 ambiguity_cost          # c_w = 1 / (KL_u + eps)
+float64 ambiguity_cost          # c_w = 1 / (KL_A + eps), KL_A over the association space
 float64 expected_kl_u           # E[KL_u of the posterior weights]
 float64 expected_modes          # E[number of posterior components]
 float64 eta_da                  # E[weight of the component holding the sampled true pose]

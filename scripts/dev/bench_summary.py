@@ -20,6 +20,7 @@ FIGURES = {
     "BM_DaUpdate1cNoAlias": ("da_update_1c_no_alias_ms", "ms"),
     "BM_DaUpdate8c181": ("da_update_8c_181_ms", "ms"),
     "BM_GlobalHypothesesWillow005": ("global_hypotheses_willow005_s", "s"),
+    "BM_GlobalHypothesesWillow005OneThread": ("global_hypotheses_willow005_1thread_s", "s"),
     "BM_GlobalSearchGridsWillow005": ("global_search_grids_willow005_ms", "ms"),
 }
 SCALE = {"s": 1e-3}  # benchmarks report ms; figures in s are divided
@@ -57,7 +58,7 @@ def main(out_dir, files):
                 results["plan_%sp_%sobs_1t_ms" % tuple(args)] = round(b["real_time"], 1)
                 continue
             if base == "BM_Plan3x50x4c":
-                threads = b["run_name"].split("/")[1]  # 2 is config/planner.yaml's
+                threads = b["run_name"].split("/")[1]  # 2 is config/da_bsp_planner.yaml's
                 name = "plan_3x50_4c_p50_ms" if threads == "2" else "plan_3x50_4c_1thread_p50_ms"
                 results[name] = round(b["real_time"], 2)
             elif base == "BM_DaOverMlInterleaved":

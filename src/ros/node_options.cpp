@@ -110,8 +110,8 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o) {
   DA_BSP_LOAD(o, initial_sigma_yaw);
 }
 
-PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
-  PlannerNodeOptions o;
+DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) {
+  DaBspPlannerOptions o;
   if (!pnh.getParam("world", o.world)) throw std::invalid_argument("world (the world YAML) is required");
   if (!pnh.getParam("primitives", o.primitives)) throw std::invalid_argument("primitives (the primitives YAML) is required");
   DA_BSP_LOAD(o, odom_frame);
@@ -136,7 +136,7 @@ PlannerNodeOptions PlannerNodeOptions::fromParams(const ros::NodeHandle& pnh) {
 
 #undef DA_BSP_LOAD
 
-void PlannerNodeOptions::validate() const {
+void DaBspPlannerOptions::validate() const {
   using namespace da_bsp;
   requireNonNegative("transform_tolerance", transform_tolerance);
   requirePositive("max_stamp_offset", max_stamp_offset);

@@ -1,6 +1,6 @@
 // calibrate: how honest the belief's weights are, on data where the truth is known. Per data set it
 // draws global localizations and DA updates through the runtime's code (calibration_trials.h) and
-// reports, per tempering (effective_beams; by default each data set's configured one: planner.yaml's
+// reports, per tempering (effective_beams; by default each data set's configured one: da_bsp_planner.yaml's
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
 //   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--root REPO] [--shared DIR]

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   const LaserScan sick = makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
   const Se2MotionModel motion{Se2MotionOptions()};
   CostOptions cost;
-  cost.ambiguity_weight = 10.0;  // as config/planner.yaml
+  cost.ambiguity_weight = 10.0;  // as config/da_bsp_planner.yaml
   std::vector<Primitive> prims = loadPrimitives(root + "/config/primitives.yaml");
   prims.resize(3);  // fwd_1, fwd_2, bwd_1: the paper's
   const std::vector<AssociationPolicy> all = {AssociationPolicy::kDa, AssociationPolicy::kMl, AssociationPolicy::kPoint};

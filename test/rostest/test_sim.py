@@ -148,7 +148,7 @@ class TestSim(unittest.TestCase):
     def test_6_shipped_config_starts_and_bad_parameters_stop_startup(self):
         # The node started with the shipped config (its values are checked against the code's defaults
         # by test_config_defaults.cpp); a bad value stops start-up with a message naming it.
-        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config", "sim.yaml")
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config", "aliased_world_sim.yaml")
         with open(path) as f:
             config = yaml.safe_load(f)
         self.assertEqual(rospy.get_param("/aliased_world_sim/max_linear_speed"), config["max_linear_speed"])

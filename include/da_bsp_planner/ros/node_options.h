@@ -1,6 +1,6 @@
 // The node's options: the core's Options structs (their member initialisers are the defaults) and the
 // node's own, read from the private parameters. A bad value or type stops start-up naming the
-// parameter. Every parameter is in config/planner.yaml with its unit.
+// parameter. Every parameter is in config/da_bsp_planner.yaml with its unit.
 #pragma once
 
 #include <ros/node_handle.h>
@@ -18,7 +18,7 @@
 
 namespace da_bsp_ros {
 
-struct PlannerNodeOptions {
+struct DaBspPlannerOptions {
   std::string world, primitives;
   std::string odom_frame = "odom", base_frame = "base_link";
   double transform_tolerance = 0.1;       // [s] map->odom is stamped this far ahead (as AMCL)
@@ -37,9 +37,9 @@ struct PlannerNodeOptions {
   da_bsp::SceneEventsOptions events;
   da_bsp::PoseReportOptions report;
 
-  PlannerNodeOptions() { planner.plan_timeout = 5.0; }  // [s] plan_timeout: the node answers or says why
+  DaBspPlannerOptions() { planner.plan_timeout = 5.0; }  // [s] plan_timeout: the node answers or says why
 
-  static PlannerNodeOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
+  static DaBspPlannerOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
   void validate() const;
 };
 

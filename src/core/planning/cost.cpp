@@ -55,8 +55,8 @@ CostTerms evaluateCost(const Gmm& posterior, std::size_t support, double control
     for (const Component& c : posterior.components) t.goal += c.weight * (c.mean.head(n) - *goal).norm();
   }
   t.uncertainty = covarianceTrace(posterior, options.covariance_cost, space);
-  t.kl_u = klFromUniform(weights(posterior), std::max(support, posterior.size()));
-  t.ambiguity = 1.0 / (t.kl_u + options.ambiguity_epsilon);
+  t.kl_association = klFromUniform(weights(posterior), std::max(support, posterior.size()));
+  t.ambiguity = 1.0 / (t.kl_association + options.ambiguity_epsilon);
   t.total = options.control_weight * t.control + options.goal_weight * t.goal + options.uncertainty_weight * t.uncertainty +
             options.ambiguity_weight * t.ambiguity;
   return t;

@@ -110,7 +110,7 @@ PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& p
     eval.mean_terms.goal += out.cost.goal / n;
     eval.mean_terms.uncertainty += out.cost.uncertainty / n;
     eval.mean_terms.ambiguity += out.cost.ambiguity / n;
-    eval.mean_terms.kl_u += out.cost.kl_u / n;
+    eval.mean_terms.kl_association += out.cost.kl_association / n;
     eval.mean_terms.total += out.cost.total / n;
     eval.kl_u += klFromUniform(out.posterior) / n;
     eval.modes += static_cast<double>(out.modes) / n;

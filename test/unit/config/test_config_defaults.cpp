@@ -1,5 +1,5 @@
-// The shipped configs document the code's defaults: every value of config/sim.yaml and
-// config/planner.yaml that maps to a core Options field equals that field's default, except the
+// The shipped configs document the code's defaults: every value of config/aliased_world_sim.yaml and
+// config/da_bsp_planner.yaml that maps to a core Options field equals that field's default, except the
 // overrides the file marks. So the defaults live in one place, and the docs cannot drift from it.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -41,7 +41,7 @@ void expectDefaults(const std::string& file, const std::map<std::string, double>
 
 TEST(ConfigDefaults, SimYamlHoldsTheSimulatorDefaults) {
   const DiffDriveSimOptions o;
-  expectDefaults("config/sim.yaml",
+  expectDefaults("config/aliased_world_sim.yaml",
                  {{"max_linear_speed", o.max_linear_speed},
                   {"max_angular_speed", o.max_angular_speed},
                   {"max_linear_accel", o.max_linear_accel},
@@ -69,7 +69,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
   const BeliefTrackerOptions t;
   const PoseReportOptions r;
   const PlanRequestLimits pl;
-  expectDefaults("config/planner.yaml",
+  expectDefaults("config/da_bsp_planner.yaml",
                  {{"sigma_hit", l.beams.sigma_hit},
                   {"z_hit", l.beams.z_hit},
                   {"z_rand", l.beams.z_rand},
@@ -128,7 +128,7 @@ TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
   EXPECT_DOUBLE_EQ(doc["effective_beams"].as<double>(), simulatedLaserOptions().beams.effective_beams);
 }
 
-// docs/ros_api.md's parameter tables list every parameter of config/planner.yaml and config/sim.yaml
+// docs/ros_api.md's parameter tables list every parameter of config/da_bsp_planner.yaml and config/aliased_world_sim.yaml
 // with the file's value: a row names parameters (`a`, `b`) and gives their defaults in order ("0.2 m,
 // 0.2 rad"); a value's first word is compared with the file's, as a number when it is one.
 // The tables of the section whose heading starts with `section`.
@@ -189,8 +189,8 @@ void expectDocumented(const std::string& file, const std::map<std::string, std::
 }
 
 TEST(ConfigDefaults, TheRosApiPageListsEveryParameterWithItsValue) {
-  expectDocumented("config/planner.yaml", documentedDefaults("## The node"));
-  expectDocumented("config/sim.yaml", documentedDefaults("## The simulator"));
+  expectDocumented("config/da_bsp_planner.yaml", documentedDefaults("## The node"));
+  expectDocumented("config/aliased_world_sim.yaml", documentedDefaults("## The simulator"));
 }
 
 }  // namespace

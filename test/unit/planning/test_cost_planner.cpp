@@ -17,7 +17,7 @@ TEST(Cost, TermsOfASingleCertainMode) {
   g.components = {makeComponent(1.0, Eigen::Vector2d(1, 1), Eigen::Matrix2d::Identity() * 0.5)};
   CostOptions o;
   const CostTerms t = evaluateCost(g, 3, 2.0, Eigen::Vector2d(4, 5), kPlane, o);
-  EXPECT_NEAR(t.kl_u, std::log(3.0), 1e-12);  // certain among 3 possible associations
+  EXPECT_NEAR(t.kl_association, std::log(3.0), 1e-12);  // certain among 3 possible associations
   EXPECT_NEAR(t.ambiguity, 1.0 / (std::log(3.0) + o.ambiguity_epsilon), 1e-12);
   EXPECT_NEAR(t.goal, 5.0, 1e-12);
   EXPECT_NEAR(t.uncertainty, 1.0, 1e-12);

@@ -1,8 +1,9 @@
 // The immediate cost of a posterior mixture, eq:overall_cost:
-//   c = M_u c_u + M_G c_G + M_Sigma tr(Sigma) + M_w / (KL_u + eps).
-// KL_u is taken over the whole association space of the update (|A| * M_k outcomes, zeros included),
-// not over the surviving components: over those, a single certain mode has KL_u = 0 and would be
-// charged the largest ambiguity cost. Over the full space KL_u = log(|A| M_k) - H(xi): it falls as the
+//   c = M_u c_u + M_G c_G + M_Sigma tr(Sigma) + M_w / (KL_A + eps).
+// KL_A is the paper's KL_u taken over the whole association space of the update (|A| * M_k outcomes,
+// zeros included), not over the surviving components (KL_u, as the belief and the tables report
+// it): over those, a single certain mode has KL_u = 0 and would be charged the largest ambiguity
+// cost. KL_A = log(|A| M_k) - H(xi): it falls as the
 // posterior weights spread out, which is what the ambiguity term is meant to penalise.
 #pragma once
 
@@ -36,12 +37,12 @@ struct CostOptions {
 };
 
 struct CostTerms {
-  double control = 0.0;      // c_u
-  double goal = 0.0;         // c_G (0 without a goal)
-  double uncertainty = 0.0;  // c_Sigma = tr(Sigma)
-  double ambiguity = 0.0;    // c_w
-  double kl_u = 0.0;         // KL_u over the association space
-  double total = 0.0;        // c
+  double control = 0.0;         // c_u
+  double goal = 0.0;            // c_G (0 without a goal)
+  double uncertainty = 0.0;     // c_Sigma = tr(Sigma)
+  double ambiguity = 0.0;       // c_w
+  double kl_association = 0.0;  // KL_A: of the weights from uniform over the association space
+  double total = 0.0;           // c
 };
 
 double covarianceTrace(const Gmm& gmm, CovarianceCost which, const StateSpace& space);

@@ -2,7 +2,7 @@
 // primitives. The core does the work (association.h, planner.h, laser_model.h); this class wires it
 // to ROS.
 //
-// Parameters (private, ~): every one is in config/planner.yaml with its unit and default. Required:
+// Parameters (private, ~): every one is in config/da_bsp_planner.yaml with its unit and default. Required:
 //   world (world YAML), primitives (primitives YAML). A bad value stops start-up naming it.
 // Subscribes: scan (sensor_msgs/LaserScan), odom (nav_msgs/Odometry), initialpose
 //   (geometry_msgs/PoseWithCovarianceStamped, on floor `initialpose_floor`). Malformed messages are
@@ -52,10 +52,10 @@
 
 namespace da_bsp_ros {
 
-class PlannerNode {
+class DaBspPlannerNode {
  public:
-  PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOptions options);
-  ~PlannerNode();
+  DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options);
+  ~DaBspPlannerNode();
 
  private:
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
@@ -73,7 +73,7 @@ class PlannerNode {
   std::string updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan);
 
   ros::NodeHandle nh_, pnh_;
-  PlannerNodeOptions options_;
+  DaBspPlannerOptions options_;
   da_bsp::World world_;
   da_bsp::SceneEvents events_;
   da_bsp::Se2MotionModel motion_;

@@ -1,4 +1,4 @@
-#include "da_bsp_planner/ros/sim_node.h"
+#include "da_bsp_planner/ros/aliased_world_sim_node.h"
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -14,8 +14,8 @@
 
 namespace da_bsp_ros {
 
-SimNodeOptions SimNodeOptions::fromParams(const ros::NodeHandle& pnh) {
-  SimNodeOptions o;
+AliasedWorldSimOptions AliasedWorldSimOptions::fromParams(const ros::NodeHandle& pnh) {
+  AliasedWorldSimOptions o;
   if (!pnh.getParam("world", o.world)) throw std::invalid_argument("world (the world YAML) is required");
   load(pnh, "start_x", o.start_x);
   load(pnh, "start_y", o.start_y);
@@ -56,7 +56,7 @@ SimNodeOptions SimNodeOptions::fromParams(const ros::NodeHandle& pnh) {
   return o;
 }
 
-void SimNodeOptions::validate() const {
+void AliasedWorldSimOptions::validate() const {
   using namespace da_bsp;
   requireFinite("start_x", start_x);
   requireFinite("start_y", start_y);
@@ -82,7 +82,7 @@ void SimNodeOptions::validate() const {
     throw std::invalid_argument("frame names must not be empty");
 }
 
-SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimNodeOptions options)
+AliasedWorldSimNode::AliasedWorldSimNode(ros::NodeHandle nh, ros::NodeHandle pnh, AliasedWorldSimOptions options)
     : nh_(nh), pnh_(pnh), options_(std::move(options)), world_(da_bsp::loadWorld(options_.world)) {
   const da_bsp::LaserScan layout =
       da_bsp::makeScanLayout(static_cast<std::size_t>(options_.laser_beams), options_.laser_angle_min, options_.laser_angle_max,
@@ -92,12 +92,12 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimNodeOptions options
   sim_ = std::make_unique<da_bsp::DiffDriveSim>(
       world_, layout, da_bsp::Pose2{options_.laser_x, options_.laser_y, options_.laser_yaw}, options_.robot,
       da_bsp::Pose2{options_.start_x, options_.start_y, options_.start_yaw}, options_.start_floor);
-  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::onCmdVel, this);
+  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &AliasedWorldSimNode::onCmdVel, this);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
   truth_pub_ = nh_.advertise<da_bsp_planner::GroundTruth>("ground_truth", 50);
   if (options_.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  teleport_srv_ = nh_.advertiseService("teleport", &SimNode::onTeleport, this);
+  teleport_srv_ = nh_.advertiseService("teleport", &AliasedWorldSimNode::onTeleport, this);
 
   geometry_msgs::TransformStamped mount;
   mount.header.frame_id = options_.base_frame;
@@ -111,11 +111,11 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimNodeOptions options
            options_.publish_clock ? ", publishing /clock" : "");
 }
 
-ros::Time SimNode::now() const {
+ros::Time AliasedWorldSimNode::now() const {
   return options_.publish_clock ? ros::Time(sim_time_) : ros::Time::now();
 }
 
-void SimNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+void AliasedWorldSimNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
   bool clamped = false;
   std::string why;
   if (!sim_->command(msg->linear.x, msg->angular.z, now().toSec(), &clamped, &why)) {
@@ -126,7 +126,7 @@ void SimNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
   }
 }
 
-bool SimNode::onTeleport(da_bsp_planner::Teleport::Request& req, da_bsp_planner::Teleport::Response& res) {
+bool AliasedWorldSimNode::onTeleport(da_bsp_planner::Teleport::Request& req, da_bsp_planner::Teleport::Response& res) {
   std::string why;
   res.success = sim_->teleport(da_bsp::Pose2{req.x, req.y, req.yaw}, req.floor, &why);
   res.message = res.success ? "teleported" : why;
@@ -134,7 +134,7 @@ bool SimNode::onTeleport(da_bsp_planner::Teleport::Request& req, da_bsp_planner:
   return true;
 }
 
-void SimNode::publishOdometry(const ros::Time& stamp) {
+void AliasedWorldSimNode::publishOdometry(const ros::Time& stamp) {
   const da_bsp::Pose2& o = sim_->odometry();
   nav_msgs::Odometry odom;
   odom.header.stamp = stamp;
@@ -165,7 +165,7 @@ void SimNode::publishOdometry(const ros::Time& stamp) {
   truth_pub_.publish(truth);
 }
 
-void SimNode::publishScan(const ros::Time& stamp) {
+void AliasedWorldSimNode::publishScan(const ros::Time& stamp) {
   sensor_msgs::LaserScan msg = toMsg(sim_->scan());
   msg.header.stamp = stamp;
   msg.header.frame_id = options_.laser_frame;
@@ -174,7 +174,7 @@ void SimNode::publishScan(const ros::Time& stamp) {
   scan_pub_.publish(msg);
 }
 
-void SimNode::run() {
+void AliasedWorldSimNode::run() {
   const double dt = options_.sim_step;
   const double odom_period = 1.0 / options_.odom_rate, scan_period = 1.0 / options_.scan_rate;
   double next_odom = 0.0, next_scan = 0.0, t = 0.0;  // simulated seconds since start

@@ -59,7 +59,7 @@ control_weight: 0.1        # M_u, per metre (and radian) of the primitive
 goal_weight: 1.0           # M_G, per metre of expected distance to the goal
 uncertainty_weight: 1.0    # M_Sigma, per unit of covariance trace
 ambiguity_weight: 10.0     # M_w (code default: 1): makes a 4-way aliasing cost more than 4 m of travel
-ambiguity_epsilon: 0.1     # eps of c_w = 1 / (KL_u + eps)
+ambiguity_epsilon: 0.1     # eps of c_w = 1 / (KL_A + eps), KL_A over the association space
 covariance_cost: worst     # worst, max_weight or collapsed
 # motion model (odometry increments)
 odom_alpha_rot_rot: 0.05        # [rad/rad]

@@ -2,7 +2,7 @@
 // here). The physics, odometry and ray casting are the core's DiffDriveSim; this class is the ROS
 // side.
 //
-// Parameters (private, ~): see config/sim.yaml for every one with its unit and default.
+// Parameters (private, ~): see config/aliased_world_sim.yaml for every one with its unit and default.
 //   world (string, required), start_x, start_y, start_yaw [m, m, rad], start_floor (int),
 //   odom_rate, scan_rate [Hz], sim_step [s], publish_clock (bool), real_time_factor,
 //   odom_frame, base_frame, laser_frame, laser_x, laser_y, laser_yaw [m, m, rad],
@@ -30,7 +30,7 @@
 
 namespace da_bsp_ros {
 
-struct SimNodeOptions {
+struct AliasedWorldSimOptions {
   std::string world;
   double start_x = 2.0, start_y = 0.0, start_yaw = 0.0;  // [m, m, rad]
   int start_floor = 0;
@@ -46,13 +46,13 @@ struct SimNodeOptions {
   double laser_range_min = 0.05, laser_range_max = 8.0;            // [m]
   da_bsp::DiffDriveSimOptions robot;
 
-  static SimNodeOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
+  static AliasedWorldSimOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
   void validate() const;
 };
 
-class SimNode {
+class AliasedWorldSimNode {
  public:
-  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimNodeOptions options);
+  AliasedWorldSimNode(ros::NodeHandle nh, ros::NodeHandle pnh, AliasedWorldSimOptions options);
   // Runs until shutdown: steps the simulation, publishes at the configured rates, serves callbacks.
   void run();
 
@@ -64,7 +64,7 @@ class SimNode {
   ros::Time now() const;
 
   ros::NodeHandle nh_, pnh_;
-  SimNodeOptions options_;
+  AliasedWorldSimOptions options_;
   da_bsp::World world_;
   std::unique_ptr<da_bsp::DiffDriveSim> sim_;
   ros::Subscriber cmd_sub_;

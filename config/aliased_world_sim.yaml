@@ -1,4 +1,4 @@
-# aliased_world_sim parameters (private namespace). Values are the defaults of SimNodeOptions and
+# aliased_world_sim parameters (private namespace). Values are the defaults of AliasedWorldSimOptions and
 # DiffDriveSimOptions (test_config_defaults.cpp checks the robot's). `world` has no default.
 start_x: 2.0              # [m] start pose of the base in the world frame
 start_y: 0.0              # [m]

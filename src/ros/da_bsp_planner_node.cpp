@@ -1,4 +1,4 @@
-#include "da_bsp_planner/ros/planner_node.h"
+#include "da_bsp_planner/ros/da_bsp_planner_node.h"
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -19,7 +19,7 @@
 
 namespace da_bsp_ros {
 
-PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOptions options)
+DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options)
     : nh_(nh),
       pnh_(pnh),
       options_(std::move(options)),
@@ -65,10 +65,10 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
         std::lock_guard<std::mutex> lock(belief_mutex_);
         drop("no transform " + options_.base_frame + " -> '" + m->header.frame_id + "' at the scan's stamp");
       });
-  odom_sub_ = nh_.subscribe("odom", 50, &PlannerNode::onOdom, this);
-  initialpose_sub_ = nh_.subscribe("initialpose", 2, &PlannerNode::onInitialPose, this);
-  global_srv_ = nh_.advertiseService("global_localization", &PlannerNode::onGlobalLocalization, this);
-  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &PlannerNode::publishDiagnostics, this);
+  odom_sub_ = nh_.subscribe("odom", 50, &DaBspPlannerNode::onOdom, this);
+  initialpose_sub_ = nh_.subscribe("initialpose", 2, &DaBspPlannerNode::onInitialPose, this);
+  global_srv_ = nh_.advertiseService("global_localization", &DaBspPlannerNode::onGlobalLocalization, this);
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &DaBspPlannerNode::publishDiagnostics, this);
 
   ros::AdvertiseServiceOptions plan_options = ros::AdvertiseServiceOptions::create<da_bsp_planner::PlanAction>(
       "plan_action",
@@ -82,17 +82,17 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, PlannerNodeOpt
            da_bsp::toString(options_.tracker.update.policy), tracker_.belief().size());
 }
 
-PlannerNode::~PlannerNode() {
+DaBspPlannerNode::~DaBspPlannerNode() {
   if (plan_spinner_) plan_spinner_->stop();
 }
 
-void PlannerNode::drop(const std::string& why) {
+void DaBspPlannerNode::drop(const std::string& why) {
   ++dropped_;
   last_drop_ = why;
   ROS_WARN_THROTTLE(2.0, "da_bsp_planner: dropped: %s", why.c_str());
 }
 
-bool PlannerNode::timeJumpedBack() {
+bool DaBspPlannerNode::timeJumpedBack() {
   // The clock went back (a bag looped with --clock, a simulator restarted): every stamp and the
   // odometry chain before it belong to another run. Start again from the start belief, as
   // robot_localization resets on a jump; with no start belief, from a global localization.
@@ -115,7 +115,7 @@ bool PlannerNode::timeJumpedBack() {
   return true;
 }
 
-std::string PlannerNode::checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const {
+std::string DaBspPlannerNode::checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const {
   // Before the first /clock message (use_sim_time) there is no now to compare with; the stamp must
   // still leave room for the transform tolerance within ROS time's range.
   const ros::Time now = ros::Time::now();
@@ -131,7 +131,7 @@ std::string PlannerNode::checkStamp(const ros::Time& stamp, const ros::Time& las
   return {};
 }
 
-void PlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   const auto& p = msg->pose.pose;
   double yaw;
   std::lock_guard<std::mutex> lock(belief_mutex_);
@@ -160,7 +160,7 @@ void PlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   last_odom_stamp_ = msg->header.stamp;
 }
 
-void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
+void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   const auto& p = msg->pose.pose;
   double yaw;
   std::lock_guard<std::mutex> lock(belief_mutex_);
@@ -199,14 +199,14 @@ void PlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::
            world_.floors[c.floor].name.c_str());
 }
 
-bool PlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+bool DaBspPlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
   tracker_.requestGlobalLocalization();
   ROS_INFO("da_bsp_planner: global localization at the next scan");
   return true;
 }
 
-std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan) {
+std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan) {
   // The mount is looked up at every scan (a re-calibrated static transform, a new frame take effect),
   // and the model rebuilt when the mount or the scan's layout changed: planning simulates the laser
   // the robot has now, not the first scan's.
@@ -254,7 +254,7 @@ std::string PlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::
   return {};
 }
 
-void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   const auto start = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(belief_mutex_);
   ++scans_;
@@ -303,7 +303,7 @@ void PlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   publish(msg->header.stamp);
 }
 
-void PlannerNode::publish(const ros::Time& stamp) {
+void DaBspPlannerNode::publish(const ros::Time& stamp) {
   const da_bsp::Gmm& gmm = tracker_.belief();
   if (gmm.empty()) return;
   const std::optional<da_bsp::Pose2>& odom_at_update = tracker_.odomAtUpdate();
@@ -359,7 +359,7 @@ void PlannerNode::publish(const ros::Time& stamp) {
   }
 }
 
-bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {
+bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {
   const auto start = std::chrono::steady_clock::now();
   res.success = false;
   da_bsp::PlanRequest request;
@@ -409,7 +409,7 @@ bool PlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planne
   return true;
 }
 
-void PlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
+void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
   diagnostic_msgs::DiagnosticStatus s;
