@@ -7,7 +7,7 @@ update_min_a: 0.2          # [rad] rotation that triggers an update
 transform_tolerance: 0.1   # [s] map->odom is stamped this far ahead
 max_samples: 500           # plan_action refuses more simulated observations per primitive
 max_plan_primitives: 64    # plan_action refuses requests naming more primitives
-max_plan_evaluations: 20000  # plan_action refuses more primitives x samples
+max_plan_updates: 20000  # plan_action refuses more primitives x samples
 plan_timeout: 5.0          # [s] a plan running longer fails with the reason
 max_stamp_offset: 10.0     # [s] scans and odometry stamped farther from now are dropped (play bags with --clock)
 max_odom_jump: 0.5         # [m] odometry moving more than this + max_odom_speed * dt between two messages

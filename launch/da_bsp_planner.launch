@@ -1,9 +1,12 @@
-<!-- The DA-BSP node. Topics are relative: remap them, or push the node into a namespace. -->
+<!-- The DA-BSP node. Topics are relative: remap them, or push the node into a namespace.
+     The world and start belief: a scenario (config/scenarios/<name>.yaml, four_floors by default), or
+     world:= and initial_belief:= (a file of initial_components; empty: none) instead. -->
 <launch>
-  <arg name="world" default="$(find da_bsp_planner)/config/worlds/four_floors.yaml"/>
+  <arg name="world" default=""/>
+  <arg name="scenario" default="$(eval '' if arg('world') else find('da_bsp_planner') + '/config/scenarios/four_floors.yaml')"/>
+  <arg name="initial_belief" default=""/>
   <arg name="primitives" default="$(find da_bsp_planner)/config/primitives.yaml"/>
   <arg name="params" default="$(find da_bsp_planner)/config/da_bsp_planner.yaml"/>
-  <arg name="initial_belief" default="$(find da_bsp_planner)/config/four_floors_start.yaml"/>
   <arg name="policy" default="da"/>
   <arg name="scan" default="scan"/>
   <arg name="odom" default="odom"/>
@@ -15,8 +18,9 @@
   <node pkg="da_bsp_planner" type="da_bsp_planner" name="da_bsp_planner" output="screen" required="true">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam if="$(arg simulated_laser)" command="load" file="$(find da_bsp_planner)/config/simulated_laser.yaml"/>
-    <rosparam command="load" file="$(arg initial_belief)"/>
-    <param name="world" value="$(arg world)"/>
+    <param if="$(eval bool(arg('scenario')))" name="scenario" value="$(arg scenario)"/>
+    <param unless="$(eval bool(arg('scenario')))" name="world" value="$(arg world)"/>
+    <rosparam if="$(eval bool(arg('initial_belief')))" command="load" file="$(arg initial_belief)"/>
     <param name="primitives" value="$(arg primitives)"/>
     <param name="policy" value="$(arg policy)"/>
     <param name="odom_frame" value="$(arg odom_frame)"/>

@@ -22,6 +22,7 @@
   <node pkg="tf2_ros" type="static_transform_publisher" name="laser_mount"
         args="$(arg laser_x) $(arg laser_y) $(arg laser_z) $(arg laser_yaw) 0 0 $(arg base_frame) $(arg laser_frame)"/>
   <include file="$(find da_bsp_planner)/launch/da_bsp_planner.launch">
+    <arg name="scenario" value=""/>
     <arg name="world" value="$(arg world)"/>
     <arg name="initial_belief" value="$(arg initial_belief)"/>
     <arg name="policy" value="$(arg policy)"/>

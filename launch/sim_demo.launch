@@ -2,36 +2,30 @@
      Headless by default (rviz:=true for the view); prints the true floor, the belief at each step and
      the steps taken. -->
 <launch>
-  <arg name="world" default="$(find da_bsp_planner)/config/worlds/four_floors.yaml"/>
-  <arg name="true_floor" default="1"/>
-  <arg name="start_x" default="2.0"/>
-  <arg name="start_y" default="0.0"/>
-  <arg name="start_yaw" default="0.0"/>
-  <arg name="initial_belief" default="$(find da_bsp_planner)/config/four_floors_start.yaml"/>
+  <!-- The situation: a scenario of config/scenarios (world, start belief, true starts) and the true
+       start the robot is at. -->
+  <arg name="scenario" default="$(find da_bsp_planner)/config/scenarios/four_floors.yaml"/>
+  <arg name="true_start" default="floor2"/>
   <arg name="seed" default="1"/>
   <arg name="outcome_file" default=""/>
   <arg name="policy" default="da"/>
   <arg name="rviz" default="false"/>
   <!-- four_floors.rviz stacks the four floors (map/floor1..4); da_bsp.rviz shows `map`, any world's. -->
-  <arg name="rviz_config" default="$(eval find('da_bsp_planner') + '/rviz/' + ('four_floors.rviz' if arg('world').endswith('four_floors.yaml') else 'da_bsp.rviz'))"/>
+  <arg name="rviz_config" default="$(eval find('da_bsp_planner') + '/rviz/' + ('four_floors.rviz' if arg('scenario').endswith('four_floors.yaml') else 'da_bsp.rviz'))"/>
   <arg name="real_time_factor" default="3.0"/>
   <param name="/use_sim_time" value="true"/>
 
   <include file="$(find da_bsp_planner)/launch/aliased_world_sim.launch">
-    <arg name="world" value="$(arg world)"/>
-    <arg name="start_floor" value="$(arg true_floor)"/>
-    <arg name="start_x" value="$(arg start_x)"/>
-    <arg name="start_y" value="$(arg start_y)"/>
-    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="true_start" value="$(arg true_start)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="publish_clock" value="true"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
   <include file="$(find da_bsp_planner)/launch/da_bsp_planner.launch">
     <arg name="simulated_laser" value="true"/>
-    <arg name="world" value="$(arg world)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
     <arg name="policy" value="$(arg policy)"/>
-    <arg name="initial_belief" value="$(arg initial_belief)"/>
   </include>
   <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen"/>
   <!-- Grades the run against the simulator's ground truth and ends the launch. -->

@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   PlanRequestLimits limits;
   limits.max_samples = 8;  // small, so that an accepted request plans in milliseconds
-  limits.max_plan_evaluations = 40;
+  limits.max_plan_updates = 40;
   std::vector<Primitive> candidates;
   if (!checkPlanRequest(request, primitives, 4, m.world, limits, &candidates).empty()) return 0;
   PlannerOptions o;
@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (request.has_goal) goal = Eigen::VectorXd(request.goal);
   try {
     const PlanResult r = planner.plan(da_bsp_fuzz::startBelief(), candidates, goal);
-    if (r.best < 0 || !std::isfinite(r.evaluations[r.best].J)) std::abort();
+    if (r.best < 0 || !std::isfinite(r.scores[r.best].J)) std::abort();
   } catch (const PlanTimeout&) {
   }
   return 0;

@@ -108,7 +108,7 @@ std::vector<TableRow> runAbstractExample(const AbstractExampleOptions& o) {
     const PlanResult da = planWith(w, o, AssociationPolicy::kDa);
     const PlanResult ml = planWith(w, o, AssociationPolicy::kMl);
     for (std::size_t a = 0; a < w.primitives.size(); ++a) {
-      const PrimitiveEvaluation& e = da.evaluations[a];
+      const PrimitiveScore& e = da.scores[a];
       TableRow row;
       row.aliasing = aliasing;
       row.primitive = e.primitive.name;
@@ -125,7 +125,7 @@ std::vector<TableRow> runAbstractExample(const AbstractExampleOptions& o) {
       if (multi > 0) row.kl_u /= multi;
       row.modes = e.modes;
       row.eps_da = rmsError(e.samples, space);
-      row.eps_bsp = rmsError(ml.evaluations[a].samples, space);
+      row.eps_bsp = rmsError(ml.scores[a].samples, space);
       row.J = e.J;
       row.chosen = static_cast<int>(a) == da.best;
       rows.push_back(row);

@@ -73,7 +73,7 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<
         po.update.policy = policy;
         po.cost = cost;
         const Planner planner(motion, *sc.model, *sc.events, StateSpace::se2(), po);
-        const PrimitiveEvaluation e = planner.evaluate(sc.prior, a);
+        const PrimitiveScore e = planner.score(sc.prior, a);
         kl[0].push_back(e.kl_u);
         cov[0].push_back(e.mean_terms.uncertainty);
         modes[0].push_back(e.modes);
@@ -120,7 +120,7 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Primitive
     po.cost = cost;
     const Planner planner(motion, *sc.model, *sc.events, StateSpace::se2(), po);
     const PlanResult plan = planner.plan(belief, primitives);
-    const Primitive& a = plan.evaluations[plan.best].primitive;
+    const Primitive& a = plan.scores[plan.best].primitive;
     for (const Eigen::VectorXd& s : a.steps) out.distance += std::hypot(s[0], s[1]);
     belief = inferAfter(sc, belief, truth, a, policy, motion, rng, &moved).posterior;
     truth = moved;

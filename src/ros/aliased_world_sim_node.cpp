@@ -9,6 +9,7 @@
 
 #include "da_bsp_planner/GroundTruth.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/sim/scenario.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
 
@@ -16,11 +17,27 @@ namespace da_bsp_ros {
 
 AliasedWorldSimOptions AliasedWorldSimOptions::fromParams(const ros::NodeHandle& pnh) {
   AliasedWorldSimOptions o;
-  if (!pnh.getParam("world", o.world)) throw std::invalid_argument("world (the world YAML) is required");
+  load(pnh, "scenario", o.scenario);
+  load(pnh, "true_start", o.true_start);
+  const bool has_world = pnh.getParam("world", o.world);
   load(pnh, "start_x", o.start_x);
   load(pnh, "start_y", o.start_y);
   load(pnh, "start_yaw", o.start_yaw);
   load(pnh, "start_floor", o.start_floor);
+  if (!o.scenario.empty()) {
+    if (has_world) throw std::invalid_argument("set scenario or world, not both (the scenario names its world)");
+    const da_bsp::Scenario scenario = da_bsp::loadScenario(o.scenario);
+    const da_bsp::TrueStart& start = scenario.start(o.true_start);
+    o.world = scenario.world;
+    o.start_x = start.pose.x;
+    o.start_y = start.pose.y;
+    o.start_yaw = start.pose.yaw;
+    o.start_floor = start.floor;
+  } else if (!o.true_start.empty()) {
+    throw std::invalid_argument("true_start needs a scenario");
+  } else if (!has_world) {
+    throw std::invalid_argument("world (the world YAML) or scenario is required");
+  }
   load(pnh, "odom_rate", o.odom_rate);
   load(pnh, "scan_rate", o.scan_rate);
   load(pnh, "sim_step", o.sim_step);

@@ -33,8 +33,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " +
                                 options_.world);
-  if (const da_bsp::Gmm start = loadInitialBelief(pnh_, static_cast<int>(world_.floors.size()), options_.initial);
-      !start.empty()) {
+  if (const da_bsp::Gmm start = loadInitialBelief(pnh_, options_, static_cast<int>(world_.floors.size())); !start.empty()) {
     tracker_.setBelief(start);
     start_belief_ = tracker_.belief();
   }
@@ -391,12 +390,12 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   try {
     const da_bsp::Planner planner(motion_, *laser, events_, da_bsp::StateSpace::se2(), po);
     const da_bsp::PlanResult r = planner.plan(belief, candidates, goal);
-    for (const auto& e : r.evaluations) res.evaluations.push_back(toEvaluationMsg(e, belief));
-    res.best = r.evaluations[r.best].primitive.name;
+    for (const auto& e : r.scores) res.scores.push_back(toScoreMsg(e, belief));
+    res.best = r.scores[r.best].primitive.name;
     res.success = true;
     res.message = "planned over " + std::to_string(candidates.size()) + " primitives";
   } catch (const std::exception& e) {
-    res.evaluations.clear();
+    res.scores.clear();
     res.message = std::string("planning failed: ") + e.what();
     ROS_WARN("da_bsp_planner: plan_action: %s", res.message.c_str());
     return true;
@@ -404,7 +403,7 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   res.belief = toBeliefMsg(belief, world_);
   res.belief.header.stamp = ros::Time::now();
   res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  plan_markers_pub_.publish(planMarkers(res.evaluations, res.best, belief, world_, ros::Time::now()));
+  plan_markers_pub_.publish(planMarkers(res.scores, res.best, belief, world_, ros::Time::now()));
   ROS_INFO("da_bsp_planner: plan_action -> %s (%.0f ms)", res.best.c_str(), 1e3 * res.planning_time);
   return true;
 }

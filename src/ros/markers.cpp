@@ -89,22 +89,21 @@ visualization_msgs::MarkerArray beliefMarkers(const da_bsp::Gmm& belief, const d
   return out;
 }
 
-visualization_msgs::MarkerArray planMarkers(const std::vector<da_bsp_planner::PrimitiveEvaluation>& evaluations,
-                                            const std::string& best, const da_bsp::Gmm& belief, const da_bsp::World& world,
-                                            const ros::Time& stamp) {
+visualization_msgs::MarkerArray planMarkers(const std::vector<da_bsp_planner::PrimitiveScore>& scores, const std::string& best,
+                                            const da_bsp::Gmm& belief, const da_bsp::World& world, const ros::Time& stamp) {
   visualization_msgs::MarkerArray out;
   visualization_msgs::Marker clear;
   clear.action = visualization_msgs::Marker::DELETEALL;
   out.markers.push_back(clear);
-  if (belief.empty() || evaluations.empty()) return out;
+  if (belief.empty() || scores.empty()) return out;
   const da_bsp::Component& h = da_bsp::heaviest(belief);
-  double lo = evaluations[0].J, hi = evaluations[0].J;
-  for (const auto& e : evaluations) {
+  double lo = scores[0].J, hi = scores[0].J;
+  for (const auto& e : scores) {
     lo = std::min(lo, e.J);
     hi = std::max(hi, e.J);
   }
   int id = 0;
-  for (const auto& e : evaluations) {
+  for (const auto& e : scores) {
     if (!std::isfinite(e.J)) continue;
     const bool chosen = e.name == best;
     auto path = base("primitives", id++, visualization_msgs::Marker::LINE_STRIP, world, stamp);

@@ -101,8 +101,8 @@ da_bsp_planner::GmmBelief toBeliefMsg(const da_bsp::Gmm& belief, const da_bsp::W
   return msg;
 }
 
-da_bsp_planner::PrimitiveEvaluation toEvaluationMsg(const da_bsp::PrimitiveEvaluation& e, const da_bsp::Gmm& belief) {
-  da_bsp_planner::PrimitiveEvaluation m;
+da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const da_bsp::Gmm& belief) {
+  da_bsp_planner::PrimitiveScore m;
   m.name = e.primitive.name;
   m.J = e.J;
   m.control_cost = e.mean_terms.control;

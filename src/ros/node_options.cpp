@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "da_bsp_planner/core/belief/belief_io.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/sim/scenario.h"
 #include "da_bsp_planner/ros/params.h"
 
 namespace da_bsp_ros {
@@ -102,7 +104,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PoseReportOptions& o) {
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlanRequestLimits& o) {
   DA_BSP_LOAD(o, max_samples);
   DA_BSP_LOAD(o, max_plan_primitives);
-  DA_BSP_LOAD(o, max_plan_evaluations);
+  DA_BSP_LOAD(o, max_plan_updates);
 }
 
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o) {
@@ -112,7 +114,16 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o) {
 
 DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) {
   DaBspPlannerOptions o;
-  if (!pnh.getParam("world", o.world)) throw std::invalid_argument("world (the world YAML) is required");
+  DA_BSP_LOAD(o, scenario);
+  const bool has_world = pnh.getParam("world", o.world);
+  if (!o.scenario.empty()) {
+    if (has_world) throw std::invalid_argument("set scenario or world, not both (the scenario names its world)");
+    if (pnh.hasParam("initial_components"))
+      throw std::invalid_argument("set scenario or initial_components, not both (the scenario holds the start belief)");
+    o.world = da_bsp::loadScenario(o.scenario).world;
+  } else if (!has_world) {
+    throw std::invalid_argument("world (the world YAML) or scenario is required");
+  }
   if (!pnh.getParam("primitives", o.primitives)) throw std::invalid_argument("primitives (the primitives YAML) is required");
   DA_BSP_LOAD(o, odom_frame);
   DA_BSP_LOAD(o, base_frame);
@@ -144,7 +155,7 @@ void DaBspPlannerOptions::validate() const {
   requirePositive("max_odom_speed", max_odom_speed);
   requireAtLeast("max_samples", plan_limits.max_samples, 1);
   requireAtLeast("max_plan_primitives", plan_limits.max_plan_primitives, 1);
-  requireAtLeast("max_plan_evaluations", plan_limits.max_plan_evaluations, 1);
+  requireAtLeast("max_plan_updates", plan_limits.max_plan_updates, 1);
   if (!(planner.plan_timeout > 0.0))
     throw std::invalid_argument("plan_timeout must be positive (got " + std::to_string(planner.plan_timeout) + ")");
   requireAtLeast("initialpose_floor", initialpose_floor, 0);
@@ -159,10 +170,11 @@ void DaBspPlannerOptions::validate() const {
   if (odom_frame.empty() || base_frame.empty()) throw std::invalid_argument("odom_frame and base_frame must not be empty");
 }
 
-da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, int num_floors, const da_bsp::BeliefDefaults& defaults) {
+da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, const DaBspPlannerOptions& options, int num_floors) {
+  if (!options.scenario.empty()) return da_bsp::loadBelief(options.scenario, num_floors, options.initial);
   XmlRpc::XmlRpcValue list;
   if (!pnh.getParam("initial_components", list)) return {};
-  return da_bsp::parseBelief(toYaml(list), num_floors, "initial_components", defaults);
+  return da_bsp::parseBelief(toYaml(list), num_floors, "initial_components", options.initial);
 }
 
 }  // namespace da_bsp_ros

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/core/sim/scenario.h"
 #include "da_bsp_planner/paper/evaluation.h"
 
 namespace {
@@ -64,23 +65,27 @@ int main(int argc, char** argv) {
   prims.resize(3);  // fwd_1, fwd_2, bwd_1: the paper's
   const std::vector<AssociationPolicy> all = {AssociationPolicy::kDa, AssociationPolicy::kMl, AssociationPolicy::kPoint};
 
-  const World four = loadWorld(root + "/config/worlds/four_floors.yaml");
+  // The situations, each one scenario file (config/scenarios): world, start belief, true starts.
+  const Scenario four_s = loadScenario(root + "/config/scenarios/four_floors.yaml");
+  const World four = loadWorld(four_s.world);
   const LaserModel four_model(four, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents four_events(four);
-  const EvalScenario ff{&four_model, &four_events, loadBelief(root + "/config/four_floors_start.yaml", 4), Pose2{2.0, 0.0, 0.0},
-                        1};
-  const World two = loadWorld(root + "/config/worlds/two_corridors.yaml");
+  auto at = [](const Scenario& s, const World& w, const LaserModel& model, const SceneEvents& events, const TrueStart& t) {
+    return EvalScenario{&model, &events, s.belief(static_cast<int>(w.floors.size())), t.pose, t.floor};
+  };
+  const EvalScenario ff = at(four_s, four, four_model, four_events, four_s.start("floor2"));
+  const Scenario two_s = loadScenario(root + "/config/scenarios/two_corridors.yaml");
+  const World two = loadWorld(two_s.world);
   const LaserModel two_model(two, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents two_events(two);
-  const EvalScenario tc{&two_model, &two_events, loadBelief(root + "/config/two_corridors_start.yaml", 1), Pose2{10.0, 8.5, 0.0},
-                        0};
+  const EvalScenario tc = at(two_s, two, two_model, two_events, two_s.start("corridor2"));
 
-  const World rooms = loadWorld(root + "/config/worlds/two_rooms.yaml");
+  const Scenario rooms_s = loadScenario(root + "/config/scenarios/two_rooms.yaml");
+  const World rooms = loadWorld(rooms_s.world);
   const LaserModel rooms_model(rooms, Pose2{0.1, 0.0, 0.0}, sick, simulatedLaserOptions());
   const SceneEvents rooms_events(rooms);
-  const Gmm rooms_prior = loadBelief(root + "/config/two_rooms_start.yaml", 1);
-  auto tr_at = [&](int t) {  // the same office 7 m apart: the robot at its middle, facing the door
-    return EvalScenario{&rooms_model, &rooms_events, rooms_prior, Pose2{t % 2 == 0 ? 9.5 : 2.5, 5.5, -M_PI / 2}, 0};
+  auto tr_at = [&](int t) {  // the true starts in turn: the same office 7 m apart, facing the door
+    return at(rooms_s, rooms, rooms_model, rooms_events, rooms_s.true_starts[t % rooms_s.true_starts.size()]);
   };
 
   std::ofstream out(out_path);
@@ -145,7 +150,7 @@ int main(int argc, char** argv) {
     return sc;
   });
 
-  out << "\n## two_rooms: one component spanning two identical offices (config/two_rooms_start.yaml); the robot in "
+  out << "\n## two_rooms: one component spanning two identical offices (config/scenarios/two_rooms.yaml); the robot in "
          "office_b (even seeds) or office_a (odd), facing the door\n\n";
   table(out, evaluatePolicies(tr_at(0), stay_and_prims, all, motion, seeds, samples, cost));
   out << "\nThe same seeds with the robot in office_a (the plan rows are the same: planning does not know the "

@@ -181,14 +181,14 @@ void BM_KidnapRecovery(benchmark::State& state) {
 }
 BENCHMARK(BM_KidnapRecovery)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// Algorithm 1 on four_floors from the elevator (config/four_floors_start.yaml: 4 components), over
+// Algorithm 1 on four_floors from the elevator (config/scenarios/four_floors.yaml: 4 components), over
 // the first `primitives` of config/primitives.yaml, with config/da_bsp_planner.yaml's ambiguity weight.
 void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
                                 simulatedLaserOptions());
   static const SceneEvents events(world);
-  static const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/four_floors_start.yaml", 4);
+  static const Gmm prior = loadBelief(std::string(DA_BSP_SOURCE_DIR) + "/config/scenarios/four_floors.yaml", 4);
   const Se2MotionModel motion{Se2MotionOptions()};
   std::vector<Primitive> candidates = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
   candidates.resize(primitives);

@@ -229,7 +229,7 @@ class TestBadInput(unittest.TestCase):
         self.assertIn("too many primitives", res.message)
         res = self.plan(PlanActionRequest(primitives=["fwd_2"] * 60, samples=500))
         self.assertFalse(res.success)
-        self.assertIn("max_plan_evaluations", res.message)
+        self.assertIn("max_plan_updates", res.message)
         far = PlanActionRequest(has_goal=True)
         far.goal.x = 1e300
         res = self.plan(far)
@@ -237,7 +237,7 @@ class TestBadInput(unittest.TestCase):
         self.assertIn("outside the map", res.message)
         res = self.plan(PlanActionRequest(samples=5))
         self.assertTrue(res.success, res.message)
-        self.assertTrue(all(math.isfinite(e.J) for e in res.evaluations))
+        self.assertTrue(all(math.isfinite(e.J) for e in res.scores))
 
     def test_05_a_1km_odometry_jump_is_a_kidnap_not_a_belief_1km_off(self):
         def jump():

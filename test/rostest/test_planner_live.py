@@ -49,14 +49,14 @@ class TestPlannerLive(unittest.TestCase):
         res = self.plan(PlanActionRequest())
         self.assertTrue(res.success, res.message)
         self.assertEqual(res.best, "fwd_2")
-        names = {e.name for e in res.evaluations}
+        names = {e.name for e in res.scores}
         self.assertEqual(names, {"fwd_1", "fwd_2", "bwd_1", "turn_left", "turn_right"})
-        fwd2 = next(e for e in res.evaluations if e.name == "fwd_2")
+        fwd2 = next(e for e in res.scores if e.name == "fwd_2")
         self.assertEqual(len(fwd2.predicted_path), 2)
         self.assertGreater(fwd2.eta_da, 0.9)
         self.assertLess(fwd2.truth_lost, 0.1)
-        self.assertTrue(all(0.0 <= e.truth_lost <= 1.0 for e in res.evaluations))
-        self.assertGreater(min(e.expected_modes for e in res.evaluations if e.name != "fwd_2"), 3.0)
+        self.assertTrue(all(0.0 <= e.truth_lost <= 1.0 for e in res.scores))
+        self.assertGreater(min(e.expected_modes for e in res.scores if e.name != "fwd_2"), 3.0)
         self.assertEqual(len(res.belief.components), 4)
         self.assertGreater(res.planning_time, 0.0)
 
@@ -135,12 +135,14 @@ class TestPlannerLive(unittest.TestCase):
                            "scans handled during the plan: %d in %.1f s" % (handled() - before, flood_seconds))
 
     def test_4_a_bad_parameter_stops_startup_naming_it(self):
-        world = rospy.get_param("/da_bsp_planner/world")
+        # The same world as the node under test: its scenario (planner_live.test) or its world file.
+        where = ("scenario", rospy.get_param("/da_bsp_planner/scenario")) if rospy.has_param("/da_bsp_planner/scenario") \
+            else ("world", rospy.get_param("/da_bsp_planner/world"))
         prims = rospy.get_param("/da_bsp_planner/primitives")
         # global_hypotheses and mode_switch_margin once reported the fields max_hypotheses and switch_margin.
         for name, value in (("prune_relative", 2.0), ("sigma_hit", -0.1), ("policy", "greedy"), ("global_hypotheses", 0),
                             ("mode_switch_margin", -1.0), ("laser_range_max", 0.0)):
-            proc = subprocess.run(["rosrun", PKG, "da_bsp_planner", "__name:=bad_%s" % name, "_world:=%s" % world,
+            proc = subprocess.run(["rosrun", PKG, "da_bsp_planner", "__name:=bad_%s" % name, "_%s:=%s" % where,
                                    "_primitives:=%s" % prims, "_%s:=%s" % (name, value)],
                                   capture_output=True, text=True, timeout=60)
             self.assertNotEqual(proc.returncode, 0, name)

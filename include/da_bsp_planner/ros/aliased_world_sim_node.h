@@ -3,7 +3,8 @@
 // side.
 //
 // Parameters (private, ~): see config/aliased_world_sim.yaml for every one with its unit and default.
-//   world (string, required), start_x, start_y, start_yaw [m, m, rad], start_floor (int),
+//   world (string) or scenario and true_start (strings: the world and start pose from a scenario file),
+//   start_x, start_y, start_yaw [m, m, rad], start_floor (int),
 //   odom_rate, scan_rate [Hz], sim_step [s], publish_clock (bool), real_time_factor,
 //   odom_frame, base_frame, laser_frame, laser_x, laser_y, laser_yaw [m, m, rad],
 //   laser_beams, laser_angle_min, laser_angle_max [rad], laser_range_min, laser_range_max [m],
@@ -32,6 +33,7 @@ namespace da_bsp_ros {
 
 struct AliasedWorldSimOptions {
   std::string world;
+  std::string scenario, true_start;                      // when scenario is set, the world and start_* come from it
   double start_x = 2.0, start_y = 0.0, start_yaw = 0.0;  // [m, m, rad]
   int start_floor = 0;
   double odom_rate = 50.0;  // [Hz]

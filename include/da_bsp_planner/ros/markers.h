@@ -7,15 +7,14 @@
 
 #include <vector>
 
-#include "da_bsp_planner/PrimitiveEvaluation.h"
+#include "da_bsp_planner/PrimitiveScore.h"
 #include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
 
 visualization_msgs::MarkerArray beliefMarkers(const da_bsp::Gmm& belief, const da_bsp::World& world, const ros::Time& stamp);
-visualization_msgs::MarkerArray planMarkers(const std::vector<da_bsp_planner::PrimitiveEvaluation>& evaluations,
-                                            const std::string& best, const da_bsp::Gmm& belief, const da_bsp::World& world,
-                                            const ros::Time& stamp);
+visualization_msgs::MarkerArray planMarkers(const std::vector<da_bsp_planner::PrimitiveScore>& scores, const std::string& best,
+                                            const da_bsp::Gmm& belief, const da_bsp::World& world, const ros::Time& stamp);
 
 }  // namespace da_bsp_ros

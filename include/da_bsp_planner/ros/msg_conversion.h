@@ -10,7 +10,7 @@
 #include <boost/array.hpp>
 
 #include "da_bsp_planner/GmmBelief.h"
-#include "da_bsp_planner/PrimitiveEvaluation.h"
+#include "da_bsp_planner/PrimitiveScore.h"
 #include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/common/se2.h"
@@ -39,7 +39,7 @@ da_bsp::LaserScan mirrored(da_bsp::LaserScan scan);
 
 da_bsp_planner::GmmBelief toBeliefMsg(const da_bsp::Gmm& belief, const da_bsp::World& world);
 // The evaluation, with the predicted path of the belief's heaviest component through the steps.
-da_bsp_planner::PrimitiveEvaluation toEvaluationMsg(const da_bsp::PrimitiveEvaluation& e, const da_bsp::Gmm& belief);
+da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const da_bsp::Gmm& belief);
 
 // A floor's map as an OccupancyGrid in `frame` at the floor's elevation (100 occupied, 0 free, -1 unknown).
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::Floor& floor, const std::string& frame);

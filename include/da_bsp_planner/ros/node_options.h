@@ -20,12 +20,15 @@ namespace da_bsp_ros {
 
 struct DaBspPlannerOptions {
   std::string world, primitives;
+  // A scenario file (config/scenarios): the world and the start belief from it, instead of world and
+  // initial_components (setting either as well is an error). Its true starts are not read.
+  std::string scenario;
   std::string odom_frame = "odom", base_frame = "base_link";
   double transform_tolerance = 0.1;       // [s] map->odom is stamped this far ahead (as AMCL)
   double max_stamp_offset = 10.0;         // [s] scans and odometry stamped farther from now are dropped
   double max_odom_jump = 0.5;             // [m] odometry moving more than this + max_odom_speed * dt between
   double max_odom_speed = 3.0;            // [m/s]   two messages jumped: a kidnap
-  da_bsp::PlanRequestLimits plan_limits;  // max_samples, max_plan_primitives, max_plan_evaluations
+  da_bsp::PlanRequestLimits plan_limits;  // max_samples, max_plan_primitives, max_plan_updates
   int initialpose_floor = 0;
   // initial_sigma_xy [m], initial_sigma_yaw [rad]: of initial components and initial poses that give none
   da_bsp::BeliefDefaults initial;
@@ -58,8 +61,9 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PoseReportOptions& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlanRequestLimits& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o);
 
-// The parameter initial_components (the format of config/*_start.yaml, core/belief/belief_io.h, one
-// parser for both); empty when it is not set or an empty list. Throws naming the component and field.
-da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, int num_floors, const da_bsp::BeliefDefaults& defaults);
+// The start belief: the scenario's initial_components when options.scenario is set, else the
+// parameter initial_components (the same format, core/belief/belief_io.h, one parser for both); empty
+// when neither is set or the list is empty. Throws naming the component and field.
+da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, const DaBspPlannerOptions& options, int num_floors);
 
 }  // namespace da_bsp_ros

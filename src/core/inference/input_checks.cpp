@@ -120,9 +120,9 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primi
     candidates->push_back(*it);
   }
   const long samples = request.samples > 0 ? request.samples : configured_samples;
-  if (static_cast<long>(candidates->size()) * samples > limits.max_plan_evaluations)
+  if (static_cast<long>(candidates->size()) * samples > limits.max_plan_updates)
     return std::to_string(candidates->size()) + " primitives x " + std::to_string(samples) +
-           " samples is more than max_plan_evaluations " + std::to_string(limits.max_plan_evaluations);
+           " samples is more than max_plan_updates " + std::to_string(limits.max_plan_updates);
   if (request.has_goal) {
     if (!request.goal_frame.empty() && request.goal_frame != world.frame)
       return "goal in unknown frame '" + request.goal_frame + "' (only " + world.frame + ")";

@@ -57,16 +57,14 @@ Planner::Planner(const MotionModel& motion, const ObservationModel& observations
   options_.validate();
 }
 
-PrimitiveEvaluation Planner::evaluate(const Gmm& belief, const Primitive& primitive,
-                                      const std::optional<Eigen::VectorXd>& goal) const {
-  return evaluateUntil(belief, primitive, goal, std::chrono::steady_clock::time_point::max());
+PrimitiveScore Planner::score(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal) const {
+  return scoreUntil(belief, primitive, goal, std::chrono::steady_clock::time_point::max());
 }
 
-PrimitiveEvaluation Planner::evaluateUntil(const Gmm& belief, const Primitive& primitive,
-                                           const std::optional<Eigen::VectorXd>& goal,
-                                           std::chrono::steady_clock::time_point deadline) const {
+PrimitiveScore Planner::scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
+                                   std::chrono::steady_clock::time_point deadline) const {
   checkGmm(belief, space_.dim());
-  PrimitiveEvaluation eval;
+  PrimitiveScore eval;
   eval.primitive = primitive;
   eval.propagated = propagate(belief, motion_, primitive);
   normalize(eval.propagated);
@@ -126,15 +124,14 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
   if (candidates.empty()) throw std::invalid_argument("no candidate primitives to plan over");
   checkGmm(belief, space_.dim());
   PlanResult result;
-  result.evaluations.resize(candidates.size());
+  result.scores.resize(candidates.size());
   const auto deadline = options_.plan_timeout > 0.0
                             ? std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                                      std::chrono::duration<double>(options_.plan_timeout))
                             : std::chrono::steady_clock::time_point::max();
   const std::size_t workers = std::min<std::size_t>(options_.threads, candidates.size());
   if (workers <= 1) {
-    for (std::size_t a = 0; a < candidates.size(); ++a)
-      result.evaluations[a] = evaluateUntil(belief, candidates[a], goal, deadline);
+    for (std::size_t a = 0; a < candidates.size(); ++a) result.scores[a] = scoreUntil(belief, candidates[a], goal, deadline);
   } else {
     std::vector<std::thread> pool;
     std::vector<std::exception_ptr> errors(workers);
@@ -142,7 +139,7 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
       pool.emplace_back([&, w] {
         try {
           for (std::size_t a = w; a < candidates.size(); a += workers)
-            result.evaluations[a] = evaluateUntil(belief, candidates[a], goal, deadline);
+            result.scores[a] = scoreUntil(belief, candidates[a], goal, deadline);
         } catch (...) {
           errors[w] = std::current_exception();
         }
@@ -152,10 +149,10 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
     for (auto& e : errors)
       if (e) std::rethrow_exception(e);
   }
-  for (const PrimitiveEvaluation& e : result.evaluations)
+  for (const PrimitiveScore& e : result.scores)
     if (!std::isfinite(e.J)) throw std::runtime_error("the expected cost of " + e.primitive.name + " is not finite");
-  for (std::size_t a = 0; a < result.evaluations.size(); ++a)
-    if (result.best < 0 || result.evaluations[a].J < result.evaluations[result.best].J) result.best = static_cast<int>(a);
+  for (std::size_t a = 0; a < result.scores.size(); ++a)
+    if (result.best < 0 || result.scores[a].J < result.scores[result.best].J) result.best = static_cast<int>(a);
   return result;
 }
 

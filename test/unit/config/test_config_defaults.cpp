@@ -118,7 +118,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"localized_sigma_xy", r.localized_sigma_xy},
                   {"max_samples", pl.max_samples},
                   {"max_plan_primitives", pl.max_plan_primitives},
-                  {"max_plan_evaluations", static_cast<double>(pl.max_plan_evaluations)}},
+                  {"max_plan_updates", static_cast<double>(pl.max_plan_updates)}},
                  {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
 }
 

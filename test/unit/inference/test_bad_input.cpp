@@ -127,7 +127,7 @@ TEST(BadInput, PlanRequestsBeyondTheCapsOrOffTheMapAreRefused) {
   PlanRequest heavy;
   heavy.primitives.assign(60, "fwd_2");
   heavy.samples = 500;
-  EXPECT_NE(checkPlanRequest(heavy, f.primitives, 50, f.world, limits, &out).find("max_plan_evaluations"), std::string::npos);
+  EXPECT_NE(checkPlanRequest(heavy, f.primitives, 50, f.world, limits, &out).find("max_plan_updates"), std::string::npos);
   PlanRequest far;
   far.has_goal = true;
   far.goal = Eigen::Vector2d(1e300, 0.0);

@@ -1,7 +1,7 @@
 // The paper's evaluation claims that hold in our worlds (docs/evaluation.md has the full tables).
 #include <gtest/gtest.h>
 
-#include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/core/sim/scenario.h"
 #include "da_bsp_planner/paper/evaluation.h"
 #include "laser_fixtures.h"
 
@@ -10,13 +10,13 @@ namespace {
 
 class Evaluation : public ::testing::Test {
  protected:
-  World four = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
+  World four = loadWorld(loadScenario(sourcePath("config/scenarios/four_floors.yaml")).world);
   LaserModel four_model{four, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents four_events{four};
-  World two = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
+  World two = loadWorld(loadScenario(sourcePath("config/scenarios/two_corridors.yaml")).world);
   LaserModel two_model{two, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents two_events{two};
-  World rooms = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  World rooms = loadWorld(loadScenario(sourcePath("config/scenarios/two_rooms.yaml")).world);
   LaserModel rooms_model{rooms, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
   SceneEvents rooms_events{rooms};
   Se2MotionModel motion{Se2MotionOptions()};
@@ -31,16 +31,20 @@ class Evaluation : public ::testing::Test {
     return c;
   }();
 
-  EvalScenario fourFloors(int true_floor) {
-    return {&four_model, &four_events, loadBelief(sourcePath("config/four_floors_start.yaml"), 4), Pose2{2.0, 0.0, 0.0},
-            true_floor};
+  // The scenario's start belief, the robot at its true start `start`.
+  static EvalScenario from(const std::string& name, const std::string& start, const LaserModel& model,
+                           const SceneEvents& events) {
+    const Scenario s = loadScenario(sourcePath("config/scenarios/" + name + ".yaml"));
+    const TrueStart& t = s.start(start);
+    return {&model, &events, s.belief(static_cast<int>(model.world().floors.size())), t.pose, t.floor};
   }
-
-  // One component spanning both offices; the robot in the middle of office_a (x 2.5, the less likely
-  // by the prior) or office_b (x 9.5), facing the door.
+  EvalScenario fourFloors(int true_floor) {
+    return from("four_floors", "floor" + std::to_string(true_floor + 1), four_model, four_events);
+  }
+  // One component spanning both offices; the robot in the middle of office_a (the less likely by the
+  // prior) or office_b, facing the door.
   EvalScenario twoRooms(bool in_office_a) {
-    return {&rooms_model, &rooms_events, loadBelief(sourcePath("config/two_rooms_start.yaml"), 1),
-            Pose2{in_office_a ? 2.5 : 9.5, 5.5, -M_PI / 2}, 0};
+    return from("two_rooms", in_office_a ? "office_a" : "office_b", rooms_model, rooms_events);
   }
 
   static const EvalRow& row(const std::vector<EvalRow>& rows, const std::string& policy, const std::string& mode,
@@ -66,8 +70,7 @@ TEST_F(Evaluation, DaBeatsPointInPlanning) {
 }
 
 TEST_F(Evaluation, PointFailsTheCounterExampleDaDoesNot) {
-  const EvalScenario sc{&two_model, &two_events, loadBelief(sourcePath("config/two_corridors_start.yaml"), 1),
-                        Pose2{10.0, 8.5, 0.0}, 0};
+  const EvalScenario sc = from("two_corridors", "corridor2", two_model, two_events);
   const Primitive stay{"stay", {Eigen::Vector3d::Zero()}};
   const auto rows = evaluatePolicies(sc, {stay}, {AssociationPolicy::kDa, AssociationPolicy::kPoint}, motion, 4, 8, cost);
   EXPECT_GT(row(rows, "da", "infer", "stay").eta_da.mean, 0.8);

@@ -107,20 +107,20 @@ TEST(PaperWorlds, FourFloorsPlannerChoosesFwd2) {
   const SceneEvents events(w);
   const Se2MotionModel motion{Se2MotionOptions()};
   const std::vector<Primitive> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
-  const Gmm prior = loadBelief(sourcePath("config/four_floors_start.yaml"), 4);
+  const Gmm prior = loadBelief(sourcePath("config/scenarios/four_floors.yaml"), 4);
   PlannerOptions o;
   o.samples = 12;
   o.threads = 2;
   o.cost.ambiguity_weight = 10.0;
   const Planner planner(motion, model, events, StateSpace::se2(), o);
   const PlanResult r = planner.plan(prior, primitives);
-  for (const PrimitiveEvaluation& e : r.evaluations)
+  for (const PrimitiveScore& e : r.scores)
     std::printf("[plan] %-10s J %.3f  c_u %.2f  tr %.4f  c_w %.3f  modes %.2f  eta_da %.2f\n", e.primitive.name.c_str(), e.J,
                 e.mean_terms.control, e.mean_terms.uncertainty, e.mean_terms.ambiguity, e.modes, e.eta_da);
   ASSERT_GE(r.best, 0);
-  EXPECT_EQ(r.evaluations[r.best].primitive.name, "fwd_2");
-  EXPECT_GT(r.evaluations[r.best].eta_da, 0.9);
-  for (const PrimitiveEvaluation& e : r.evaluations)
+  EXPECT_EQ(r.scores[r.best].primitive.name, "fwd_2");
+  EXPECT_GT(r.scores[r.best].eta_da, 0.9);
+  for (const PrimitiveScore& e : r.scores)
     if (e.primitive.name == "fwd_1" || e.primitive.name == "bwd_1") {
       EXPECT_GT(e.modes, 3.0) << e.primitive.name;  // still one mode per floor
     }
@@ -142,8 +142,8 @@ TEST(PaperWorlds, PlanningSimulatesTheRobotOnlyInFreeSpace) {
   o.samples = 40;
   o.keep_samples = true;
   const Planner planner(motion, model, events, StateSpace::se2(), o);
-  const Gmm prior = loadBelief(sourcePath("config/two_rooms_start.yaml"), 1);
-  const PrimitiveEvaluation e = planner.evaluate(prior, Primitive{"stay", {Eigen::Vector3d::Zero()}});
+  const Gmm prior = loadBelief(sourcePath("config/scenarios/two_rooms.yaml"), 1);
+  const PrimitiveScore e = planner.score(prior, Primitive{"stay", {Eigen::Vector3d::Zero()}});
   ASSERT_EQ(e.samples.size(), 40u);
   for (const SampleOutcome& s : e.samples) EXPECT_TRUE(model.admissible(s.true_pose, 0)) << s.true_pose.transpose();
 }

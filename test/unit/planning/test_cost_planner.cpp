@@ -63,22 +63,22 @@ TEST_F(PlannerTest, DeterministicForASeedAndAcrossThreads) {
   const PlanResult b = plan(p);
   p.threads = 2;
   const PlanResult c = plan(p);
-  for (std::size_t k = 0; k < a.evaluations.size(); ++k) {
-    EXPECT_EQ(a.evaluations[k].J, b.evaluations[k].J);
-    EXPECT_EQ(a.evaluations[k].J, c.evaluations[k].J);
+  for (std::size_t k = 0; k < a.scores.size(); ++k) {
+    EXPECT_EQ(a.scores[k].J, b.scores[k].J);
+    EXPECT_EQ(a.scores[k].J, c.scores[k].J);
   }
   p.seed = 99;
-  EXPECT_NE(plan(p).evaluations[0].J, a.evaluations[0].J);
+  EXPECT_NE(plan(p).scores[0].J, a.scores[0].J);
 }
 
 TEST_F(PlannerTest, ChoosesTheDisambiguatingAction) {
   PlannerOptions p;
   p.samples = 200;
   const PlanResult r = plan(p);
-  ASSERT_EQ(r.evaluations.size(), 2u);
-  EXPECT_EQ(r.evaluations[r.best].primitive.name, "u2");
-  EXPECT_GT(r.evaluations[0].mean_terms.ambiguity, r.evaluations[1].mean_terms.ambiguity);
-  EXPECT_GT(r.evaluations[1].eta_da, 0.95);
+  ASSERT_EQ(r.scores.size(), 2u);
+  EXPECT_EQ(r.scores[r.best].primitive.name, "u2");
+  EXPECT_GT(r.scores[0].mean_terms.ambiguity, r.scores[1].mean_terms.ambiguity);
+  EXPECT_GT(r.scores[1].eta_da, 0.95);
 }
 
 TEST_F(PlannerTest, GoalTermFavoursTheActionTowardsTheGoal) {
@@ -86,7 +86,7 @@ TEST_F(PlannerTest, GoalTermFavoursTheActionTowardsTheGoal) {
   p.samples = 50;
   p.cost.goal_weight = 10.0;
   const PlanResult r = plan(p, Eigen::Vector2d(0.0, 2.0));  // where u1 (up) leads
-  EXPECT_LT(r.evaluations[0].mean_terms.goal, r.evaluations[1].mean_terms.goal);
+  EXPECT_LT(r.scores[0].mean_terms.goal, r.scores[1].mean_terms.goal);
   EXPECT_EQ(r.best, 0);
 }
 

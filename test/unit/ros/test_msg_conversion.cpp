@@ -88,13 +88,13 @@ TEST(MsgConversion, BeliefAndGridMessagesHoldTheCoresValues) {
 
 // An executive drives the steps of the response's evaluation (not a parameter of the node's name).
 TEST(MsgConversion, AnEvaluationCarriesItsPrimitivesStepsAndPath) {
-  da_bsp::PrimitiveEvaluation e;
+  da_bsp::PrimitiveScore e;
   e.primitive.name = "fwd_2";
   e.primitive.steps = {Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d(2.0, 0.0, 0.5)};
   e.J = 2.5;
   da_bsp::Gmm g;
   g.components = {da_bsp::makeComponent(1.0, Eigen::Vector3d(1.0, 1.0, 0.0), Eigen::Matrix3d::Identity() * 0.01, 0)};
-  const da_bsp_planner::PrimitiveEvaluation m = toEvaluationMsg(e, g);
+  const da_bsp_planner::PrimitiveScore m = toScoreMsg(e, g);
   EXPECT_EQ(m.name, "fwd_2");
   ASSERT_EQ(m.steps.size(), 2u);
   EXPECT_DOUBLE_EQ(m.steps[1].x, 2.0);

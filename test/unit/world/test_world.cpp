@@ -128,14 +128,14 @@ namespace da_bsp {
 namespace {
 
 TEST(BeliefIo, ShippedStartBeliefsLoadAndBadOnesNameTheField) {
-  const Gmm four = loadBelief(sourcePath("config/four_floors_start.yaml"), 4);
+  const Gmm four = loadBelief(sourcePath("config/scenarios/four_floors.yaml"), 4);
   ASSERT_EQ(four.size(), 4u);
   EXPECT_NEAR(four.components[2].weight, 0.25, 1e-12);
   EXPECT_EQ(four.components[2].floor, 2);
   EXPECT_NEAR(four.components[0].cov(0, 0), 0.01, 1e-12);
   EXPECT_EQ(loadBelief(sourcePath("config/mac_first_floor_start.yaml"), 1).size(), 1u);
   EXPECT_TRUE(loadBelief(sourcePath("config/no_initial_belief.yaml"), 1).empty());
-  const Gmm rooms = loadBelief(sourcePath("config/two_rooms_start.yaml"), 1);  // sigma_x, sigma_y per axis
+  const Gmm rooms = loadBelief(sourcePath("config/scenarios/two_rooms.yaml"), 1);  // sigma_x, sigma_y per axis
   ASSERT_EQ(rooms.size(), 1u);
   EXPECT_NEAR(rooms.components[0].cov(0, 0), 3.5 * 3.5, 1e-12);
   EXPECT_NEAR(rooms.components[0].cov(1, 1), 0.3 * 0.3, 1e-12);

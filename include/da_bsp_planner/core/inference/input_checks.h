@@ -40,9 +40,9 @@ struct InitialPoseCheck {
 InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& pose, const Eigen::Matrix3d& cov);
 
 struct PlanRequestLimits {
-  int max_samples = 500;              // per primitive
-  int max_plan_primitives = 64;       // names in one request
-  long max_plan_evaluations = 20000;  // primitives x samples in one request
+  int max_samples = 500;          // per primitive
+  int max_plan_primitives = 64;   // names in one request
+  long max_plan_updates = 20000;  // primitives x samples in one request
 };
 struct PlanRequest {
   std::vector<std::string> primitives;  // empty: every configured one

@@ -46,7 +46,7 @@ struct SampleOutcome {
   double eta_da = 0.0;  // posterior weight of the component that holds the true pose (0 if none)
 };
 
-struct PrimitiveEvaluation {
+struct PrimitiveScore {
   Primitive primitive;
   double J = 0.0;                      // expected cost: mean of the samples' costs
   CostTerms mean_terms;                // each term averaged over the samples
@@ -59,8 +59,8 @@ struct PrimitiveEvaluation {
 };
 
 struct PlanResult {
-  std::vector<PrimitiveEvaluation> evaluations;  // in the order of the candidates
-  int best = -1;                                 // index of the least J
+  std::vector<PrimitiveScore> scores;  // in the order of the candidates
+  int best = -1;                       // index of the least J
 };
 
 // A plan that ran past PlannerOptions::plan_timeout.
@@ -78,14 +78,14 @@ class Planner {
   // the time budget, std::runtime_error when a candidate's expected cost is not finite.
   PlanResult plan(const Gmm& belief, const std::vector<Primitive>& candidates,
                   const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
-  PrimitiveEvaluation evaluate(const Gmm& belief, const Primitive& primitive,
-                               const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
+  PrimitiveScore score(const Gmm& belief, const Primitive& primitive,
+                       const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
 
   const PlannerOptions& options() const { return options_; }
 
  private:
-  PrimitiveEvaluation evaluateUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
-                                    std::chrono::steady_clock::time_point deadline) const;
+  PrimitiveScore scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
+                            std::chrono::steady_clock::time_point deadline) const;
 
   const MotionModel& motion_;
   const ObservationModel& observations_;
