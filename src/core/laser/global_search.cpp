@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -139,10 +140,27 @@ struct Leaf {
   double score;
 };
 
-// Higher score first, ties by pose: a total order, so that the result does not depend on which
-// thread recorded a leaf first (symmetric maps tie often).
+// A pseudo-random number of a leaf's pose (splitmix64 of its bits).
+std::uint64_t scramble(const Leaf& l) {
+  std::uint64_t h = static_cast<std::uint64_t>(l.floor);
+  for (const double v : {l.pose.x, l.pose.y, l.pose.yaw}) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    h = (h ^ bits) + 0x9e3779b97f4a7c15ULL;
+    h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    h = (h ^ (h >> 27)) * 0x94d049bb133111ebULL;
+    h ^= h >> 31;
+  }
+  return h;
+}
+
+// Higher score first, ties in a pseudo-random order of the pose: a total order, so that the result
+// does not depend on which thread recorded a leaf first, and that favours no floor or corner when
+// the refine budget cuts among ties (a building of identical floors ties often).
 bool better(const Leaf& a, const Leaf& b) {
   if (a.score != b.score) return a.score > b.score;
+  const std::uint64_t ha = scramble(a), hb = scramble(b);
+  if (ha != hb) return ha < hb;
   return std::tie(a.floor, a.pose.x, a.pose.y, a.pose.yaw) < std::tie(b.floor, b.pose.x, b.pose.y, b.pose.yaw);
 }
 
