@@ -18,7 +18,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(ZLIB REQUIRED)
 
 get_filename_component(ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
-set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+# -DFUZZ_SANITIZE=OFF (and -DCMAKE_BUILD_TYPE=Release) builds the targets without ASan and UBSan, to
+# time a slow input as the node would run it: build/fuzz-release/fuzz_scan INPUT.
+option(FUZZ_SANITIZE "build the targets with ASan and UBSan" ON)
+if(FUZZ_SANITIZE)
+  set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+else()
+  set(SANITIZERS "")
+endif()
 
 # The core, instrumented for coverage and the sanitizers (the same sources as da_bsp_core).
 file(GLOB_RECURSE CORE_SOURCES "${ROOT}/src/core/*.cpp")
