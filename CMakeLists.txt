@@ -54,6 +54,7 @@ add_library(da_bsp_core
   src/core/inference/association.cpp
   src/core/inference/belief_tracker.cpp
   src/core/inference/input_checks.cpp
+  src/core/laser/aliasing_map.cpp
   src/core/laser/beam_model.cpp
   src/core/laser/beam_set.cpp
   src/core/laser/global_search.cpp
@@ -128,6 +129,10 @@ add_executable(evaluate src/tools/evaluate_main.cpp)
 target_link_libraries(evaluate PRIVATE da_bsp_paper)
 target_compile_options(evaluate PRIVATE ${DA_BSP_WARNINGS})
 
+add_executable(aliasing_map src/tools/aliasing_map_main.cpp)
+target_link_libraries(aliasing_map PRIVATE da_bsp_core)
+target_compile_options(aliasing_map PRIVATE ${DA_BSP_WARNINGS})
+
 add_executable(calibrate src/tools/calibrate_main.cpp)
 target_link_libraries(calibrate PRIVATE da_bsp_paper)
 target_compile_options(calibrate PRIVATE ${DA_BSP_WARNINGS})
@@ -140,7 +145,7 @@ target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 install(TARGETS da_bsp_core da_bsp_paper da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example aliased_world_sim calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example aliased_world_sim aliasing_map calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/grade_run scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
@@ -169,7 +174,7 @@ if(CATKIN_ENABLE_TESTING)
   da_bsp_gtest(test_common test/unit/common/test_se2.cpp test/unit/common/test_gaussian.cpp)
   da_bsp_gtest(test_belief test/unit/belief/test_gmm.cpp test/unit/belief/test_pose_report.cpp)
   da_bsp_gtest(test_inference test/unit/inference/test_association.cpp test/unit/inference/test_property.cpp test/unit/inference/test_belief_tracker.cpp test/unit/inference/test_bad_input.cpp)
-  da_bsp_gtest(test_laser test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp)
+  da_bsp_gtest(test_laser test/unit/laser/test_aliasing_map.cpp test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp)
   da_bsp_gtest(test_world test/unit/world/test_world.cpp test/unit/world/test_map_io.cpp test/unit/world/test_raycaster.cpp)
   da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp)
   da_bsp_gtest(test_sim test/unit/sim/test_diff_drive_sim.cpp test/unit/sim/test_scenario.cpp)
