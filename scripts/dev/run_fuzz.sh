@@ -30,8 +30,9 @@ for t in "${TARGETS[@]}"; do
   mkdir -p "$OUT/corpus/$t" "$OUT/findings" "$ROOT/test/fuzz_corpus/$t"
   log="$OUT/fuzz_$t.log"
   rc=0
-  # Leaks are not findings here: Ceres and yaml-cpp keep static allocations.
-  ASAN_OPTIONS=detect_leaks=0 "$OUT/fuzz_$t" -max_total_time="$SECONDS_EACH" -timeout=20 -rss_limit_mb=2560 \
+  # Leaks are not findings here: Ceres and yaml-cpp keep static allocations. The alarm is for hangs:
+  # a global search under the sanitizers takes up to ~40 s (0.4 s without: build/fuzz-release).
+  ASAN_OPTIONS=detect_leaks=0 "$OUT/fuzz_$t" -max_total_time="$SECONDS_EACH" -timeout=120 -rss_limit_mb=2560 \
     -print_final_stats=1 -artifact_prefix="$OUT/findings/$t-" \
     "$OUT/corpus/$t" "$ROOT/test/fuzz_corpus/$t" "$OUT/seeds/$t" > "$log" 2>&1 || rc=$?
   execs=$(grep -o "stat::number_of_executed_units: *[0-9]*" "$log" | grep -o "[0-9]*$" || true)
