@@ -39,7 +39,9 @@ void runTrials(const LaserModel& model, const SceneEvents& events, const std::ve
   std::normal_distribution<double> n01;
   const int floors = static_cast<int>(model.world().floors.size());
   const GlobalSearcher searcher(model, events, o.global);
+  std::size_t done = 0;
   for (const TrialCase& c : cases) {
+    if (o.progress) o.progress(done++, cases.size());
     if (o.global_localization) {
       const auto start = std::chrono::steady_clock::now();
       const GlobalHypotheses g = searcher.search(c.scan);
@@ -67,6 +69,7 @@ void runTrials(const LaserModel& model, const SceneEvents& events, const std::ve
     if (o.list_confident_wrong && r.informative) listIfConfidentWrong("update", model.world(), r.posterior, c);
     out.update.add(r.informative ? r.posterior : Gmm(), c.truth, c.floor);
   }
+  if (o.progress) o.progress(cases.size(), cases.size());
 }
 
 std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double range_noise, double clearance,

@@ -10,6 +10,7 @@
 // each scan localised in a map built from the other half of the log; olin, the real robot bag on the
 // Olin College floor (converted by scripts/bag_to_carmen), its truth the run as the BeliefTracker
 // tracks it from the global localization of its first scan, kept where the scan fits the map.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <future>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -50,6 +52,19 @@ struct Result {
   double search_s = 0.0;  // mean time of a global search
 };
 
+// Progress of a long run, every 10% of a data set's cases (the data sets run in parallel).
+std::function<void(std::size_t, std::size_t)> progressOf(const std::string& label) {
+  const auto start = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::size_t>(static_cast<std::size_t>(-1));
+  return [label, start, last](std::size_t done, std::size_t total) {
+    const std::size_t tenth = total ? 10 * done / total : 10;
+    if (tenth == *last) return;
+    *last = tenth;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "calibrate: %s %zu of %zu cases (%.0f s)\n", label.c_str(), done, total, s);
+  };
+}
+
 void finish(Result& r, const TrialRecorders& rec) {
   r.global = rec.global.summary();
   r.update = rec.update.summary();
@@ -79,6 +94,7 @@ Result runSim(const std::string& root, int trials, double effective_beams, std::
     TrialOptions to;
     to.seed = seed + w;
     to.list_confident_wrong = g_list;
+    to.progress = progressOf("sim " + worlds[w]);
     runTrials(model, events, simulatedCases(model, n, 0.01, 0.3, seed + 100 + w), to, rec);
   }
   finish(r, rec);
@@ -119,6 +135,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
     TrialOptions to;
     to.seed = seed + half;
     to.list_confident_wrong = g_list;
+    to.progress = progressOf("intel half " + std::to_string(half + 1));
     runTrials(model, events, cases, to, rec);
   }
   finish(r, rec);
@@ -179,6 +196,7 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   TrialOptions to;
   to.seed = seed;
   to.list_confident_wrong = g_list;
+  to.progress = progressOf("olin");
   runTrials(trial_model, events, cases, to, rec);
   finish(r, rec);
   return r;

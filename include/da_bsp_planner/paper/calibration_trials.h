@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -31,7 +32,8 @@ struct TrialOptions {
   std::uint64_t seed = 1;
   bool global_localization = true;
   bool da_update = true;
-  bool list_confident_wrong = false;  // print each confident-wrong trial (truth, claim) to stderr
+  bool list_confident_wrong = false;                       // print each confident-wrong trial (truth, claim) to stderr
+  std::function<void(std::size_t, std::size_t)> progress;  // (cases done, total) before each case and at the end
 };
 
 struct TrialRecorders {
