@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/common/validation.h"
@@ -55,6 +56,22 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     floor_grids_.push_back(std::move(grid));
   }
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  if (!options_.aliasing_map.empty()) {
+    int found = 0;
+    for (std::size_t f = 0; f < world_.floors.size(); ++f) {
+      const std::string path = options_.aliasing_map + "_" + world_.floors[f].name + ".yaml";
+      if (!std::ifstream(path).good()) continue;
+      nav_msgs::OccupancyGrid grid =
+          toOccupancyGridMsg(da_bsp::loadAliasingLayer(path, static_cast<int>(f)), world_.frame, world_.floors[f].elevation);
+      grid.header.stamp = ros::Time::now();
+      aliasing_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("aliasing_map/" + world_.floors[f].name, 1, true));
+      aliasing_pubs_.back().publish(grid);
+      ++found;
+    }
+    if (found == 0)
+      throw std::invalid_argument("aliasing_map: no layer " + options_.aliasing_map +
+                                  "_<floor>.yaml for any floor (run aliasing_map)");
+  }
   scan_sub_.subscribe(nh_, "scan", 5);
   scan_filter_ =
       std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame, 10, nh_);

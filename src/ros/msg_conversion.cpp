@@ -154,4 +154,22 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::Floor& f, const std::st
   return grid;
 }
 
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::AliasingLayer& layer, const std::string& frame, double elevation) {
+  nav_msgs::OccupancyGrid grid;
+  grid.header.frame_id = frame;
+  grid.info.resolution = static_cast<float>(layer.cell);
+  grid.info.width = layer.width;
+  grid.info.height = layer.height;
+  grid.info.origin.position.x = layer.origin.x();
+  grid.info.origin.position.y = layer.origin.y();
+  grid.info.origin.position.z = elevation;
+  grid.info.origin.orientation.w = 1.0;
+  grid.data.resize(layer.places.size());
+  for (std::size_t k = 0; k < layer.places.size(); ++k) {
+    const int n = layer.places[k];
+    grid.data[k] = static_cast<std::int8_t>(n <= 0 ? -1 : std::min(100, 100 * (n - 1) / 7));
+  }
+  return grid;
+}
+
 }  // namespace da_bsp_ros

@@ -115,6 +115,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o) {
 DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) {
   DaBspPlannerOptions o;
   DA_BSP_LOAD(o, scenario);
+  DA_BSP_LOAD(o, aliasing_map);
   const bool has_world = pnh.getParam("world", o.world);
   if (!o.scenario.empty()) {
     if (has_world) throw std::invalid_argument("set scenario or world, not both (the scenario names its world)");

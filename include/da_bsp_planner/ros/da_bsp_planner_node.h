@@ -110,6 +110,7 @@ class DaBspPlannerNode {
   ros::Subscriber odom_sub_, initialpose_sub_;
   ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, diagnostics_pub_, fit_pub_;
   std::vector<ros::Publisher> map_pubs_;
+  std::vector<ros::Publisher> aliasing_pubs_;  // aliasing_map/<floor>, latched
   std::vector<nav_msgs::OccupancyGrid> floor_grids_;
   ros::Publisher map_pub_;  // `map`: the floor the belief is most on, for RViz and map users
   int map_floor_ = -1;

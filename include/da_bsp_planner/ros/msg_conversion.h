@@ -14,6 +14,7 @@
 #include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/laser/aliasing_map.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/world.h"
 
@@ -43,5 +44,8 @@ da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const
 
 // A floor's map as an OccupancyGrid in `frame` at the floor's elevation (100 occupied, 0 free, -1 unknown).
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::Floor& floor, const std::string& frame);
+// An aliasing layer as an OccupancyGrid: 0 one place, 100 (8 or more places) darker per look-alike,
+// -1 not sampled.
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::AliasingLayer& layer, const std::string& frame, double elevation);
 
 }  // namespace da_bsp_ros

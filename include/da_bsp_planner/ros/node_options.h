@@ -23,6 +23,9 @@ struct DaBspPlannerOptions {
   // A scenario file (config/scenarios): the world and the start belief from it, instead of world and
   // initial_components (setting either as well is an error). Its true starts are not read.
   std::string scenario;
+  // The aliasing map the aliasing_map tool wrote for this world (its PREFIX): each floor's layer found
+  // (PREFIX_<floor>.yaml) is published latched on aliasing_map/<floor>. Empty: none.
+  std::string aliasing_map;
   std::string odom_frame = "odom", base_frame = "base_link";
   double transform_tolerance = 0.1;       // [s] map->odom is stamped this far ahead (as AMCL)
   double max_stamp_offset = 10.0;         // [s] scans and odometry stamped farther from now are dropped

@@ -1,5 +1,6 @@
 #include "da_bsp_planner/core/laser/aliasing_map.h"
 
+#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -90,6 +91,41 @@ void saveAliasingLayer(const AliasingLayer& layer, const std::string& floor_name
     << "image: " << (slash == std::string::npos ? pgm : pgm.substr(slash + 1)) << "\n"
     << "resolution: " << layer.cell << "\norigin: [" << layer.origin.x() << ", " << layer.origin.y() << ", 0.0]\n"
     << "negate: 0\noccupied_thresh: 0.99\nfree_thresh: 0.01\nmode: scale\n";
+}
+
+AliasingLayer loadAliasingLayer(const std::string& yaml_path, int floor) {
+  auto fail = [&](const std::string& why) { return std::runtime_error(yaml_path + ": " + why); };
+  AliasingLayer layer;
+  layer.floor = floor;
+  std::string image;
+  try {
+    const YAML::Node y = YAML::LoadFile(yaml_path);
+    image = y["image"].as<std::string>();
+    layer.cell = y["resolution"].as<double>();
+    layer.origin = Eigen::Vector2d(y["origin"][0].as<double>(), y["origin"][1].as<double>());
+  } catch (const YAML::Exception& e) {
+    throw fail(std::string("not an aliasing map (image, resolution, origin): ") + e.what());
+  }
+  if (!(layer.cell > 0.0) || !layer.origin.allFinite()) throw fail("resolution must be positive and origin finite");
+  const std::size_t slash = yaml_path.find_last_of('/');
+  if (!image.empty() && image[0] != '/' && slash != std::string::npos) image = yaml_path.substr(0, slash + 1) + image;
+  std::ifstream in(image, std::ios::binary);
+  std::string magic;
+  int max = 0;
+  if (!(in >> magic >> layer.width >> layer.height >> max) || magic != "P5" || max != 255 || layer.width <= 0 ||
+      layer.height <= 0 || layer.width > 100000 || layer.height > 100000)
+    throw fail(image + " is not an 8-bit binary PGM");
+  in.get();
+  std::vector<unsigned char> grey(static_cast<std::size_t>(layer.width) * layer.height);
+  if (!in.read(reinterpret_cast<char*>(grey.data()), static_cast<std::streamsize>(grey.size())))
+    throw fail(image + " is truncated");
+  layer.places.assign(grey.size(), 0);
+  for (int j = 0; j < layer.height; ++j)
+    for (int i = 0; i < layer.width; ++i) {
+      const int v = grey[static_cast<std::size_t>(layer.height - 1 - j) * layer.width + i];
+      layer.places[static_cast<std::size_t>(j) * layer.width + i] = v == 0 ? 0 : 1 + (255 - v + 15) / 30;
+    }
+  return layer;
 }
 
 }  // namespace da_bsp

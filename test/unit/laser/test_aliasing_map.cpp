@@ -47,6 +47,13 @@ TEST(AliasingMap, TheIdenticalOfficesHaveTwoPlacesTheCorridorEndsOne) {
   std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("image: two_rooms_aliasing_ground.pgm"), std::string::npos);
   EXPECT_NE(text.find("resolution: 0.5"), std::string::npos);
+  // What the node publishes is what the tool wrote.
+  const AliasingLayer back = loadAliasingLayer(prefix + "_ground.yaml", 0);
+  EXPECT_EQ(back.width, l.width);
+  EXPECT_EQ(back.height, l.height);
+  EXPECT_NEAR(back.origin.x(), l.origin.x(), 1e-9);
+  EXPECT_EQ(back.places, l.places);
+  EXPECT_THROW(loadAliasingLayer(prefix + "_missing.yaml", 0), std::runtime_error);
   std::remove((prefix + "_ground.pgm").c_str());
   std::remove((prefix + "_ground.yaml").c_str());
 }

@@ -87,7 +87,7 @@ TEST(MsgConversion, BeliefAndGridMessagesHoldTheCoresValues) {
 }
 
 // An executive drives the steps of the response's evaluation (not a parameter of the node's name).
-TEST(MsgConversion, AnEvaluationCarriesItsPrimitivesStepsAndPath) {
+TEST(MsgConversion, AScoreCarriesItsPrimitivesStepsAndPath) {
   da_bsp::PrimitiveScore e;
   e.primitive.name = "fwd_2";
   e.primitive.steps = {Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d(2.0, 0.0, 0.5)};
@@ -105,6 +105,25 @@ TEST(MsgConversion, AnEvaluationCarriesItsPrimitivesStepsAndPath) {
 
 // The node's initial_components go through the same parser as a start file: a floor of 1.7 or a
 // weight of 0 is refused the same way.
+TEST(MsgConversion, AnAliasingLayerIsAGridDarkerPerLookAlike) {
+  da_bsp::AliasingLayer layer;
+  layer.cell = 2.0;
+  layer.origin = Eigen::Vector2d(-3.0, 1.0);
+  layer.width = 4;
+  layer.height = 1;
+  layer.places = {0, 1, 2, 12};
+  const nav_msgs::OccupancyGrid g = toOccupancyGridMsg(layer, "map", 3.0);
+  EXPECT_EQ(g.header.frame_id, "map");
+  EXPECT_FLOAT_EQ(g.info.resolution, 2.0f);
+  EXPECT_DOUBLE_EQ(g.info.origin.position.x, -3.0);
+  EXPECT_DOUBLE_EQ(g.info.origin.position.z, 3.0);
+  ASSERT_EQ(g.data.size(), 4u);
+  EXPECT_EQ(g.data[0], -1);   // not sampled
+  EXPECT_EQ(g.data[1], 0);    // one place
+  EXPECT_EQ(g.data[2], 14);   // one look-alike
+  EXPECT_EQ(g.data[3], 100);  // 8 or more
+}
+
 TEST(Params, AParameterListParsesAsTheStartFileWouldAndRefusesTheSame) {
   XmlRpc::XmlRpcValue list;
   list.setSize(1);

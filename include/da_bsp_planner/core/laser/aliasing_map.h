@@ -41,5 +41,8 @@ std::vector<AliasingLayer> aliasingMap(const GlobalSearcher& searcher, const Ali
 // per look-alike, 255 - 30 (places - 1) down to 45 for 8 or more; black: not sampled) and
 // PREFIX_<floor name>.yaml (mode scale: RViz shows it as a map, one place free, more places darker).
 void saveAliasingLayer(const AliasingLayer& layer, const std::string& floor_name, const std::string& prefix);
+// The layer saveAliasingLayer wrote to `yaml_path` (its floor index `floor`); throws std::runtime_error
+// naming the file for a missing or malformed one.
+AliasingLayer loadAliasingLayer(const std::string& yaml_path, int floor);
 
 }  // namespace da_bsp
