@@ -84,6 +84,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   odom_sub_ = nh_.subscribe("odom", 50, &DaBspPlannerNode::onOdom, this);
   initialpose_sub_ = nh_.subscribe("initialpose", 2, &DaBspPlannerNode::onInitialPose, this);
   global_srv_ = nh_.advertiseService("global_localization", &DaBspPlannerNode::onGlobalLocalization, this);
+  nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &DaBspPlannerNode::onNoMotionUpdate, this);
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &DaBspPlannerNode::publishDiagnostics, this);
 
   ros::AdvertiseServiceOptions plan_options = ros::AdvertiseServiceOptions::create<da_bsp_planner::PlanAction>(
@@ -219,6 +220,12 @@ bool DaBspPlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs:
   std::lock_guard<std::mutex> lock(belief_mutex_);
   tracker_.requestGlobalLocalization();
   ROS_INFO("da_bsp_planner: global localization at the next scan");
+  return true;
+}
+
+bool DaBspPlannerNode::onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  tracker_.requestUpdate();
   return true;
 }
 

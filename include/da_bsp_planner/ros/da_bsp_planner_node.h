@@ -15,7 +15,8 @@
 //   /diagnostics; tf map->odom for pose's mode (REP-105). Looks up base->laser on tf. The inference
 //   loop is the core's BeliefTracker.
 // Services: plan_action (da_bsp_planner/PlanAction), on its own queue and thread so scans keep
-//   flowing during a plan; global_localization (std_srvs/Empty): global hypotheses from the next scan.
+//   flowing during a plan; global_localization (std_srvs/Empty): global hypotheses from the next scan;
+//   request_nomotion_update (std_srvs/Empty): the next scan updates the belief without motion (as AMCL).
 #pragma once
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -63,6 +64,7 @@ class DaBspPlannerNode {
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   bool onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res);
   bool onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void publish(const ros::Time& stamp);  // with belief_mutex_ held
   void publishDiagnostics(const ros::WallTimerEvent&);
   void drop(const std::string& why);
@@ -119,7 +121,7 @@ class DaBspPlannerNode {
   int report_floor_ = 0;
   da_bsp::LocalizationState state_ = da_bsp::LocalizationState::kUninitialized;
   ros::Publisher state_pub_;  // localization_state (latched)
-  ros::ServiceServer global_srv_;
+  ros::ServiceServer global_srv_, nomotion_srv_;
   ros::WallTimer diagnostics_timer_;
   // Planning runs on its own queue and thread.
   ros::CallbackQueue plan_queue_;

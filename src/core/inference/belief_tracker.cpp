@@ -232,9 +232,10 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   }
   if (state_.belief.empty()) return step;
   const Pose2 delta = state_.odom_at_update ? between(*state_.odom_at_update, odom) : Pose2{};
-  if (state_.odom_at_update && std::hypot(delta.x, delta.y) < options_.update_min_d &&
+  if (!state_.update_pending && state_.odom_at_update && std::hypot(delta.x, delta.y) < options_.update_min_d &&
       std::abs(delta.yaw) < options_.update_min_a)
     return step;
+  state_.update_pending = false;  // restored with the rest of the state if this update is rejected
   Gmm propagated = state_.belief;
   for (Component& c : propagated.components) {
     const Gaussian g = motion_.propagate(c.gaussian(), delta.vector());

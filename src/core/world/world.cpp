@@ -124,6 +124,19 @@ World loadWorld(const std::string& file) {
     throw std::runtime_error(file + ": cannot read world YAML: " + e.what());
   }
   World world;
+  if (doc.IsMap() && doc["image"] && !doc["floors"]) {
+    // A map_server YAML (what AMCL's map_server serves): a building of one floor, named after the
+    // file, its places partitioned automatically.
+    std::string name = file.substr(file.find_last_of('/') + 1);  // npos + 1: the whole name
+    name = name.substr(0, name.find_last_of('.'));
+    try {
+      addFloor(world, name.empty() ? "map" : name, 0.0, loadMapServerMap(file), WorldOptions().max_distance);
+    } catch (const std::exception& e) {
+      fail(file, "image", e.what());
+    }
+    partitionScenes(world, WorldOptions().scene_size);
+    return world;
+  }
   world.frame = optional<std::string>(doc, "frame", file, "frame", world.frame);
   if (world.frame.empty()) fail(file, "frame", "must not be empty");
   world.laser_height = optional<double>(doc, "laser_height", file, "laser_height", world.laser_height);

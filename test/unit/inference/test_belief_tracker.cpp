@@ -118,6 +118,18 @@ TEST(BeliefTracker, KidnappedToTheLookAlikeFloorIsNotConfidentlyWrongOnceTheFloo
   EXPECT_LE(worst_after, 0.9);
 }
 
+TEST(BeliefTracker, ARequestedUpdateRunsOnTheNextScanWithoutMotionOnce) {
+  Fixture f("two_rooms");
+  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+  const Pose2 truth{3.0, 5.5, 1.2};
+  tracker.setBelief(tightAt(truth, 0));
+  tracker.onScan(f.model, f.scan(truth, 0), Pose2{});  // anchors the odometry
+  EXPECT_FALSE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).updated);  // standing still: gated
+  tracker.requestUpdate();
+  EXPECT_TRUE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).updated);
+  EXPECT_FALSE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).updated);  // once
+}
+
 TEST(BeliefTracker, ARequestedGlobalLocalizationReplacesTheBelief) {
   Fixture f("two_rooms");
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());

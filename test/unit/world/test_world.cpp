@@ -41,6 +41,18 @@ TEST(World, EveryShippedWorldLoads) {
   EXPECT_GE(loaded, 2);
 }
 
+TEST(World, AMapServerYamlIsAOneFloorWorld) {
+  const World direct = loadWorld(sourcePath("config/worlds/maps/two_rooms.yaml"));
+  const World shipped = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  ASSERT_EQ(direct.floors.size(), 1u);
+  EXPECT_EQ(direct.floors[0].name, "two_rooms");
+  EXPECT_EQ(direct.frame, "map");
+  EXPECT_EQ(direct.floors[0].map->width(), shipped.floors[0].map->width());
+  EXPECT_EQ(direct.floors[0].map->height(), shipped.floors[0].map->height());
+  EXPECT_GT(direct.scenes.size(), 1u);  // partitioned automatically
+  EXPECT_TRUE(direct.floors[0].map->isFree(Eigen::Vector2d(2.5, 5.5)));
+}
+
 TEST(World, TwoRoomsScenesAndEvents) {
   const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
   ASSERT_EQ(w.floors.size(), 1u);

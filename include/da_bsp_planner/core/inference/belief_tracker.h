@@ -74,6 +74,8 @@ class BeliefTracker {
   // they are weighted by its density and those beyond its 99.9% region left out; when none is left
   // the prior itself is the belief.
   void requestGlobalLocalization(std::optional<Component> prior = std::nullopt);
+  // The next scan updates the belief even if the robot has not moved (AMCL's request_nomotion_update).
+  void requestUpdate() { state_.update_pending = true; }
   // Forget the odometry reference (odometry restarted, time jumped): the next scan re-anchors it.
   void resetOdometry() { state_.odom_at_update.reset(); }
   // An initial pose (a user's, e.g. RViz's initialpose): one component when it is narrower than two
@@ -121,6 +123,7 @@ class BeliefTracker {
     bool global_pending = false;
     std::optional<Component> global_prior;  // of the pending global localization
     bool kidnapped = false;                 // recover at the next update, lost or not
+    bool update_pending = false;            // requestUpdate: the next scan updates without motion
     double explained = 1.0, explained_slow = 1.0;
     int explained_count = 0;  // scans in the averages since the belief was set
     int since_recovery = 0;

@@ -10,6 +10,9 @@
 //     - {name: f2, elevation: 3.0, octomap: maps/b.bt}       # or an OctoMap, sliced per floor
 //   scenes:                                                  # optional
 //     - {name: lobby, floor: f1, polygon: [[0, 0], [4, 0], [4, 4], [0, 4]]}
+//
+// A map_server YAML (image, resolution, origin, ...) is a world too: one floor named after the file,
+// in frame `map`, with the defaults above, so the map an AMCL setup serves can be given as is.
 #pragma once
 
 #include <memory>

@@ -1,0 +1,28 @@
+<!-- DA-BSP where AMCL ran: the same topics, services and frames, so a move_base setup works unchanged.
+     map_file: the map_server YAML (the file map_server serves; a map_server YAML is a one-floor world).
+     Publishes amcl_pose (PoseWithCovarianceStamped, the mixture's spread in its covariance) and tf
+     map -> odom; takes initialpose; serves global_localization and request_nomotion_update. Its own
+     grid goes to da_bsp_planner/map, so map_server keeps `map`. Unlike AMCL it reads odometry from an
+     Odometry topic (odom), not from tf. Parameters as AMCL's: docs/ros_api.md, "Coming from AMCL". -->
+<launch>
+  <arg name="map_file"/>
+  <arg name="scan" default="scan"/>
+  <arg name="odom" default="odom"/>
+  <arg name="odom_frame_id" default="odom"/>
+  <arg name="base_frame_id" default="base_link"/>
+  <arg name="params" default="$(find da_bsp_planner)/config/da_bsp_planner.yaml"/>
+  <arg name="simulated_laser" default="false"/>
+
+  <remap from="pose" to="amcl_pose"/>
+  <remap from="map" to="da_bsp_planner/map"/>
+  <include file="$(find da_bsp_planner)/launch/da_bsp_planner.launch">
+    <arg name="scenario" value=""/>
+    <arg name="world" value="$(arg map_file)"/>
+    <arg name="params" value="$(arg params)"/>
+    <arg name="simulated_laser" value="$(arg simulated_laser)"/>
+    <arg name="scan" value="$(arg scan)"/>
+    <arg name="odom" value="$(arg odom)"/>
+    <arg name="odom_frame" value="$(arg odom_frame_id)"/>
+    <arg name="base_frame" value="$(arg base_frame_id)"/>
+  </include>
+</launch>

@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""rostest (amcl_drop_in.test): the node where AMCL ran. An initialpose as RViz sends it, at the bag's
+start, gives amcl_pose in the map frame within 0.3 m of the truth; global_localization and
+request_nomotion_update answer; the node's own grid is on da_bsp_planner/map, not on map."""
+import math
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+import rosservice
+from da_bsp_planner.msg import GroundTruth
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from std_srvs.srv import Empty
+
+PKG = "da_bsp_planner"
+
+
+class TestAmclDropIn(unittest.TestCase):
+    def test_amcl_names_and_pose(self):
+        rospy.init_node("test_amcl_drop_in")
+        poses, truths = [], []
+        rospy.Subscriber("amcl_pose", PoseWithCovarianceStamped, poses.append)
+        rospy.Subscriber("ground_truth", GroundTruth, truths.append)
+        for name in ("global_localization", "request_nomotion_update"):
+            rospy.wait_for_service(name, timeout=30.0)
+            rospy.ServiceProxy(name, Empty)()  # answers
+        # The first ground truth: the bag plays; the robot's start, where an AMCL user would click.
+        deadline = time.time() + 40.0
+        while not truths and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(truths, "the bag did not play")
+        start = truths[0]
+        initial = PoseWithCovarianceStamped()
+        initial.header.frame_id = "map"
+        initial.header.stamp = rospy.Time.now()
+        initial.pose.pose.position.x = start.pose.position.x
+        initial.pose.pose.position.y = start.pose.position.y
+        initial.pose.pose.orientation = start.pose.orientation
+        initial.pose.covariance[0] = initial.pose.covariance[7] = 0.04
+        initial.pose.covariance[35] = 0.01
+        pub = rospy.Publisher("initialpose", PoseWithCovarianceStamped, queue_size=1, latch=True)
+        pub.publish(initial)
+        sent = rospy.Time.now()
+        # An amcl_pose stamped after the initial pose, and the truth at that time.
+        while time.time() < deadline and not any(p.header.stamp > sent for p in poses):
+            time.sleep(0.05)
+        after = [p for p in poses if p.header.stamp > sent]
+        self.assertTrue(after, "no amcl_pose after the initial pose")
+        p = after[0]
+        self.assertEqual(p.header.frame_id, "map")
+        truth = min(truths, key=lambda t: abs((t.header.stamp - p.header.stamp).to_sec()))
+        err = math.hypot(p.pose.pose.position.x - truth.pose.position.x, p.pose.pose.position.y - truth.pose.position.y)
+        print("[amcl drop-in] amcl_pose %.2f m from the truth" % err)
+        self.assertLess(err, 0.3)
+        topics = dict(rospy.get_published_topics())
+        self.assertIn("/da_bsp_planner/map", topics)
+        self.assertNotIn("/map", topics, "the node publishes map, which is map_server's")
+        self.assertIn("/request_nomotion_update", rosservice.get_service_list())
+
+
+if __name__ == "__main__":
+    rostest.rosrun(PKG, "test_amcl_drop_in", TestAmclDropIn, sys.argv)
