@@ -123,7 +123,7 @@ TEST(BeliefTracker, ARequestedUpdateRunsOnTheNextScanWithoutMotionOnce) {
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
   const Pose2 truth{3.0, 5.5, 1.2};
   tracker.setBelief(tightAt(truth, 0));
-  tracker.onScan(f.model, f.scan(truth, 0), Pose2{});  // anchors the odometry
+  tracker.onScan(f.model, f.scan(truth, 0), Pose2{});                        // anchors the odometry
   EXPECT_FALSE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).updated);  // standing still: gated
   tracker.requestUpdate();
   EXPECT_TRUE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).updated);
