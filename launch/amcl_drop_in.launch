@@ -1,11 +1,14 @@
 <!-- DA-BSP where AMCL ran: the same topics, services and frames, so a move_base setup works unchanged.
      map_file: the map_server YAML (the file map_server serves; a map_server YAML is a one-floor world).
      Publishes amcl_pose (PoseWithCovarianceStamped, the mixture's spread in its covariance) and tf
-     map -> odom; takes initialpose; serves global_localization and request_nomotion_update. Its own
-     grid goes to da_bsp_planner/map, so map_server keeps `map`. Unlike AMCL it reads odometry from an
+     map -> odom; takes initialpose; serves global_localization and request_nomotion_update. With
+     map_file its own grid goes to da_bsp_planner/map, so map_server keeps `map`; with use_map_topic
+     it waits for map_server's grid and publishes none. Unlike AMCL it reads odometry from an
      Odometry topic (odom), not from tf. Parameters as AMCL's: docs/ros_api.md, "Coming from AMCL". -->
 <launch>
-  <arg name="map_file"/>
+  <!-- map_file, or use_map_topic:=true to wait for map_server's grid on /map (AMCL's use_map_topic) -->
+  <arg name="map_file" default=""/>
+  <arg name="use_map_topic" default="false"/>
   <arg name="scan" default="scan"/>
   <arg name="odom" default="odom"/>
   <arg name="odom_frame_id" default="odom"/>
@@ -14,10 +17,11 @@
   <arg name="simulated_laser" default="false"/>
 
   <remap from="pose" to="amcl_pose"/>
-  <remap from="map" to="da_bsp_planner/map"/>
+  <remap unless="$(arg use_map_topic)" from="map" to="da_bsp_planner/map"/>
   <include file="$(find da_bsp_planner)/launch/da_bsp_planner.launch">
     <arg name="scenario" value=""/>
     <arg name="world" value="$(arg map_file)"/>
+    <arg if="$(arg use_map_topic)" name="map_topic" value="/map"/>
     <arg name="params" value="$(arg params)"/>
     <arg name="simulated_laser" value="$(arg simulated_laser)"/>
     <arg name="scan" value="$(arg scan)"/>

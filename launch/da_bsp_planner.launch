@@ -5,6 +5,8 @@
   <arg name="world" default=""/>
   <arg name="scenario" default="$(eval '' if arg('world') else find('da_bsp_planner') + '/config/scenarios/four_floors.yaml')"/>
   <arg name="initial_belief" default=""/>
+  <!-- or the topic of a map_server grid to wait for (AMCL's use_map_topic): one floor, no own `map` -->
+  <arg name="map_topic" default=""/>
   <arg name="primitives" default="$(find da_bsp_planner)/config/primitives.yaml"/>
   <arg name="params" default="$(find da_bsp_planner)/config/da_bsp_planner.yaml"/>
   <arg name="policy" default="da"/>
@@ -19,7 +21,8 @@
     <rosparam command="load" file="$(arg params)"/>
     <rosparam if="$(arg simulated_laser)" command="load" file="$(find da_bsp_planner)/config/simulated_laser.yaml"/>
     <param if="$(eval bool(arg('scenario')))" name="scenario" value="$(arg scenario)"/>
-    <param unless="$(eval bool(arg('scenario')))" name="world" value="$(arg world)"/>
+    <param if="$(eval bool(arg('world')))" name="world" value="$(arg world)"/>
+    <param if="$(eval bool(arg('map_topic')))" name="map_topic" value="$(arg map_topic)"/>
     <rosparam if="$(eval bool(arg('initial_belief')))" command="load" file="$(arg initial_belief)"/>
     <param name="primitives" value="$(arg primitives)"/>
     <param name="policy" value="$(arg policy)"/>

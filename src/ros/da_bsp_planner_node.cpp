@@ -20,11 +20,22 @@
 
 namespace da_bsp_ros {
 
+namespace {
+// The first grid on `topic` (latched by map_server), as a one-floor world.
+da_bsp::World waitForMap(ros::NodeHandle& nh, const std::string& topic) {
+  ROS_INFO("da_bsp_planner: waiting for the map on %s", topic.c_str());
+  nav_msgs::OccupancyGrid::ConstPtr grid;
+  while (ros::ok() && !grid) grid = ros::topic::waitForMessage<nav_msgs::OccupancyGrid>(topic, nh, ros::Duration(5.0));
+  if (!grid) throw std::runtime_error("no map on " + topic);
+  return toWorld(*grid);
+}
+}  // namespace
+
 DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options)
     : nh_(nh),
       pnh_(pnh),
       options_(std::move(options)),
-      world_(da_bsp::loadWorld(options_.world)),
+      world_(options_.map_topic.empty() ? da_bsp::loadWorld(options_.world) : waitForMap(nh, options_.map_topic)),
       events_(world_, options_.events),
       motion_(options_.motion),
       primitives_(da_bsp::loadPrimitives(options_.primitives)),
@@ -55,7 +66,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     map_pubs_.back().publish(grid);
     floor_grids_.push_back(std::move(grid));
   }
-  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  if (options_.map_topic.empty()) map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   if (!options_.aliasing_map.empty()) {
     int found = 0;
     for (std::size_t f = 0; f < world_.floors.size(); ++f) {
@@ -94,9 +105,10 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   plan_srv_ = nh_.advertiseService(plan_options);
   plan_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &plan_queue_);
   plan_spinner_->start();
-  ROS_INFO("da_bsp_planner: %s (%zu floors, %zu scenes), %zu primitives, policy %s, %zu initial components",
-           options_.world.c_str(), world_.floors.size(), world_.scenes.size(), primitives_.size(),
-           da_bsp::toString(options_.tracker.update.policy), tracker_.belief().size());
+  const std::string source = options_.map_topic.empty() ? options_.world : "the map on " + options_.map_topic;
+  ROS_INFO("da_bsp_planner: %s (%zu floors, %zu scenes), %zu primitives, policy %s, %zu initial components", source.c_str(),
+           world_.floors.size(), world_.scenes.size(), primitives_.size(), da_bsp::toString(options_.tracker.update.policy),
+           tracker_.belief().size());
 }
 
 DaBspPlannerNode::~DaBspPlannerNode() {
@@ -366,7 +378,7 @@ void DaBspPlannerNode::publish(const ros::Time& stamp) {
   std::vector<double> on_floor(world_.floors.size(), 0.0);
   for (const da_bsp::Component& c : gmm.components) on_floor[c.floor] += c.weight;
   const int best = static_cast<int>(std::max_element(on_floor.begin(), on_floor.end()) - on_floor.begin());
-  if (map_floor_ < 0 || on_floor[best] > on_floor[map_floor_] + 0.1) {
+  if (options_.map_topic.empty() && (map_floor_ < 0 || on_floor[best] > on_floor[map_floor_] + 0.1)) {
     map_floor_ = best;
     map_pub_.publish(floor_grids_[best]);
   }

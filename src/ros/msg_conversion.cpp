@@ -154,6 +154,32 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::Floor& f, const std::st
   return grid;
 }
 
+da_bsp::World toWorld(const nav_msgs::OccupancyGrid& grid) {
+  const std::size_t n = static_cast<std::size_t>(grid.info.width) * grid.info.height;
+  if (grid.info.width == 0 || grid.info.height == 0 || grid.data.size() != n)
+    throw std::invalid_argument("map grid: " + std::to_string(grid.data.size()) + " cells for " +
+                                std::to_string(grid.info.width) + " x " + std::to_string(grid.info.height));
+  const geometry_msgs::Quaternion& q = grid.info.origin.orientation;
+  double yaw = 0.0;
+  if (!yawFromQuaternion(q.x, q.y, q.z, q.w, &yaw) || !(std::abs(yaw) < 1e-6))
+    throw std::invalid_argument("map grid: the origin must not be rotated");
+  std::vector<da_bsp::Cell> cells(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int v = grid.data[k];
+    cells[k] = v > 65 ? da_bsp::Cell::kOccupied : (v >= 0 && v < 20 ? da_bsp::Cell::kFree : da_bsp::Cell::kUnknown);
+  }
+  da_bsp::World world;
+  world.frame = grid.header.frame_id.empty() ? "map" : grid.header.frame_id;
+  const da_bsp::WorldOptions defaults;
+  da_bsp::addFloor(
+      world, "map", grid.info.origin.position.z,
+      da_bsp::OccupancyMap(static_cast<int>(grid.info.width), static_cast<int>(grid.info.height), grid.info.resolution,
+                           Eigen::Vector2d(grid.info.origin.position.x, grid.info.origin.position.y), std::move(cells)),
+      defaults.max_distance);
+  da_bsp::partitionScenes(world, defaults.scene_size);
+  return world;
+}
+
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::AliasingLayer& layer, const std::string& frame, double elevation) {
   nav_msgs::OccupancyGrid grid;
   grid.header.frame_id = frame;

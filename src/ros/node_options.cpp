@@ -115,15 +115,18 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o) {
 DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) {
   DaBspPlannerOptions o;
   DA_BSP_LOAD(o, scenario);
+  DA_BSP_LOAD(o, map_topic);
   DA_BSP_LOAD(o, aliasing_map);
-  const bool has_world = pnh.getParam("world", o.world);
-  if (!o.scenario.empty()) {
+  const bool has_world = pnh.getParam("world", o.world) && !o.world.empty();
+  if (!o.map_topic.empty()) {
+    if (has_world || !o.scenario.empty()) throw std::invalid_argument("set map_topic or world / scenario, not both");
+  } else if (!o.scenario.empty()) {
     if (has_world) throw std::invalid_argument("set scenario or world, not both (the scenario names its world)");
     if (pnh.hasParam("initial_components"))
       throw std::invalid_argument("set scenario or initial_components, not both (the scenario holds the start belief)");
     o.world = da_bsp::loadScenario(o.scenario).world;
   } else if (!has_world) {
-    throw std::invalid_argument("world (the world YAML) or scenario is required");
+    throw std::invalid_argument("world (the world YAML), scenario or map_topic is required");
   }
   if (!pnh.getParam("primitives", o.primitives)) throw std::invalid_argument("primitives (the primitives YAML) is required");
   DA_BSP_LOAD(o, odom_frame);

@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """rostest (amcl_drop_in.test): the node where AMCL ran. An initialpose as RViz sends it, at the bag's
 start, gives amcl_pose in the map frame within 0.3 m of the truth; global_localization and
-request_nomotion_update answer; the node's own grid is on da_bsp_planner/map, not on map."""
+request_nomotion_update answer; the node's own grid is on da_bsp_planner/map, not on map. With
+~map_topic (amcl_map_topic.test) the map comes from map_server's stand-in and the node publishes none."""
 import math
 import sys
 import time
 import unittest
 
+import rosgraph
 import rospy
 import rostest
 import rosservice
@@ -55,8 +57,14 @@ class TestAmclDropIn(unittest.TestCase):
         print("[amcl drop-in] amcl_pose %.2f m from the truth" % err)
         self.assertLess(err, 0.3)
         topics = dict(rospy.get_published_topics())
-        self.assertIn("/da_bsp_planner/map", topics)
-        self.assertNotIn("/map", topics, "the node publishes map, which is map_server's")
+        if rospy.get_param("~map_topic", False):
+            # The map came from map_server (its stand-in); the node publishes none of its own.
+            publishers = dict(rosgraph.Master("/test_amcl_drop_in").getSystemState()[0])
+            self.assertEqual(publishers.get("/map"), ["/publish_map"])
+            self.assertNotIn("/da_bsp_planner/map", topics)
+        else:
+            self.assertIn("/da_bsp_planner/map", topics)
+            self.assertNotIn("/map", topics, "the node publishes map, which is map_server's")
         self.assertIn("/request_nomotion_update", rosservice.get_service_list())
 
 

@@ -44,6 +44,10 @@ da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const
 
 // A floor's map as an OccupancyGrid in `frame` at the floor's elevation (100 occupied, 0 free, -1 unknown).
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::Floor& floor, const std::string& frame);
+// A building of one floor from a map_server grid (AMCL's use_map_topic): cells above 65 occupied (map_server's
+// occupied_thresh), 0..19 free (its free_thresh), -1 and the rest unknown; places partitioned automatically,
+// the frame the grid's. Throws std::invalid_argument for a malformed grid (sizes, resolution, origin).
+da_bsp::World toWorld(const nav_msgs::OccupancyGrid& grid);
 // An aliasing layer as an OccupancyGrid: 0 one place, 100 (8 or more places) darker per look-alike,
 // -1 not sampled.
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::AliasingLayer& layer, const std::string& frame, double elevation);

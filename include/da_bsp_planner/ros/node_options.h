@@ -23,6 +23,9 @@ struct DaBspPlannerOptions {
   // A scenario file (config/scenarios): the world and the start belief from it, instead of world and
   // initial_components (setting either as well is an error). Its true starts are not read.
   std::string scenario;
+  // Or the topic of a map_server grid (AMCL's use_map_topic): the node waits for it at start-up and
+  // localises on that one floor (not with world or scenario); it then publishes no `map` of its own.
+  std::string map_topic;
   // The aliasing map the aliasing_map tool wrote for this world (its PREFIX): each floor's layer found
   // (PREFIX_<floor>.yaml) is published latched on aliasing_map/<floor>. Empty: none.
   std::string aliasing_map;

@@ -124,6 +124,32 @@ TEST(MsgConversion, AnAliasingLayerIsAGridDarkerPerLookAlike) {
   EXPECT_EQ(g.data[3], 100);  // 8 or more
 }
 
+TEST(MsgConversion, AMapServerGridIsAOneFloorWorld) {
+  nav_msgs::OccupancyGrid g;
+  g.header.frame_id = "map";
+  g.info.resolution = 0.5f;
+  g.info.width = 20;
+  g.info.height = 10;
+  g.info.origin.position.x = -2.0;
+  g.info.origin.orientation.w = 1.0;
+  g.data.assign(200, 0);
+  g.data[3 * 20 + 4] = 100;  // row 3, column 4: (0.25, 1.75) at the cell centre
+  g.data[5] = -1;
+  g.data[6] = 50;  // between map_server's thresholds
+  const da_bsp::World w = toWorld(g);
+  ASSERT_EQ(w.floors.size(), 1u);
+  EXPECT_EQ(w.frame, "map");
+  const da_bsp::OccupancyMap& m = *w.floors[0].map;
+  EXPECT_EQ(m.at(4, 3), da_bsp::Cell::kOccupied);
+  EXPECT_EQ(m.at(5, 0), da_bsp::Cell::kUnknown);
+  EXPECT_EQ(m.at(6, 0), da_bsp::Cell::kUnknown);
+  EXPECT_EQ(m.at(0, 0), da_bsp::Cell::kFree);
+  EXPECT_FALSE(m.isFree(Eigen::Vector2d(0.25, 1.75)));
+  EXPECT_FALSE(w.scenes.empty());
+  g.data.pop_back();
+  EXPECT_THROW(toWorld(g), std::invalid_argument);  // 199 cells for 20 x 10
+}
+
 TEST(Params, AParameterListParsesAsTheStartFileWouldAndRefusesTheSame) {
   XmlRpc::XmlRpcValue list;
   list.setSize(1);
