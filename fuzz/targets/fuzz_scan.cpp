@@ -17,8 +17,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   scan.range_max = in.next<double>();
   while (in.left() >= sizeof(float)) scan.ranges.push_back(in.next<float>());
   if (!checkScan(scan).empty()) return 0;  // the node drops it with this reason
-  // One tracker for every input (its global search grids are built once), reset per input.
-  static BeliefTracker tracker(m.events, m.motion, BeliefTrackerOptions());
+  // One tracker for every input (its global search grids are built once), reset per input. Its global
+  // search has a tenth of the node budget: under the sanitizers a full one costs up to a minute (0.4-0.75 s
+  // without), which fired the fuzzer's alarm; the search's paths are the same, only sooner cut.
+  static BeliefTracker tracker(m.events, m.motion, [] {
+    BeliefTrackerOptions o;
+    o.global.max_search_nodes /= 10;
+    return o;
+  }());
   tracker.setBelief(da_bsp_fuzz::startBelief());
   if (mode == 1) tracker.requestGlobalLocalization();  // rarely: a search costs ~1 s under the sanitizers
   tracker.onScan(m.laser, scan, Pose2{0.0, 0.0, 0.0});
