@@ -10,11 +10,22 @@
 namespace da_bsp {
 namespace {
 
+// A shipped world with the simulator's laser and its global search.
+struct Searched {
+  World world;
+  LaserModel model;
+  SceneEvents events;
+  GlobalSearcher searcher;
+  explicit Searched(const std::string& name)
+      : world(loadWorld(sourcePath("config/worlds/" + name + ".yaml"))),
+        model(world, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()),
+        events(world),
+        searcher(model, events, GlobalSearchOptions()) {}
+};
+
 TEST(AliasingMap, TheIdenticalOfficesHaveTwoPlacesTheCorridorEndsOne) {
-  const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
-  const SceneEvents events(w);
-  const GlobalSearcher searcher(model, events, GlobalSearchOptions());
+  const Searched s("two_rooms");
+  const GlobalSearcher& searcher = s.searcher;
   AliasingMapOptions o;
   o.cell = 0.5;
   int calls = 0;
@@ -59,14 +70,11 @@ TEST(AliasingMap, TheIdenticalOfficesHaveTwoPlacesTheCorridorEndsOne) {
 }
 
 TEST(AliasingMap, FourIdenticalFloorsAtTheElevator) {
-  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
-  const SceneEvents events(w);
-  const GlobalSearcher searcher(model, events, GlobalSearchOptions());
+  const Searched s("four_floors");
   AliasingMapOptions o;
   o.cell = 2.0;
   o.headings = 1;
-  const std::vector<AliasingLayer> layers = aliasingMap(searcher, o);
+  const std::vector<AliasingLayer> layers = aliasingMap(s.searcher, o);
   ASSERT_EQ(layers.size(), 4u);
   for (const AliasingLayer& l : layers) EXPECT_GE(l.atPoint(Eigen::Vector2d(2.0, 0.0)), 4) << "floor " << l.floor;
 }
