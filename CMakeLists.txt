@@ -8,8 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_msgs geometry_msgs message_filters message_generation nav_msgs roscpp rosgraph_msgs rospy sensor_msgs std_msgs std_srvs
-  tf2 tf2_ros visualization_msgs)
+  diagnostic_msgs geometry_msgs message_filters message_generation nav_msgs pluginlib roscpp rosgraph_msgs rospy rviz sensor_msgs
+  std_msgs std_srvs tf2 tf2_ros visualization_msgs)
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
 find_package(octomap REQUIRED)
@@ -18,7 +19,7 @@ find_package(ZLIB REQUIRED)
 
 catkin_python_setup()
 
-add_message_files(FILES GaussianComponent.msg GmmBelief.msg GroundTruth.msg PrimitiveScore.msg)
+add_message_files(FILES GaussianComponent.msg GmmBelief.msg GroundTruth.msg PlanResult.msg PrimitiveScore.msg)
 add_service_files(FILES PlanAction.srv Teleport.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
@@ -29,8 +30,8 @@ catkin_add_env_hooks(50.${PROJECT_NAME} SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOUR
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES da_bsp_core da_bsp_paper da_bsp_ros
-  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_filters message_runtime nav_msgs roscpp rosgraph_msgs rospy sensor_msgs
-                 std_msgs std_srvs tf2 tf2_ros visualization_msgs
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_filters message_runtime nav_msgs pluginlib roscpp rosgraph_msgs rospy rviz
+                 sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 OCTOMAP YAML_CPP ZLIB)
 
 # The ROS layer's headers; the core's sources include none of them.
@@ -120,6 +121,13 @@ set_target_properties(${PROJECT_NAME}_node PROPERTIES OUTPUT_NAME ${PROJECT_NAME
 target_link_libraries(${PROJECT_NAME}_node PRIVATE da_bsp_ros)
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${DA_BSP_WARNINGS})
 
+# ---- the RViz panel (a plugin: rviz loads it through rviz_plugins.xml, nothing links it) ----
+add_library(da_bsp_rviz src/rviz/belief_panel.cpp)
+set_target_properties(da_bsp_rviz PROPERTIES AUTOMOC ON)
+target_link_libraries(da_bsp_rviz PRIVATE ${catkin_LIBRARIES} Qt5::Widgets)
+target_compile_options(da_bsp_rviz PRIVATE ${DA_BSP_WARNINGS})
+add_dependencies(da_bsp_rviz ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+
 # ---- offline tools ----
 add_executable(abstract_example src/tools/abstract_example_main.cpp)
 target_link_libraries(abstract_example PRIVATE da_bsp_paper)
@@ -146,6 +154,8 @@ install(TARGETS da_bsp_core da_bsp_paper da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS abstract_example aliased_world_sim aliasing_map calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS da_bsp_rviz LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES rviz_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/grade_run scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
@@ -196,6 +206,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/bags.test)
   add_rostest(test/rostest/calibration.test)
   add_rostest(test/rostest/closed_loop.test)
+  add_rostest(test/rostest/execute_step.test)
   add_rostest(test/rostest/kidnap_bag.test)
   add_rostest(test/rostest/bad_input.test)
   add_rostest(test/rostest/planner_bag.test)

@@ -35,7 +35,9 @@
   <depend>yaml-cpp</depend>
   <depend>zlib</depend>
 
-  <exec_depend>rviz</exec_depend>
+  <depend>rviz</depend>
+  <depend>pluginlib</depend>
+  <depend>qtbase5-dev</depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
@@ -47,4 +49,8 @@
   <exec_depend>rosbag</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
+
+  <export>
+    <rviz plugin="${prefix}/rviz_plugins.xml"/>
+  </export>
 </package>

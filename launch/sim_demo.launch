@@ -10,6 +10,9 @@
   <arg name="outcome_file" default=""/>
   <arg name="policy" default="da"/>
   <arg name="rviz" default="false"/>
+  <!-- interactive:=true: no closed loop and no grading; each call of execute_step (RViz's BeliefPanel,
+       "Execute best") plans and drives one primitive. -->
+  <arg name="interactive" default="false"/>
   <!-- four_floors.rviz stacks the four floors (map/floor1..4); da_bsp.rviz shows `map`, any world's. -->
   <arg name="rviz_config" default="$(eval find('da_bsp_planner') + '/rviz/' + ('four_floors.rviz' if arg('scenario').endswith('four_floors.yaml') else 'da_bsp.rviz'))"/>
   <arg name="real_time_factor" default="3.0"/>
@@ -27,9 +30,11 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="policy" value="$(arg policy)"/>
   </include>
-  <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen"/>
+  <node pkg="da_bsp_planner" type="plan_and_execute" name="plan_and_execute" output="screen">
+    <param name="on_request" value="$(arg interactive)"/>
+  </node>
   <!-- Grades the run against the simulator's ground truth and ends the launch. -->
-  <node pkg="da_bsp_planner" type="grade_run" name="grade_run" output="screen" required="true">
+  <node unless="$(arg interactive)" pkg="da_bsp_planner" type="grade_run" name="grade_run" output="screen" required="true">
     <param name="outcome_file" value="$(arg outcome_file)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

@@ -13,7 +13,7 @@ PKGS=(
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev python3-tf2-ros
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-visualization-msgs
   python3-diagnostic-msgs python3-rosgraph-msgs libros-rosgraph-msgs-dev
-  rviz tf2-tools
+  rviz librviz-dev tf2-tools
   # the core's numerics
   libeigen3-dev libceres-dev liboctomap-dev octomap-tools libyaml-cpp-dev zlib1g-dev
   # tests and benchmarks

@@ -32,3 +32,9 @@ for world in two_rooms willow; do
   fi
   echo "check_install: the node installed in $PREFIX starts on $world"
 done
+# The RViz panel: rviz finds the installed plugin description, and the library it names.
+plugin=$(rospack plugins --attrib=plugin rviz | awk '$1 == "da_bsp_planner" {print $2}')
+case "$plugin" in "$PREFIX"*) ;; *) echo "check_install: rviz finds da_bsp_planner's plugins at '$plugin', not in $PREFIX"; exit 1 ;; esac
+lib=$(sed -n 's/.*<library path="\([^"]*\)".*/\1/p' "$plugin")
+[ -f "$PREFIX/$lib.so" ] || { echo "check_install: $plugin names $lib, not installed as $PREFIX/$lib.so"; exit 1; }
+echo "check_install: the RViz panel's plugin is installed ($PREFIX/$lib.so)"

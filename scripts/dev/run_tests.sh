@@ -52,6 +52,12 @@ echo "$install_out" | tail -3
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_install.xml" check_install "$install_rc" "$install_out"
 [ "$install_rc" -eq 0 ] || status=1
 
+# RViz loads the BeliefPanel plugin from rviz/da_bsp.rviz, headless under Xvfb, one case.
+panel_rc=0
+panel_out=$(bash "$ROOT/scripts/dev/check_rviz_panel.sh" "$WS" 2>&1) || panel_rc=$?
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/rviz_panel.xml" rviz_panel "$panel_rc" "$panel_out"
+[ "$panel_rc" -eq 0 ] || { echo "$panel_out" | tail -20; status=1; }
+
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
 bash "$ROOT/scripts/dev/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
 

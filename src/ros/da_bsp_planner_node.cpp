@@ -53,6 +53,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5);
   belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);
   plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
+  plan_result_pub_ = nh_.advertise<da_bsp_planner::PlanResult>("plan_result", 1, true);
   diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
   fit_pub_ = nh_.advertise<std_msgs::Float64>("scan_fit", 5);
   state_pub_ = nh_.advertise<std_msgs::String>("localization_state", 1, true);
@@ -440,6 +441,12 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   res.belief.header.stamp = ros::Time::now();
   res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   plan_markers_pub_.publish(planMarkers(res.scores, res.best, belief, world_, ros::Time::now()));
+  da_bsp_planner::PlanResult result;
+  result.header = res.belief.header;
+  result.best = res.best;
+  result.scores = res.scores;
+  result.planning_time = res.planning_time;
+  plan_result_pub_.publish(result);
   ROS_INFO("da_bsp_planner: plan_action -> %s (%.0f ms)", res.best.c_str(), 1e3 * res.planning_time);
   return true;
 }

@@ -9,7 +9,8 @@
 //   dropped with a throttled warning, counted in the diagnostics.
 // Publishes: belief (da_bsp_planner/GmmBelief), pose (geometry_msgs/PoseWithCovarianceStamped: a mode
 //   with the mixture's spread about it, pose_report.h), localization_state (std_msgs/String, latched),
-//   belief_markers and plan_markers (visualization_msgs/MarkerArray),
+//   belief_markers and plan_markers (visualization_msgs/MarkerArray), plan_result (da_bsp_planner/PlanResult,
+//   latched: every successful plan_action's scores, for viewers),
 //   map/<floor> (nav_msgs/OccupancyGrid, latched), scan_fit (std_msgs/Float64: the fraction of the
 //   last scan's returns within fit_distance of the map's obstacles at the heaviest component),
 //   /diagnostics; tf map->odom for pose's mode (REP-105). Looks up base->laser on tf. The inference
@@ -41,6 +42,7 @@
 #include <vector>
 
 #include "da_bsp_planner/PlanAction.h"
+#include "da_bsp_planner/PlanResult.h"
 #include "da_bsp_planner/core/belief/pose_report.h"
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
@@ -111,7 +113,7 @@ class DaBspPlannerNode {
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
   ros::Subscriber odom_sub_, initialpose_sub_;
-  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, diagnostics_pub_, fit_pub_;
+  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, plan_result_pub_, diagnostics_pub_, fit_pub_;
   std::vector<ros::Publisher> map_pubs_;
   std::vector<ros::Publisher> aliasing_pubs_;  // aliasing_map/<floor>, latched
   std::vector<nav_msgs::OccupancyGrid> floor_grids_;
