@@ -37,7 +37,8 @@ z_max: 0.05
 laser_range_max: 8.0       # [m] range of the random part
 max_beams: 60              # returns used per scan
 see_through_margin: 0.3    # [m] a return whose ray meets an obstacle this far before its end is random
-effective_beams: 8.0       # independent returns a scan is worth (tempers the evidence; 0: every return)
+effective_beams: 4.0       # independent returns a scan is worth to the DA update (tempers the evidence; 0: every return)
+global_effective_beams: 8.0  # the same for global localization's weights (measured: docs/calibration.md)
 unknown_prior: 0.1         # presence prior of an unknown (grey) map cell, relative to a free one
 occupied_prior: 0.01       # presence prior of an occupied map cell
 match_basin: 0.3           # [m] components tighter than this start their scan match at their mean

@@ -4,3 +4,4 @@
 # calibrate tool measures on the simulated worlds (README, "Calibrated evidence"); a real laser on a
 # real map keeps da_bsp_planner.yaml's tempering. Same as simulatedLaserOptions() in laser_model.h.
 effective_beams: 0.0
+global_effective_beams: 0.0

@@ -26,6 +26,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeamModelOptions& o) {
 
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::LaserModelOptions& o) {
   loadFromParams(pnh, o.beams);
+  DA_BSP_LOAD(o, global_effective_beams);
   DA_BSP_LOAD(o, match_basin);
   DA_BSP_LOAD(o, search_step);
   DA_BSP_LOAD(o, min_clearance);

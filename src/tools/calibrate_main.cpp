@@ -1,6 +1,7 @@
 // calibrate: how honest the belief's weights are, on data where the truth is known. Per data set it
 // draws global localizations and DA updates through the runtime's code (calibration_trials.h) and
-// reports, per tempering (effective_beams; by default each data set's configured one: da_bsp_planner.yaml's
+// reports, per tempering (--effective-beams sets the DA update's and the global search's alike; by
+// default each data set's configured pair: da_bsp_planner.yaml's effective_beams and global_effective_beams
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
 //   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--root REPO] [--shared DIR]
@@ -46,7 +47,8 @@ const LaserScan kSick = makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
 
 struct Result {
   std::string data;
-  double effective_beams;
+  double effective_beams;         // the DA update's
+  double global_effective_beams;  // the global search's
   CalibrationSummary global, update;
   std::size_t incomplete = 0;
   double search_s = 0.0;  // mean time of a global search
@@ -81,14 +83,14 @@ LaserScan crop(const LaserScan& s) {
 }
 
 Result runSim(const std::string& root, int trials, double effective_beams, std::uint64_t seed) {
-  Result r{"sim", std::isnan(effective_beams) ? simulatedLaserOptions().beams.effective_beams : effective_beams, {}, {}};
+  LaserModelOptions configured = simulatedLaserOptions();
+  if (!std::isnan(effective_beams)) configured.beams.effective_beams = configured.global_effective_beams = effective_beams;
+  Result r{"sim", configured.beams.effective_beams, configured.global_effective_beams, {}, {}};
   TrialRecorders rec;
   const std::vector<std::string> worlds = {"four_floors", "two_rooms", "two_corridors", "willow"};
   for (std::size_t w = 0; w < worlds.size(); ++w) {
     const World world = loadWorld(root + "/config/worlds/" + worlds[w] + ".yaml");
-    LaserModelOptions lo = simulatedLaserOptions();
-    if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;
-    const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, kSick, lo);
+    const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, kSick, configured);
     const SceneEvents events(world);
     const int n = trials / static_cast<int>(worlds.size()) + (static_cast<int>(w) < trials % static_cast<int>(worlds.size()));
     TrialOptions to;
@@ -103,8 +105,9 @@ Result runSim(const std::string& root, int trials, double effective_beams, std::
 
 // Each half of the Intel log localised in a map built from the other half.
 Result runIntel(const std::string& shared, int trials, double effective_beams, std::uint64_t seed) {
-  if (std::isnan(effective_beams)) effective_beams = BeamModelOptions().effective_beams;
-  Result r{"intel", effective_beams, {}, {}};
+  LaserModelOptions lo;
+  if (!std::isnan(effective_beams)) lo.beams.effective_beams = lo.global_effective_beams = effective_beams;
+  Result r{"intel", lo.beams.effective_beams, lo.global_effective_beams, {}, {}};
   const std::vector<CarmenScan> log = readCarmenLog(shared + "/recordings/intel-corrected.log.gz");
   TrialRecorders rec;
   for (int half = 0; half < 2; ++half) {
@@ -127,8 +130,6 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
     mo.max_range = 20.0;
     addFloor(world, "intel", 0.0, buildScanMap(mapped, mo), 2.0);
     partitionScenes(world, 4.0);
-    LaserModelOptions lo;
-    lo.beams.effective_beams = effective_beams;
     lo.beams.laser_range_max = g_fov > 0.0 ? g_range : 50.0;  // the log's laser
     const LaserModel model(world, Pose2{}, crop(log.front().scan), lo);
     const SceneEvents events(world);
@@ -144,8 +145,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
 
 // The Olin bag's scans, at the poses the tracker gives them.
 Result runOlin(const std::string& root, const std::string& log_path, int trials, double effective_beams, std::uint64_t seed) {
-  if (std::isnan(effective_beams)) effective_beams = BeamModelOptions().effective_beams;
-  Result r{"olin", effective_beams, {}, {}};
+  Result r{"olin", 0.0, 0.0, {}, {}};
   std::ifstream head(log_path);
   std::string hash, key;
   CarmenOptions co;
@@ -159,7 +159,9 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   lo.beams.laser_range_max = co.range_max;
   const LaserModel model(world, Pose2{}, log.front().scan, lo);
   LaserModelOptions trial = lo;
-  trial.beams.effective_beams = effective_beams;
+  if (!std::isnan(effective_beams)) trial.beams.effective_beams = trial.global_effective_beams = effective_beams;
+  r.effective_beams = trial.beams.effective_beams;
+  r.global_effective_beams = trial.global_effective_beams;
   if (g_fov > 0.0) trial.beams.laser_range_max = g_range;
   const LaserModel trial_model(world, Pose2{}, crop(log.front().scan), trial);
   const SceneEvents events(world);
@@ -206,8 +208,8 @@ void print(const Result& r, const char* kind, const CalibrationSummary& s) {
   std::printf(
       "%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f  "
       "Brier %.3f  weight on truth %.3f",
-      r.data.c_str(), kind, r.effective_beams, s.trials, s.right, s.truth_missing, s.confident_wrong, s.ece, s.brier,
-      s.mean_weight_on_truth);
+      r.data.c_str(), kind, std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams, s.trials, s.right,
+      s.truth_missing, s.confident_wrong, s.ece, s.brier, s.mean_weight_on_truth);
   if (std::string(kind) == "global") std::printf("  incomplete %zu  %.3f s/search", r.incomplete, r.search_s);
   std::printf("\n");
   std::fflush(stdout);
@@ -303,8 +305,8 @@ int main(int argc, char** argv) {
       for (const auto& [kind, s] :
            {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}})
         for (const ReliabilityBin& b : s->bins)
-          out << r.data << "," << kind << "," << r.effective_beams << "," << b.lo << "," << b.hi << "," << b.count << ","
-              << b.mean_confidence << "," << b.frequency << "\n";
+          out << r.data << "," << kind << "," << (std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams)
+              << "," << b.lo << "," << b.hi << "," << b.count << "," << b.mean_confidence << "," << b.frequency << "\n";
   }
   if (!json_path.empty()) {
     // Flat keys for make bench, at the first tempering given (the configured one by default).

@@ -104,7 +104,7 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
 }
 
 GlobalHypotheses BeliefTracker::searchGlobally(const LaserModel& laser, const LaserScan& scan) {
-  if (!searcher_ || &searcher_->model() != &laser) searcher_ = std::make_unique<GlobalSearcher>(laser, events_, options_.global);
+  if (!searcher_ || &searcher_->source() != &laser) searcher_ = std::make_unique<GlobalSearcher>(laser, events_, options_.global);
   return searcher_->search(scan);
 }
 

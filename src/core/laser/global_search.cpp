@@ -60,14 +60,27 @@ struct GlobalSearcher::FloorGrids {
   }
 };
 
+namespace {
+std::unique_ptr<LaserModel> globallyTempered(const LaserModel& model) {
+  LaserModelOptions o = model.options();
+  if (o.global_effective_beams == o.beams.effective_beams) return nullptr;
+  o.beams.effective_beams = o.global_effective_beams;
+  return std::make_unique<LaserModel>(model.world(), model.baseToLaser(), model.layout(), o);
+}
+}  // namespace
+
 GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& events, GlobalSearchOptions options)
-    : model_(model), events_(events), options_(options) {
+    : source_(model),
+      tempered_(globallyTempered(model)),
+      model_(tempered_ ? *tempered_ : model),
+      events_(events),
+      options_(options) {
   options_.validate();
-  BeamModelOptions bo = model.beamModel().options();
+  BeamModelOptions bo = model_.beamModel().options();
   bo.sigma_hit = options_.search_sigma;
   const BeamModel scorer(bo);
   const double res = options_.search_resolution;
-  reach_ = std::max(model.beamModel().options().laser_range_max, model.layout().range_max);
+  reach_ = std::max(model_.beamModel().options().laser_range_max, model_.layout().range_max);
   const double min_presence = events.options().unknown_prior;
   peak_ = static_cast<float>(scorer.logBeam(0.0));
   // sqrt(2)/2 cells for the pose's position, half a cell for half a yaw step at the longest return

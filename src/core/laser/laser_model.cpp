@@ -13,6 +13,7 @@ namespace da_bsp {
 void LaserModelOptions::validate() const {
   beams.validate();
   matcher.validate();
+  requireNonNegative("global_effective_beams", global_effective_beams);
   requirePositive("match_basin", match_basin);
   requirePositive("search_step", search_step);
   requirePositive("search_yaw_step", search_yaw_step);
@@ -27,6 +28,7 @@ void LaserModelOptions::validate() const {
 LaserModelOptions simulatedLaserOptions() {
   LaserModelOptions o;
   o.beams.effective_beams = 0.0;
+  o.global_effective_beams = 0.0;
   return o;
 }
 

@@ -78,6 +78,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"max_beams", static_cast<double>(l.beams.max_beams)},
                   {"see_through_margin", l.beams.see_through_margin},
                   {"effective_beams", l.beams.effective_beams},
+                  {"global_effective_beams", l.global_effective_beams},
                   {"unknown_prior", e.unknown_prior},
                   {"occupied_prior", e.occupied_prior},
                   {"match_basin", l.match_basin},
@@ -126,6 +127,8 @@ TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
   const YAML::Node doc = YAML::LoadFile(sourcePath("config/simulated_laser.yaml"));
   ASSERT_TRUE(doc["effective_beams"]);
   EXPECT_DOUBLE_EQ(doc["effective_beams"].as<double>(), simulatedLaserOptions().beams.effective_beams);
+  ASSERT_TRUE(doc["global_effective_beams"]);
+  EXPECT_DOUBLE_EQ(doc["global_effective_beams"].as<double>(), simulatedLaserOptions().global_effective_beams);
 }
 
 // docs/ros_api.md's parameter tables list every parameter of config/da_bsp_planner.yaml and config/aliased_world_sim.yaml

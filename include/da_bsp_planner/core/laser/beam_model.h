@@ -33,7 +33,7 @@ struct BeamModelOptions {
   double laser_range_max = 8.0;     // [m] range of the random part's uniform density
   std::size_t max_beams = 60;       // returns used per scan (evenly subsampled), >= 1
   double see_through_margin = 0.3;  // [m]; 0 turns the free-space check off
-  double effective_beams = 8.0;     // independent returns a scan is worth; 0: every return independent
+  double effective_beams = 4.0;     // independent returns a scan is worth to the DA update; 0: every return independent
 
   void validate() const;
 };

@@ -55,15 +55,20 @@ struct GlobalHypotheses {
 // The per-floor grids of the search, built once per world and model (a few ms per floor).
 class GlobalSearcher {
  public:
+  // Weighs places with `model`'s laser tempered to its global_effective_beams (a copy of the model
+  // when that differs from the DA update's tempering).
   GlobalSearcher(const LaserModel& model, const SceneEvents& events, GlobalSearchOptions options);
   ~GlobalSearcher();
   // Throws std::invalid_argument for a scan checkScan rejects.
   GlobalHypotheses search(const LaserScan& scan) const;
   const GlobalSearchOptions& options() const { return options_; }
-  const LaserModel& model() const { return model_; }
+  const LaserModel& model() const { return model_; }    // the one that weighs the places
+  const LaserModel& source() const { return source_; }  // the one it was built for
 
  private:
   struct FloorGrids;
+  const LaserModel& source_;
+  std::unique_ptr<LaserModel> tempered_;  // when the global search tempers differently
   const LaserModel& model_;
   const SceneEvents& events_;
   GlobalSearchOptions options_;

@@ -20,7 +20,11 @@
 namespace da_bsp {
 
 struct LaserModelOptions {
-  BeamModelOptions beams;
+  BeamModelOptions beams;  // beams.effective_beams tempers the DA update (every scan)
+  // The global search's tempering: its hypotheses are far-apart places, each found by an exhaustive
+  // search, where the update's are the few a local search found near the prior; measured best at 8
+  // and 4 (docs/calibration.md). 0: every return independent.
+  double global_effective_beams = 8.0;
   ScanMatcherOptions matcher;
   double match_basin = 0.3;       // [m] position sigma up to which a scan match from the mean converges
   double search_step = 0.25;      // [m] translation step of the per-scene correlative search
