@@ -1,12 +1,12 @@
 #include "da_bsp_planner/core/laser/scan_matcher.h"
 
-#include <ceres/ceres.h>
+#include <ceres/tiny_solver.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "da_bsp_planner/core/common/se2_prior_residual.h"
+#include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/laser/scan_cost.h"
 
@@ -20,6 +20,46 @@ void ScanMatcherOptions::validate() const {
   requireOpenUnit("function_tolerance", function_tolerance);
   requireOpenUnit("parameter_tolerance", parameter_tolerance);
 }
+
+namespace {
+
+// The MAP problem of one match for Ceres' TinySolver (a dense Levenberg-Marquardt for small problems,
+// without the general solver's per-solve set-up, which cost more than the 60 returns): the scan's
+// robustified residuals, then the whitened prior's three.
+struct MatchProblem {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 3 };
+
+  MatchProblem(const ScanCost& scan, const Eigen::Vector3d& mean, const Eigen::Matrix3d& sqrt_info)
+      : scan_(scan), mean_(mean), sqrt_info_(sqrt_info), n_(scan.num_residuals()), row_major_(3 * n_) {}
+
+  int NumResiduals() const { return n_ + 3; }
+
+  // `jacobian`: column-major, NumResiduals() x 3 (TinySolver's layout; ScanCost's is row-major).
+  bool operator()(const double* x, double* residuals, double* jacobian) const {
+    double* row_major = row_major_.data();
+    if (!scan_.Evaluate(&x, residuals, jacobian ? &row_major : nullptr)) return false;
+    const Eigen::Vector3d d(x[0] - mean_.x(), x[1] - mean_.y(), wrapAngle(x[2] - mean_.z()));
+    Eigen::Map<Eigen::Vector3d>(residuals + n_) = sqrt_info_ * d;
+    if (jacobian) {
+      const int rows = n_ + 3;
+      for (int k = 0; k < n_; ++k)
+        for (int c = 0; c < 3; ++c) jacobian[c * rows + k] = row_major_[3 * k + c];
+      for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < 3; ++c) jacobian[c * rows + n_ + i] = sqrt_info_(i, c);
+    }
+    return true;
+  }
+
+ private:
+  const ScanCost& scan_;
+  Eigen::Vector3d mean_;
+  Eigen::Matrix3d sqrt_info_;
+  int n_;
+  mutable std::vector<double> row_major_;  // one solve per problem object: not shared between threads
+};
+
+}  // namespace
 
 ScanMatcher::ScanMatcher(const BeamModel& model, ScanMatcherOptions options) : model_(model), options_(options) {
   options_.validate();
@@ -37,34 +77,27 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   const Eigen::Matrix3d prior_sqrt_info = Eigen::Matrix3d(prior_cov.llt().matrixL()).inverse();
   Eigen::Vector3d x = initial.vector();
 
-  ceres::Problem problem;
-  problem.AddResidualBlock(
-      new ScanCost(field, beams.points, model_.options().sigma_hit, options_.robust_scale, model_.tempering(beams.points.size())),
-      nullptr, x.data());
-  problem.AddResidualBlock(Se2PriorResidual::create(prior.mean, prior_sqrt_info), nullptr, x.data());
-
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options_.max_iterations;
-  solver.logging_type = ceres::SILENT;
-  solver.num_threads = 1;
-  // Scan matches need sub-millimetre, not Ceres' default 1e-8 relative, precision: the looser
-  // tolerances halve the iterations on a likelihood field's plateaus.
-  solver.function_tolerance = options_.function_tolerance;
-  solver.parameter_tolerance = options_.parameter_tolerance;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
-  out.iterations = static_cast<int>(summary.iterations.size());
+  const ScanCost scan(field, beams.points, model_.options().sigma_hit, options_.robust_scale,
+                      model_.tempering(beams.points.size()));
+  const MatchProblem problem(scan, prior.mean, prior_sqrt_info);
+  ceres::TinySolver<MatchProblem> solver;
+  solver.options.max_num_iterations = options_.max_iterations;
+  // Scan matches need sub-millimetre, not 1e-8 relative, precision: the looser tolerances halve the
+  // iterations on a likelihood field's plateaus.
+  // TinySolver stops on an absolute change of |f|^2 (twice the cost); the option is relative to the
+  // cost, as Ceres' own solver takes it: scaled by the starting cost.
+  Eigen::VectorXd f0(problem.NumResiduals());
+  problem(x.data(), f0.data(), nullptr);
+  solver.options.function_tolerance = options_.function_tolerance * f0.squaredNorm();
+  solver.options.parameter_tolerance = options_.parameter_tolerance;
+  const auto& summary = solver.Solve(problem, &x);
+  out.iterations = summary.iterations;
 
   // Laplace: J^T J of the (robustified) residuals at the optimum, the prior's block included.
-  ceres::CRSMatrix jac;
-  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &jac);
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (int r = 0; r < jac.num_rows; ++r) {
-    Eigen::RowVector3d row = Eigen::RowVector3d::Zero();
-    for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k) row[jac.cols[k]] = jac.values[k];
-    H += row.transpose() * row;
-  }
+  Eigen::Matrix<double, Eigen::Dynamic, 3> jac(problem.NumResiduals(), 3);
+  Eigen::VectorXd residuals(problem.NumResiduals());
+  problem(x.data(), residuals.data(), jac.data());
+  const Eigen::Matrix3d H = jac.transpose() * jac;
   const Eigen::LLT<Eigen::Matrix3d> llt(H);
   if (!x.allFinite() || !H.allFinite() || llt.info() != Eigen::Success) {
     out.status = SolveStatus::kFailed;
@@ -79,7 +112,7 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   const double weakest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scan_info).eigenvalues().minCoeff();
   if (weakest < 1.0 / (options_.degenerate_sigma * options_.degenerate_sigma))
     out.status = SolveStatus::kDegenerate;
-  else if (summary.termination_type == ceres::CONVERGENCE)
+  else if (summary.status != ceres::TinySolver<MatchProblem>::HIT_MAX_ITERATIONS)
     out.status = SolveStatus::kConverged;
   else
     out.status = SolveStatus::kNotConverged;
