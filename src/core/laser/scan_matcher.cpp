@@ -84,14 +84,23 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   solver.options.max_num_iterations = options_.max_iterations;
   // Scan matches need sub-millimetre, not 1e-8 relative, precision: the looser tolerances halve the
   // iterations on a likelihood field's plateaus.
-  // TinySolver stops on an absolute change of |f|^2 (twice the cost); the option is relative to the
-  // cost, as Ceres' own solver takes it: scaled by the starting cost.
+  // TinySolver stops on an absolute change of |f|^2 (twice the cost), where Ceres' solver takes the
+  // tolerance relative to the cost it has reached: solve against the starting cost, then, if that is
+  // what stopped it, polish against the cost reached (a start far from the optimum, as a global
+  // search's lattice pose, would otherwise stop early).
   Eigen::VectorXd f0(problem.NumResiduals());
   problem(x.data(), f0.data(), nullptr);
   solver.options.function_tolerance = options_.function_tolerance * f0.squaredNorm();
   solver.options.parameter_tolerance = options_.parameter_tolerance;
-  const auto& summary = solver.Solve(problem, &x);
-  out.iterations = summary.iterations;
+  using Solver = ceres::TinySolver<MatchProblem>;
+  Solver::Status status = solver.Solve(problem, &x).status;
+  out.iterations = solver.summary.iterations;
+  if (status == Solver::COST_CHANGE_TOO_SMALL && out.iterations < options_.max_iterations) {
+    solver.options.function_tolerance = options_.function_tolerance * 2.0 * solver.summary.final_cost;
+    solver.options.max_num_iterations = options_.max_iterations - out.iterations;
+    status = solver.Solve(problem, &x).status;
+    out.iterations += solver.summary.iterations;
+  }
 
   // Laplace: J^T J of the (robustified) residuals at the optimum, the prior's block included.
   Eigen::Matrix<double, Eigen::Dynamic, 3> jac(problem.NumResiduals(), 3);
@@ -112,7 +121,7 @@ ScanMatch ScanMatcher::match(const BeamSet& beams, const DistanceField& field, c
   const double weakest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scan_info).eigenvalues().minCoeff();
   if (weakest < 1.0 / (options_.degenerate_sigma * options_.degenerate_sigma))
     out.status = SolveStatus::kDegenerate;
-  else if (summary.status != ceres::TinySolver<MatchProblem>::HIT_MAX_ITERATIONS)
+  else if (status != Solver::HIT_MAX_ITERATIONS)
     out.status = SolveStatus::kConverged;
   else
     out.status = SolveStatus::kNotConverged;
