@@ -7,7 +7,7 @@ update_min_a: 0.2          # [rad] rotation that triggers an update
 transform_tolerance: 0.1   # [s] map->odom is stamped this far ahead
 max_samples: 500           # plan_action refuses more simulated observations per primitive
 max_plan_primitives: 64    # plan_action refuses requests naming more primitives
-max_plan_updates: 20000  # plan_action refuses more primitives x samples
+max_plan_updates: 20000  # plan_action refuses more simulated updates (samples x (C + ... + C^horizon))
 plan_timeout: 5.0          # [s] a plan running longer fails with the reason
 max_stamp_offset: 10.0     # [s] scans and odometry stamped farther from now are dropped (play bags with --clock)
 max_odom_jump: 0.5         # [m] odometry moving more than this + max_odom_speed * dt between two messages
@@ -56,6 +56,8 @@ max_components: 32
 samples: 30                # simulated observations per primitive (code default: 50)
 seed: 1                    # same seed, same plan
 threads: 2                 # primitives evaluated in parallel (code default: 1)
+horizon: 1                 # primitives per scored sequence: 1 myopic, 2+ non-myopic (open-loop sequences)
+hypothesis_budget: 0       # components kept per simulated posterior (0: max_components)
 control_weight: 0.1        # M_u, per metre (and radian) of the primitive
 goal_weight: 1.0           # M_G, per metre of expected distance to the goal
 uncertainty_weight: 1.0    # M_Sigma, per unit of covariance trace

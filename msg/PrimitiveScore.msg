@@ -9,5 +9,8 @@ float64 expected_kl_u           # E[KL_u of the posterior weights]
 float64 expected_modes          # E[number of posterior components]
 float64 eta_da                  # E[weight of the component holding the sampled true pose]
 float64 truth_lost              # P(that weight < 0.01): the true pose's mode pruned, a wrong association
+string[] continuation           # horizon > 1: the primitives after this one in its best sequence
+float64 pruned_mass             # E[weight the simulated updates dropped (the hypothesis budget, pruning), over the sequence]
+float64 pruning_bound           # how much that could have moved J (2 x pruned_mass x the largest step cost)
 geometry_msgs/Pose2D[] steps           # the primitive: body-frame increments (x [m], y [m], theta [rad]), for executives
 geometry_msgs/Pose2D[] predicted_path  # the heaviest component's mean after each step

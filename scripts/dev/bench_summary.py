@@ -61,6 +61,8 @@ def main(out_dir, files):
                 threads = b["run_name"].split("/")[1]  # 2 is config/da_bsp_planner.yaml's
                 name = "plan_3x50_4c_p50_ms" if threads == "2" else "plan_3x50_4c_1thread_p50_ms"
                 results[name] = round(b["real_time"], 2)
+            elif base == "BM_PlanH2":
+                results["plan_h2_5cand_4c_10obs_1thread_ms"] = round(b["real_time"], 1)
             elif base == "BM_DaOverMlInterleaved":
                 results["da_over_ml_cost_ratio_no_alias"] = round(b["ratio"], 3)
             elif base == "BM_KidnapRecovery":

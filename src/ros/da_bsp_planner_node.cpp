@@ -401,12 +401,13 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   da_bsp::PlanRequest request;
   request.primitives = req.primitives;
   request.samples = req.samples;
+  request.horizon = req.horizon;
   request.has_goal = req.has_goal;
   request.goal = Eigen::Vector2d(req.goal.x, req.goal.y);
   request.goal_frame = req.goal_frame;
   std::vector<da_bsp::Primitive> candidates;
-  res.message =
-      da_bsp::checkPlanRequest(request, primitives_, options_.planner.samples, world_, options_.plan_limits, &candidates);
+  res.message = da_bsp::checkPlanRequest(request, primitives_, options_.planner.samples, world_, options_.plan_limits,
+                                         &candidates, options_.planner.horizon);
   if (!res.message.empty()) return true;
   std::optional<Eigen::VectorXd> goal;
   if (req.has_goal) goal = Eigen::VectorXd(request.goal);
@@ -424,6 +425,8 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   }
   da_bsp::PlannerOptions po = options_.planner;
   if (req.samples > 0) po.samples = req.samples;
+  if (req.horizon > 0) po.horizon = req.horizon;
+  res.horizon = po.horizon;
   try {
     const da_bsp::Planner planner(motion_, *laser, events_, da_bsp::StateSpace::se2(), po);
     const da_bsp::PlanResult r = planner.plan(belief, candidates, goal);

@@ -113,6 +113,9 @@ da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const
   m.expected_modes = e.modes;
   m.eta_da = e.eta_da;
   m.truth_lost = e.truth_lost;
+  for (const da_bsp::Primitive& p : e.continuation) m.continuation.push_back(p.name);
+  m.pruned_mass = e.pruned_mass;
+  m.pruning_bound = e.pruning_bound;
   for (const Eigen::VectorXd& step : e.primitive.steps) {
     geometry_msgs::Pose2D q;
     q.x = step[0];

@@ -81,6 +81,8 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o) {
   DA_BSP_LOAD(o, seed);
   DA_BSP_LOAD(o, threads);
   DA_BSP_LOAD(o, plan_timeout);
+  DA_BSP_LOAD(o, horizon);
+  DA_BSP_LOAD(o, hypothesis_budget);
   loadFromParams(pnh, o.cost);
 }
 

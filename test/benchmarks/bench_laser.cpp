@@ -183,7 +183,7 @@ BENCHMARK(BM_KidnapRecovery)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Algorithm 1 on four_floors from the elevator (config/scenarios/four_floors.yaml: 4 components), over
 // the first `primitives` of config/primitives.yaml, with config/da_bsp_planner.yaml's ambiguity weight.
-void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads) {
+void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads, int horizon = 1) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
                                 simulatedLaserOptions());
@@ -195,10 +195,19 @@ void planFourFloors(benchmark::State& state, std::size_t primitives, int samples
   PlannerOptions o;
   o.samples = samples;
   o.threads = threads;
+  o.horizon = horizon;
+  if (horizon > 1) o.hypothesis_budget = 8;
   o.cost.ambiguity_weight = 10.0;
   const Planner planner(motion, model, events, StateSpace::se2(), o);
   for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, candidates));
 }
+
+// Non-myopic, horizon 2: the 5 configured primitives (25 sequences) x 10 observations, 4 components at
+// the elevator, a hypothesis budget of 8, one thread (plan_h2_5cand_4c_10obs_1thread_ms).
+void BM_PlanH2(benchmark::State& state) {
+  planFourFloors(state, 5, 10, 1, 2);
+}
+BENCHMARK(BM_PlanH2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/da_bsp_planner.yaml: 2).
 void BM_Plan3x50x4c(benchmark::State& state) {

@@ -60,10 +60,22 @@ class TestPlannerLive(unittest.TestCase):
         self.assertEqual(len(res.belief.components), 4)
         self.assertGreater(res.planning_time, 0.0)
 
+    def test_1b_horizon_two_scores_sequences(self):
+        res = self.plan(PlanActionRequest(samples=5, horizon=2))
+        self.assertTrue(res.success, res.message)
+        self.assertEqual(res.horizon, 2)
+        names = {"fwd_1", "fwd_2", "bwd_1", "turn_left", "turn_right"}
+        for e in res.scores:
+            self.assertEqual(len(e.continuation), 1, e.name)
+            self.assertIn(e.continuation[0], names)
+            self.assertGreaterEqual(e.pruned_mass, 0.0)
+        self.assertEqual(self.plan(PlanActionRequest(samples=5)).horizon, 1)  # the parameter's
+
     def test_2_bad_requests_say_why(self):
         cases = [(PlanActionRequest(primitives=["jump"]), "unknown primitive"),
                  (PlanActionRequest(samples=100000), "samples"),
                  (PlanActionRequest(samples=-1), "samples"),
+                 (PlanActionRequest(horizon=9), "horizon must be"),
                  (PlanActionRequest(has_goal=True, goal_frame="moon"), "unknown frame")]
         nan_goal = PlanActionRequest(has_goal=True)
         nan_goal.goal.x = float("nan")

@@ -75,13 +75,17 @@ void mergeWithin(Gmm& gmm, const StateSpace& space, double gate2) {
   normalize(gmm);
 }
 
-void capComponents(Gmm& gmm, std::size_t max_components) {
-  if (gmm.size() <= max_components) return;
+double capComponents(Gmm& gmm, std::size_t max_components) {
+  if (gmm.size() <= max_components) return 0.0;
   auto& cs = gmm.components;
   std::partial_sort(cs.begin(), cs.begin() + max_components, cs.end(),
                     [](const Component& a, const Component& b) { return a.weight > b.weight; });
+  double total = 0.0, kept = 0.0;
+  for (std::size_t k = 0; k < cs.size(); ++k) (k < max_components ? kept : total) += cs[k].weight;
+  total += kept;
   cs.resize(max_components);
   normalize(gmm);
+  return total > 0.0 ? 1.0 - kept / total : 0.0;
 }
 
 Gaussian collapse(const Gmm& gmm, const StateSpace& space) {

@@ -141,7 +141,9 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
   normalize(result.posterior);
   result.pruned_mass = pruneRelative(result.posterior, options.prune_relative);
   mergeWithin(result.posterior, space, options.merge_gate_squared);
-  capComponents(result.posterior, static_cast<std::size_t>(options.max_components));
+  // The cap's share of what pruning left, as a share of the whole: the diagnostics' pruned mass.
+  const double capped = capComponents(result.posterior, static_cast<std::size_t>(options.max_components));
+  result.pruned_mass += (1.0 - result.pruned_mass) * capped;
   result.informative = true;
   return result;
 }

@@ -105,7 +105,8 @@ InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& po
 }
 
 std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primitive>& primitives, int configured_samples,
-                             const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates) {
+                             const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates,
+                             int configured_horizon) {
   candidates->clear();
   if (request.primitives.size() > static_cast<std::size_t>(limits.max_plan_primitives))
     return "too many primitives: " + std::to_string(request.primitives.size()) + " (at most max_plan_primitives " +
@@ -119,10 +120,18 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primi
     if (it == primitives.end()) return "unknown primitive '" + name + "'";
     candidates->push_back(*it);
   }
+  if (request.horizon < 0 || request.horizon > limits.max_horizon)
+    return "horizon must be 0 (the parameter) to " + std::to_string(limits.max_horizon) + ", got " +
+           std::to_string(request.horizon);
   const long samples = request.samples > 0 ? request.samples : configured_samples;
-  if (static_cast<long>(candidates->size()) * samples > limits.max_plan_updates)
-    return std::to_string(candidates->size()) + " primitives x " + std::to_string(samples) +
-           " samples is more than max_plan_updates " + std::to_string(limits.max_plan_updates);
+  const int horizon = request.horizon > 0 ? request.horizon : configured_horizon;
+  // Simulated updates: a step-h outcome per sequence prefix of length h, per sample.
+  double updates = 0.0, prefixes = 1.0;
+  for (int h = 0; h < horizon; ++h) updates += (prefixes *= static_cast<double>(candidates->size()));
+  if (updates * static_cast<double>(samples) > static_cast<double>(limits.max_plan_updates))
+    return std::to_string(candidates->size()) + " primitives, horizon " + std::to_string(horizon) + " x " +
+           std::to_string(samples) + " samples is more than max_plan_updates " + std::to_string(limits.max_plan_updates) +
+           " simulated updates";
   if (request.has_goal) {
     if (!request.goal_frame.empty() && request.goal_frame != world.frame)
       return "goal in unknown frame '" + request.goal_frame + "' (only " + world.frame + ")";

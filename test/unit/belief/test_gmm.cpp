@@ -64,7 +64,7 @@ TEST(Gmm, MergeNeverJoinsDifferentFloors) {
 
 TEST(Gmm, CapKeepsTheHeaviest) {
   Gmm g = threeComponents();
-  capComponents(g, 1);
+  EXPECT_NEAR(capComponents(g, 1), 0.4, 1e-12);  // the weight dropped, for the diagnostics' pruned mass
   ASSERT_EQ(g.size(), 1u);
   EXPECT_DOUBLE_EQ(g.components[0].weight, 1.0);
   EXPECT_EQ(g.components[0].mean, Eigen::Vector2d(0, 0));

@@ -135,6 +135,13 @@ TEST(BadInput, PlanRequestsBeyondTheCapsOrOffTheMapAreRefused) {
   PlanRequest unknown;
   unknown.primitives = {"jump"};
   EXPECT_NE(checkPlanRequest(unknown, f.primitives, 50, f.world, limits, &out).find("unknown primitive"), std::string::npos);
+  // A horizon multiplies the simulated updates: 5 primitives x 4 steps = 780 per sample.
+  PlanRequest deep;
+  deep.horizon = 4;
+  deep.samples = 50;
+  EXPECT_NE(checkPlanRequest(deep, f.primitives, 50, f.world, limits, &out).find("horizon 4"), std::string::npos);
+  deep.horizon = 5;
+  EXPECT_NE(checkPlanRequest(deep, f.primitives, 50, f.world, limits, &out).find("horizon must be"), std::string::npos);
   PlanRequest fine;
   EXPECT_EQ(checkPlanRequest(fine, f.primitives, 50, f.world, limits, &out), "");
   EXPECT_EQ(out.size(), f.primitives.size());

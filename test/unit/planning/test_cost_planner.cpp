@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "da_bsp_planner/core/planning/cost.h"
@@ -88,6 +90,63 @@ TEST_F(PlannerTest, GoalTermFavoursTheActionTowardsTheGoal) {
   const PlanResult r = plan(p, Eigen::Vector2d(0.0, 2.0));  // where u1 (up) leads
   EXPECT_LT(r.scores[0].mean_terms.goal, r.scores[1].mean_terms.goal);
   EXPECT_EQ(r.best, 0);
+}
+
+// Non-myopic: with horizon 2 a candidate is scored by its best sequence of two primitives, observed
+// after each; its cost covers both steps, and the sequence it names is the cheapest of them.
+TEST_F(PlannerTest, HorizonTwoScoresTheBestTwoStepSequence) {
+  PlannerOptions p;
+  p.samples = 100;
+  p.horizon = 2;
+  const PlanResult r = plan(p);
+  ASSERT_EQ(r.scores.size(), 2u);
+  for (const PrimitiveScore& s : r.scores) {
+    ASSERT_EQ(s.continuation.size(), 1u) << s.primitive.name;
+    // c_u is summed over the steps: the first primitive's and its continuation's.
+    EXPECT_NEAR(s.mean_terms.control, s.primitive.controlCost() + s.continuation[0].controlCost(), 1e-9);
+    // No worse than repeating the first primitive, a sequence it could have picked (the same
+    // random numbers score it in both plans: common random numbers per sample and step).
+    const PlanResult repeat = Planner(*w.motion, *w.model, *w.events, kPlane, p).plan(w.prior, {s.primitive});
+    ASSERT_EQ(repeat.scores[0].continuation.size(), 1u);
+    EXPECT_EQ(repeat.scores[0].continuation[0].name, s.primitive.name);
+    EXPECT_LE(s.J, repeat.scores[0].J + 1e-12) << s.primitive.name;
+  }
+  // The sequence it picks localises: after both steps the true mode holds most of the weight.
+  EXPECT_GT(r.scores[r.best].eta_da, 0.9);
+  // Horizon 1 is the myopic plan: no continuation.
+  p.horizon = 1;
+  EXPECT_TRUE(plan(p).scores[0].continuation.empty());
+}
+
+// The hypothesis budget caps the simulated posteriors and says how much weight that dropped.
+TEST_F(PlannerTest, TheHypothesisBudgetReportsTheWeightItDrops) {
+  PlannerOptions p;
+  p.samples = 100;
+  const PlanResult full = plan(p);
+  p.hypothesis_budget = 1;
+  const PlanResult capped = plan(p);
+  // Where the posterior keeps several modes, one kept drops the others' weight.
+  int aliased = 0;
+  for (std::size_t k = 0; k < full.scores.size(); ++k) {
+    std::printf("[plan] %s: E[modes] %.2f, pruned %.4f; budget 1: pruned %.4f, bound %.4f\n",
+                full.scores[k].primitive.name.c_str(), full.scores[k].modes, full.scores[k].pruned_mass,
+                capped.scores[k].pruned_mass, capped.scores[k].pruning_bound);
+    EXPECT_LT(full.scores[k].pruned_mass, 0.01);
+    if (full.scores[k].modes < 1.05) continue;  // every sample ends with one mode: nothing to drop
+    ++aliased;
+    EXPECT_GT(capped.scores[k].pruned_mass, 0.01);
+    EXPECT_GT(capped.scores[k].pruning_bound, capped.scores[k].pruned_mass);
+  }
+  EXPECT_GT(aliased, 0);
+  for (const PrimitiveScore& s : capped.scores) EXPECT_LE(s.modes, 1.0 + 1e-9);
+  // Too many sequences are refused, naming the cap.
+  p.horizon = 13;  // 2^13 > max_sequences
+  try {
+    plan(p);
+    ADD_FAILURE() << "a horizon of 13 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_sequences"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(PlannerTest, RejectsAnEmptyCandidateList) {

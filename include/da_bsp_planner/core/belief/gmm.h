@@ -40,8 +40,8 @@ double pruneRelative(Gmm& gmm, double relative);
 // Merges, heaviest first, every component on the same floor whose mean lies within squared
 // Mahalanobis distance `gate2` of the heavier one, by moment matching. Weights keep summing to 1.
 void mergeWithin(Gmm& gmm, const StateSpace& space, double gate2);
-// Keeps the `max_components` heaviest; renormalises.
-void capComponents(Gmm& gmm, std::size_t max_components);
+// Keeps the `max_components` heaviest; renormalises. Returns the weight dropped, before renormalising.
+double capComponents(Gmm& gmm, std::size_t max_components);
 // Moment-matched single Gaussian (mean and covariance of the mixture).
 Gaussian collapse(const Gmm& gmm, const StateSpace& space);
 const Component& heaviest(const Gmm& gmm);

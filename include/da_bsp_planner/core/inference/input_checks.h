@@ -42,11 +42,13 @@ InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& po
 struct PlanRequestLimits {
   int max_samples = 500;          // per primitive
   int max_plan_primitives = 64;   // names in one request
-  long max_plan_updates = 20000;  // primitives x samples in one request
+  long max_plan_updates = 20000;  // simulated updates in one request: samples x (C + C^2 + ... + C^horizon)
+  int max_horizon = 4;
 };
 struct PlanRequest {
   std::vector<std::string> primitives;  // empty: every configured one
   int samples = 0;                      // 0: the configured number
+  int horizon = 0;                      // 0: the configured one
   bool has_goal = false;
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // [m]
   std::string goal_frame;                          // empty: the world's frame
@@ -54,6 +56,7 @@ struct PlanRequest {
 // A plan request against the configured primitives and the world; `configured_samples` is what
 // samples = 0 means. On success `candidates` holds the primitives to plan over.
 std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primitive>& primitives, int configured_samples,
-                             const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates);
+                             const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates,
+                             int configured_horizon = 1);
 
 }  // namespace da_bsp

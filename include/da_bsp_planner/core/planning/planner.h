@@ -1,6 +1,10 @@
-// Algorithm 1 (DA-BSP), myopic: for each candidate primitive, propagate the belief, simulate future
+// Algorithm 1 (DA-BSP): for each candidate primitive, propagate the belief, simulate future
 // observations (viewpoint from the propagated mixture, true scene by the event likelihood, noise),
 // update with the same `update` that inference runs, and average the cost of the posteriors.
+// With horizon H > 1 (non-myopic), a candidate is scored by its best open-loop sequence of H
+// primitives: the simulated robot moves on through each, is observed and updated after each (the
+// same update), and the sequence's cost is the sum of its steps' costs. Simulated posteriors keep at
+// most hypothesis_budget components; the weight the budget drops is reported per candidate.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,6 +32,9 @@ struct PlannerOptions {
   int max_draws = 20;                 // draws of a simulated true pose until one is admissible (then the last)
   bool keep_samples = false;          // keep every sample's posterior in the result
   double plan_timeout = 0.0;          // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
+  int horizon = 1;                    // primitives per scored sequence (1: myopic), >= 1
+  int hypothesis_budget = 0;          // components kept per simulated posterior (0: update.max_components)
+  int max_sequences = 4096;           // candidates^horizon above this is refused
   UpdateOptions update;
   CostOptions cost;
 
@@ -48,12 +55,17 @@ struct SampleOutcome {
 
 struct PrimitiveScore {
   Primitive primitive;
-  double J = 0.0;                      // expected cost: mean of the samples' costs
-  CostTerms mean_terms;                // each term averaged over the samples
-  double kl_u = 0.0;                   // E[KL_u of the posterior's own weights] (0 for one component)
-  double modes = 0.0;                  // E[number of posterior components]
-  double eta_da = 0.0;                 // E[eta_da]
-  double truth_lost = 0.0;             // P(eta_da < lost_eta): the true mode pruned or negligible (the catastrophic case)
+  double J = 0.0;                       // expected cost: mean of the samples' costs
+  CostTerms mean_terms;                 // each term averaged over the samples
+  double kl_u = 0.0;                    // E[KL_u of the posterior's own weights] (0 for one component)
+  double modes = 0.0;                   // E[number of posterior components]
+  double eta_da = 0.0;                  // E[eta_da]
+  double truth_lost = 0.0;              // P(eta_da < lost_eta): the true mode pruned or negligible (the catastrophic case)
+  std::vector<Primitive> continuation;  // horizon > 1: the best sequence's primitives after this one
+  double pruned_mass = 0.0;             // E[weight the simulated updates dropped (budget and pruning), summed over the steps]
+  // Bound on how much that pruning could have moved J: 2 x pruned_mass x the largest step cost seen,
+  // exact for the terms linear in the belief (control, goal), an estimate for the others.
+  double pruning_bound = 0.0;
   Gmm propagated;                      // b[X_{k+1}^-]
   std::vector<SampleOutcome> samples;  // only with keep_samples
 };
@@ -86,6 +98,14 @@ class Planner {
  private:
   PrimitiveScore scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
                             std::chrono::steady_clock::time_point deadline) const;
+  // horizon > 1: the best sequence that starts with `first`, continued by `candidates`.
+  PrimitiveScore scoreSequences(const Gmm& belief, const Primitive& first, const std::vector<Primitive>& candidates,
+                                const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline) const;
+  // One simulated observation from `true_pose` and the update of `propagated` with it (every
+  // candidate, every step of a sequence: the same code).
+  SampleOutcome observe(const Gmm& propagated, const Eigen::VectorXd& true_pose, int true_floor, double control,
+                        const std::optional<Eigen::VectorXd>& goal, std::mt19937_64& rng, double* pruned) const;
+  UpdateOptions simulated_update_;  // options_.update with the hypothesis budget
 
   const MotionModel& motion_;
   const ObservationModel& observations_;
