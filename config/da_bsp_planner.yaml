@@ -58,6 +58,7 @@ seed: 1                    # same seed, same plan
 threads: 2                 # primitives evaluated in parallel (code default: 1)
 horizon: 1                 # primitives per scored sequence: 1 myopic, 2+ non-myopic (open-loop sequences)
 hypothesis_budget: 0       # components kept per simulated posterior (0: max_components)
+max_collision_risk: 0.1    # a primitive leaving the free space in the heaviest mode, or in more weight, is never chosen
 control_weight: 0.1        # M_u, per metre (and radian) of the primitive
 goal_weight: 1.0           # M_G, per metre of expected distance to the goal
 uncertainty_weight: 1.0    # M_Sigma, per unit of covariance trace

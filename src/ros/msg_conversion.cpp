@@ -116,6 +116,8 @@ da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const
   for (const da_bsp::Primitive& p : e.continuation) m.continuation.push_back(p.name);
   m.pruned_mass = e.pruned_mass;
   m.pruning_bound = e.pruning_bound;
+  m.collision_risk = e.collision_risk;
+  m.blocked = e.blocked;
   for (const Eigen::VectorXd& step : e.primitive.steps) {
     geometry_msgs::Pose2D q;
     q.x = step[0];

@@ -22,6 +22,8 @@ void PlannerOptions::validate() const {
   requireAtLeast("horizon", horizon, 1);
   requireAtLeast("hypothesis_budget", hypothesis_budget, 0);
   requireAtLeast("max_sequences", max_sequences, 1);
+  if (!(max_collision_risk >= 0.0 && max_collision_risk <= 1.0))
+    throw std::invalid_argument("max_collision_risk must be in [0, 1]");
   update.validate();
   cost.validate();
 }
@@ -86,6 +88,35 @@ SampleOutcome Planner::observe(const Gmm& propagated, const Eigen::VectorXd& tru
   out.modes = out.posterior.size();
   out.eta_da = weightHolding(out.posterior, out.true_pose, out.true_floor, space_, options_.truth_gate_squared);
   return out;
+}
+
+double Planner::collisionRisk(const Gmm& belief, const Primitive& p, bool* in_heaviest) const {
+  constexpr double kSpacing = 0.1;  // [m] between the checked poses along a step
+  std::size_t heavy = 0;
+  for (std::size_t k = 1; k < belief.size(); ++k)
+    if (belief.components[k].weight > belief.components[heavy].weight) heavy = k;
+  double risk = 0.0;
+  *in_heaviest = false;
+  for (std::size_t k = 0; k < belief.size(); ++k) {
+    const Component& c = belief.components[k];
+    // A mean already outside the free space (next to a wall) says nothing about the motion.
+    if (!observations_.admissible(c.mean, c.floor)) continue;
+    Gaussian g;
+    g.mean = c.mean;
+    g.cov = Eigen::MatrixXd::Zero(c.mean.size(), c.mean.size());
+    bool hit = false;
+    for (std::size_t s = 0; s < p.steps.size() && !hit; ++s) {
+      const Eigen::VectorXd from = g.mean;
+      g = motion_.propagate(g, p.steps[s]);
+      const int n = std::max(1, static_cast<int>(std::ceil((g.mean.head(2) - from.head(2)).norm() / kSpacing)));
+      for (int i = 1; i <= n && !hit; ++i)
+        hit = !observations_.admissible(from + (g.mean - from) * (static_cast<double>(i) / n), c.floor);
+    }
+    if (!hit) continue;
+    risk += c.weight;
+    if (k == heavy) *in_heaviest = true;
+  }
+  return risk;
 }
 
 PrimitiveScore Planner::score(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal) const {
@@ -333,8 +364,19 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
   }
   for (const PrimitiveScore& e : result.scores)
     if (!std::isfinite(e.J)) throw std::runtime_error("the expected cost of " + e.primitive.name + " is not finite");
+  Gmm normalized = belief;
+  normalize(normalized);
+  for (PrimitiveScore& e : result.scores) {
+    bool in_heaviest = false;
+    e.collision_risk = collisionRisk(normalized, e.primitive, &in_heaviest);
+    e.blocked = in_heaviest || e.collision_risk > options_.max_collision_risk;
+  }
   for (std::size_t a = 0; a < result.scores.size(); ++a)
-    if (result.best < 0 || result.scores[a].J < result.scores[result.best].J) result.best = static_cast<int>(a);
+    if (!result.scores[a].blocked && (result.best < 0 || result.scores[a].J < result.scores[result.best].J))
+      result.best = static_cast<int>(a);
+  if (result.best < 0)
+    throw std::runtime_error("every candidate primitive leaves the free space in the heaviest mode or in more than " +
+                             std::to_string(options_.max_collision_risk) + " of the weight");
   return result;
 }
 

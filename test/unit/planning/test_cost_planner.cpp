@@ -4,9 +4,13 @@
 
 #include <cmath>
 
+#include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/cost.h"
 #include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/paper/abstract_example.h"
+#include "laser_fixtures.h"
 #include "test_helpers.h"
 
 namespace da_bsp {
@@ -147,6 +151,35 @@ TEST_F(PlannerTest, TheHypothesisBudgetReportsTheWeightItDrops) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("max_sequences"), std::string::npos) << e.what();
   }
+}
+
+// A primitive that drives into a wall in every mode is never chosen, though its J is the least: at the
+// four_floors elevator, with a goal behind the corridor's wall where "left_3" leads.
+TEST(PlannerCollisions, APrimitiveIntoAWallIsNotChosen) {
+  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  const SceneEvents events(w);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  const Gmm prior = loadBelief(sourcePath("config/scenarios/four_floors.yaml"), 4);
+  std::vector<Primitive> candidates = loadPrimitives(sourcePath("config/primitives.yaml"));
+  candidates.push_back({"left_3", {Eigen::Vector3d(0.0, 0.0, M_PI / 2), Eigen::Vector3d(3.0, 0.0, 0.0)}});
+  PlannerOptions o;
+  o.samples = 10;
+  o.cost.goal_weight = 100.0;
+  const PlanResult r =
+      Planner(motion, model, events, StateSpace::se2(), o).plan(prior, candidates, Eigen::VectorXd(Eigen::Vector2d(2.0, 3.0)));
+  const PrimitiveScore& left = r.scores.back();
+  for (const PrimitiveScore& s : r.scores)
+    std::printf("[plan] %s: J %.2f, collision risk %.2f%s\n", s.primitive.name.c_str(), s.J, s.collision_risk,
+                s.blocked ? " (blocked)" : "");
+  for (const PrimitiveScore& s : r.scores) EXPECT_LT(left.J, s.J + 1e-12) << "left_3 should win on J alone";
+  EXPECT_NEAR(left.collision_risk, 1.0, 1e-9);
+  EXPECT_TRUE(left.blocked);
+  ASSERT_GE(r.best, 0);
+  EXPECT_NE(r.scores[r.best].primitive.name, "left_3");
+  EXPECT_FALSE(r.scores[r.best].blocked);
+  // Every candidate blocked: the plan fails, saying why.
+  EXPECT_THROW(Planner(motion, model, events, StateSpace::se2(), o).plan(prior, {candidates.back()}), std::runtime_error);
 }
 
 TEST_F(PlannerTest, RejectsAnEmptyCandidateList) {

@@ -35,6 +35,9 @@ struct PlannerOptions {
   int horizon = 1;                    // primitives per scored sequence (1: myopic), >= 1
   int hypothesis_budget = 0;          // components kept per simulated posterior (0: update.max_components)
   int max_sequences = 4096;           // candidates^horizon above this is refused
+  // A candidate is not chosen when, driven from the means of the components, it leaves the free space
+  // (ObservationModel::admissible) in the heaviest one or in more weight than this.
+  double max_collision_risk = 0.1;
   UpdateOptions update;
   CostOptions cost;
 
@@ -66,13 +69,15 @@ struct PrimitiveScore {
   // Bound on how much that pruning could have moved J: 2 x pruned_mass x the largest step cost seen,
   // exact for the terms linear in the belief (control, goal), an estimate for the others.
   double pruning_bound = 0.0;
+  double collision_risk = 0.0;         // weight of the components in which the primitive leaves the free space
+  bool blocked = false;                // it does so in the heaviest one or in more than max_collision_risk: not chosen
   Gmm propagated;                      // b[X_{k+1}^-]
   std::vector<SampleOutcome> samples;  // only with keep_samples
 };
 
 struct PlanResult {
   std::vector<PrimitiveScore> scores;  // in the order of the candidates
-  int best = -1;                       // index of the least J
+  int best = -1;                       // index of the least J among the candidates not blocked
 };
 
 // A plan that ran past PlannerOptions::plan_timeout.
@@ -87,7 +92,8 @@ class Planner {
           PlannerOptions options);
 
   // Throws std::invalid_argument for an invalid belief or an empty candidate list, PlanTimeout past
-  // the time budget, std::runtime_error when a candidate's expected cost is not finite.
+  // the time budget, std::runtime_error when a candidate's expected cost is not finite or every
+  // candidate is blocked.
   PlanResult plan(const Gmm& belief, const std::vector<Primitive>& candidates,
                   const std::optional<Eigen::VectorXd>& goal = std::nullopt) const;
   PrimitiveScore score(const Gmm& belief, const Primitive& primitive,
@@ -105,6 +111,8 @@ class Planner {
   // candidate, every step of a sequence: the same code).
   SampleOutcome observe(const Gmm& propagated, const Eigen::VectorXd& true_pose, int true_floor, double control,
                         const std::optional<Eigen::VectorXd>& goal, std::mt19937_64& rng, double* pruned) const;
+  // The weight of the components in which `p`, driven from their mean, leaves the free space.
+  double collisionRisk(const Gmm& belief, const Primitive& p, bool* in_heaviest) const;
   UpdateOptions simulated_update_;  // options_.update with the hypothesis budget
 
   const MotionModel& motion_;
