@@ -191,7 +191,13 @@ void BeliefPanel::onPlan(const PlanResult::ConstPtr& msg) {
   for (std::size_t k = 0; k < res.scores.size(); ++k) {
     const PrimitiveScore& s = res.scores[k];
     const int row = static_cast<int>(k);
-    auto* name = new QTableWidgetItem(QString::fromStdString(s.name));
+    // A sequence (horizon > 1) shows its continuation; a blocked primitive (it would leave the free
+    // space in the heaviest mode) is greyed.
+    QString label = QString::fromStdString(s.name);
+    for (const std::string& next : s.continuation) label += QString::fromUtf8(" \u2192 ") + QString::fromStdString(next);
+    if (s.blocked) label += " (blocked)";
+    auto* name = new QTableWidgetItem(label);
+    if (s.blocked) name->setForeground(QColor(150, 150, 150));
     QFont font = name->font();
     font.setBold(s.name == res.best);
     name->setFont(font);
