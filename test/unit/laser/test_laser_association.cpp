@@ -2,6 +2,10 @@
 // inside an unambiguous place does not split (parsimonious data association).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <random>
+
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/world/scene_events.h"
 #include "laser_fixtures.h"
@@ -61,6 +65,37 @@ TEST_F(LaserAssociation, MlCommitsToOneOfficePointIgnoresTheSpread) {
   UpdateOptions ml;
   ml.policy = AssociationPolicy::kMl;
   EXPECT_EQ(update(prior, *z, events, se2, ml).posterior.size(), 1u);
+}
+
+// Two corridors that are the same (two_corridors is symmetric: corridor 2 is corridor 1 moved 6 m):
+// one noisy scan, scored at a pose in each within a millimetre of the truth's, must not tell them apart. A ray that
+// grazes a corner flipped between passing and "through an obstacle" (6.4 nats) at such poses, and one
+// scan moved 0.50 / 0.50 to 0.998 / 0.002 (found by active_loc's random walk).
+TEST(LaserSymmetry, IdenticalPlacesScoreTheSameAtNearbyPoses) {
+  const World w = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(1.5, 24.5), y(7.2, 9.8), yaw(-M_PI, M_PI), hair(-1e-3, 1e-3);
+  std::normal_distribution<double> noise(0.0, model.options().range_noise);
+  int flips = 0;
+  double worst = 0.0;
+  const int trials = 3000;
+  for (int t = 0; t < trials; ++t) {
+    const Pose2 truth{x(rng), y(rng), yaw(rng)};
+    if (!w.floors[0].map->isFree(Eigen::Vector2d(truth.x, truth.y))) continue;
+    LaserScan scan = model.expectedScan(truth, 0);
+    for (float& r : scan.ranges)
+      if (std::isfinite(r)) r = static_cast<float>(r + noise(rng));
+    const auto z = model.bind(scan);
+    const Eigen::Vector3d here(truth.x + hair(rng), truth.y + hair(rng), truth.yaw);
+    const Eigen::Vector3d there(truth.x + hair(rng), truth.y - 6.0 + hair(rng), truth.yaw);
+    const double d = std::abs(z->logLikelihood(here, 1) - z->logLikelihood(there, 0));
+    worst = std::max(worst, d);
+    flips += d > 3.0;
+  }
+  std::printf("[symmetry] two_corridors: %d of %d scans score the two corridors > 3 nats apart (worst %.2f)\n", flips, trials,
+              worst);
+  EXPECT_EQ(flips, 0);
 }
 
 }  // namespace

@@ -19,6 +19,25 @@ Errors errorOf(const Gaussian& g, const Pose2& truth) {
   return {(g.mean.head<2>() - Eigen::Vector2d(truth.x, truth.y)).norm(), std::abs(wrapAngle(g.mean[2] - truth.yaw))};
 }
 
+// The beam model's table of log p(d) follows the formula within 1e-4 nats at any distance, for the
+// default model, a narrow one and one without a random part (no table: the formula itself).
+TEST(BeamModel, TableMatchesTheFormula) {
+  for (const auto& [sigma, z_rand] : {std::make_pair(0.1, 0.05), std::make_pair(0.02, 0.001), std::make_pair(0.1, 0.0)}) {
+    BeamModelOptions o;
+    o.sigma_hit = sigma;
+    o.z_rand = z_rand;
+    o.z_max = 0.1 - z_rand;
+    const BeamModel m(o);
+    double worst = 0.0;
+    for (double d = -0.5; d < 3.0; d += 0.000731) {
+      const double exact = m.exactLogBeam(d);
+      ASSERT_TRUE(std::isfinite(m.logBeam(d)) || !std::isfinite(exact)) << d;
+      if (std::isfinite(exact)) worst = std::max(worst, std::abs(m.logBeam(d) - exact));
+    }
+    EXPECT_LT(worst, 1e-4) << "sigma_hit " << sigma << ", z_rand " << z_rand;
+  }
+}
+
 // sigma_hit matched to the simulated sensor (1-2 cm range noise) and the maps' 5 cm cells; its
 // returns are independent (ray-cast on the exact map, independent noise), so no tempering: these tests
 // check the matcher and its Laplace covariance under the model's own assumptions.

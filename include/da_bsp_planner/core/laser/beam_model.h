@@ -15,7 +15,9 @@
 // by measurement (the calibrate tool; README, "Calibrated evidence").
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/common/se2.h"
@@ -46,15 +48,30 @@ class BeamModel {
   // free-space check too.
   double logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
                        const Raycaster* raycaster = nullptr) const;
-  // log p of one endpoint at distance d from the nearest obstacle.
-  double logBeam(double d) const;
+  // log p of one endpoint at distance d from the nearest obstacle. From a table in d / sigma_hit,
+  // linearly interpolated (within 1e-4 nats of the formula; log and exp were 40% of a plan's time);
+  // beyond it, where the hit part is below 1e-9 of the random one, the random part's log.
+  double logBeam(double d) const {
+    const double u = std::abs(d) * inv_sigma_;
+    if (u < table_end_) {
+      const double t = u * kTableSteps;
+      const std::size_t i = static_cast<std::size_t>(t);
+      return table_[i] + (t - static_cast<double>(i)) * (table_[i + 1] - table_[i]);
+    }
+    return table_end_ > 0.0 ? log_rand_ : exactLogBeam(d);
+  }
+  double exactLogBeam(double d) const;
   // The factor min(1, effective_beams / n) that tempers the sum over n returns.
   double tempering(std::size_t n) const;
 
  private:
   BeamModelOptions options_;
-  double hit_norm_;  // z_hit / (sqrt(2 pi) sigma_hit)
-  double rand_;      // z_rand / laser_range_max
+  double hit_norm_;                        // z_hit / (sqrt(2 pi) sigma_hit)
+  double rand_;                            // z_rand / laser_range_max
+  static constexpr int kTableSteps = 128;  // entries per sigma_hit
+  double inv_sigma_ = 0.0, log_rand_ = 0.0;
+  double table_end_ = 0.0;     // in sigmas; 0: no table (z_rand 0, or a hit part that never fades below it)
+  std::vector<double> table_;  // logBeam at u = k / kTableSteps
 };
 
 }  // namespace da_bsp

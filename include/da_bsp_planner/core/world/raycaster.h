@@ -24,6 +24,7 @@ class Raycaster {
   // A full scan from the laser at `base` (+) `base_to_laser` with the beams of `layout` (its angles and
   // range limits); no-return beams are +inf.
   std::vector<float> castScan(const Pose2& base, const Pose2& base_to_laser, const LaserScan& layout) const;
+  double resolution() const { return resolution_; }  // [m] of the map's cells
 
  private:
   int width_, height_;
