@@ -90,7 +90,8 @@ SampleOutcome Planner::observe(const Gmm& propagated, const Eigen::VectorXd& tru
   return out;
 }
 
-double Planner::collisionRisk(const Gmm& belief, const Primitive& p, bool* in_heaviest) const {
+double collisionRisk(const Gmm& belief, const Primitive& p, const MotionModel& motion, const ObservationModel& observations,
+                     bool* in_heaviest) {
   constexpr double kSpacing = 0.1;  // [m] between the checked poses along a step
   std::size_t heavy = 0;
   for (std::size_t k = 1; k < belief.size(); ++k)
@@ -100,17 +101,17 @@ double Planner::collisionRisk(const Gmm& belief, const Primitive& p, bool* in_he
   for (std::size_t k = 0; k < belief.size(); ++k) {
     const Component& c = belief.components[k];
     // A mean already outside the free space (next to a wall) says nothing about the motion.
-    if (!observations_.admissible(c.mean, c.floor)) continue;
+    if (!observations.admissible(c.mean, c.floor)) continue;
     Gaussian g;
     g.mean = c.mean;
     g.cov = Eigen::MatrixXd::Zero(c.mean.size(), c.mean.size());
     bool hit = false;
     for (std::size_t s = 0; s < p.steps.size() && !hit; ++s) {
       const Eigen::VectorXd from = g.mean;
-      g = motion_.propagate(g, p.steps[s]);
+      g = motion.propagate(g, p.steps[s]);
       const int n = std::max(1, static_cast<int>(std::ceil((g.mean.head(2) - from.head(2)).norm() / kSpacing)));
       for (int i = 1; i <= n && !hit; ++i)
-        hit = !observations_.admissible(from + (g.mean - from) * (static_cast<double>(i) / n), c.floor);
+        hit = !observations.admissible(from + (g.mean - from) * (static_cast<double>(i) / n), c.floor);
     }
     if (!hit) continue;
     risk += c.weight;
@@ -124,7 +125,7 @@ PrimitiveScore Planner::score(const Gmm& belief, const Primitive& primitive, con
 }
 
 PrimitiveScore Planner::scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
-                                   std::chrono::steady_clock::time_point deadline) const {
+                                   std::chrono::steady_clock::time_point deadline, double prior_dropped) const {
   checkGmm(belief, space_.dim());
   PrimitiveScore eval;
   eval.primitive = primitive;
@@ -169,6 +170,7 @@ PrimitiveScore Planner::scoreUntil(const Gmm& belief, const Primitive& primitive
     max_cost = std::max(max_cost, out.cost.total);
     if (options_.keep_samples) eval.samples.push_back(std::move(out));
   }
+  eval.pruned_mass += prior_dropped;
   eval.pruning_bound = 2.0 * eval.pruned_mass * max_cost;
   return eval;
 }
@@ -194,8 +196,8 @@ Eigen::VectorXd moveTruth(const MotionModel& motion, const Eigen::VectorXd& x, c
 }  // namespace
 
 PrimitiveScore Planner::scoreSequences(const Gmm& belief, const Primitive& first, const std::vector<Primitive>& candidates,
-                                       const std::optional<Eigen::VectorXd>& goal,
-                                       std::chrono::steady_clock::time_point deadline) const {
+                                       const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
+                                       double prior_dropped) const {
   checkGmm(belief, space_.dim());
   const int H = options_.horizon;
   const std::size_t C = candidates.size();
@@ -313,8 +315,8 @@ PrimitiveScore Planner::scoreSequences(const Gmm& belief, const Primitive& first
   eval.modes = b.modes;
   eval.eta_da = b.eta_da;
   eval.truth_lost = b.truth_lost;
-  eval.pruned_mass = b.pruned;
-  eval.pruning_bound = 2.0 * b.pruned * b.max_cost;
+  eval.pruned_mass = b.pruned + prior_dropped;
+  eval.pruning_bound = 2.0 * eval.pruned_mass * b.max_cost;
   for (int h = H - 1; h >= 1; --h) {
     std::size_t d = best;
     for (int k = h; k < H - 1; ++k) d /= C;
@@ -333,9 +335,16 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
     throw std::invalid_argument("horizon " + std::to_string(options_.horizon) + " over " + std::to_string(candidates.size()) +
                                 " primitives makes " + std::to_string(static_cast<long long>(sequences)) +
                                 " sequences, more than max_sequences " + std::to_string(options_.max_sequences));
+  // The budget holds for the belief planned from too: its heaviest components, renormalised.
+  Gmm planned = belief;
+  double dropped = 0.0;
+  if (options_.hypothesis_budget > 0 && planned.size() > static_cast<std::size_t>(options_.hypothesis_budget)) {
+    normalize(planned);
+    dropped = capComponents(planned, static_cast<std::size_t>(options_.hypothesis_budget));
+  }
   auto scoreOne = [&](const Primitive& first, std::chrono::steady_clock::time_point deadline) {
-    return options_.horizon == 1 ? scoreUntil(belief, first, goal, deadline)
-                                 : scoreSequences(belief, first, candidates, goal, deadline);
+    return options_.horizon == 1 ? scoreUntil(planned, first, goal, deadline, dropped)
+                                 : scoreSequences(planned, first, candidates, goal, deadline, dropped);
   };
   PlanResult result;
   result.scores.resize(candidates.size());
@@ -368,7 +377,7 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
   normalize(normalized);
   for (PrimitiveScore& e : result.scores) {
     bool in_heaviest = false;
-    e.collision_risk = collisionRisk(normalized, e.primitive, &in_heaviest);
+    e.collision_risk = collisionRisk(normalized, e.primitive, motion_, observations_, &in_heaviest);
     e.blocked = in_heaviest || e.collision_risk > options_.max_collision_risk;
   }
   for (std::size_t a = 0; a < result.scores.size(); ++a)

@@ -4,7 +4,9 @@
 // With horizon H > 1 (non-myopic), a candidate is scored by its best open-loop sequence of H
 // primitives: the simulated robot moves on through each, is observed and updated after each (the
 // same update), and the sequence's cost is the sum of its steps' costs. Simulated posteriors keep at
-// most hypothesis_budget components; the weight the budget drops is reported per candidate.
+// most hypothesis_budget components, and so does the belief planned from (its heaviest ones,
+// renormalised; the collision check still covers every mode); the weight the budget drops is
+// reported per candidate.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,7 +35,7 @@ struct PlannerOptions {
   bool keep_samples = false;          // keep every sample's posterior in the result
   double plan_timeout = 0.0;          // [s] plan() throws PlanTimeout when it runs longer (0: no limit)
   int horizon = 1;                    // primitives per scored sequence (1: myopic), >= 1
-  int hypothesis_budget = 0;          // components kept per simulated posterior (0: update.max_components)
+  int hypothesis_budget = 0;          // components kept of the belief and per simulated posterior (0: update.max_components)
   int max_sequences = 4096;           // candidates^horizon above this is refused
   // A candidate is not chosen when, driven from the means of the components, it leaves the free space
   // (ObservationModel::admissible) in the heaviest one or in more weight than this.
@@ -102,17 +104,18 @@ class Planner {
   const PlannerOptions& options() const { return options_; }
 
  private:
+  // prior_dropped: the weight the hypothesis budget took from the belief before planning (reported
+  // with the simulated updates' pruning).
   PrimitiveScore scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
-                            std::chrono::steady_clock::time_point deadline) const;
+                            std::chrono::steady_clock::time_point deadline, double prior_dropped = 0.0) const;
   // horizon > 1: the best sequence that starts with `first`, continued by `candidates`.
   PrimitiveScore scoreSequences(const Gmm& belief, const Primitive& first, const std::vector<Primitive>& candidates,
-                                const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline) const;
+                                const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
+                                double prior_dropped) const;
   // One simulated observation from `true_pose` and the update of `propagated` with it (every
   // candidate, every step of a sequence: the same code).
   SampleOutcome observe(const Gmm& propagated, const Eigen::VectorXd& true_pose, int true_floor, double control,
                         const std::optional<Eigen::VectorXd>& goal, std::mt19937_64& rng, double* pruned) const;
-  // The weight of the components in which `p`, driven from their mean, leaves the free space.
-  double collisionRisk(const Gmm& belief, const Primitive& p, bool* in_heaviest) const;
   UpdateOptions simulated_update_;  // options_.update with the hypothesis budget
 
   const MotionModel& motion_;
@@ -121,6 +124,12 @@ class Planner {
   StateSpace space_;
   PlannerOptions options_;
 };
+
+// The weight of the components in which `p`, driven from their mean (without noise), leaves the free
+// space (ObservationModel::admissible, checked every 0.1 m); *in_heaviest says whether the heaviest
+// one is among them. The planner's check; policies that do not plan (a random walk) use it too.
+double collisionRisk(const Gmm& belief, const Primitive& p, const MotionModel& motion, const ObservationModel& observations,
+                     bool* in_heaviest);
 
 // Draws x ~ gmm (component by weight, then the Gaussian); returns the component index too.
 Eigen::VectorXd sampleFrom(const Gmm& gmm, const StateSpace& space, std::mt19937_64& rng, int* component = nullptr);
