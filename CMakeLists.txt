@@ -67,6 +67,7 @@ add_library(da_bsp_core
   src/core/models/se2_motion_model.cpp
   src/core/planning/cost.cpp
   src/core/planning/planner.cpp
+  src/core/planning/viewpoints.cpp
   src/core/sim/diff_drive_sim.cpp
   src/core/sim/scenario.cpp
   src/core/world/distance_field.cpp
@@ -87,6 +88,7 @@ add_library(da_bsp_paper
   src/paper/calibration.cpp
   src/paper/calibration_trials.cpp
   src/paper/carmen_log.cpp
+  src/paper/active_localization.cpp
   src/paper/evaluation.cpp
   src/paper/linear_gaussian_model.cpp
   src/paper/linear_motion_model.cpp
@@ -141,6 +143,10 @@ add_executable(aliasing_map src/tools/aliasing_map_main.cpp)
 target_link_libraries(aliasing_map PRIVATE da_bsp_core)
 target_compile_options(aliasing_map PRIVATE ${DA_BSP_WARNINGS})
 
+add_executable(active_loc src/tools/active_loc_main.cpp)
+target_link_libraries(active_loc PRIVATE da_bsp_paper)
+target_compile_options(active_loc PRIVATE ${DA_BSP_WARNINGS})
+
 add_executable(calibrate src/tools/calibrate_main.cpp)
 target_link_libraries(calibrate PRIVATE da_bsp_paper)
 target_compile_options(calibrate PRIVATE ${DA_BSP_WARNINGS})
@@ -153,7 +159,7 @@ target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 install(TARGETS da_bsp_core da_bsp_paper da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example aliased_world_sim aliasing_map calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example active_loc aliased_world_sim aliasing_map calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS da_bsp_rviz LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES rviz_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -186,7 +192,7 @@ if(CATKIN_ENABLE_TESTING)
   da_bsp_gtest(test_inference test/unit/inference/test_association.cpp test/unit/inference/test_property.cpp test/unit/inference/test_belief_tracker.cpp test/unit/inference/test_bad_input.cpp)
   da_bsp_gtest(test_laser test/unit/laser/test_aliasing_map.cpp test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp)
   da_bsp_gtest(test_world test/unit/world/test_world.cpp test/unit/world/test_map_io.cpp test/unit/world/test_raycaster.cpp)
-  da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp)
+  da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp test/unit/planning/test_viewpoints.cpp)
   da_bsp_gtest(test_sim test/unit/sim/test_diff_drive_sim.cpp test/unit/sim/test_scenario.cpp)
   da_bsp_gtest(test_paper test/unit/paper/test_abstract_example.cpp test/unit/paper/test_evaluation.cpp test/unit/paper/test_intel_log.cpp test/unit/paper/test_paper_worlds.cpp)
   da_bsp_gtest(test_config test/unit/config/test_config_defaults.cpp test/unit/config/test_options.cpp)

@@ -59,6 +59,11 @@ threads: 2                 # primitives evaluated in parallel (code default: 1)
 horizon: 1                 # primitives per scored sequence: 1 myopic, 2+ non-myopic (open-loop sequences)
 hypothesis_budget: 0       # components kept per simulated posterior (0: max_components)
 max_collision_risk: 0.1    # a primitive leaving the free space in the heaviest mode, or in more weight, is never chosen
+viewpoints: 3              # candidate paths from the map per plan (view_1 ...), besides the primitives; 0: none
+viewpoint_max_length: 6.0  # [m] a path's length at most
+viewpoint_min_length: 1.5  # [m] a viewpoint is at least this far along its path
+viewpoint_lattice: 0.25    # [m] spacing of the paths' search lattice
+viewpoint_clearance: 0.3   # [m] a path keeps the base this far from obstacles (in the heaviest mode)
 control_weight: 0.1        # M_u, per metre (and radian) of the primitive
 goal_weight: 1.0           # M_G, per metre of expected distance to the goal
 uncertainty_weight: 1.0    # M_Sigma, per unit of covariance trace

@@ -405,12 +405,6 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   request.has_goal = req.has_goal;
   request.goal = Eigen::Vector2d(req.goal.x, req.goal.y);
   request.goal_frame = req.goal_frame;
-  std::vector<da_bsp::Primitive> candidates;
-  res.message = da_bsp::checkPlanRequest(request, primitives_, options_.planner.samples, world_, options_.plan_limits,
-                                         &candidates, options_.planner.horizon);
-  if (!res.message.empty()) return true;
-  std::optional<Eigen::VectorXd> goal;
-  if (req.has_goal) goal = Eigen::VectorXd(request.goal);
   da_bsp::Gmm belief;
   std::shared_ptr<const da_bsp::LaserModel> laser;
   {
@@ -423,6 +417,15 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
     belief = tracker_.belief();
     laser = laser_;  // kept alive for this plan even if a new laser replaces it meanwhile
   }
+  // The configured primitives and the paths from the map that this belief's heaviest mode can drive.
+  std::vector<da_bsp::Primitive> available = primitives_;
+  for (da_bsp::Primitive& p : da_bsp::viewpointPaths(belief, world_, options_.viewpoints)) available.push_back(std::move(p));
+  std::vector<da_bsp::Primitive> candidates;
+  res.message = da_bsp::checkPlanRequest(request, available, options_.planner.samples, world_, options_.plan_limits, &candidates,
+                                         options_.planner.horizon);
+  if (!res.message.empty()) return true;
+  std::optional<Eigen::VectorXd> goal;
+  if (req.has_goal) goal = Eigen::VectorXd(request.goal);
   da_bsp::PlannerOptions po = options_.planner;
   if (req.samples > 0) po.samples = req.samples;
   if (req.horizon > 0) po.horizon = req.horizon;

@@ -87,6 +87,14 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o) {
   loadFromParams(pnh, o.cost);
 }
 
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::ViewpointOptions& o) {
+  DA_BSP_LOAD(o, viewpoints);
+  DA_BSP_LOAD(o, viewpoint_max_length);
+  DA_BSP_LOAD(o, viewpoint_min_length);
+  DA_BSP_LOAD(o, viewpoint_lattice);
+  DA_BSP_LOAD(o, viewpoint_clearance);
+}
+
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::Se2MotionOptions& o) {
   DA_BSP_LOAD(o, odom_alpha_rot_rot);
   DA_BSP_LOAD(o, odom_alpha_rot_trans);
@@ -144,6 +152,7 @@ DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) 
   loadFromParams(pnh, o.laser);
   loadFromParams(pnh, o.tracker);
   loadFromParams(pnh, o.planner);
+  loadFromParams(pnh, o.viewpoints);
   loadFromParams(pnh, o.motion);
   loadFromParams(pnh, o.events);
   loadFromParams(pnh, o.report);
@@ -172,6 +181,7 @@ void DaBspPlannerOptions::validate() const {
   laser.validate();
   tracker.validate();
   planner.validate();
+  viewpoints.validate();
   motion.validate();
   events.validate();
   report.validate();

@@ -50,7 +50,11 @@ class TestPlannerLive(unittest.TestCase):
         self.assertTrue(res.success, res.message)
         self.assertEqual(res.best, "fwd_2")
         names = {e.name for e in res.scores}
-        self.assertEqual(names, {"fwd_1", "fwd_2", "bwd_1", "turn_left", "turn_right"})
+        fixed = {"fwd_1", "fwd_2", "bwd_1", "turn_left", "turn_right"}
+        self.assertTrue(fixed <= names, names)
+        views = names - fixed  # the paths from the map (parameter viewpoints, 3)
+        self.assertTrue(views and all(n.startswith("view_") for n in views), names)
+        self.assertTrue(all(len(e.steps) >= 1 for e in res.scores if e.name in views))
         fwd2 = next(e for e in res.scores if e.name == "fwd_2")
         self.assertEqual(len(fwd2.predicted_path), 2)
         self.assertGreater(fwd2.eta_da, 0.9)
@@ -64,7 +68,7 @@ class TestPlannerLive(unittest.TestCase):
         res = self.plan(PlanActionRequest(samples=5, horizon=2))
         self.assertTrue(res.success, res.message)
         self.assertEqual(res.horizon, 2)
-        names = {"fwd_1", "fwd_2", "bwd_1", "turn_left", "turn_right"}
+        names = {e.name for e in res.scores}
         for e in res.scores:
             self.assertEqual(len(e.continuation), 1, e.name)
             self.assertIn(e.continuation[0], names)

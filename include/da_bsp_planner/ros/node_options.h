@@ -14,6 +14,7 @@
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/core/world/scene_events.h"
 
 namespace da_bsp_ros {
@@ -42,6 +43,7 @@ struct DaBspPlannerOptions {
   da_bsp::LaserModelOptions laser;
   da_bsp::BeliefTrackerOptions tracker;  // gating, the update, global search, lost detection
   da_bsp::PlannerOptions planner;        // planner.update is set from tracker.update
+  da_bsp::ViewpointOptions viewpoints;   // plan_action's candidate paths from the map, besides the primitives
   da_bsp::Se2MotionOptions motion;
   da_bsp::SceneEventsOptions events;
   da_bsp::PoseReportOptions report;
@@ -61,6 +63,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::GlobalSearchOptions& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::CostOptions& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o);
+void loadFromParams(const ros::NodeHandle& pnh, da_bsp::ViewpointOptions& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::Se2MotionOptions& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::SceneEventsOptions& o);
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PoseReportOptions& o);

@@ -20,6 +20,7 @@
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/core/sim/diff_drive_sim.h"
 #include "laser_fixtures.h"
 
@@ -69,6 +70,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
   const BeliefTrackerOptions t;
   const PoseReportOptions r;
   const PlanRequestLimits pl;
+  const ViewpointOptions v;
   expectDefaults("config/da_bsp_planner.yaml",
                  {{"sigma_hit", l.beams.sigma_hit},
                   {"z_hit", l.beams.z_hit},
@@ -119,7 +121,12 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"localized_sigma_xy", r.localized_sigma_xy},
                   {"max_samples", pl.max_samples},
                   {"max_plan_primitives", pl.max_plan_primitives},
-                  {"max_plan_updates", static_cast<double>(pl.max_plan_updates)}},
+                  {"max_plan_updates", static_cast<double>(pl.max_plan_updates)},
+                  {"viewpoints", v.viewpoints},
+                  {"viewpoint_max_length", v.viewpoint_max_length},
+                  {"viewpoint_min_length", v.viewpoint_min_length},
+                  {"viewpoint_lattice", v.viewpoint_lattice},
+                  {"viewpoint_clearance", v.viewpoint_clearance}},
                  {"samples", "threads", "ambiguity_weight"});  // marked "(code default: ...)" in the file
 }
 
