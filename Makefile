@@ -7,7 +7,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bi
   -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps sync build demo test bench fuzz evaluation evaluation-live calibration clean
+.PHONY: all deps sync build demo test bench fuzz evaluation evaluation-live calibration active-localization clean
 all: build
 
 deps:
@@ -72,6 +72,13 @@ evaluation: build
 CALIBRATION_TRIALS ?= 500
 calibration: build
 	bash scripts/dev/run_calibration.sh $(WS) $(CALIBRATION_TRIALS)
+
+# Active global localization (docs/active_localization.md): per world, ACTIVE_STARTS random free start
+# poses with no belief, each policy from each (scripts/dev/run_active_localization.sh, two worlds at a
+# time); the report, its figures and build/active_loc/active_loc.json.
+ACTIVE_STARTS ?= 50
+active-localization: build
+	bash scripts/dev/run_active_localization.sh $(WS) $(ACTIVE_STARTS)
 
 # The same closed loop live: simulator, node and executive per run (about 5 min: 36 runs; docs/evaluation_live.md).
 evaluation-live: build

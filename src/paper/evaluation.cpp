@@ -27,17 +27,6 @@ namespace {
 const double kTruthGate2 = PlannerOptions().truth_gate_squared;
 const double kLost = PlannerOptions().lost_eta;
 
-// Localised: the node's rule (PoseReporter: the reported mode above localized_weight, the mixture's
-// spread about it under localized_sigma_xy), which scripts/plan_and_execute stops on too.
-bool localized(const Gmm& belief) {
-  PoseReporter reporter;
-  return reporter.state(reporter.report(belief, std::nullopt, heaviest(belief).floor), false) == LocalizationState::kLocalized;
-}
-
-// How a run ended: the bounds of src/da_bsp_planner/grading.py, which grades the live runs.
-constexpr double kFoundDistance = 0.5;  // [m]
-constexpr double kWrongDistance = 1.0;  // [m]
-
 Pose2 execute(const Pose2& start, const Primitive& a) {
   Pose2 p = start;
   for (const Eigen::VectorXd& s : a.steps) p = compose(p, Pose2::fromVector(s));
@@ -58,6 +47,20 @@ UpdateResult inferAfter(const EvalScenario& sc, const Gmm& belief, const Pose2& 
 }
 
 }  // namespace
+
+bool isLocalized(const Gmm& belief) {
+  PoseReporter reporter;
+  return reporter.state(reporter.report(belief, std::nullopt, heaviest(belief).floor), false) == LocalizationState::kLocalized;
+}
+
+Ending grade(const Gmm& belief, const Pose2& truth, int true_floor) {
+  constexpr double kFoundDistance = 0.5, kWrongDistance = 1.0;  // [m]
+  const Component& h = heaviest(belief);
+  const double off = std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y);
+  const bool localized = isLocalized(belief);
+  return {localized && h.floor == true_floor && off < kFoundDistance,
+          localized && (h.floor != true_floor || off > kWrongDistance)};
+}
 
 std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<Primitive>& primitives,
                                       const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion, int seeds,
@@ -112,7 +115,7 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Primitive
   Pose2 moved;
   belief = inferAfter(sc, belief, truth, Primitive{"stay", {Eigen::Vector3d::Zero()}}, policy, motion, rng, &moved).posterior;
   record("scan at start");
-  for (int step = 0; step < max_steps && !localized(belief); ++step) {
+  for (int step = 0; step < max_steps && !isLocalized(belief); ++step) {
     PlannerOptions po;
     po.samples = samples;
     po.seed = seed * 100 + static_cast<std::uint64_t>(step);
@@ -127,11 +130,9 @@ TrialOutcome closedLoopTrial(const EvalScenario& sc, const std::vector<Primitive
     ++out.steps;
     record(a.name);
   }
-  const Component& h = heaviest(belief);
-  const bool right = h.floor == sc.true_floor && std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) < kFoundDistance;
-  const bool far = h.floor != sc.true_floor || std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y) > kWrongDistance;
-  out.success = right && localized(belief);
-  out.confident_wrong = far && localized(belief);
+  const Ending e = grade(belief, truth, sc.true_floor);
+  out.success = e.success;
+  out.confident_wrong = e.confident_wrong;
   return out;
 }
 

@@ -39,6 +39,18 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& scenario, const std::v
                                       const std::vector<AssociationPolicy>& policies, const Se2MotionModel& motion, int seeds,
                                       int samples, const CostOptions& cost);
 
+// Localised, by the node's rule (PoseReporter): the reported mode above localized_weight (0.9), the
+// mixture's spread about it under localized_sigma_xy (0.5 m). The executive stops on it too.
+bool isLocalized(const Gmm& belief);
+// How a run ended, by the bounds of src/da_bsp_planner/grading.py (which grades the live runs):
+// success, localised within 0.5 m of the truth on its floor; confident-wrong, localised on another
+// floor or more than 1 m off.
+struct Ending {
+  bool success = false;
+  bool confident_wrong = false;
+};
+Ending grade(const Gmm& belief, const Pose2& truth, int true_floor);
+
 struct TrialOutcome {
   // Localised: the heaviest mode has weight > 0.9 and position sigma < 0.5 m.
   bool success = false;          // localised on the true floor, within 0.5 m of the truth

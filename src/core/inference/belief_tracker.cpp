@@ -210,6 +210,7 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
                    " within the evidence ratio)";
   }
   state_.belief = found.belief;
+  step.hypotheses = found.belief.size();
   state_.odom_at_update = odom;
   state_.explained_count = 0;
   state_.since_recovery = options_.recovery_cooldown;

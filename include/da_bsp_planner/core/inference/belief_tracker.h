@@ -47,11 +47,11 @@ struct BeliefTrackerOptions {
 };
 
 struct TrackStep {
-  bool updated = false;      // the belief changed (an update or a global localization)
-  bool informative = false;  // the update's scan was explained by some hypothesis
-  bool global = false;       // a requested global localization replaced the belief
-  bool recovered = false;    // lost: global hypotheses joined the mixture
-  std::size_t hypotheses = 0;
+  bool updated = false;              // the belief changed (an update or a global localization)
+  bool informative = false;          // the update's scan was explained by some hypothesis
+  bool global = false;               // a requested global localization replaced the belief
+  bool recovered = false;            // lost: global hypotheses joined the mixture
+  std::size_t hypotheses = 0;        // components after the update (after a global localization: its hypotheses)
   double pruned_mass = 0.0;          // weight the update's pruning dropped
   double global_dropped_mass = 0.0;  // weight the global search's cap dropped
   double scan_fit = 0.0;             // share of returns within fit_distance of an obstacle at the heaviest mode

@@ -1,0 +1,29 @@
+#!/bin/bash
+# make active-localization: active_loc per world (two at a time on the 2 cores), then the report.
+#   run_active_localization.sh WS STARTS [WORLDS...]
+set -euo pipefail
+ws=$1
+starts=$2
+shift 2
+worlds=("$@")
+[ ${#worlds[@]} -gt 0 ] || worlds=(two_rooms four_floors two_corridors willow mac_1st_floor)
+source "$ws/devel/setup.bash"
+out=build/active_loc
+mkdir -p "$out"
+run() {
+  "$ws/devel/lib/da_bsp_planner/active_loc" --world "$1" --starts "$starts" --csv "$out/$1.csv" \
+    --trajectories "$out/$1_trajectories.csv" 2> "$out/$1.log" || { echo "active_loc $1 failed: $out/$1.log"; return 1; }
+  echo "active_loc $1: $(grep -c ': localized in' "$out/$1.log") localised right, $(grep -c 'CONFIDENTLY WRONG' "$out/$1.log") confidently wrong of $(grep -c '^\[active_loc\]' "$out/$1.log") runs"
+}
+pids=()
+for w in "${worlds[@]}"; do
+  run "$w" &
+  pids+=($!)
+  if [ ${#pids[@]} -ge 2 ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+csvs=() trajs=()
+for w in "${worlds[@]}"; do csvs+=("$out/$w.csv"); trajs+=("$out/${w}_trajectories.csv"); done
+/usr/bin/python3 scripts/plot_active_localization "${csvs[@]}" --trajectories "${trajs[@]}" \
+  --json "$out/active_loc.json" --command "make active-localization ACTIVE_STARTS=$starts"
+echo "wrote docs/active_localization.md, docs/active_localization_*.png and $out/active_loc.json"
