@@ -37,6 +37,7 @@ z_max: 0.05
 laser_range_max: 8.0       # [m] range of the random part
 max_beams: 60              # returns used per scan
 see_through_margin: 0.3    # [m] a return whose ray meets an obstacle this far before its end is random
+see_through_tolerance: 0.0  # [m] ... when the parallel rays this far to either side (at least half a cell) meet one too
 effective_beams: 4.0       # independent returns a scan is worth to the DA update (tempers the evidence; 0: every return)
 global_effective_beams: 8.0  # the same for global localization's weights (measured: docs/calibration.md)
 unknown_prior: 0.1         # presence prior of an unknown (grey) map cell, relative to a free one

@@ -5,3 +5,4 @@
 # real map keeps da_bsp_planner.yaml's tempering. Same as simulatedLaserOptions() in laser_model.h.
 effective_beams: 0.0
 global_effective_beams: 0.0
+see_through_tolerance: 0.05  # [m] a see-through here is pose error, not a map that disagrees (beam_model.h)

@@ -68,19 +68,28 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     floor_grids_.push_back(std::move(grid));
   }
   if (options_.map_topic.empty()) map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-  if (!options_.aliasing_map.empty()) {
-    int found = 0;
-    for (std::size_t f = 0; f < world_.floors.size(); ++f) {
-      const std::string path = options_.aliasing_map + "_" + world_.floors[f].name + ".yaml";
-      if (!std::ifstream(path).good()) continue;
-      nav_msgs::OccupancyGrid grid =
-          toOccupancyGridMsg(da_bsp::loadAliasingLayer(path, static_cast<int>(f)), world_.frame, world_.floors[f].elevation);
+  // The aliasing map: the layers named by the parameter (required then), or else those the
+  // aliasing_map tool cached next to the world file, unless the world changed after them.
+  if (!options_.aliasing_map.empty() || !options_.world.empty()) {
+    const bool named = !options_.aliasing_map.empty();
+    const std::string prefix = named ? options_.aliasing_map : da_bsp::defaultAliasingPrefix(options_.world);
+    std::vector<std::string> floor_names, stale;
+    for (const da_bsp::Floor& f : world_.floors) floor_names.push_back(f.name);
+    const std::vector<da_bsp::FoundLayer> layers =
+        da_bsp::findAliasingLayers(prefix, floor_names, named ? "" : options_.world, &stale);
+    for (const std::string& p : stale)
+      ROS_WARN("da_bsp_planner: aliasing map %s is older than the world file %s: not used (rerun aliasing_map)", p.c_str(),
+               options_.world.c_str());
+    for (const da_bsp::FoundLayer& found : layers) {
+      aliasing_.push_back(found.layer);
+      const da_bsp::Floor& f = world_.floors[found.layer.floor];
+      nav_msgs::OccupancyGrid grid = toOccupancyGridMsg(found.layer, world_.frame, f.elevation);
       grid.header.stamp = ros::Time::now();
-      aliasing_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("aliasing_map/" + world_.floors[f].name, 1, true));
+      aliasing_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("aliasing_map/" + f.name, 1, true));
       aliasing_pubs_.back().publish(grid);
-      ++found;
+      ROS_INFO("da_bsp_planner: aliasing map %s on aliasing_map/%s", found.path.c_str(), f.name.c_str());
     }
-    if (found == 0)
+    if (named && aliasing_.empty())
       throw std::invalid_argument("aliasing_map: no layer " + options_.aliasing_map +
                                   "_<floor>.yaml for any floor (run aliasing_map)");
   }
@@ -419,7 +428,8 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   }
   // The configured primitives and the paths from the map that this belief's heaviest mode can drive.
   std::vector<da_bsp::Primitive> available = primitives_;
-  for (da_bsp::Primitive& p : da_bsp::viewpointPaths(belief, world_, options_.viewpoints)) available.push_back(std::move(p));
+  for (da_bsp::Primitive& p : da_bsp::viewpointPaths(belief, world_, options_.viewpoints, aliasing_))
+    available.push_back(std::move(p));
   std::vector<da_bsp::Primitive> candidates;
   res.message = da_bsp::checkPlanRequest(request, available, options_.planner.samples, world_, options_.plan_limits, &candidates,
                                          options_.planner.horizon);

@@ -21,6 +21,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeamModelOptions& o) {
   DA_BSP_LOAD(o, laser_range_max);
   DA_BSP_LOAD(o, max_beams);
   DA_BSP_LOAD(o, see_through_margin);
+  DA_BSP_LOAD(o, see_through_tolerance);
   DA_BSP_LOAD(o, effective_beams);
 }
 

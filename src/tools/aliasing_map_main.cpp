@@ -61,10 +61,7 @@ int main(int argc, char** argv) {
     std::cerr << "aliasing_map: --world is required\n";
     return 2;
   }
-  if (prefix.empty()) {
-    const std::size_t dot = world_path.rfind(".yaml");
-    prefix = (dot == std::string::npos ? world_path : world_path.substr(0, dot)) + "_aliasing";
-  }
+  if (prefix.empty()) prefix = defaultAliasingPrefix(world_path);
   try {
     const World world = loadWorld(world_path);
     const double half = 0.5 * fov * M_PI / 180.0;

@@ -4,7 +4,8 @@
 // default each data set's configured pair: da_bsp_planner.yaml's effective_beams and global_effective_beams
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
-//   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--root REPO] [--shared DIR]
+//   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--see-through-tolerance M] [--root
+//   REPO] [--shared DIR]
 //             [--json FILE] [--bins-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
 // Data sets: sim, the shipped worlds (four_floors, two_rooms, two_corridors, willow) with ray-cast
 // 181-beam scans and 1 cm noise; intel, the Intel Research Lab log (corrected poses as the truth),
@@ -75,8 +76,12 @@ void finish(Result& r, const TrialRecorders& rec) {
 }
 
 // The shipped worlds, `trials` cases in all.
-bool g_list = false;                // --list-confident-wrong
-double g_fov = 0.0, g_range = 0.0;  // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
+bool g_list = false;                            // --list-confident-wrong
+double g_fov = 0.0, g_range = 0.0;              // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
+double g_see_through_tolerance = std::nan("");  // --see-through-tolerance M (NaN: the configured)
+void applyTolerance(LaserModelOptions& o) {
+  if (!std::isnan(g_see_through_tolerance)) o.beams.see_through_tolerance = g_see_through_tolerance;
+}
 
 LaserScan crop(const LaserScan& s) {
   return g_fov > 0.0 ? cropScan(s, g_fov, g_range) : s;
@@ -85,6 +90,7 @@ LaserScan crop(const LaserScan& s) {
 Result runSim(const std::string& root, int trials, double effective_beams, std::uint64_t seed) {
   LaserModelOptions configured = simulatedLaserOptions();
   if (!std::isnan(effective_beams)) configured.beams.effective_beams = configured.global_effective_beams = effective_beams;
+  applyTolerance(configured);
   Result r{"sim", configured.beams.effective_beams, configured.global_effective_beams, {}, {}};
   TrialRecorders rec;
   const std::vector<std::string> worlds = {"four_floors", "two_rooms", "two_corridors", "willow"};
@@ -107,6 +113,7 @@ Result runSim(const std::string& root, int trials, double effective_beams, std::
 Result runIntel(const std::string& shared, int trials, double effective_beams, std::uint64_t seed) {
   LaserModelOptions lo;
   if (!std::isnan(effective_beams)) lo.beams.effective_beams = lo.global_effective_beams = effective_beams;
+  applyTolerance(lo);
   Result r{"intel", lo.beams.effective_beams, lo.global_effective_beams, {}, {}};
   const std::vector<CarmenScan> log = readCarmenLog(shared + "/recordings/intel-corrected.log.gz");
   TrialRecorders rec;
@@ -160,6 +167,7 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   const LaserModel model(world, Pose2{}, log.front().scan, lo);
   LaserModelOptions trial = lo;
   if (!std::isnan(effective_beams)) trial.beams.effective_beams = trial.global_effective_beams = effective_beams;
+  applyTolerance(trial);
   r.effective_beams = trial.beams.effective_beams;
   r.global_effective_beams = trial.global_effective_beams;
   if (g_fov > 0.0) trial.beams.laser_range_max = g_range;
@@ -253,6 +261,8 @@ int main(int argc, char** argv) {
       seed = std::stoull(v);
     else if (k == "--olin-log")
       olin_log = v;
+    else if (k == "--see-through-tolerance")
+      g_see_through_tolerance = std::stod(v);
     else if (k == "--crop") {
       const auto parts = split(v);
       if (parts.size() != 2) {

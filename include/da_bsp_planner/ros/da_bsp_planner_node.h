@@ -47,6 +47,7 @@
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/laser/aliasing_map.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
@@ -115,7 +116,8 @@ class DaBspPlannerNode {
   ros::Subscriber odom_sub_, initialpose_sub_;
   ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, plan_result_pub_, diagnostics_pub_, fit_pub_;
   std::vector<ros::Publisher> map_pubs_;
-  std::vector<ros::Publisher> aliasing_pubs_;  // aliasing_map/<floor>, latched
+  std::vector<ros::Publisher> aliasing_pubs_;    // aliasing_map/<floor>, latched
+  std::vector<da_bsp::AliasingLayer> aliasing_;  // the aliasing map; plan_action's paths prefer less aliased viewpoints
   std::vector<nav_msgs::OccupancyGrid> floor_grids_;
   ros::Publisher map_pub_;  // `map`: the floor the belief is most on, for RViz and map users
   int map_floor_ = -1;

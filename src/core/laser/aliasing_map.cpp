@@ -1,8 +1,10 @@
 #include "da_bsp_planner/core/laser/aliasing_map.h"
 
 #include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -126,6 +128,29 @@ AliasingLayer loadAliasingLayer(const std::string& yaml_path, int floor) {
       layer.places[static_cast<std::size_t>(j) * layer.width + i] = v == 0 ? 0 : 1 + (255 - v + 15) / 30;
     }
   return layer;
+}
+
+std::string defaultAliasingPrefix(const std::string& world_yaml) {
+  const std::size_t dot = world_yaml.rfind(".yaml");
+  return (dot == std::string::npos ? world_yaml : world_yaml.substr(0, dot)) + "_aliasing";
+}
+
+std::vector<FoundLayer> findAliasingLayers(const std::string& prefix, const std::vector<std::string>& floor_names,
+                                           const std::string& world_yaml, std::vector<std::string>* stale) {
+  namespace fs = std::filesystem;
+  std::vector<FoundLayer> out;
+  std::error_code ec;
+  const bool dated = !world_yaml.empty() && fs::exists(world_yaml, ec);
+  for (std::size_t f = 0; f < floor_names.size(); ++f) {
+    const std::string path = prefix + "_" + floor_names[f] + ".yaml";
+    if (!fs::exists(path, ec)) continue;
+    if (dated && fs::last_write_time(path, ec) < fs::last_write_time(world_yaml, ec)) {
+      if (stale) stale->push_back(path);
+      continue;
+    }
+    out.push_back({loadAliasingLayer(path, static_cast<int>(f)), path});
+  }
+  return out;
 }
 
 }  // namespace da_bsp

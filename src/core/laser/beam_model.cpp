@@ -1,5 +1,6 @@
 #include "da_bsp_planner/core/laser/beam_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,6 +18,7 @@ void BeamModelOptions::validate() const {
   requirePositive("laser_range_max", laser_range_max);
   requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
   requireNonNegative("see_through_margin", see_through_margin);
+  requireNonNegative("see_through_tolerance", see_through_tolerance);
   requireNonNegative("effective_beams", effective_beams);
 }
 
@@ -55,9 +57,10 @@ namespace {
 // passing and blocked, and one such flip (log p_hit - log p_rand, 6 nats) decides between two
 // places that are the same (two_corridors: 0.5 / 0.5 became 0.998 / 0.002 on one scan). Blocked
 // only when the parallel rays half a cell to either side are blocked too.
-bool throughObstacle(const Raycaster& raycaster, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double length) {
+bool throughObstacle(const Raycaster& raycaster, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double length,
+                     double tolerance) {
   if (!(raycaster.cast(origin, dir, length) < length)) return false;
-  const Eigen::Vector2d side = 0.5 * raycaster.resolution() * Eigen::Vector2d(-dir.y(), dir.x());
+  const Eigen::Vector2d side = std::max(tolerance, 0.5 * raycaster.resolution()) * Eigen::Vector2d(-dir.y(), dir.x());
   return raycaster.cast(origin + side, dir, length) < length && raycaster.cast(origin - side, dir, length) < length;
 }
 
@@ -77,7 +80,7 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
       const Eigen::Vector2d ray = end - origin;
       const double range = ray.norm();
       if (range > options_.see_through_margin &&
-          throughObstacle(*raycaster, origin, ray / range, range - options_.see_through_margin)) {
+          throughObstacle(*raycaster, origin, ray / range, range - options_.see_through_margin, options_.see_through_tolerance)) {
         sum += random;  // the beam went through an obstacle of this map
         continue;
       }

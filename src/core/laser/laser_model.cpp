@@ -29,6 +29,7 @@ LaserModelOptions simulatedLaserOptions() {
   LaserModelOptions o;
   o.beams.effective_beams = 0.0;
   o.global_effective_beams = 0.0;
+  o.beams.see_through_tolerance = 0.05;
   return o;
 }
 

@@ -86,7 +86,8 @@ std::vector<Eigen::Vector2d> shortcut(const Lattice& lattice, const std::vector<
 
 }  // namespace
 
-std::vector<Primitive> viewpointPaths(const Gmm& belief, const World& world, const ViewpointOptions& o) {
+std::vector<Primitive> viewpointPaths(const Gmm& belief, const World& world, const ViewpointOptions& o,
+                                      const std::vector<AliasingLayer>& aliasing) {
   o.validate();
   std::vector<Primitive> out;
   if (belief.empty() || o.viewpoints == 0) return out;
@@ -127,16 +128,22 @@ std::vector<Primitive> viewpointPaths(const Gmm& belief, const World& world, con
   std::vector<int> reached;
   for (int n = 0; n < lattice.size(); ++n)
     if (dist[n] >= o.viewpoint_min_length && dist[n] < inf) reached.push_back(n);
+  const AliasingLayer* layer = nullptr;
+  for (const AliasingLayer& l : aliasing)
+    if (l.floor == h.floor) layer = &l;
+  // Look-alike places at a viewpoint (1 without the aliasing map or where it has no sample).
+  auto places = [&](int n) { return layer ? std::max(1, layer->atPoint(lattice.position(n))) : 1; };
   std::vector<Eigen::Vector2d> taken{start};
   const double min_spread = std::max(2.0 * lattice.spacing(), 0.5 * o.viewpoint_min_length);
   for (int v = 0; v < o.viewpoints; ++v) {
     int best = -1;
-    double best_gap = min_spread;
+    double best_score = 0.0;
     for (int n : reached) {
       double gap = inf;
       for (const Eigen::Vector2d& t : taken) gap = std::min(gap, (lattice.position(n) - t).norm());
-      if (gap > best_gap) {
-        best_gap = gap;
+      const double score = gap / places(n);
+      if (gap > min_spread && score > best_score) {
+        best_score = score;
         best = n;
       }
     }

@@ -79,6 +79,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"laser_range_max", l.beams.laser_range_max},
                   {"max_beams", static_cast<double>(l.beams.max_beams)},
                   {"see_through_margin", l.beams.see_through_margin},
+                  {"see_through_tolerance", l.beams.see_through_tolerance},
                   {"effective_beams", l.beams.effective_beams},
                   {"global_effective_beams", l.global_effective_beams},
                   {"unknown_prior", e.unknown_prior},
@@ -136,6 +137,8 @@ TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
   EXPECT_DOUBLE_EQ(doc["effective_beams"].as<double>(), simulatedLaserOptions().beams.effective_beams);
   ASSERT_TRUE(doc["global_effective_beams"]);
   EXPECT_DOUBLE_EQ(doc["global_effective_beams"].as<double>(), simulatedLaserOptions().global_effective_beams);
+  ASSERT_TRUE(doc["see_through_tolerance"]);
+  EXPECT_DOUBLE_EQ(doc["see_through_tolerance"].as<double>(), simulatedLaserOptions().beams.see_through_tolerance);
 }
 
 // docs/ros_api.md's parameter tables list every parameter of config/da_bsp_planner.yaml and config/aliased_world_sim.yaml

@@ -1,6 +1,9 @@
 // The aliasing map: look-alike places per cell, through the global search.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <filesystem>
+
 #include <cstdio>
 #include <fstream>
 
@@ -65,6 +68,24 @@ TEST(AliasingMap, TheIdenticalOfficesHaveTwoPlacesTheCorridorEndsOne) {
   EXPECT_NEAR(back.origin.x(), l.origin.x(), 1e-9);
   EXPECT_EQ(back.places, l.places);
   EXPECT_THROW(loadAliasingLayer(prefix + "_missing.yaml", 0), std::runtime_error);
+
+  // The cache next to a world file: found while newer than the world, stale (left out, named) once the
+  // world file changes after it.
+  const std::string world_yaml = ::testing::TempDir() + "/two_rooms.yaml";
+  EXPECT_EQ(defaultAliasingPrefix(world_yaml), prefix);
+  std::ofstream(world_yaml) << "# a world\n";
+  namespace fs = std::filesystem;
+  fs::last_write_time(world_yaml, fs::last_write_time(prefix + "_ground.yaml") - std::chrono::hours(1));
+  std::vector<std::string> stale;
+  const std::vector<FoundLayer> found = findAliasingLayers(prefix, {"ground", "roof"}, world_yaml, &stale);
+  ASSERT_EQ(found.size(), 1u);  // no layer for "roof"
+  EXPECT_EQ(found[0].layer.places, l.places);
+  EXPECT_TRUE(stale.empty());
+  fs::last_write_time(world_yaml, fs::last_write_time(prefix + "_ground.yaml") + std::chrono::hours(1));
+  EXPECT_TRUE(findAliasingLayers(prefix, {"ground"}, world_yaml, &stale).empty());
+  ASSERT_EQ(stale.size(), 1u);
+  EXPECT_EQ(stale[0], prefix + "_ground.yaml");
+  std::remove(world_yaml.c_str());
   std::remove((prefix + "_ground.pgm").c_str());
   std::remove((prefix + "_ground.yaml").c_str());
 }

@@ -80,6 +80,30 @@ TEST(Viewpoints, LeaveTheOfficeThroughTheDoor) {
   EXPECT_TRUE(corridor) << "no path leaves the office";
 }
 
+// With the aliasing map, a viewpoint many places look like is passed over for one as far that fewer
+// do: here the corridor is marked as 8 look-alikes, the office as 1, and no path ends in the corridor
+// (without the map, the farthest, first path does).
+TEST(Viewpoints, TheAliasingMapSteersAwayFromLookAlikes) {
+  const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  const Gmm start = oneMode(2.5, 5.5, -M_PI / 2);
+  AliasingLayer layer;
+  layer.cell = 0.5;
+  layer.origin = Eigen::Vector2d(0.0, 0.0);
+  layer.width = 30;
+  layer.height = 20;
+  layer.places.assign(static_cast<std::size_t>(layer.width * layer.height), 1);
+  for (int j = 0; j < 6; ++j)  // y < 3 m: the corridor
+    for (int i = 0; i < layer.width; ++i) layer.places[static_cast<std::size_t>(j * layer.width + i)] = 8;
+  const ViewpointOptions o;
+  auto endsInCorridor = [&](const std::vector<Primitive>& paths) {
+    int n = 0;
+    for (const Primitive& p : paths) n += drive(Pose2{2.5, 5.5, -M_PI / 2}, p).back().y < 3.0;
+    return n;
+  };
+  EXPECT_GE(endsInCorridor(viewpointPaths(start, w, o)), 1);
+  EXPECT_EQ(endsInCorridor(viewpointPaths(start, w, o, {layer})), 0);
+}
+
 TEST(Viewpoints, NoneFromAWallOrWhenOff) {
   const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
   ViewpointOptions o;

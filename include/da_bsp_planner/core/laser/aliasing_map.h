@@ -41,6 +41,19 @@ std::vector<AliasingLayer> aliasingMap(const GlobalSearcher& searcher, const Ali
 // per look-alike, 255 - 30 (places - 1) down to 45 for 8 or more; black: not sampled) and
 // PREFIX_<floor name>.yaml (mode scale: RViz shows it as a map, one place free, more places darker).
 void saveAliasingLayer(const AliasingLayer& layer, const std::string& floor_name, const std::string& prefix);
+// Where the aliasing_map tool caches a world's layers by default: the world file without .yaml, plus
+// "_aliasing" (PREFIX_<floor name>.yaml next to the world file).
+std::string defaultAliasingPrefix(const std::string& world_yaml);
+// The layers PREFIX_<floor name>.yaml found for `floor_names` (index = floor), each with the path it
+// came from. A layer older than `world_yaml` (when given) is stale: the world changed after it was
+// computed; it is left out and its path added to *stale.
+struct FoundLayer {
+  AliasingLayer layer;
+  std::string path;
+};
+std::vector<FoundLayer> findAliasingLayers(const std::string& prefix, const std::vector<std::string>& floor_names,
+                                           const std::string& world_yaml, std::vector<std::string>* stale);
+
 // The layer saveAliasingLayer wrote to `yaml_path` (its floor index `floor`); throws std::runtime_error
 // naming the file for a missing or malformed one.
 AliasingLayer loadAliasingLayer(const std::string& yaml_path, int floor);

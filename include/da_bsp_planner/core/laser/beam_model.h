@@ -35,7 +35,14 @@ struct BeamModelOptions {
   double laser_range_max = 8.0;     // [m] range of the random part's uniform density
   std::size_t max_beams = 60;       // returns used per scan (evenly subsampled), >= 1
   double see_through_margin = 0.3;  // [m]; 0 turns the free-space check off
-  double effective_beams = 4.0;     // independent returns a scan is worth to the DA update; 0: every return independent
+  // [m] ... and only when the parallel rays this far to either side (at least half a cell) are blocked
+  // too: a ray that grazes a door jamb at a pose a hair (or, in the simulator, a few cm) from the truth
+  // would flip to "through", one return's 6 nats between two places that are the same. On a real map
+  // most see-throughs are real disagreement (Olin: update ECE 0.074 at 0, 0.094 at 0.05 m); in the
+  // simulator, whose world is the map, they are pose error (0.05 m: no confident-wrong global
+  // localization in 500, 2 at 0).
+  double see_through_tolerance = 0.0;
+  double effective_beams = 4.0;  // independent returns a scan is worth to the DA update; 0: every return independent
 
   void validate() const;
 };

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/laser/aliasing_map.h"
 #include "da_bsp_planner/core/models/primitive.h"
 #include "da_bsp_planner/core/world/world.h"
 
@@ -28,7 +29,10 @@ struct ViewpointOptions {
 };
 
 // Named view_1 ... view_N, the farthest first; fewer (or none) when fewer viewpoints are reachable.
-// An empty belief, or a heaviest mode off its floor's map, gives none.
-std::vector<Primitive> viewpointPaths(const Gmm& belief, const World& world, const ViewpointOptions& options);
+// An empty belief, or a heaviest mode off its floor's map, gives none. With the aliasing map
+// (core/laser/aliasing_map.h), a viewpoint's spread is divided by the number of places that look like
+// it: of two as far, the one fewer places mimic, where a scan tells more.
+std::vector<Primitive> viewpointPaths(const Gmm& belief, const World& world, const ViewpointOptions& options,
+                                      const std::vector<AliasingLayer>& aliasing = {});
 
 }  // namespace da_bsp
