@@ -1,13 +1,14 @@
 #!/bin/bash
 # make active-localization: active_loc per world (two at a time on the 2 cores), then the report.
 #   run_active_localization.sh WS STARTS [WORLDS...]
-set -euo pipefail
+set -eo pipefail
 ws=$1
 starts=$2
 shift 2
 worlds=("$@")
 [ ${#worlds[@]} -gt 0 ] || worlds=(two_rooms four_floors two_corridors willow mac_1st_floor)
-source "$ws/devel/setup.bash"
+source "$ws/devel/setup.bash"  # before set -u: ROS's profile scripts read unset variables
+set -u
 out=build/active_loc
 mkdir -p "$out"
 run() {
