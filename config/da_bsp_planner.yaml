@@ -20,6 +20,7 @@ lost_explained: 0.45       # the belief is lost below this fast average ...
 explained_drop: 0.15       # ... or this far below the slow one
 recover: true              # when lost, the scan's global hypotheses join the mixture
 recovery_share: 0.5        # the weight they get
+max_unrepresented: 0.1     # the weight of places a global search's cap left out above which the scan is searched again
 recovery_cooldown: 5       # updates between two recoveries
 # what pose, map->odom and localization_state report
 mode_switch_margin: 0.1    # another mode must outweigh the reported one by this to take over (hysteresis)

@@ -63,6 +63,8 @@ def main(out_dir, files):
                 results[name] = round(b["real_time"], 2)
             elif base == "BM_PlanH2":
                 results["plan_h2_5cand_4c_10obs_1thread_ms"] = round(b["real_time"], 1)
+            elif base == "BM_PlanH2Map8c":
+                results["plan_h2_8cand_8c_p50_ms"] = round(b["real_time"], 1)
             elif base == "BM_DaOverMlInterleaved":
                 results["da_over_ml_cost_ratio_no_alias"] = round(b["ratio"], 3)
             elif base == "BM_KidnapRecovery":
@@ -92,6 +94,10 @@ def main(out_dir, files):
     if os.path.exists(calibration):
         with open(calibration) as f:
             results.update({k: round(v, 4) for k, v in json.load(f).items()})
+    active = os.path.join(out_dir, "..", "active_loc", "active_loc.json")  # from make active-localization
+    if os.path.exists(active):
+        with open(active) as f:
+            results.update(json.load(f))
     cpu = platform.processor() or platform.machine()
     try:
         with open("/proc/cpuinfo") as f:

@@ -14,7 +14,7 @@ mkdir -p "$out"
 run() {
   "$ws/devel/lib/da_bsp_planner/active_loc" --world "$1" --starts "$starts" --csv "$out/$1.csv" \
     --trajectories "$out/$1_trajectories.csv" 2> "$out/$1.log" || { echo "active_loc $1 failed: $out/$1.log"; return 1; }
-  echo "active_loc $1: $(grep -c ': localized in' "$out/$1.log") localised right, $(grep -c 'CONFIDENTLY WRONG' "$out/$1.log") confidently wrong of $(grep -c '^\[active_loc\]' "$out/$1.log") runs"
+  echo "active_loc $1: $(grep -c ': localized in' "$out/$1.log") localised right, $(grep -c 'CONFIDENTLY WRONG' "$out/$1.log") confidently wrong of $(grep -c ' run [0-9]*: ' "$out/$1.log") runs"
 }
 pids=()
 for w in "${worlds[@]}"; do

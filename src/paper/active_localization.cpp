@@ -88,9 +88,10 @@ ActiveRun activeLocalizationRun(const LaserModel& model, const SceneEvents& even
     run.trajectory.push_back(truth);
     TrackStep t = tracker.onScan(model, s, odom);
     if (o.verbose && t.updated) {
-      std::fprintf(stderr, "    scan at (%.2f, %.2f, %.2f): explained %.2f, pruned %.2g, %zu hypotheses%s%s%s", truth.x, truth.y,
-                   truth.yaw, t.explained, t.pruned_mass, t.hypotheses, t.recovered ? ", recovered" : "",
-                   t.rejected ? ", rejected" : "", t.message.empty() ? "" : (", " + t.message).c_str());
+      std::fprintf(
+          stderr, "    scan at (%.2f, %.2f, %.2f): explained %.2f, pruned %.2g, unrepresented %.3g, %zu hypotheses%s%s%s",
+          truth.x, truth.y, truth.yaw, t.explained, t.pruned_mass, t.unrepresented, t.hypotheses,
+          t.recovered ? ", recovered" : "", t.rejected ? ", rejected" : "", t.message.empty() ? "" : (", " + t.message).c_str());
       for (const Component& c : tracker.belief().components)
         if (c.weight > 1e-3) std::fprintf(stderr, " %.3f@(%.2f, %.2f, %.2f)", c.weight, c.mean[0], c.mean[1], c.mean[2]);
       std::fprintf(stderr, "\n");
@@ -142,7 +143,7 @@ ActiveRun activeLocalizationRun(const LaserModel& model, const SceneEvents& even
       continue;
     }
     const Gmm& belief = tracker.belief();
-    if (isLocalized(belief)) break;
+    if (isLocalized(belief, tracker.unrepresented())) break;
     std::vector<Primitive> candidates = primitives;
     if (policy == ActivePolicy::kDaBspH2)
       for (Primitive& p : viewpointPaths(belief, world, o.viewpoints)) candidates.push_back(std::move(p));
@@ -184,8 +185,8 @@ ActiveRun activeLocalizationRun(const LaserModel& model, const SceneEvents& even
     std::fprintf(stderr, "\n");
   }
   if (tracker.hasBelief()) {
-    const Ending e = grade(tracker.belief(), truth, floor);
-    run.localized = isLocalized(tracker.belief());
+    const Ending e = grade(tracker.belief(), truth, floor, tracker.unrepresented());
+    run.localized = isLocalized(tracker.belief(), tracker.unrepresented());
     run.success = e.success;
     run.confident_wrong = e.confident_wrong;
   }

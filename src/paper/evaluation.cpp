@@ -48,16 +48,18 @@ UpdateResult inferAfter(const EvalScenario& sc, const Gmm& belief, const Pose2& 
 
 }  // namespace
 
-bool isLocalized(const Gmm& belief) {
+bool isLocalized(const Gmm& belief, double unrepresented) {
   PoseReporter reporter;
-  return reporter.state(reporter.report(belief, std::nullopt, heaviest(belief).floor), false) == LocalizationState::kLocalized;
+  PoseReport r = reporter.report(belief, std::nullopt, heaviest(belief).floor);
+  r.weight *= 1.0 - unrepresented;
+  return reporter.state(r, false) == LocalizationState::kLocalized;
 }
 
-Ending grade(const Gmm& belief, const Pose2& truth, int true_floor) {
+Ending grade(const Gmm& belief, const Pose2& truth, int true_floor, double unrepresented) {
   constexpr double kFoundDistance = 0.5, kWrongDistance = 1.0;  // [m]
   const Component& h = heaviest(belief);
   const double off = std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y);
-  const bool localized = isLocalized(belief);
+  const bool localized = isLocalized(belief, unrepresented);
   return {localized && h.floor == true_floor && off < kFoundDistance,
           localized && (h.floor != true_floor || off > kWrongDistance)};
 }

@@ -358,7 +358,8 @@ void DaBspPlannerNode::publish(const ros::Time& stamp) {
   // The reported mode with the mixture's spread about it (pose_report.h), with hysteresis.
   std::optional<da_bsp::Pose2> previous;
   if (map_to_odom_ && odom_at_update) previous = da_bsp::compose(*map_to_odom_, *odom_at_update);
-  const da_bsp::PoseReport report = reporter_.report(gmm, previous, report_floor_);
+  da_bsp::PoseReport report = reporter_.report(gmm, previous, report_floor_);
+  report.weight *= 1.0 - tracker_.unrepresented();  // the places the mixture does not hold (belief_tracker.h)
   report_floor_ = report.floor;
   const double elevation = world_.floors[report.floor].elevation;
   geometry_msgs::PoseWithCovarianceStamped pose;
@@ -499,6 +500,7 @@ void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("rejected updates", std::to_string(rejected_updates_));
   kv("laser changes", std::to_string(laser_changes_));
   kv("global localization dropped mass", std::to_string(global_dropped_mass_));
+  kv("unrepresented mass", std::to_string(tracker_.unrepresented()));
   kv("last update [ms]", std::to_string(last_update_ms_));
   if (!update_ms_.empty()) {
     std::vector<double> sorted = update_ms_;

@@ -61,6 +61,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o)
   DA_BSP_LOAD(o, lost_explained);
   DA_BSP_LOAD(o, recover);
   DA_BSP_LOAD(o, recovery_share);
+  DA_BSP_LOAD(o, max_unrepresented);
   DA_BSP_LOAD(o, recovery_cooldown);
   loadFromParams(pnh, o.update);
   loadFromParams(pnh, o.global);

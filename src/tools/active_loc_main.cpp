@@ -87,13 +87,23 @@ int main(int argc, char** argv) {
     o.verbose = verbose;
     o.planner.samples = samples;
     o.planner.cost.ambiguity_weight = 10.0;  // the node's (config/da_bsp_planner.yaml)
-    // The same start poses for every policy: drawn uniformly over the floors' free space.
+    // The same start poses for every policy: drawn uniformly over the floors' free space, redrawn where
+    // the laser sees too little to localise (mac_1st_floor's map has free space farther than 8 m from
+    // any wall around the building), by the scan matcher's own bar, as test_global_search does.
     std::mt19937_64 rng(seed);
     std::vector<std::pair<Pose2, int>> poses;
+    int redrawn = 0;
     for (int s = 0; s < starts; ++s) {
       const int floor = std::uniform_int_distribution<int>(0, static_cast<int>(world.floors.size()) - 1)(rng);
-      poses.push_back({sampleFreePose(world, floor, rng, 0.5), floor});
+      Pose2 p = sampleFreePose(world, floor, rng, 0.5);
+      for (int tries = 0; tries < 1000 && static_cast<int>(model.bind(model.expectedScan(p, floor))->beams().points.size()) <
+                                              model.matcher().options().min_returns;
+           ++tries, ++redrawn)
+        p = sampleFreePose(world, floor, rng, 0.5);
+      poses.push_back({p, floor});
     }
+    std::fprintf(stderr, "[active_loc] %s: %d start poses, %d redrawn (their scan too empty to localise)\n", world_name.c_str(),
+                 starts, redrawn);
     std::ofstream csv(csv_path);
     csv << "world,policy,run,x,y,yaw,floor,hypotheses,dropped_mass,localized,success,confident_wrong,steps,path_length,time,"
            "plan_cpu_mean,plan_cpu_max,plan_cpu_steps,primitives\n";

@@ -12,6 +12,7 @@
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/paper/calibration_trials.h"
 
@@ -208,6 +209,31 @@ void BM_PlanH2(benchmark::State& state) {
   planFourFloors(state, 5, 10, 1, 2);
 }
 BENCHMARK(BM_PlanH2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What a robot that wakes up at the four_floors elevator plans with: the global hypotheses of its first
+// scan at (2.0, 0.5, 0.3) (8 components, two per floor), the 5 configured primitives and the 3 paths
+// from the map (8 candidates, 64 sequences), horizon 2, 10 observations, budget 8, one thread
+// (plan_h2_8cand_8c_p50_ms).
+void BM_PlanH2Map8c(benchmark::State& state) {
+  static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
+  static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
+                                simulatedLaserOptions());
+  static const SceneEvents events(world);
+  const Gmm belief = globalHypotheses(model, events, model.expectedScan(Pose2{2.0, 0.5, 0.3}, 1), GlobalSearchOptions()).belief;
+  std::vector<Primitive> candidates = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
+  for (Primitive& p : viewpointPaths(belief, world, ViewpointOptions())) candidates.push_back(std::move(p));
+  PlannerOptions o;
+  o.samples = 10;
+  o.horizon = 2;
+  o.hypothesis_budget = 8;
+  o.cost.ambiguity_weight = 10.0;
+  const Se2MotionModel motion{Se2MotionOptions()};
+  const Planner planner(motion, model, events, StateSpace::se2(), o);
+  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(belief, candidates));
+  state.counters["components"] = static_cast<double>(belief.size());
+  state.counters["candidates"] = static_cast<double>(candidates.size());
+}
+BENCHMARK(BM_PlanH2Map8c)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/da_bsp_planner.yaml: 2).
 void BM_Plan3x50x4c(benchmark::State& state) {

@@ -41,7 +41,8 @@ std::vector<EvalRow> evaluatePolicies(const EvalScenario& scenario, const std::v
 
 // Localised, by the node's rule (PoseReporter): the reported mode above localized_weight (0.9), the
 // mixture's spread about it under localized_sigma_xy (0.5 m). The executive stops on it too.
-bool isLocalized(const Gmm& belief);
+// `unrepresented`: the weight of the places the mixture does not hold (BeliefTracker::unrepresented).
+bool isLocalized(const Gmm& belief, double unrepresented = 0.0);
 // How a run ended, by the bounds of src/da_bsp_planner/grading.py (which grades the live runs):
 // success, localised within 0.5 m of the truth on its floor; confident-wrong, localised on another
 // floor or more than 1 m off.
@@ -49,7 +50,7 @@ struct Ending {
   bool success = false;
   bool confident_wrong = false;
 };
-Ending grade(const Gmm& belief, const Pose2& truth, int true_floor);
+Ending grade(const Gmm& belief, const Pose2& truth, int true_floor, double unrepresented = 0.0);
 
 struct TrialOutcome {
   // Localised: the heaviest mode has weight > 0.9 and position sigma < 0.5 m.

@@ -128,6 +128,9 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
   double sum = 0.0;
   for (const Hypothesis& h : hypotheses) sum += std::exp(h.log_weight - max_log);
   result.log_evidence = max_log + std::log(sum);
+  result.log_best = -std::numeric_limits<double>::infinity();
+  for (const Hypothesis& h : hypotheses)
+    result.log_best = std::max(result.log_best, h.log_weight - std::log(normalized_prior.components[h.prior_index].weight));
 
   for (const Hypothesis& h : hypotheses) {
     Component c;

@@ -24,6 +24,7 @@ void BeliefTrackerOptions::validate() const {
   if (!(lost_explained < 1.0)) throw std::invalid_argument("lost_explained must be below 1");
   requireOpenUnit("recovery_share", recovery_share);
   requireAtLeast("recovery_cooldown", recovery_cooldown, 0);
+  if (!(max_unrepresented >= 0.0 && max_unrepresented <= 1.0)) throw std::invalid_argument("max_unrepresented must be in [0, 1]");
   update.validate();
   global.validate();
 }
@@ -58,6 +59,7 @@ void BeliefTracker::setBelief(Gmm belief) {
   state_.odom_at_update.reset();
   state_.explained_count = 0;
   state_.since_recovery = options_.recovery_cooldown;
+  state_.unrepresented = 0.0;
   // A belief the user sets supersedes a pending global localization or kidnap.
   state_.global_pending = state_.kidnapped = false;
   state_.global_prior.reset();
@@ -65,6 +67,7 @@ void BeliefTracker::setBelief(Gmm belief) {
 
 void BeliefTracker::clear() {
   state_.belief = Gmm();
+  state_.unrepresented = 0.0;
   state_.odom_at_update.reset();
   state_.explained_count = 0;
   state_.kidnapped = false;
@@ -211,6 +214,8 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
   }
   state_.belief = found.belief;
   step.hypotheses = found.belief.size();
+  state_.unrepresented = step.unrepresented = found.dropped_mass;
+  state_.since_search = 0;
   state_.odom_at_update = odom;
   state_.explained_count = 0;
   state_.since_recovery = options_.recovery_cooldown;
@@ -246,6 +251,12 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   const auto z = laser.bind(scan);
   const UpdateResult r = update(propagated, *z, events_, StateSpace::se2(), options_.update);
   state_.belief = r.posterior;  // the propagated prior when no hypothesis explained the scan
+  // The places not held explain the scan as well as the best held hypothesis (see the header).
+  const double u = state_.unrepresented;
+  if (r.informative && u > 0.0 && u < 1.0 && std::isfinite(r.log_best)) {
+    const double held = std::log1p(-u) + r.log_evidence, missing = std::log(u) + r.log_best;
+    state_.unrepresented = 1.0 / (1.0 + std::exp(held - missing));
+  }
   state_.odom_at_update = odom;
   step.updated = true;
   step.informative = r.informative;
@@ -262,26 +273,85 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   state_.explained = (1.0 - fast) * state_.explained + fast * explained;
   state_.explained_slow = (1.0 - slow) * state_.explained_slow + slow * explained;
   ++state_.since_recovery;
+  ++state_.since_search;
   if (options_.recover && (state_.kidnapped || (lost() && state_.since_recovery > options_.recovery_cooldown))) {
     const bool kidnapped = state_.kidnapped;
     state_.kidnapped = false;
     const GlobalHypotheses found = searchGlobally(laser, scan);
     step.global_dropped_mass = found.dropped_mass;
     if (!found.belief.empty()) {
-      for (Component& c : state_.belief.components) c.weight *= 1.0 - options_.recovery_share;
-      for (Component c : found.belief.components) {
-        c.weight *= options_.recovery_share;
-        state_.belief.components.push_back(std::move(c));
-      }
-      capComponents(state_.belief, static_cast<std::size_t>(options_.update.max_components));
-      normalize(state_.belief);
+      joinGlobal(found, options_.recovery_share, state_.unrepresented * (1.0 - options_.recovery_share));
       step.recovered = true;
       step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(state_.explained) + ")") + ": " +
                      std::to_string(found.belief.size()) + " global hypotheses joined the belief";
       state_.since_recovery = 0;
     }
+  } else if (state_.unrepresented > options_.max_unrepresented && state_.since_search >= options_.recovery_cooldown) {
+    // Places not held: search this scan again, its hypotheses get the unrepresented weight.
+    const GlobalHypotheses found = searchGlobally(laser, scan);
+    step.global_dropped_mass = found.dropped_mass;
+    state_.since_search = 0;
+    if (!found.belief.empty()) {
+      const double before = state_.unrepresented;
+      researchUnrepresented(found);
+      step.researched = true;
+      step.message = std::to_string(found.belief.size()) + " global hypotheses joined with the unrepresented weight " +
+                     std::to_string(before) + " (now " + std::to_string(state_.unrepresented) + ")";
+    }
   }
+  step.unrepresented = state_.unrepresented;
   return step;
+}
+
+void BeliefTracker::joinGlobal(const GlobalHypotheses& found, double share, double carried) {
+  // Total mass 1: the held components keep their part of 1 - share of what is held, the search's
+  // hypotheses get `share` less the part their own cap dropped, which is not held; neither is `carried`.
+  const double held = (1.0 - state_.unrepresented) * (1.0 - share);
+  for (Component& c : state_.belief.components) c.weight *= held;
+  for (Component c : found.belief.components) {
+    c.weight *= share * (1.0 - found.dropped_mass);
+    state_.belief.components.push_back(std::move(c));
+  }
+  capAndKeepUnrepresented(held + share * (1.0 - found.dropped_mass), carried + share * found.dropped_mass);
+}
+
+void BeliefTracker::researchUnrepresented(const GlobalHypotheses& found) {
+  // The search's places not held already are some of the unrepresented ones; with those its cap dropped
+  // (found.dropped_mass of its total) they share the unrepresented weight by the search's evidence.
+  const GlobalSearchOptions& g = options_.global;
+  std::vector<Component> fresh;
+  double fresh_mass = 0.0;
+  for (const Component& c : found.belief.components) {
+    const bool held = std::any_of(state_.belief.components.begin(), state_.belief.components.end(), [&](const Component& h) {
+      return h.floor == c.floor && std::hypot(h.mean[0] - c.mean[0], h.mean[1] - c.mean[1]) < g.min_separation &&
+             std::abs(wrapAngle(h.mean[2] - c.mean[2])) < g.min_separation_yaw;
+    });
+    if (held) continue;
+    fresh.push_back(c);
+    fresh_mass += c.weight * (1.0 - found.dropped_mass);
+  }
+  const double u = state_.unrepresented, rest = fresh_mass + found.dropped_mass;
+  if (!(rest > 0.0)) {  // every place the search kept is held, and it kept every one within its ratio
+    state_.unrepresented = 0.0;
+    return;
+  }
+  const double held = 1.0 - u;
+  for (Component& c : state_.belief.components) c.weight *= held;
+  for (Component& c : fresh) {
+    c.weight *= u * (1.0 - found.dropped_mass) / rest;
+    state_.belief.components.push_back(std::move(c));
+  }
+  capAndKeepUnrepresented(held + u * fresh_mass / rest, u * found.dropped_mass / rest);
+}
+
+void BeliefTracker::capAndKeepUnrepresented(double held, double missing) {
+  normalize(state_.belief);
+  const double capped = capComponents(state_.belief, static_cast<std::size_t>(options_.update.max_components));
+  missing += capped * held;
+  held *= 1.0 - capped;
+  state_.unrepresented = held + missing > 0.0 ? std::clamp(missing / (held + missing), 0.0, 1.0) : 0.0;
+  normalize(state_.belief);
+  state_.since_search = 0;
 }
 
 }  // namespace da_bsp

@@ -116,6 +116,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"explained_slow_smoothing", t.explained_slow_smoothing},
                   {"explained_drop", t.explained_drop},
                   {"recovery_share", t.recovery_share},
+                  {"max_unrepresented", t.max_unrepresented},
                   {"recovery_cooldown", t.recovery_cooldown},
                   {"mode_switch_margin", r.mode_switch_margin},
                   {"localized_weight", r.localized_weight},

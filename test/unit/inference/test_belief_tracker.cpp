@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/paper/active_localization.h"
 #include "da_bsp_planner/paper/calibration.h"
 #include "da_bsp_planner/paper/calibration_trials.h"
 #include "laser_fixtures.h"
@@ -140,6 +141,35 @@ TEST(BeliefTracker, ARequestedGlobalLocalizationReplacesTheBelief) {
   ASSERT_TRUE(isValidBelief(tracker.belief(), 3));
   EXPECT_GE(tracker.belief().size(), 2u);  // both offices
   EXPECT_THROW(tracker.setBelief(Gmm()), std::invalid_argument);
+}
+
+// Willow with a 3 m laser: the first scan fits 200 places within the evidence ratio, the search keeps
+// 32 and the truth is not among them. The robot turns on the spot (active_loc's random walk, run 10 of
+// `active_loc --world willow --range 3 --starts 12`): the held look-alikes fail one by one, and before
+// this the last of them was left at weight 1.0, 33 m from the truth. Now the weight the search dropped
+// stays unrepresented, no wrong mode is reported above 0.9, and the search the unrepresented weight
+// triggers finds the truth.
+TEST(BeliefTracker, PlacesTheGlobalSearchLeftOutAreNotRuledOut) {
+  SKIP_WITHOUT_SHARED_DATA();
+  const World w = loadWorld(sourcePath("config/worlds/willow.yaml"));
+  LaserModelOptions lo = simulatedLaserOptions();
+  lo.beams.laser_range_max = 3.0;
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 3.0), lo);
+  const SceneEvents events(w);
+  ActiveLocOptions o;
+  o.max_steps = 4;
+  const Primitive turn{"turn_right", {Eigen::Vector3d(0.0, 0.0, -M_PI / 2)}};
+  const ActiveRun run =
+      activeLocalizationRun(model, events, {turn}, ActivePolicy::kRandom, Pose2{40.189, 30.091, 1.387}, 0, o, 7919 + 10);
+  std::printf("[unrepresented] willow, 3 m laser: %zu hypotheses, dropped %.3f; %s after %d turns\n", run.hypotheses,
+              run.global_dropped_mass,
+              run.success           ? "localised right"
+              : run.confident_wrong ? "CONFIDENTLY WRONG"
+                                    : "not localised",
+              run.steps);
+  EXPECT_GT(run.global_dropped_mass, 0.3);
+  EXPECT_FALSE(run.confident_wrong);
+  EXPECT_TRUE(run.success);
 }
 
 }  // namespace

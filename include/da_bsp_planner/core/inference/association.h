@@ -41,6 +41,7 @@ struct UpdateResult {
   std::size_t hypotheses = 0;  // (i, j) pairs solved
   std::size_t support = 0;     // |A| * M_k: the association space the weights are a distribution over
   double log_evidence = 0.0;   // log p(z | H^-) = log sum_ij xi_j w_ij (w_s of Algorithm 1)
+  double log_best = 0.0;       // max_ij log w_ij: the best hypothesis' evidence, without its prior weight
   double pruned_mass = 0.0;    // posterior weight dropped by pruning and the max_components cap, before renormalising
   bool informative = false;    // false: no hypothesis explained z; the posterior is the prior
   std::string message;         // why not informative

@@ -15,6 +15,17 @@
 // look-alike place that is starting to differ). Then, with `recover`, the global hypotheses of the scan
 // join the mixture with `recovery_share` of the weight while the current components stay, and the
 // following scans decide between them.
+//
+// Unrepresented mass: a global search that keeps 32 of 201 look-alike places has not ruled out the
+// other 169; renormalising the 32 would claim it had (willow, a 3 m laser: the truth among the dropped,
+// weight 1.0 on a wrong office after one turn). The weight it drops stays in the belief as
+// `unrepresented`, the places the mixture does not hold. Each update weighs them as explaining the scan
+// as well as the best hypothesis held (they are look-alikes; nothing observed tells them apart), so
+// the mass only moves to them as held hypotheses fail: the reported weight of a mode is its share of
+// what is held times (1 - unrepresented), and one lucky survivor of the cap is never `localized`.
+// Above `max_unrepresented`, at most every recovery_cooldown updates, the scan is searched again
+// (from where the robot has moved or turned to, the look-alikes may be fewer): its hypotheses join with
+// the unrepresented weight, and what that search drops in turn stays unrepresented.
 #pragma once
 
 #include <memory>
@@ -39,6 +50,7 @@ struct BeliefTrackerOptions {
   double explained_drop = 0.15;            // lost this far below the slow average, > 0
   bool recover = true;                     // when lost, add the scan's global hypotheses to the mixture
   double recovery_share = 0.5;             // the weight they get, (0, 1)
+  double max_unrepresented = 0.1;          // search again above this unrepresented weight, [0, 1]
   int recovery_cooldown = 5;               // updates to wait after a recovery before the next one
   UpdateOptions update;
   GlobalSearchOptions global;
@@ -54,6 +66,8 @@ struct TrackStep {
   std::size_t hypotheses = 0;        // components after the update (after a global localization: its hypotheses)
   double pruned_mass = 0.0;          // weight the update's pruning dropped
   double global_dropped_mass = 0.0;  // weight the global search's cap dropped
+  double unrepresented = 0.0;        // weight of the places the mixture does not hold, after this scan
+  bool researched = false;           // the unrepresented weight made the scan be searched again
   double scan_fit = 0.0;             // share of returns within fit_distance of an obstacle at the heaviest mode
   double explained = 0.0;            // this scan's (see above), before smoothing; above 1 for a scan that fits
                                      // better than the sensor model expects of a right pose
@@ -101,6 +115,9 @@ class BeliefTracker {
   bool globalPending() const { return state_.global_pending; }
   const std::optional<Pose2>& odomAtUpdate() const { return state_.odom_at_update; }
   double smoothedExplained() const { return state_.explained; }
+  // The weight of the places the mixture does not hold (see above); the belief's weights are shares of
+  // the rest, so a mode's weight is w (1 - unrepresented()).
+  double unrepresented() const { return state_.unrepresented; }
   double usualExplained() const { return state_.explained_slow; }
   bool lost() const;
   const BeliefTrackerOptions& options() const { return options_; }
@@ -112,6 +129,13 @@ class BeliefTracker {
   GlobalHypotheses searchGlobally(const LaserModel& laser, const LaserScan& scan);
   TrackStep step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
   void globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step);
+  // The global hypotheses of `scan` join the belief with `share` of the weight; the weight they and the
+  // components cap drop stays unrepresented (with `carried`, what was unrepresented and is not searched).
+  void joinGlobal(const GlobalHypotheses& found, double share, double carried);
+  // Above max_unrepresented: the search's places not held yet take over the unrepresented weight.
+  void researchUnrepresented(const GlobalHypotheses& found);
+  // Normalises and caps the components; `held` and `missing` are the held and unrepresented weight.
+  void capAndKeepUnrepresented(double held, double missing);
 
   const SceneEvents& events_;
   const Se2MotionModel& motion_;
@@ -127,6 +151,8 @@ class BeliefTracker {
     double explained = 1.0, explained_slow = 1.0;
     int explained_count = 0;  // scans in the averages since the belief was set
     int since_recovery = 0;
+    double unrepresented = 0.0;
+    int since_search = 0;  // updates since the last global search
   };
   State state_;
   std::unique_ptr<GlobalSearcher> searcher_;
