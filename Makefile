@@ -7,7 +7,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bi
   -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps sync build demo test bench fuzz evaluation evaluation-live calibration active-localization clean
+.PHONY: all deps sync build demo test bench fuzz evaluation evaluation-live calibration active-localization aliasing-maps clean
 all: build
 
 deps:
@@ -79,6 +79,13 @@ calibration: build
 ACTIVE_STARTS ?= 50
 active-localization: build
 	bash scripts/dev/run_active_localization.sh $(WS) $(ACTIVE_STARTS)
+
+# The aliasing maps of the simulated worlds, cached next to their world files (config/worlds/
+# <world>_aliasing_<floor>.yaml, git-ignored), where the node picks them up: published on
+# aliasing_map/<floor> (RViz: the "aliasing" displays) and steering plan_action's map paths.
+aliasing-maps: build
+	for w in two_rooms two_corridors four_floors; do \
+	  $(WS)/devel/lib/da_bsp_planner/aliasing_map --world config/worlds/$$w.yaml --simulated-laser || exit 1; done
 
 # The same closed loop live: simulator, node and executive per run (about 5 min: 36 runs; docs/evaluation_live.md).
 evaluation-live: build

@@ -6,7 +6,7 @@
 #   (e.g. service calls); the Willow screenshot of the README:
 #   BEFORE_SHOT='rosservice call /global_localization; sleep 4; rosservice call /execute_step; sleep 3' \
 #     bash scripts/take_screenshot.sh 12 docs/rviz_willow.png scenario:=$PWD/config/scenarios/willow.yaml \
-#     interactive:=true rviz_config:=$PWD/rviz/willow.rviz
+#     true_start:=office interactive:=true rviz_config:=$PWD/rviz/willow.rviz
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 WAIT=${1:-10}

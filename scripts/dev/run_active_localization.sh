@@ -6,13 +6,17 @@ ws=$1
 starts=$2
 shift 2
 worlds=("$@")
-[ ${#worlds[@]} -gt 0 ] || worlds=(two_rooms four_floors two_corridors willow mac_1st_floor)
+# WORLD or WORLD@RANGE (the laser's range in metres; 8 by default): the real buildings with a 3 m laser
+# too, where look-alike offices appear in the simulator (with the 8 m laser one scan tells them apart).
+[ ${#worlds[@]} -gt 0 ] || worlds=(two_rooms four_floors two_corridors willow mac_1st_floor willow@3)
 source "$ws/devel/setup.bash"  # before set -u: ROS's profile scripts read unset variables
 set -u
 out=build/active_loc
 mkdir -p "$out"
 run() {
-  "$ws/devel/lib/da_bsp_planner/active_loc" --world "$1" --starts "$starts" --csv "$out/$1.csv" \
+  local world=${1%@*} range=8
+  [ "$world" = "$1" ] || range=${1#*@}
+  "$ws/devel/lib/da_bsp_planner/active_loc" --world "$world" --range "$range" --starts "$starts" --csv "$out/$1.csv" \
     --trajectories "$out/$1_trajectories.csv" 2> "$out/$1.log" || { echo "active_loc $1 failed: $out/$1.log"; return 1; }
   echo "active_loc $1: $(grep -c ': localized in' "$out/$1.log") localised right, $(grep -c 'CONFIDENTLY WRONG' "$out/$1.log") confidently wrong of $(grep -c ' run [0-9]*: ' "$out/$1.log") runs"
 }

@@ -104,6 +104,10 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "[active_loc] %s: %d start poses, %d redrawn (their scan too empty to localise)\n", world_name.c_str(),
                  starts, redrawn);
+    // A laser other than the 8 m one is part of the row's name: willow@3m.
+    char label[64];
+    std::snprintf(label, sizeof(label), "%s@%gm", world_name.c_str(), range);
+    const std::string name = range == 8.0 ? world_name : std::string(label);
     std::ofstream csv(csv_path);
     csv << "world,policy,run,x,y,yaw,floor,hypotheses,dropped_mass,localized,success,confident_wrong,steps,path_length,time,"
            "plan_cpu_mean,plan_cpu_max,plan_cpu_steps,primitives\n";
@@ -131,15 +135,14 @@ int main(int argc, char** argv) {
         for (const std::string& p : run.primitives) prims += (prims.empty() ? "" : " ") + p;
         char line[4096];
         std::snprintf(line, sizeof(line), "%s,%s,%d,%.3f,%.3f,%.3f,%d,%zu,%.3g,%d,%d,%d,%d,%.3f,%.2f,%.4f,%.4f,%s,%s\n",
-                      world_name.c_str(), toString(policy).c_str(), r, start.x, start.y, start.yaw, floor, run.hypotheses,
+                      name.c_str(), toString(policy).c_str(), r, start.x, start.y, start.yaw, floor, run.hypotheses,
                       run.global_dropped_mass, run.localized, run.success, run.confident_wrong, run.steps, run.path_length,
                       run.time, run.plan_cpu.empty() ? 0.0 : cpu_sum / run.plan_cpu.size(), cpu_max, cpus.c_str(), prims.c_str());
         csv << line << std::flush;
         for (std::size_t k = 0; traj.is_open() && k < run.trajectory.size(); ++k)
-          traj << world_name << "," << toString(policy) << "," << r << "," << k << "," << run.trajectory[k].x << ","
+          traj << name << "," << toString(policy) << "," << r << "," << k << "," << run.trajectory[k].x << ","
                << run.trajectory[k].y << "," << run.trajectory[k].yaw << "\n";
-        std::fprintf(stderr, "[active_loc] %s %s run %d: %s in %d steps, %.1f m\n", world_name.c_str(), toString(policy).c_str(),
-                     r,
+        std::fprintf(stderr, "[active_loc] %s %s run %d: %s in %d steps, %.1f m\n", name.c_str(), toString(policy).c_str(), r,
                      run.success           ? "localized"
                      : run.confident_wrong ? "CONFIDENTLY WRONG"
                                            : "not localized",
