@@ -85,10 +85,10 @@ target_link_libraries(da_bsp_core PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ${OC
 # tools and tests use it, the node does not ----
 add_library(da_bsp_paper
   src/paper/abstract_example.cpp
+  src/paper/active_localization.cpp
   src/paper/calibration.cpp
   src/paper/calibration_trials.cpp
   src/paper/carmen_log.cpp
-  src/paper/active_localization.cpp
   src/paper/evaluation.cpp
   src/paper/linear_gaussian_model.cpp
   src/paper/linear_motion_model.cpp
@@ -165,7 +165,7 @@ install(FILES rviz_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/grade_run scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
-  scripts/evaluate_live scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
+  scripts/evaluate_live scripts/plot_active_localization scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Not installed: the rostests' nodes (rostest runs them from the package's test/rostest), the

@@ -43,6 +43,9 @@ class TestPlannerBag(unittest.TestCase):
         # (3 m apart: about 1.1 m of sigma for four floors at 0.25 each), and the state says so.
         self.assertTrue(poses, "no pose published")
         self.assertGreater(math.sqrt(poses[0].pose.covariance[14]), 1.0)
+        # The state follows the belief and pose on its own topic: wait for it too.
+        while "ambiguous" not in states and time.time() < deadline:
+            time.sleep(0.05)
         self.assertIn("ambiguous", states)
         # Until the bag ends (no ground truth for a second): the robot drove 4 m (fwd_2) and stood.
         while time.time() < deadline and time.time() - arrival[0] < 1.0:

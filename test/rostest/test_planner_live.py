@@ -60,7 +60,9 @@ class TestPlannerLive(unittest.TestCase):
         self.assertGreater(fwd2.eta_da, 0.9)
         self.assertLess(fwd2.truth_lost, 0.1)
         self.assertTrue(all(0.0 <= e.truth_lost <= 1.0 for e in res.scores))
-        self.assertGreater(min(e.expected_modes for e in res.scores if e.name != "fwd_2"), 3.0)
+        # The other primitives leave the floors ambiguous (a path from the map may not: it can reach
+        # where the floors differ, at a higher control cost).
+        self.assertGreater(min(e.expected_modes for e in res.scores if e.name in fixed - {"fwd_2"}), 3.0)
         self.assertEqual(len(res.belief.components), 4)
         self.assertGreater(res.planning_time, 0.0)
 
