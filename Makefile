@@ -86,6 +86,7 @@ active-localization: build
 aliasing-maps: build
 	for w in two_rooms two_corridors four_floors; do \
 	  $(WS)/devel/lib/da_bsp_planner/aliasing_map --world config/worlds/$$w.yaml --simulated-laser || exit 1; done
+	$(MAKE) sync  # the workspace's copy of config/, where the node reads them
 
 # The same closed loop live: simulator, node and executive per run (about 5 min: 36 runs; docs/evaluation_live.md).
 evaluation-live: build
