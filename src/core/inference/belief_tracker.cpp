@@ -316,32 +316,32 @@ void BeliefTracker::joinGlobal(const GlobalHypotheses& found, double share, doub
 }
 
 void BeliefTracker::researchUnrepresented(const GlobalHypotheses& found) {
-  // The search's places not held already are some of the unrepresented ones; with those its cap dropped
-  // (found.dropped_mass of its total) they share the unrepresented weight by the search's evidence.
+  // The unrepresented weight goes to the places this search finds, by its evidence: to the held
+  // component at a place it finds again (the update weighed the places not held as well as the best
+  // held hypothesis, so the pool belongs to whichever places explain the scan), as a new component
+  // elsewhere; the part its own cap dropped (found.dropped_mass of it) stays unrepresented.
   const GlobalSearchOptions& g = options_.global;
-  std::vector<Component> fresh;
-  double fresh_mass = 0.0;
-  for (const Component& c : found.belief.components) {
-    const bool held = std::any_of(state_.belief.components.begin(), state_.belief.components.end(), [&](const Component& h) {
-      return h.floor == c.floor && std::hypot(h.mean[0] - c.mean[0], h.mean[1] - c.mean[1]) < g.min_separation &&
-             std::abs(wrapAngle(h.mean[2] - c.mean[2])) < g.min_separation_yaw;
-    });
-    if (held) continue;
-    fresh.push_back(c);
-    fresh_mass += c.weight * (1.0 - found.dropped_mass);
-  }
-  const double u = state_.unrepresented, rest = fresh_mass + found.dropped_mass;
-  if (!(rest > 0.0)) {  // every place the search kept is held, and it kept every one within its ratio
-    state_.unrepresented = 0.0;
-    return;
-  }
-  const double held = 1.0 - u;
+  const double u = state_.unrepresented, held = 1.0 - u;
   for (Component& c : state_.belief.components) c.weight *= held;
-  for (Component& c : fresh) {
-    c.weight *= u * (1.0 - found.dropped_mass) / rest;
-    state_.belief.components.push_back(std::move(c));
+  const std::size_t n_held = state_.belief.components.size();
+  for (const Component& c : found.belief.components) {
+    const double share = u * (1.0 - found.dropped_mass) * c.weight;
+    Component* same = nullptr;
+    for (std::size_t k = 0; k < n_held; ++k) {
+      Component& h = state_.belief.components[k];
+      if (h.floor == c.floor && std::hypot(h.mean[0] - c.mean[0], h.mean[1] - c.mean[1]) < g.min_separation &&
+          std::abs(wrapAngle(h.mean[2] - c.mean[2])) < g.min_separation_yaw && (!same || h.weight > same->weight))
+        same = &h;
+    }
+    if (same) {
+      same->weight += share;
+    } else {
+      Component fresh = c;
+      fresh.weight = share;
+      state_.belief.components.push_back(std::move(fresh));
+    }
   }
-  capAndKeepUnrepresented(held + u * fresh_mass / rest, u * found.dropped_mass / rest);
+  capAndKeepUnrepresented(1.0 - u * found.dropped_mass, u * found.dropped_mass);
 }
 
 void BeliefTracker::capAndKeepUnrepresented(double held, double missing) {

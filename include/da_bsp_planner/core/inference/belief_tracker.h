@@ -24,8 +24,9 @@
 // the mass only moves to them as held hypotheses fail: the reported weight of a mode is its share of
 // what is held times (1 - unrepresented), and one lucky survivor of the cap is never `localized`.
 // Above `max_unrepresented`, at most every recovery_cooldown updates, the scan is searched again
-// (from where the robot has moved or turned to, the look-alikes may be fewer): its hypotheses join with
-// the unrepresented weight, and what that search drops in turn stays unrepresented.
+// (from where the robot has moved or turned to, the look-alikes may be fewer): the unrepresented weight
+// goes to the places it finds by their evidence (to a held component at a place found again, as a new
+// one elsewhere), and what that search drops in turn stays unrepresented.
 #pragma once
 
 #include <memory>
@@ -132,7 +133,7 @@ class BeliefTracker {
   // The global hypotheses of `scan` join the belief with `share` of the weight; the weight they and the
   // components cap drop stays unrepresented (with `carried`, what was unrepresented and is not searched).
   void joinGlobal(const GlobalHypotheses& found, double share, double carried);
-  // Above max_unrepresented: the search's places not held yet take over the unrepresented weight.
+  // Above max_unrepresented: the places the search finds take the unrepresented weight over.
   void researchUnrepresented(const GlobalHypotheses& found);
   // Normalises and caps the components; `held` and `missing` are the held and unrepresented weight.
   void capAndKeepUnrepresented(double held, double missing);
