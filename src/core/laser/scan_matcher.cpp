@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/validation.h"
@@ -31,14 +32,22 @@ struct MatchProblem {
   enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 3 };
 
   MatchProblem(const ScanCost& scan, const Eigen::Vector3d& mean, const Eigen::Matrix3d& sqrt_info)
-      : scan_(scan), mean_(mean), sqrt_info_(sqrt_info), n_(scan.num_residuals()), row_major_(3 * n_) {}
+      : scan_(scan), mean_(mean), sqrt_info_(sqrt_info), n_(scan.num_residuals()), residuals_(n_), row_major_(3 * n_) {}
 
   int NumResiduals() const { return n_ + 3; }
 
   // `jacobian`: column-major, NumResiduals() x 3 (TinySolver's layout; ScanCost's is row-major).
+  // TinySolver evaluates an accepted step twice, the cost and then the Jacobian at the same x: the
+  // Jacobian costs the scan little more than its residuals, so each evaluation keeps both and the
+  // second is a copy (a third of a match's time).
   bool operator()(const double* x, double* residuals, double* jacobian) const {
-    double* row_major = row_major_.data();
-    if (!scan_.Evaluate(&x, residuals, jacobian ? &row_major : nullptr)) return false;
+    if (!(valid_ && x[0] == x_[0] && x[1] == x_[1] && x[2] == x_[2])) {
+      double* row_major = row_major_.data();
+      valid_ = scan_.Evaluate(&x, residuals_.data(), &row_major);
+      if (!valid_) return false;
+      std::copy(x, x + 3, x_);
+    }
+    std::copy(residuals_.begin(), residuals_.end(), residuals);
     const Eigen::Vector3d d(x[0] - mean_.x(), x[1] - mean_.y(), wrapAngle(x[2] - mean_.z()));
     Eigen::Map<Eigen::Vector3d>(residuals + n_) = sqrt_info_ * d;
     if (jacobian) {
@@ -56,7 +65,11 @@ struct MatchProblem {
   Eigen::Vector3d mean_;
   Eigen::Matrix3d sqrt_info_;
   int n_;
-  mutable std::vector<double> row_major_;  // one solve per problem object: not shared between threads
+  // The last evaluation: one solve per problem object, not shared between threads.
+  mutable bool valid_ = false;
+  mutable double x_[3] = {0.0, 0.0, 0.0};
+  mutable std::vector<double> residuals_;
+  mutable std::vector<double> row_major_;
 };
 
 }  // namespace

@@ -42,8 +42,11 @@ class ScanCost final : public ceres::CostFunction {
       double gx, gy;
       const double u = field_.distance(x[0] + rx, x[1] + ry, &gx, &gy) * inv_sigma_;
       // Cauchy: rho(s) = a^2 log(1 + s / a^2), rho'(s) = 1 / (1 + s / a^2).
-      const double q = 1.0 + u * u / a2_;
-      const double rho = a2_ * std::log1p(u * u / a2_);
+      const double t = u * u / a2_;
+      const double q = 1.0 + t;
+      // log(q) rather than log1p(t), which cost a quarter of a match; below 1e-3, where log(q) would
+      // lose digits, three terms of log1p's series (error < t^4 / 4).
+      const double rho = a2_ * (t < 1e-3 ? t * (1.0 - t * (0.5 - t / 3.0)) : std::log(q));
       const double f = std::copysign(std::sqrt(rho), u);
       residuals[k] = scale_ * f;
       if (J) {
