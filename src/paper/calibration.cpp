@@ -1,5 +1,6 @@
 #include "da_bsp_planner/paper/calibration.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -7,8 +8,16 @@
 namespace da_bsp {
 
 bool holdsTruth(const Component& c, const Pose2& truth, int truth_floor, const TruthBounds& b) {
-  return c.floor == truth_floor && c.mean.size() >= 3 && std::hypot(c.mean[0] - truth.x, c.mean[1] - truth.y) <= b.xy &&
-         std::abs(wrapAngle(c.mean[2] - truth.yaw)) <= b.yaw;
+  if (c.floor != truth_floor || c.mean.size() < 3) return false;
+  const Eigen::Vector2d d(c.mean[0] - truth.x, c.mean[1] - truth.y);
+  const double yaw = std::abs(wrapAngle(c.mean[2] - truth.yaw));
+  if (d.norm() <= b.xy && yaw <= b.yaw) return true;
+  if (!(b.spread_sigmas > 0.0) || c.cov.rows() < 3) return false;
+  const Eigen::Matrix2d xy = c.cov.topLeftCorner<2, 2>();
+  const Eigen::LLT<Eigen::Matrix2d> llt(xy);
+  if (llt.info() != Eigen::Success) return false;
+  const double g2 = b.spread_sigmas * b.spread_sigmas;
+  return d.dot(llt.solve(d)) <= g2 && (yaw <= b.yaw || yaw * yaw <= g2 * c.cov(2, 2));
 }
 
 double weightOnTruth(const Gmm& belief, const Pose2& truth, int truth_floor, const TruthBounds& bounds) {

@@ -1,7 +1,7 @@
 // How honest the belief's weights are, on data where the truth is known. Per trial (one global
 // localization, or one DA update) the heaviest hypothesis is a prediction "the robot is here" with
 // confidence = its weight; it is right when it holds the truth (within 1 m and 0.5 rad on the true
-// floor, the bounds). Over many trials: the reliability diagram (binned confidence against
+// floor, the bounds, or within 3 sigmas of the hypothesis's spread). Over many trials: the reliability diagram (binned confidence against
 // the frequency of being right), the expected calibration error (ECE, top-label, as Guo et al. 2017),
 // the Brier score of that prediction, and the confident-wrong count (weight > 0.9 on a hypothesis
 // that does not hold the truth), the failure DA-BSP exists to avoid.
@@ -19,6 +19,9 @@ struct TruthBounds {
   double xy = 1.0;         // [m]
   double yaw = 0.5;        // [rad]
   double confident = 0.9;  // a weight above this is a confident claim
+  // Or the truth lies within this many sigmas of the component's own spread: a hypothesis spread along
+  // a corridor the scan cannot place it in holds a truth 2 m from its mean (0: the mean's distance only).
+  double spread_sigmas = 3.0;
 };
 
 bool holdsTruth(const Component& c, const Pose2& truth, int truth_floor, const TruthBounds& bounds = TruthBounds());

@@ -1,5 +1,6 @@
 #include "da_bsp_planner/core/laser/global_search.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -440,6 +441,78 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
         left += std::exp(distinct_leaves[k].score - best_leaf_refined);
     return left / (kept + left);
   };
+  // The beam model's score of a pose on a floor, the presence prior included (-inf where it is 0).
+  auto fullScore = [&](int f, const Pose2& pose) {
+    const Floor& floor = world.floors[f];
+    return fine.logLikelihood(fine_beams, pose, *floor.field, floor.raycaster.get()) +
+           std::log(events_.presence(f, Eigen::Vector2d(pose.x, pose.y)));
+  };
+  // A scan that leaves a direction loose (a corridor without an end in range) has no curvature there:
+  // Laplace would count the broad prior's 10 m as the place's extent and outweigh every well-defined
+  // look-alike (two_rooms, four_floors: 0.92-0.95 on a corridor against the truth's office). Along
+  // that direction the place's evidence and spread come from the beam model itself, summed over a
+  // line of poses until it falls kPlateauDrop below the optimum (or off the free space): returns the
+  // correction to the Laplace evidence, and moves `comp`'s mean and variance along the line to the
+  // profile's.
+  auto alongPlateau = [&](int f, double peak, Component* comp) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(Eigen::Matrix3d(comp->cov));
+    const Eigen::Vector3d v = eig.eigenvectors().col(2);
+    const double lambda = eig.eigenvalues()(2);
+    constexpr double kPlateauDrop = 12.0;  // [nats]: what lies beyond holds < 1e-5 of a step's weight
+    const double h = 0.5 * res, reach = 3.0 * std::sqrt(lambda);
+    const Eigen::Vector3d mean = comp->mean;
+    double mass = 1.0, first = 0.0, second = 0.0;  // of exp(score - peak), in steps of h; t = 0 counted
+    for (const double dir : {-1.0, 1.0})
+      for (double t = h; t <= reach; t += h) {
+        const Eigen::Vector3d x = mean + dir * t * v;
+        const double w = std::exp(fullScore(f, Pose2::fromVector(x)) - peak);
+        if (!(w > std::exp(-kPlateauDrop))) break;
+        mass += w;
+        first += w * dir * t;
+        second += w * t * t;
+      }
+    const double shift = first / mass, var = std::max(second / mass - shift * shift, h * h / 12.0);
+    comp->mean = mean + shift * v;
+    comp->cov = comp->cov + (var - lambda) * v * v.transpose();
+    return std::log(mass * h) - 0.5 * std::log(2.0 * M_PI * lambda);
+  };
+  // Ceres from a leaf; its Laplace evidence weighs the place. The matcher's cost is a smooth surrogate
+  // of the beam model (no ray casting): where the scan leaves a direction loose (a corridor) it can
+  // slide off the model's optimum, so the place's pose is the better of the optimum and the leaf by
+  // the model itself (four_floors: a refine 7 cm along a corridor lost 19 nats).
+  auto refine = [&](const Leaf& l) {
+    broad.mean = l.pose.vector();
+    const ScanMatch m = model_.matcher().match(fine_beams, *world.floors[l.floor].field, broad, l.pose);
+    if (m.status == SolveStatus::kFailed || m.status == SolveStatus::kNoInformation) return;
+    Component comp;
+    comp.mean = m.posterior.mean;
+    comp.cov = m.posterior.cov;
+    comp.floor = l.floor;
+    double score = fullScore(l.floor, Pose2::fromVector(comp.mean));
+    if (!(score >= l.score)) {
+      comp.mean = l.pose.vector();
+      score = l.score;
+    }
+    if (!std::isfinite(score)) return;  // no presence there
+    // Laplace evidence under a flat prior, times the presence prior.
+    double log_w = score + 0.5 * logDet2Pi(comp.cov);
+    if (m.status == SolveStatus::kDegenerate) log_w += alongPlateau(l.floor, score, &comp);
+    comp.scene = events_.sceneAt(l.floor, comp.mean.head<2>());
+    // One place, one hypothesis: the better of two optima closer than min_separation.
+    const int k = near(l.floor, comp.mean);
+    if (k >= 0 && log_weights[k] >= log_w) return;
+    if (k >= 0) {
+      found[k] = comp;
+      log_weights[k] = log_w;
+    } else {
+      found.push_back(comp);
+      log_weights.push_back(log_w);
+    }
+    if (log_w > best_log) {
+      best_log = log_w;
+      best_leaf_refined = l.score;
+    }
+  };
   // The refine budget: max_refine places, and more, in batches up to four times that, while the
   // places left would hold more than 1% of the mass (a building aliased in many places).
   constexpr int kBatch = 32;
@@ -458,33 +531,20 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
       continue;
     }
     ++refined;
-    broad.mean = l.pose.vector();
-    const ScanMatch m = model_.matcher().match(fine_beams, *world.floors[l.floor].field, broad, l.pose);
-    if (m.status == SolveStatus::kFailed || m.status == SolveStatus::kNoInformation) continue;
-    const double presence = events_.presence(l.floor, m.posterior.mean.head<2>());
-    if (!(presence > 0.0)) continue;
-    Component comp;
-    comp.mean = m.posterior.mean;
-    comp.cov = m.posterior.cov;
-    comp.floor = l.floor;
-    comp.scene = events_.sceneAt(l.floor, comp.mean.head<2>());
-    const Floor& floor = world.floors[l.floor];
-    const double ll = fine.logLikelihood(fine_beams, Pose2::fromVector(comp.mean), *floor.field, floor.raycaster.get());
-    // Laplace evidence under a flat prior, times the presence prior.
-    const double log_w = ll + 0.5 * logDet2Pi(comp.cov) + std::log(presence);
-    // One place, one hypothesis: the better of two optima closer than min_separation.
-    const int k = near(l.floor, comp.mean);
-    if (k >= 0 && log_weights[k] >= log_w) continue;
-    if (k >= 0) {
-      found[k] = comp;
-      log_weights[k] = log_w;
-    } else {
-      found.push_back(comp);
-      log_weights.push_back(log_w);
-    }
-    if (log_w > best_log) {
-      best_log = log_w;
-      best_leaf_refined = l.score;
+    refine(l);
+  }
+  // Identical floors are the commonest aliasing, and the lattice's best leaf on one copy can lie
+  // outside the matcher's basin where another copy's does not (four_floors: the truth's floor missing,
+  // weight 1 on its copy): each optimum within the ratio seeds the same pose on every other floor
+  // that scores it within the ratio (refine keeps the better of it and an optimum found there).
+  for (std::size_t k = 0; k < found.size() && world.floors.size() > 1; ++k) {
+    if (log_weights[k] < best_log - log_ratio) continue;
+    const Pose2 pose = Pose2::fromVector(found[k].mean);
+    const double own = fullScore(found[k].floor, pose);
+    for (int f = 0; f < static_cast<int>(world.floors.size()); ++f) {
+      if (f == found[k].floor) continue;
+      const double score = fullScore(f, pose);
+      if (score >= own - log_ratio) refine(Leaf{f, pose, score});
     }
   }
   if (found.empty()) return result;

@@ -70,7 +70,7 @@ TEST(BeliefTracker, TracksADrivenRobotWithoutRaisingLost) {
   }
   EXPECT_GT(updates, 40);
   EXPECT_EQ(recoveries, 0);
-  EXPECT_TRUE(holdsTruth(heaviest(tracker.belief()), d.truth, 0, {0.3, 0.1}));
+  EXPECT_TRUE(holdsTruth(heaviest(tracker.belief()), d.truth, 0, {0.3, 0.1, 0.9, 0.0}));
 }
 
 TEST(BeliefTracker, KidnappedToADistinctPlaceRecoversWithinTwentyScans) {

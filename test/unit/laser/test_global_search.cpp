@@ -70,7 +70,7 @@ TEST_P(EveryWorld, TheTruthIsAmongTheHypotheses) {
   const GlobalSearcher searcher(model, events, GlobalSearchOptions());
   std::mt19937_64 rng(31);
   std::uniform_int_distribution<int> floor(0, static_cast<int>(w.floors.size()) - 1);
-  int found = 0, incomplete = 0, blind = 0;
+  int found = 0, incomplete = 0, blind = 0, confident_wrong = 0;
   for (int k = 0; k < trials; ++k) {
     const int f = floor(rng);
     const Pose2 truth = sampleFreePose(w, f, rng, 0.3);
@@ -83,26 +83,30 @@ TEST_P(EveryWorld, TheTruthIsAmongTheHypotheses) {
     const GlobalHypotheses g = searcher.search(scan);
     incomplete += !g.complete;
     found += weightOnTruth(g.belief, truth, f) > 0.0;
-    if (getenv("DA_BSP_DEBUG") && !(weightOnTruth(g.belief, truth, f) > 0.0)) {
+    // The weight the node would report for the heaviest hypothesis, on a place that is not the truth's.
+    double heaviest = 0.0;
+    for (const Component& c : g.belief.components) heaviest = std::max(heaviest, c.weight * (1.0 - g.dropped_mass));
+    const bool wrong = heaviest > 0.9 && weightOnTruth(g.belief, truth, f) < 0.1;
+    confident_wrong += wrong;
+    if (getenv("DA_BSP_DEBUG") && (wrong || !(weightOnTruth(g.belief, truth, f) > 0.0))) {
       std::printf("missed: floor %d (%.2f, %.2f, %.2f): %zu hypotheses, %zu within the ratio, %.3f dropped, complete %d\n", f,
                   truth.x, truth.y, truth.yaw, g.belief.size(), g.within_ratio, g.dropped_mass, g.complete);
       const auto z = model.bind(scan);
       std::printf("  truth ll %.1f\n", z->logLikelihood(truth.vector(), events.sceneAt(f, Eigen::Vector2d(truth.x, truth.y))));
       for (const Component& c : g.belief.components)
-        std::printf("  hyp f%d (%.2f, %.2f, %.2f) w %.3f ll %.1f\n", c.floor, c.mean[0], c.mean[1], c.mean[2], c.weight,
+        std::printf("  hyp f%d (%.2f, %.2f, %.2f) w %.3f sig %.3f %.3f %.3f ll %.1f\n", c.floor, c.mean[0], c.mean[1], c.mean[2], c.weight, std::sqrt(c.cov(0, 0)), std::sqrt(c.cov(1, 1)), std::sqrt(c.cov(2, 2)),
                     z->logLikelihood(c.mean, c.scene));
     }
   }
   std::printf(
-      "[global] %s: the truth among the hypotheses at %d of %d random poses (%d searches incomplete; %d poses "
-      "redrawn, their scan too empty to localise)\n",
-      name, found, trials, incomplete, blind);
-  // The 99%, but for two worlds that meet 98% (196 of 200; the README says why): in
-  // four_floors the cap of 32 drops some of up to 66 places within the ratio, and in both a refine
-  // can converge to a neighbouring optimum instead of the truth's.
-  const std::string world = name;
-  const double share = world == "four_floors" || world == "two_corridors" ? 0.98 : 0.99;
-  EXPECT_GE(found, static_cast<int>(std::ceil(share * trials)));
+      "[global] %s: the truth among the hypotheses at %d of %d random poses, %d confidently wrong (%d searches "
+      "incomplete; %d poses redrawn, their scan too empty to localise)\n",
+      name, found, trials, confident_wrong, incomplete, blind);
+  EXPECT_GE(found, static_cast<int>(std::ceil(0.99 * trials)));
+  // A place missed is honest only when the weight says so: never > 0.9 on a wrong place (four_floors
+  // put 1.00 on floor 0 with the truth at the same pose on identical floor 2 before the refine
+  // seeded the other floors).
+  EXPECT_EQ(confident_wrong, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, EveryWorld,
