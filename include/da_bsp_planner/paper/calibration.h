@@ -1,10 +1,11 @@
 // How honest the belief's weights are, on data where the truth is known. Per trial (one global
 // localization, or one DA update) the heaviest hypothesis is a prediction "the robot is here" with
 // confidence = its weight; it is right when it holds the truth (within 1 m and 0.5 rad on the true
-// floor, the bounds, or within 3 sigmas of the hypothesis's spread). Over many trials: the reliability diagram (binned confidence against
-// the frequency of being right), the expected calibration error (ECE, top-label, as Guo et al. 2017),
-// the Brier score of that prediction, and the confident-wrong count (weight > 0.9 on a hypothesis
-// that does not hold the truth), the failure DA-BSP exists to avoid.
+// floor, the bounds, or within 3 sigmas of the hypothesis's own spread). Over many trials: the
+// reliability diagram (binned confidence against the frequency of being right), the expected
+// calibration error (ECE, top-label, as Guo et al. 2017), the Brier score of that prediction, and the
+// confident-wrong count (weight > 0.9 on a hypothesis that does not hold the truth), the failure
+// DA-BSP exists to avoid.
 #pragma once
 
 #include <cstddef>

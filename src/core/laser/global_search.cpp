@@ -489,13 +489,17 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     comp.cov = m.posterior.cov;
     comp.floor = l.floor;
     double score = fullScore(l.floor, Pose2::fromVector(comp.mean));
-    if (!(score >= l.score)) {
+    const bool at_leaf = !(score >= l.score);
+    if (at_leaf) {
       comp.mean = l.pose.vector();
       score = l.score;
     }
     if (!std::isfinite(score)) return;  // no presence there
     // Laplace evidence under a flat prior, times the presence prior.
     double log_w = score + 0.5 * logDet2Pi(comp.cov);
+    // A leaf is a lattice pose, within half a cell and half a yaw step of the place's optimum: its
+    // spread covers that (the next scan's match would otherwise pay for the offset in its prior term).
+    if (at_leaf) comp.cov += Eigen::Vector3d(res * res, res * res, yaw_step * yaw_step).asDiagonal() * (1.0 / 12.0);
     if (m.status == SolveStatus::kDegenerate) log_w += alongPlateau(l.floor, score, &comp);
     comp.scene = events_.sceneAt(l.floor, comp.mean.head<2>());
     // One place, one hypothesis: the better of two optima closer than min_separation.

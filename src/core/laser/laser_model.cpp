@@ -65,6 +65,10 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
   const Eigen::Matrix3d info = Eigen::Matrix3d(prior.cov).inverse();
   const double scale = bm.tempering(beams_.points.size()) * static_cast<double>(beams_.points.size()) /
                        static_cast<double>(std::max<std::size_t>(1, search_beams_.points.size()));
+  const LaserModel::ScoreGrid& grid = model_.scoreGrid(s.floor);
+  const double inv_res = 1.0 / grid.resolution;
+  const std::size_t n_beams = search_beams_.points.size();
+  std::vector<double> bu(n_beams), bv(n_beams);  // the returns at one yaw, in cells from the pose
   struct Scored {
     Pose2 pose;
     double score;
@@ -73,24 +77,40 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
   for (int k = 0; k < n_yaw; ++k) {
     const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
     const double c = std::cos(yaw), sn = std::sin(yaw);
+    for (std::size_t b = 0; b < n_beams; ++b) {
+      const Eigen::Vector2d& p = search_beams_.points[b];
+      bu[b] = (c * p.x() - sn * p.y()) * inv_res;
+      bv[b] = (sn * p.x() + c * p.y()) * inv_res;
+    }
     for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
       for (double x = lo.x(); x <= hi.x() + 1e-9; x += step) {
         const Eigen::Vector2d p(x, y);
-        if (!s.region.contains(p) || !floor.map->isFree(p)) continue;
-        double score = 0.0;
-        for (const Eigen::Vector2d& b : search_beams_.points)
-          score += bm.logBeam(floor.field->bilinear(x + c * b.x() - sn * b.y(), y + sn * b.x() + c * b.y()));
+        if (!floor.map->isFree(p) || !s.region.contains(p)) continue;
+        const double u0 = (x - grid.origin.x()) * inv_res, v0 = (y - grid.origin.y()) * inv_res;
+        float sum = 0.0f;
+        for (std::size_t b = 0; b < n_beams; ++b) {
+          const double u = u0 + bu[b], v = v0 + bv[b];
+          sum += u >= 0.0 && v >= 0.0 && u < grid.width && v < grid.height
+                     ? grid.values[static_cast<std::size_t>(v) * grid.width + static_cast<std::size_t>(u)]
+                     : grid.outside;
+        }
         // Scaled to the full (tempered) beam count, so the prior weighs as it will in the match.
-        score *= scale;
         const Eigen::Vector3d d(x - prior.mean[0], y - prior.mean[1], wrapAngle(yaw - prior.mean[2]));
-        scored.push_back({{x, y, wrapAngle(yaw)}, score - 0.5 * d.dot(info * d)});
+        scored.push_back({{x, y, wrapAngle(yaw)}, scale * sum - 0.5 * d.dot(info * d)});
       }
   }
   if (scored.empty()) return {Pose2{start.x(), start.y(), prior.mean[2]}};
-  std::sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) { return a.score > b.score; });
+  // The best first, greedily kept when 1 m or 0.5 rad from those kept: the head of the ranking is
+  // selected and sorted (a few dozen per start usually suffice), the rest only if the head runs out.
+  const auto higher = [](const Scored& a, const Scored& b) { return a.score > b.score; };
+  const std::size_t head = std::min(scored.size(), static_cast<std::size_t>(64 * count));
+  const auto head_end = scored.begin() + static_cast<std::ptrdiff_t>(head);
+  std::nth_element(scored.begin(), head_end - 1, scored.end(), higher);
+  std::sort(scored.begin(), head_end, higher);
   std::vector<Pose2> out;
-  for (const Scored& c : scored) {
-    if (static_cast<int>(out.size()) >= count) break;
+  for (std::size_t i = 0; i < scored.size() && static_cast<int>(out.size()) < count; ++i) {
+    if (i == head) std::sort(scored.begin() + static_cast<std::ptrdiff_t>(head), scored.end(), higher);
+    const Scored& c = scored[i];
     const bool near = std::any_of(out.begin(), out.end(), [&](const Pose2& q) {
       return std::hypot(q.x - c.pose.x, q.y - c.pose.y) < 1.0 && std::abs(wrapAngle(q.yaw - c.pose.yaw)) < 0.5;
     });
@@ -163,6 +183,20 @@ LaserModel::LaserModel(const World& world, const Pose2& base_to_laser, LaserScan
   options_.validate();
   const std::string why = checkScan(layout_);
   if (!why.empty()) throw std::invalid_argument("laser layout: " + why);
+  for (const Floor& floor : world_.floors) {
+    ScoreGrid g;
+    g.origin = floor.map->origin();
+    g.resolution = floor.map->resolution();
+    g.width = floor.map->width();
+    g.height = floor.map->height();
+    g.outside = static_cast<float>(beam_model_.logBeam(floor.field->maxDistance()));
+    g.values.resize(static_cast<std::size_t>(g.width) * g.height);
+    for (int cy = 0; cy < g.height; ++cy)
+      for (int cx = 0; cx < g.width; ++cx)
+        g.values[static_cast<std::size_t>(cy) * g.width + cx] =
+            static_cast<float>(beam_model_.logBeam(floor.field->atCell(cx, cy)));
+    score_grids_.push_back(std::move(g));
+  }
 }
 
 std::unique_ptr<LaserLikelihood> LaserModel::bind(const LaserScan& scan) const {

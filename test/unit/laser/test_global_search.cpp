@@ -94,7 +94,8 @@ TEST_P(EveryWorld, TheTruthIsAmongTheHypotheses) {
       const auto z = model.bind(scan);
       std::printf("  truth ll %.1f\n", z->logLikelihood(truth.vector(), events.sceneAt(f, Eigen::Vector2d(truth.x, truth.y))));
       for (const Component& c : g.belief.components)
-        std::printf("  hyp f%d (%.2f, %.2f, %.2f) w %.3f sig %.3f %.3f %.3f ll %.1f\n", c.floor, c.mean[0], c.mean[1], c.mean[2], c.weight, std::sqrt(c.cov(0, 0)), std::sqrt(c.cov(1, 1)), std::sqrt(c.cov(2, 2)),
+        std::printf("  hyp f%d (%.2f, %.2f, %.2f) w %.3f sig %.3f %.3f %.3f ll %.1f\n", c.floor, c.mean[0], c.mean[1], c.mean[2],
+                    c.weight, std::sqrt(c.cov(0, 0)), std::sqrt(c.cov(1, 1)), std::sqrt(c.cov(2, 2)),
                     z->logLikelihood(c.mean, c.scene));
     }
   }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/laser/beam_model.h"
@@ -98,6 +99,18 @@ class LaserModel final : public ObservationModel {
   const ScanMatcher& matcher() const { return matcher_; }
   const LaserModelOptions& options() const { return options_; }
 
+  // A floor's score of one return ending anywhere in a cell: the beam model (logBeam) of the
+  // likelihood field at the cell's centre. The per-scene search reads it with one load per return,
+  // where bilinear interpolation and the beam model had been a third of a plan's time.
+  struct ScoreGrid {
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+    double resolution = 1.0;
+    int width = 0, height = 0;
+    float outside = 0.0f;  // beyond the map: the field's max_distance
+    std::vector<float> values;
+  };
+  const ScoreGrid& scoreGrid(int floor) const { return score_grids_.at(floor); }
+
  private:
   const World& world_;
   Pose2 base_to_laser_;
@@ -105,6 +118,7 @@ class LaserModel final : public ObservationModel {
   LaserModelOptions options_;
   BeamModel beam_model_;
   ScanMatcher matcher_;
+  std::vector<ScoreGrid> score_grids_;  // per floor
 };
 
 }  // namespace da_bsp
