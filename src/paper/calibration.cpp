@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "da_bsp_planner/core/belief/pose_report.h"
+
 namespace da_bsp {
 
 bool holdsTruth(const Component& c, const Pose2& truth, int truth_floor, const TruthBounds& b) {
@@ -18,6 +20,12 @@ bool holdsTruth(const Component& c, const Pose2& truth, int truth_floor, const T
   if (llt.info() != Eigen::Success) return false;
   const double g2 = b.spread_sigmas * b.spread_sigmas;
   return d.dot(llt.solve(d)) <= g2 && (yaw <= b.yaw || yaw * yaw <= g2 * c.cov(2, 2));
+}
+
+bool modeHoldsTruth(const Gmm& belief, const Component& mode, const Pose2& truth, int truth_floor, const TruthBounds& bounds) {
+  for (const Component& c : belief.components)
+    if (sameMode(c, mode) && holdsTruth(c, truth, truth_floor, bounds)) return true;
+  return false;
 }
 
 double weightOnTruth(const Gmm& belief, const Pose2& truth, int truth_floor, const TruthBounds& bounds) {
@@ -39,9 +47,12 @@ void CalibrationRecorder::add(const Gmm& belief, const Pose2& truth, int truth_f
     ++truth_missing_;
     return;
   }
-  const Component& h = heaviest(belief);
-  confidence_.push_back(h.weight);
-  right_.push_back(holdsTruth(h, truth, truth_floor, bounds_));
+  // The claim the node makes: its pose report's mode (pose_report.h: the components within 1 m and
+  // 0.5 rad of the one whose neighbourhood weighs most), at that mode's weight; right when one of the
+  // mode's components holds the truth.
+  const Component& h = heaviestMode(belief);
+  confidence_.push_back(modeWeight(belief, h));
+  right_.push_back(modeHoldsTruth(belief, h, truth, truth_floor, bounds_));
   const double on_truth = weightOnTruth(belief, truth, truth_floor, bounds_);
   on_truth_.push_back(on_truth);
   if (!(on_truth > 0.0)) ++truth_missing_;

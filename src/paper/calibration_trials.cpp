@@ -5,18 +5,20 @@
 #include <random>
 #include <stdexcept>
 
+#include "da_bsp_planner/core/belief/pose_report.h"
+
 namespace da_bsp {
 
 namespace {
 
 void listIfConfidentWrong(const char* kind, const World& world, const Gmm& belief, const TrialCase& c) {
   if (belief.empty()) return;
-  const Component& h = heaviest(belief);
-  if (h.weight <= TruthBounds().confident || holdsTruth(h, c.truth, c.floor)) return;
+  const Component& h = heaviestMode(belief);
+  if (modeWeight(belief, h) <= TruthBounds().confident || modeHoldsTruth(belief, h, c.truth, c.floor)) return;
   std::fprintf(stderr,
                "confident wrong (%s): truth %s (%.2f, %.2f, %.2f); claimed %s (%.2f, %.2f, %.2f) at %.3f, %zu components\n", kind,
                world.floors[c.floor].name.c_str(), c.truth.x, c.truth.y, c.truth.yaw, world.floors[h.floor].name.c_str(),
-               h.mean[0], h.mean[1], h.mean[2], h.weight, belief.size());
+               h.mean[0], h.mean[1], h.mean[2], modeWeight(belief, h), belief.size());
 }
 
 }  // namespace

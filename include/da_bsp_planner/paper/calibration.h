@@ -1,11 +1,12 @@
 // How honest the belief's weights are, on data where the truth is known. Per trial (one global
-// localization, or one DA update) the heaviest hypothesis is a prediction "the robot is here" with
-// confidence = its weight; it is right when it holds the truth (within 1 m and 0.5 rad on the true
-// floor, the bounds, or within 3 sigmas of the hypothesis's own spread). Over many trials: the
-// reliability diagram (binned confidence against the frequency of being right), the expected
-// calibration error (ECE, top-label, as Guo et al. 2017), the Brier score of that prediction, and the
-// confident-wrong count (weight > 0.9 on a hypothesis that does not hold the truth), the failure
-// DA-BSP exists to avoid.
+// localization, or one DA update) the claim the node would make is a prediction "the robot is here":
+// its pose report's mode (pose_report.h: the components within 1 m and 0.5 rad of the one whose
+// neighbourhood weighs most) at that mode's weight; it is right when one of the mode's components
+// holds the truth (within 1 m and 0.5 rad on the true floor, the bounds, or within 3 sigmas
+// of the component's own spread). Over many trials: the reliability diagram (binned confidence
+// against the frequency of being right), the expected calibration error (ECE, top-label, as Guo et
+// al. 2017), the Brier score of that prediction, and the confident-wrong count (weight > 0.9 on a
+// mode that does not hold the truth), the failure DA-BSP exists to avoid.
 #pragma once
 
 #include <cstddef>
@@ -26,6 +27,9 @@ struct TruthBounds {
 };
 
 bool holdsTruth(const Component& c, const Pose2& truth, int truth_floor, const TruthBounds& bounds = TruthBounds());
+// Whether a component of the pose report's mode at `mode` holds the truth.
+bool modeHoldsTruth(const Gmm& belief, const Component& mode, const Pose2& truth, int truth_floor,
+                    const TruthBounds& bounds = TruthBounds());
 // The weight of the components that hold the truth.
 double weightOnTruth(const Gmm& belief, const Pose2& truth, int truth_floor, const TruthBounds& bounds = TruthBounds());
 

@@ -41,7 +41,12 @@ bool near(const Component& c, const Eigen::Vector3d& m, int floor, const PoseRep
          std::abs(wrapAngle(c.mean[2] - m[2])) <= o.same_mode_yaw;
 }
 
-// The weight of the mode at component `k`: every component of its floor within same_mode of it.
+}  // namespace
+
+bool sameMode(const Component& c, const Component& at, const PoseReportOptions& o) {
+  return near(c, at.mean, at.floor, o);
+}
+
 double modeWeight(const Gmm& g, const Component& at, const PoseReportOptions& o) {
   double w = 0.0;
   for (const Component& c : g.components)
@@ -49,19 +54,24 @@ double modeWeight(const Gmm& g, const Component& at, const PoseReportOptions& o)
   return w;
 }
 
-}  // namespace
-
-PoseReport PoseReporter::report(const Gmm& belief, const std::optional<Pose2>& previous_now, int previous_floor) {
-  if (belief.empty()) throw std::invalid_argument("PoseReporter: empty belief");
+const Component& heaviestMode(const Gmm& belief, const PoseReportOptions& o) {
+  if (belief.empty()) throw std::invalid_argument("heaviestMode: empty belief");
   const Component* best = &belief.components.front();
   double best_w = -1.0;
   for (const Component& c : belief.components) {
-    const double w = modeWeight(belief, c, options_);
+    const double w = modeWeight(belief, c, o);
     if (w > best_w) {
       best_w = w;
       best = &c;
     }
   }
+  return *best;
+}
+
+PoseReport PoseReporter::report(const Gmm& belief, const std::optional<Pose2>& previous_now, int previous_floor) {
+  if (belief.empty()) throw std::invalid_argument("PoseReporter: empty belief");
+  const Component* best = &heaviestMode(belief, options_);
+  double best_w = modeWeight(belief, *best, options_);
   if (previous_now) {
     // The incumbent: the heaviest component where the last report's mode is now.
     const Component* incumbent = nullptr;

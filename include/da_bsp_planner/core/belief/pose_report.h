@@ -36,6 +36,13 @@ struct PoseReport {
   double weight = 0.0;  // of the reported mode (merged with the components within same_mode_xy)
 };
 
+// Whether `c` belongs to the mode at component `at` (its floor, within same_mode_xy and same_mode_yaw).
+bool sameMode(const Component& c, const Component& at, const PoseReportOptions& options = PoseReportOptions());
+// The weight of the mode at component `at`: every component of its floor within same_mode of it.
+double modeWeight(const Gmm& belief, const Component& at, const PoseReportOptions& options = PoseReportOptions());
+// The component whose mode weighs most (the report's mode when there is no previous report).
+const Component& heaviestMode(const Gmm& belief, const PoseReportOptions& options = PoseReportOptions());
+
 class PoseReporter {
  public:
   explicit PoseReporter(PoseReportOptions options = PoseReportOptions());

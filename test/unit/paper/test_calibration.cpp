@@ -1,0 +1,46 @@
+// The calibration's scoring: the claim it scores is the one the node's pose report makes.
+#include <gtest/gtest.h>
+
+#include "da_bsp_planner/paper/calibration.h"
+
+namespace da_bsp {
+namespace {
+
+Component at(double w, double x, double y, double sigma = 0.05) {
+  Component c;
+  c.weight = w;
+  c.mean = Eigen::Vector3d(x, y, 0.0);
+  c.cov = Eigen::Vector3d(sigma * sigma, sigma * sigma, 0.01).asDiagonal();
+  return c;
+}
+
+// Two optima of one place (0.6 m apart, one holding the truth) and a look-alike 8 m away: the report
+// claims the place at 0.8, and is right.
+TEST(Calibration, ScoresThePoseReportsModeAtItsWeight) {
+  Gmm g;
+  g.components = {at(0.35, 0.0, 0.0), at(0.45, 0.6, 0.0), at(0.2, 8.0, 0.0)};
+  CalibrationRecorder r;
+  r.add(g, Pose2{0.1, 0.0, 0.0}, 0);
+  const CalibrationSummary s = r.summary();
+  ASSERT_EQ(s.trials, 1u);
+  EXPECT_EQ(s.right, 1u);
+  // One prediction at 0.8, right: its bin's mean confidence is the mode's weight, not the heaviest's 0.45.
+  double confidence = -1.0;
+  for (const ReliabilityBin& b : s.bins)
+    if (b.count > 0) confidence = b.mean_confidence;
+  EXPECT_NEAR(confidence, 0.8, 1e-9);
+  EXPECT_NEAR(s.ece, 0.2, 1e-9);
+}
+
+// A hypothesis spread along a corridor holds a truth 2 m from its mean; a tight one does not.
+TEST(Calibration, AHypothesisSpreadAlongACorridorHoldsTheTruthWithinItsSpread) {
+  Component corridor = at(1.0, 0.0, 0.0);
+  corridor.cov(0, 0) = 1.5 * 1.5;
+  EXPECT_TRUE(holdsTruth(corridor, Pose2{2.0, 0.0, 0.0}, 0));
+  EXPECT_FALSE(holdsTruth(corridor, Pose2{0.0, 1.5, 0.0}, 0));
+  EXPECT_FALSE(holdsTruth(at(1.0, 0.0, 0.0), Pose2{2.0, 0.0, 0.0}, 0));
+  EXPECT_FALSE(holdsTruth(corridor, Pose2{2.0, 0.0, 0.0}, 0, {1.0, 0.5, 0.9, 0.0}));
+}
+
+}  // namespace
+}  // namespace da_bsp
