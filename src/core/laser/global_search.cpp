@@ -459,7 +459,9 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     const Eigen::Vector3d v = eig.eigenvectors().col(2);
     const double lambda = eig.eigenvalues()(2);
     constexpr double kPlateauDrop = 12.0;  // [nats]: what lies beyond holds < 1e-5 of a step's weight
-    const double h = 0.5 * res, reach = 3.0 * std::sqrt(lambda);
+    // Steps of half a cell, or of reach / 100 along a long line, so that a corridor of tens of metres
+    // costs at most 200 evaluations.
+    const double reach = 3.0 * std::sqrt(lambda), h = std::max(0.5 * res, reach / 100.0);
     const Eigen::Vector3d mean = comp->mean;
     double mass = 1.0, first = 0.0, second = 0.0;  // of exp(score - peak), in steps of h; t = 0 counted
     for (const double dir : {-1.0, 1.0})
