@@ -4,8 +4,8 @@
 // default each data set's configured pair: da_bsp_planner.yaml's effective_beams and global_effective_beams
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
-//   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--see-through-tolerance M] [--root
-//   REPO] [--shared DIR]
+//   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--global-effective-beams N]
+//             [--see-through-tolerance M] [--root REPO] [--shared DIR]
 //             [--json FILE] [--bins-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
 // Data sets: sim, the shipped worlds (four_floors, two_rooms, two_corridors, willow) with ray-cast
 // 181-beam scans and 1 cm noise; intel, the Intel Research Lab log (corrected poses as the truth),
@@ -79,8 +79,10 @@ void finish(Result& r, const TrialRecorders& rec) {
 bool g_list = false;                            // --list-confident-wrong
 double g_fov = 0.0, g_range = 0.0;              // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
 double g_see_through_tolerance = std::nan("");  // --see-through-tolerance M (NaN: the configured)
+double g_global_effective_beams = std::nan("");  // --global-effective-beams N (NaN: as --effective-beams, or the configured)
 void applyTolerance(LaserModelOptions& o) {
   if (!std::isnan(g_see_through_tolerance)) o.beams.see_through_tolerance = g_see_through_tolerance;
+  if (!std::isnan(g_global_effective_beams)) o.global_effective_beams = g_global_effective_beams;
 }
 
 LaserScan crop(const LaserScan& s) {
@@ -238,6 +240,7 @@ int main(int argc, char** argv) {
     if (k == "--help" || k == "-h" || a + 1 >= argc) {
       std::cerr
           << "usage: calibrate [--data sim,intel,olin] [--olin-log FILE] [--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
+             "                 [--global-effective-beams N] [--see-through-tolerance M]\n"
              "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--seed S]\n"
              "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
       return k == "--help" || k == "-h" ? 0 : 2;
@@ -263,6 +266,8 @@ int main(int argc, char** argv) {
       olin_log = v;
     else if (k == "--see-through-tolerance")
       g_see_through_tolerance = std::stod(v);
+    else if (k == "--global-effective-beams")
+      g_global_effective_beams = std::stod(v);
     else if (k == "--crop") {
       const auto parts = split(v);
       if (parts.size() != 2) {

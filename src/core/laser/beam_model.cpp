@@ -52,16 +52,36 @@ double BeamModel::tempering(std::size_t n) const {
 
 namespace {
 
-// Whether the ray meets an obstacle within `length`, by a margin of half a cell: a ray that grazes a
-// corner or runs along a wall at a pose a hair from the true one would otherwise flip between
-// passing and blocked, and one such flip (log p_hit - log p_rand, 6 nats) decides between two
-// places that are the same (two_corridors: 0.5 / 0.5 became 0.998 / 0.002 on one scan). Blocked
-// only when the parallel rays half a cell to either side are blocked too.
-bool throughObstacle(const Raycaster& raycaster, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double length,
-                     double tolerance) {
-  if (!(raycaster.cast(origin, dir, length) < length)) return false;
-  const Eigen::Vector2d side = std::max(tolerance, 0.5 * raycaster.resolution()) * Eigen::Vector2d(-dir.y(), dir.x());
-  return raycaster.cast(origin + side, dir, length) < length && raycaster.cast(origin - side, dir, length) < length;
+// The share of a return that went through an obstacle of this map: 0 unless its ray meets one more
+// than `length` short of its endpoint, by a margin of half a cell (the parallel rays half a cell, or
+// `tolerance`, to either side are blocked too: a ray that grazes a corner at a pose a hair from the
+// true one would flip). A ray that runs along a wall enters it within millimetres of the pose's
+// error and stays at its face to the endpoint (two_corridors: such a flip, 6 nats, moved two places
+// that are the same from 0.30 / 0.46 to 0.82 / 0.002 on one scan), where a ray through a wall
+// crosses the room behind it and one into a shelf in front of a wall ends deep inside obstacles. So
+// the share grows with how far from every obstacle the ray gets beyond the one it met (0 within half
+// a sigma_hit, 1 from one and a half on), and is 1 for an endpoint with no unoccupied cell beside it.
+double throughShare(const Raycaster& raycaster, const DistanceField& field, const Eigen::Vector2d& origin,
+                    const Eigen::Vector2d& dir, double length, double range, double tolerance, double sigma) {
+  const double hit = raycaster.cast(origin, dir, length);
+  if (!(hit < length)) return 0.0;
+  const double res = raycaster.resolution();
+  const Eigen::Vector2d side = std::max(tolerance, 0.5 * res) * Eigen::Vector2d(-dir.y(), dir.x());
+  if (!(raycaster.cast(origin + side, dir, length) < length && raycaster.cast(origin - side, dir, length) < length))
+    return 0.0;
+  const Eigen::Vector2d end = origin + range * dir;
+  bool at_face = false;
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(0, 0), Eigen::Vector2d(res, 0), Eigen::Vector2d(-res, 0),
+                                   Eigen::Vector2d(0, res), Eigen::Vector2d(0, -res)})
+    at_face = at_face || field.at(end + d) > 0.0;
+  if (!at_face) return 1.0;
+  const double lo = 0.5 * sigma, hi = 1.5 * sigma;
+  double clear = 0.0;
+  for (double t = hit; t <= range && clear < hi; t += 0.5 * res) {
+    const Eigen::Vector2d p = origin + t * dir;
+    clear = std::max(clear, field.distance(p.x(), p.y()));
+  }
+  return std::clamp((clear - lo) / (hi - lo), 0.0, 1.0);
 }
 
 }  // namespace
@@ -76,16 +96,19 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
   double sum = 0.0;
   for (const Eigen::Vector2d& p : beams.points) {
     const Eigen::Vector2d end(x.x + c * p.x() - s * p.y(), x.y + s * p.x() + c * p.y());
+    const double hit = logBeam(field.distance(end.x(), end.y()));
     if (check) {
       const Eigen::Vector2d ray = end - origin;
       const double range = ray.norm();
-      if (range > options_.see_through_margin &&
-          throughObstacle(*raycaster, origin, ray / range, range - options_.see_through_margin, options_.see_through_tolerance)) {
-        sum += random;  // the beam went through an obstacle of this map
-        continue;
-      }
+      // The share of the return that went through an obstacle of this map scores as random.
+      const double through = range > options_.see_through_margin
+                                 ? throughShare(*raycaster, field, origin, ray / range, range - options_.see_through_margin,
+                                                range, options_.see_through_tolerance, options_.sigma_hit)
+                                 : 0.0;
+      sum += hit + through * (random - hit);
+      continue;
     }
-    sum += logBeam(field.distance(end.x(), end.y()));
+    sum += hit;
   }
   return tempering(beams.points.size()) * sum;
 }

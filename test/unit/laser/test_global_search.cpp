@@ -133,5 +133,38 @@ TEST(GlobalSearch, EveryFloorsCopyOfAnAliasedPoseComesBackWithWeightsWithinAFact
   }
 }
 
+// two_corridors' corridors are the same (corridor 2 is corridor 1 moved 6 m): global localization
+// must weigh a spot in one and its copy in the other alike, within the factor the search's own
+// path allows (a lattice leaf kept in one copy, the matcher's optimum in the other: 2.05 at worst in
+// 100). A free-space check taken at sigma points of each place's spread gave 4752 once.
+TEST(GlobalSearch, TheSameSpotInTwoIdenticalCorridorsComesBackAlike) {
+  const World w = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> x(1.5, 24.5), y(7.2, 9.8), yaw(-M_PI, M_PI);
+  int apart = 0, trials = 0;
+  double worst = 0.0;
+  while (trials < 100) {
+    const Pose2 truth{x(rng), y(rng), yaw(rng)};
+    if (!w.floors[0].map->isFree(Eigen::Vector2d(truth.x, truth.y))) continue;
+    ++trials;
+    const Gmm g = globalHypotheses(model, SceneEvents(w), noisyScan(model, truth, 0, 0.01, rng), GlobalSearchOptions()).belief;
+    const double here = weightOnTruth(g, truth, 0), there = weightOnTruth(g, Pose2{truth.x, truth.y - 6.0, truth.yaw}, 0);
+    ASSERT_GT(here * there, 0.0) << "a corridor's copy is missing at " << truth.x << ", " << truth.y;
+    const double d = std::abs(std::log(here / there));
+    if (getenv("DA_BSP_DEBUG") && d > std::log(2.5)) {
+      std::printf("apart at %.3f %.3f %.3f: %.4g / %.4g\n", truth.x, truth.y, truth.yaw, here, there);
+      for (const Component& c : g.components)
+        std::printf("  %.4f @ %.3f %.3f %.3f sd %.3f %.3f %.3f\n", c.weight, c.mean[0], c.mean[1], c.mean[2],
+                    std::sqrt(c.cov(0, 0)), std::sqrt(c.cov(1, 1)), std::sqrt(c.cov(2, 2)));
+    }
+    worst = std::max(worst, d);
+    apart += d > std::log(2.5);
+  }
+  std::printf("[global] two_corridors: %d of %d searches weigh a spot and its copy > 2.5x apart (worst %.2fx)\n", apart,
+              trials, std::exp(worst));
+  EXPECT_EQ(apart, 0);
+}
+
 }  // namespace
 }  // namespace da_bsp

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <random>
 
+#include <Eigen/LU>
+
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/world/scene_events.h"
 #include "laser_fixtures.h"
@@ -96,6 +98,52 @@ TEST(LaserSymmetry, IdenticalPlacesScoreTheSameAtNearbyPoses) {
   std::printf("[symmetry] two_corridors: %d of %d scans score the two corridors > 3 nats apart (worst %.2f)\n", flips, trials,
               worst);
   EXPECT_EQ(flips, 0);
+}
+
+// The same two corridors through a DA update: a component in each, on the same spot up to a
+// centimetre (both copies move by the same odometry; their matches differ by millimetres), must keep
+// the weights their priors give them. The free-space check is a step: a ray that runs along a wall
+// meets it at one copy's match and not at the other's, one return's 6 nats (active_loc, two_corridors,
+// myopic da, run 35: 0.30 / 0.46 became 0.82 / 0.002 on one scan). Before the graded check, 1 of
+// these 1000 updates was 6.25 nats off (3 of 400 with copies 2 cm apart).
+TEST(LaserSymmetry, IdenticalCorridorsKeepTheirWeightsThroughAnUpdate) {
+  const World w = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  const SceneEvents events(w);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> x(1.5, 24.5), y(7.2, 9.8), yaw(-M_PI, M_PI);
+  std::normal_distribution<double> offset(0.0, 0.01), turn(0.0, 0.005);
+  const Eigen::Matrix3d cov = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.02 * 0.02).asDiagonal();
+  int apart = 0, trials = 0;
+  double worst = 0.0;
+  while (trials < 1000) {
+    const Pose2 truth{x(rng), y(rng), yaw(rng)};
+    if (!w.floors[0].map->isFree(Eigen::Vector2d(truth.x, truth.y))) continue;
+    ++trials;
+    const auto z = model.bind(noisyScan(model, truth, 0, model.options().range_noise, rng));
+    Gmm prior;
+    for (const double dy : {0.0, -6.0})
+      prior.components.push_back(makeComponent(
+          0.5, Eigen::Vector3d(truth.x + offset(rng), truth.y + dy + offset(rng), truth.yaw + turn(rng)), cov));
+    // The prior's own offsets weigh the copies apart by their densities at the truth.
+    double log_prior_ratio = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d m = prior.components[k].mean;
+      const Eigen::Vector3d d(m[0] - truth.x, m[1] - (truth.y - 6.0 * k), m[2] - truth.yaw);
+      log_prior_ratio += (k == 0 ? -0.5 : 0.5) * d.dot(cov.inverse() * d);
+    }
+    const UpdateResult r = update(prior, *z, events, StateSpace::se2(), UpdateOptions());
+    ASSERT_TRUE(isValidBelief(r.posterior, 3));
+    double upper = 0.0, lower = 0.0;
+    for (const Component& c : r.posterior.components) (c.mean[1] > 5.5 ? upper : lower) += c.weight;
+    // A copy dropped counts as apart.
+    const double d = upper * lower > 0.0 ? std::abs(std::log(upper / lower) - log_prior_ratio) : 99.0;
+    worst = std::max(worst, d);
+    apart += d > 2.0;
+  }
+  std::printf("[symmetry] two_corridors: %d of %d updates weigh the copies > 2 nats from the prior's ratio (worst %.2f)\n",
+              apart, trials, worst);
+  EXPECT_EQ(apart, 0);
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 // A likelihood field alone never sees that a beam went through an obstacle of the map, so a map with
 // more obstacles explains any scan as well as the right one (a floor with shelves explains the scan of
 // the floor without). With a ray caster, a return whose ray meets an obstacle more than
-// see_through_margin before its endpoint is scored as a random reading instead.
+// see_through_margin before its endpoint is scored as a random reading instead, in part when the ray
+// stays at the obstacle's face beyond it (a ray along a wall: beam_model.cpp, throughShare).
 //
 // Returns are not independent: neighbouring beams hit the same wall, and a map error (a door drawn
 // 10 cm off, a chair that moved) moves many of them together. Summing n beams as if independent makes
