@@ -76,9 +76,9 @@ void finish(Result& r, const TrialRecorders& rec) {
 }
 
 // The shipped worlds, `trials` cases in all.
-bool g_list = false;                            // --list-confident-wrong
-double g_fov = 0.0, g_range = 0.0;              // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
-double g_see_through_tolerance = std::nan("");  // --see-through-tolerance M (NaN: the configured)
+bool g_list = false;                             // --list-confident-wrong
+double g_fov = 0.0, g_range = 0.0;               // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
+double g_see_through_tolerance = std::nan("");   // --see-through-tolerance M (NaN: the configured)
 double g_global_effective_beams = std::nan("");  // --global-effective-beams N (NaN: as --effective-beams, or the configured)
 void applyTolerance(LaserModelOptions& o) {
   if (!std::isnan(g_see_through_tolerance)) o.beams.see_through_tolerance = g_see_through_tolerance;

@@ -67,8 +67,7 @@ double throughShare(const Raycaster& raycaster, const DistanceField& field, cons
   if (!(hit < length)) return 0.0;
   const double res = raycaster.resolution();
   const Eigen::Vector2d side = std::max(tolerance, 0.5 * res) * Eigen::Vector2d(-dir.y(), dir.x());
-  if (!(raycaster.cast(origin + side, dir, length) < length && raycaster.cast(origin - side, dir, length) < length))
-    return 0.0;
+  if (!(raycaster.cast(origin + side, dir, length) < length && raycaster.cast(origin - side, dir, length) < length)) return 0.0;
   const Eigen::Vector2d end = origin + range * dir;
   bool at_face = false;
   for (const Eigen::Vector2d& d : {Eigen::Vector2d(0, 0), Eigen::Vector2d(res, 0), Eigen::Vector2d(-res, 0),

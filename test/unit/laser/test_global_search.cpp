@@ -161,8 +161,8 @@ TEST(GlobalSearch, TheSameSpotInTwoIdenticalCorridorsComesBackAlike) {
     worst = std::max(worst, d);
     apart += d > std::log(2.5);
   }
-  std::printf("[global] two_corridors: %d of %d searches weigh a spot and its copy > 2.5x apart (worst %.2fx)\n", apart,
-              trials, std::exp(worst));
+  std::printf("[global] two_corridors: %d of %d searches weigh a spot and its copy > 2.5x apart (worst %.2fx)\n", apart, trials,
+              std::exp(worst));
   EXPECT_EQ(apart, 0);
 }
 

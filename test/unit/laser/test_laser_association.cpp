@@ -123,8 +123,8 @@ TEST(LaserSymmetry, IdenticalCorridorsKeepTheirWeightsThroughAnUpdate) {
     const auto z = model.bind(noisyScan(model, truth, 0, model.options().range_noise, rng));
     Gmm prior;
     for (const double dy : {0.0, -6.0})
-      prior.components.push_back(makeComponent(
-          0.5, Eigen::Vector3d(truth.x + offset(rng), truth.y + dy + offset(rng), truth.yaw + turn(rng)), cov));
+      prior.components.push_back(
+          makeComponent(0.5, Eigen::Vector3d(truth.x + offset(rng), truth.y + dy + offset(rng), truth.yaw + turn(rng)), cov));
     // The prior's own offsets weigh the copies apart by their densities at the truth.
     double log_prior_ratio = 0.0;
     for (int k = 0; k < 2; ++k) {
@@ -141,8 +141,8 @@ TEST(LaserSymmetry, IdenticalCorridorsKeepTheirWeightsThroughAnUpdate) {
     worst = std::max(worst, d);
     apart += d > 2.0;
   }
-  std::printf("[symmetry] two_corridors: %d of %d updates weigh the copies > 2 nats from the prior's ratio (worst %.2f)\n",
-              apart, trials, worst);
+  std::printf("[symmetry] two_corridors: %d of %d updates weigh the copies > 2 nats from the prior's ratio (worst %.2f)\n", apart,
+              trials, worst);
   EXPECT_EQ(apart, 0);
 }
 
