@@ -92,6 +92,7 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
   UpdateResult result;
   result.support = static_cast<std::size_t>(events.numScenes()) * prior.size();
   std::vector<Hypothesis> hypotheses;
+  bool informed = false;  // some hypothesis's solve had the returns to say something
   for (std::size_t j = 0; j < normalized_prior.size(); ++j) {
     const Component& c = normalized_prior.components[j];
     if (!(c.weight > 0.0)) continue;
@@ -103,6 +104,7 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
                                                      : likelihood.solveAll(c.gaussian(), i);
       for (const LocalPosterior& local : locals) {
         ++result.hypotheses;
+        informed = informed || local.status != SolveStatus::kNoInformation;
         if (!local.usable() || !local.posterior.mean.allFinite() || !isCovariance(local.posterior.cov)) continue;
         const double log_w = logWeight(options.policy, c, i, local, likelihood, events, space, options.min_event_probability);
         if (!std::isfinite(log_w)) continue;
@@ -119,7 +121,9 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
 
   if (hypotheses.empty()) {
     result.posterior = normalized_prior;
-    result.message = "no hypothesis explains the observation; belief unchanged";
+    // A scan of open space (too few returns for any match) is not a scan that no place explains.
+    result.message = informed || result.hypotheses == 0 ? "no hypothesis explains the observation; belief unchanged"
+                                                        : "too few returns to inform any hypothesis; belief unchanged";
     return result;
   }
   // Normalise over all (i, j) in log space: the weights of far-off hypotheses underflow exp().

@@ -2,6 +2,7 @@
 // non-finite output.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "da_bsp_planner/core/inference/association.h"
@@ -63,6 +64,23 @@ TEST_F(LaserBadInput, EmptyScanAndBadMetadataAreRejectedWithAReason) {
   nan_angle.angle_increment = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(checkScan(nan_angle).empty());
   EXPECT_THROW(globalHypotheses(model, events, empty, GlobalSearchOptions()), std::invalid_argument);
+}
+
+// A scan of open space (a few returns, the rest beyond range: mac_1st_floor's hall) informs no
+// hypothesis; it is not one that no place explains, and the message says which (the tracker's log
+// and /diagnostics show it).
+TEST_F(LaserBadInput, AScanWithTooFewReturnsSaysSo) {
+  LaserScan scan = good;
+  int kept = 0;
+  for (std::size_t k = 0; k < scan.ranges.size(); ++k)
+    if (std::isfinite(scan.ranges[k]) && kept < model.matcher().options().min_returns - 1)
+      ++kept;
+    else
+      scan.ranges[k] = std::numeric_limits<float>::infinity();
+  const UpdateResult r = run(scan);
+  EXPECT_FALSE(r.informative);
+  EXPECT_NE(r.message.find("too few returns"), std::string::npos) << r.message;
+  EXPECT_EQ(r.posterior.components[0].mean, prior.components[0].mean);
 }
 
 TEST_F(LaserBadInput, OutOfRangeReadingsAreNoReturn) {
