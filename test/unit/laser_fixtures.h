@@ -55,4 +55,13 @@ inline LaserScan noisyScan(const LaserModel& model, const Pose2& x, int floor, d
   return scan;
 }
 
+// A pose drawn uniformly over [x0, x1] x [y0, y1] and every heading, redrawn until on a free cell of floor 0.
+inline Pose2 freePoseIn(const World& world, double x0, double x1, double y0, double y1, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(x0, x1), y(y0, y1), yaw(-M_PI, M_PI);
+  for (;;) {
+    const Pose2 p{x(rng), y(rng), yaw(rng)};
+    if (world.floors[0].map->isFree(Eigen::Vector2d(p.x, p.y))) return p;
+  }
+}
+
 }  // namespace da_bsp

@@ -141,13 +141,10 @@ TEST(GlobalSearch, TheSameSpotInTwoIdenticalCorridorsComesBackAlike) {
   const World w = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
   const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   std::mt19937_64 rng(13);
-  std::uniform_real_distribution<double> x(1.5, 24.5), y(7.2, 9.8), yaw(-M_PI, M_PI);
   int apart = 0, trials = 0;
   double worst = 0.0;
-  while (trials < 100) {
-    const Pose2 truth{x(rng), y(rng), yaw(rng)};
-    if (!w.floors[0].map->isFree(Eigen::Vector2d(truth.x, truth.y))) continue;
-    ++trials;
+  for (; trials < 100; ++trials) {
+    const Pose2 truth = freePoseIn(w, 1.5, 24.5, 7.2, 9.8, rng);  // in corridor 2
     const Gmm g = globalHypotheses(model, SceneEvents(w), noisyScan(model, truth, 0, 0.01, rng), GlobalSearchOptions()).belief;
     const double here = weightOnTruth(g, truth, 0), there = weightOnTruth(g, Pose2{truth.x, truth.y - 6.0, truth.yaw}, 0);
     ASSERT_GT(here * there, 0.0) << "a corridor's copy is missing at " << truth.x << ", " << truth.y;

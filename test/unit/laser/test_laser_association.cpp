@@ -111,15 +111,12 @@ TEST(LaserSymmetry, IdenticalCorridorsKeepTheirWeightsThroughAnUpdate) {
   const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
   const SceneEvents events(w);
   std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> x(1.5, 24.5), y(7.2, 9.8), yaw(-M_PI, M_PI);
   std::normal_distribution<double> offset(0.0, 0.01), turn(0.0, 0.005);
   const Eigen::Matrix3d cov = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.02 * 0.02).asDiagonal();
   int apart = 0, trials = 0;
   double worst = 0.0;
-  while (trials < 1000) {
-    const Pose2 truth{x(rng), y(rng), yaw(rng)};
-    if (!w.floors[0].map->isFree(Eigen::Vector2d(truth.x, truth.y))) continue;
-    ++trials;
+  for (; trials < 1000; ++trials) {
+    const Pose2 truth = freePoseIn(w, 1.5, 24.5, 7.2, 9.8, rng);  // in corridor 2
     const auto z = model.bind(noisyScan(model, truth, 0, model.options().range_noise, rng));
     Gmm prior;
     for (const double dy : {0.0, -6.0})
