@@ -72,6 +72,7 @@ uncertainty_weight: 1.0    # M_Sigma, per unit of covariance trace
 ambiguity_weight: 10.0     # M_w (code default: 1): makes a 4-way aliasing cost more than 4 m of travel
 ambiguity_epsilon: 0.1     # eps of c_w = 1 / (KL_A + eps), KL_A over the association space
 covariance_cost: worst     # worst, max_weight or collapsed
+ambiguity_cost: kl_inverse # kl_inverse (the paper: 1 / (KL_A + eps)) or mode_entropy (of the modes' weights; docs/ros_api.md)
 # motion model (odometry increments)
 odom_alpha_rot_rot: 0.05        # [rad/rad]
 odom_alpha_rot_trans: 0.02      # [rad/m]

@@ -76,6 +76,9 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::CostOptions& o) {
   std::string covariance = da_bsp::toString(o.covariance_cost);
   load(pnh, "covariance_cost", covariance);
   o.covariance_cost = da_bsp::parseCovarianceCost(covariance);
+  std::string ambiguity = da_bsp::toString(o.ambiguity_cost);
+  load(pnh, "ambiguity_cost", ambiguity);
+  o.ambiguity_cost = da_bsp::parseAmbiguityCost(ambiguity);
 }
 
 void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o) {

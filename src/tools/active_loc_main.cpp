@@ -34,8 +34,9 @@ int main(int argc, char** argv) {
   int starts = 50, max_steps = 12, samples = 10;
   int only = -1;  // run only this start (with --verbose 1: each step printed)
   bool verbose = false;
-  double range = 8.0;                     // [m] the simulated laser's (181 beams over 180 degrees, as the Olin bag's SICK)
-  std::string covariance_cost = "worst";  // the node's (config/da_bsp_planner.yaml)
+  double range = 8.0;                         // [m] the simulated laser's (181 beams over 180 degrees, as the Olin bag's SICK)
+  std::string covariance_cost = "worst";      // the node's (config/da_bsp_planner.yaml)
+  std::string ambiguity_cost = "kl_inverse";  // the node's
   std::uint64_t seed = 1;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
@@ -55,6 +56,8 @@ int main(int argc, char** argv) {
       range = std::stod(v);
     else if (k == "--covariance-cost")
       covariance_cost = v;
+    else if (k == "--ambiguity-cost")
+      ambiguity_cost = v;
     else if (k == "--only")
       only = std::stoi(v);
     else if (k == "--verbose")
@@ -73,7 +76,7 @@ int main(int argc, char** argv) {
   if (world_name.empty() || csv_path.empty()) {
     std::cerr << "usage: active_loc --world W [--policies da_h2,da,random,ml,point] [--starts N] [--max-steps K]\n"
                  "                  [--samples M] [--range R] [--seed S] [--root REPO] [--only RUN --verbose 1] --csv FILE\n"
-                 "                  [--covariance-cost worst|max_weight|collapsed]\n"
+                 "                  [--covariance-cost worst|max_weight|collapsed] [--ambiguity-cost kl_inverse|mode_entropy]\n"
                  "                  [--trajectories FILE]\n";
     return 2;
   }
@@ -92,6 +95,7 @@ int main(int argc, char** argv) {
     o.planner.samples = samples;
     o.planner.cost.ambiguity_weight = 10.0;  // the node's (config/da_bsp_planner.yaml)
     o.planner.cost.covariance_cost = parseCovarianceCost(covariance_cost);
+    o.planner.cost.ambiguity_cost = parseAmbiguityCost(ambiguity_cost);
     // The same start poses for every policy: drawn uniformly over the floors' free space, redrawn where
     // the laser sees too little to localise (mac_1st_floor's map has free space farther than 8 m from
     // any wall around the building), by the scan matcher's own bar, as test_global_search does.

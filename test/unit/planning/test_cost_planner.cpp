@@ -42,6 +42,29 @@ TEST(Cost, AmbiguityGrowsAsWeightsSpread) {
             evaluateCost(certain, 3, 0, std::nullopt, kPlane, o).ambiguity);
 }
 
+// The mode entropy does not depend on the size of the association space, where 1 / (KL_A + eps)
+// moves by 0.05 between one mode and an even pair at 56 associations (four_floors, two components).
+TEST(Cost, ModeEntropyChargesAnEvenPairLog2WhateverTheScenes) {
+  Gmm certain, pair, one_mode_split;
+  certain.components = {makeComponent(1.0, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity())};
+  pair.components = {makeComponent(0.5, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity()),
+                     makeComponent(0.5, Eigen::Vector2d(5, 0), Eigen::Matrix2d::Identity())};
+  one_mode_split.components = {makeComponent(0.5, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity()),
+                               makeComponent(0.5, Eigen::Vector2d(0.3, 0), Eigen::Matrix2d::Identity())};
+  CostOptions o;
+  o.ambiguity_cost = AmbiguityCost::kModeEntropy;
+  for (const std::size_t support : {2u, 56u, 1000u}) {
+    EXPECT_NEAR(evaluateCost(certain, support, 0, std::nullopt, kPlane, o).ambiguity, 0.0, 1e-12);
+    EXPECT_NEAR(evaluateCost(pair, support, 0, std::nullopt, kPlane, o).ambiguity, std::log(2.0), 1e-12);
+    EXPECT_NEAR(evaluateCost(one_mode_split, support, 0, std::nullopt, kPlane, o).ambiguity, 0.0, 1e-12);
+  }
+  const CostOptions paper;
+  EXPECT_LT(evaluateCost(pair, 56, 0, std::nullopt, kPlane, paper).ambiguity -
+                evaluateCost(certain, 56, 0, std::nullopt, kPlane, paper).ambiguity,
+            0.06);
+  EXPECT_THROW(parseAmbiguityCost("entropy"), std::invalid_argument);
+}
+
 TEST(Cost, CovarianceVariants) {
   Gmm g;
   g.components = {makeComponent(0.7, Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity() * 0.1),

@@ -25,6 +25,15 @@ enum class CovarianceCost {
 CovarianceCost parseCovarianceCost(const std::string& name);  // "worst", "max_weight", "collapsed"
 const char* toString(CovarianceCost c);
 
+enum class AmbiguityCost {
+  kKlInverse,    // the paper's: 1 / (KL_A + eps)
+  kModeEntropy,  // the entropy [nats] of the weights of the modes (pose_report.h's): 0 for one mode,
+                 // log 2 for an even pair, whatever the number of scenes (KL_A's range shrinks
+                 // with it: log 56 against log 28 separates one mode from two in four_floors)
+};
+AmbiguityCost parseAmbiguityCost(const std::string& name);  // "kl_inverse", "mode_entropy"
+const char* toString(AmbiguityCost c);
+
 struct CostOptions {
   double control_weight = 0.1;      // M_u, per unit of control cost
   double goal_weight = 1.0;         // M_G, per metre of expected distance to the goal
@@ -32,6 +41,7 @@ struct CostOptions {
   double ambiguity_weight = 1.0;    // M_w
   double ambiguity_epsilon = 0.1;   // eps of c_w = 1 / (KL_u + eps), > 0
   CovarianceCost covariance_cost = CovarianceCost::kWorstCase;
+  AmbiguityCost ambiguity_cost = AmbiguityCost::kKlInverse;
 
   void validate() const;
 };
