@@ -14,5 +14,6 @@ float64 pruned_mass             # E[weight the simulated updates dropped (the hy
 float64 pruning_bound           # how much that could have moved J (2 x pruned_mass x the largest step cost)
 float64 collision_risk          # weight of the modes in which it leaves the free space, driven from their means
 bool blocked                    # it does so in the heaviest mode or in more than max_collision_risk: never best
+bool bounded                    # branch and bound stopped scoring it once it could not beat the best: J is a lower bound; never best
 geometry_msgs/Pose2D[] steps           # the primitive: body-frame increments (x [m], y [m], theta [rad]), for executives
 geometry_msgs/Pose2D[] predicted_path  # the heaviest component's mean after each step

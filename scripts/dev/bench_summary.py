@@ -64,7 +64,9 @@ def main(out_dir, files):
             elif base == "BM_PlanH2":
                 results["plan_h2_5cand_4c_10obs_1thread_ms"] = round(b["real_time"], 1)
             elif base == "BM_PlanH2Map8c":
-                results["plan_h2_8cand_8c_p50_ms"] = round(b["real_time"], 1)
+                name = "plan_h2_8cand_8c" if args[0] == "1" else "plan_h2_8cand_8c_exhaustive"  # branch and bound off
+                results[name + "_p50_ms"] = round(b["real_time"], 1)
+                results[name + "_updates"] = int(b.get("updates", 0))
             elif base == "BM_DaOverMlInterleaved":
                 results["da_over_ml_cost_ratio_no_alias"] = round(b["ratio"], 3)
             elif base == "BM_KidnapRecovery":
@@ -75,6 +77,9 @@ def main(out_dir, files):
             elif base in FIGURES:
                 name, unit = FIGURES[base]
                 results[name] = round(b["real_time"] * SCALE.get(unit, 1.0), 4)
+    if "plan_h2_8cand_8c_p50_ms" in results and "plan_h2_8cand_8c_exhaustive_p50_ms" in results:
+        results["plan_h2_branch_and_bound_time_ratio"] = round(
+            results["plan_h2_8cand_8c_p50_ms"] / results["plan_h2_8cand_8c_exhaustive_p50_ms"], 3)
     if "update_8c_no_alias_ms" in results and "update_8c_no_alias_ml_ms" in results:
         # Of two benchmarks one after the other: carries the VM's drift (the interleaved one does not).
         results["da_over_ml_cost_ratio_no_alias_separate"] = round(

@@ -128,7 +128,7 @@ visualization_msgs::MarkerArray planMarkers(const std::vector<da_bsp_planner::Pr
     label.pose.position = path.points.back();
     label.pose.position.z += 0.3;
     char text[64];
-    std::snprintf(text, sizeof(text), "%s J=%.2f", e.name.c_str(), e.J);
+    std::snprintf(text, sizeof(text), "%s J%s%.2f", e.name.c_str(), e.bounded ? ">=" : "=", e.J);
     label.text = text;
     label.scale.z = 0.3;
     label.color = path.color;

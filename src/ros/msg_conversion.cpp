@@ -118,6 +118,7 @@ da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const
   m.pruning_bound = e.pruning_bound;
   m.collision_risk = e.collision_risk;
   m.blocked = e.blocked;
+  m.bounded = e.bounded;
   for (const Eigen::VectorXd& step : e.primitive.steps) {
     geometry_msgs::Pose2D q;
     q.x = step[0];

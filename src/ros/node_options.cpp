@@ -88,6 +88,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o) {
   DA_BSP_LOAD(o, plan_timeout);
   DA_BSP_LOAD(o, horizon);
   DA_BSP_LOAD(o, hypothesis_budget);
+  DA_BSP_LOAD(o, branch_and_bound);
   DA_BSP_LOAD(o, max_collision_risk);
   loadFromParams(pnh, o.cost);
 }

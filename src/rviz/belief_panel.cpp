@@ -196,6 +196,7 @@ void BeliefPanel::onPlan(const PlanResult::ConstPtr& msg) {
     QString label = QString::fromStdString(s.name);
     for (const std::string& next : s.continuation) label += QString::fromUtf8(" \u2192 ") + QString::fromStdString(next);
     if (s.blocked) label += " (blocked)";
+    if (s.bounded) label += " (bounded)";
     auto* name = new QTableWidgetItem(label);
     if (s.blocked) name->setForeground(QColor(150, 150, 150));
     QFont font = name->font();

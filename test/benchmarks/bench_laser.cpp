@@ -213,7 +213,8 @@ BENCHMARK(BM_PlanH2)->Unit(benchmark::kMillisecond)->UseRealTime();
 // What a robot that wakes up at the four_floors elevator plans with: the global hypotheses of its first
 // scan at (2.0, 0.5, 0.3) (8 components, two per floor), the 5 configured primitives and the 3 paths
 // from the map (8 candidates, 64 sequences), horizon 2, 10 observations, budget 8, one thread
-// (plan_h2_8cand_8c_p50_ms).
+// (plan_h2_8cand_8c_p50_ms); range(0) = 0: without branch and bound, every sequence simulated
+// (plan_h2_8cand_8c_exhaustive_p50_ms).
 void BM_PlanH2Map8c(benchmark::State& state) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
@@ -227,13 +228,16 @@ void BM_PlanH2Map8c(benchmark::State& state) {
   o.horizon = 2;
   o.hypothesis_budget = 8;
   o.cost.ambiguity_weight = 10.0;
+  o.branch_and_bound = state.range(0) != 0;
   const Se2MotionModel motion{Se2MotionOptions()};
   const Planner planner(motion, model, events, StateSpace::se2(), o);
-  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(belief, candidates));
+  std::size_t updates = 0;
+  for (auto _ : state) updates = planner.plan(belief, candidates).updates;
+  state.counters["updates"] = static_cast<double>(updates);
   state.counters["components"] = static_cast<double>(belief.size());
   state.counters["candidates"] = static_cast<double>(candidates.size());
 }
-BENCHMARK(BM_PlanH2Map8c)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PlanH2Map8c)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/da_bsp_planner.yaml: 2).
 void BM_Plan3x50x4c(benchmark::State& state) {

@@ -2,9 +2,11 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -195,134 +197,257 @@ Eigen::VectorXd moveTruth(const MotionModel& motion, const Eigen::VectorXd& x, c
 
 }  // namespace
 
-PrimitiveScore Planner::scoreSequences(const Gmm& belief, const Primitive& first, const std::vector<Primitive>& candidates,
-                                       const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
-                                       double prior_dropped) const {
-  checkGmm(belief, space_.dim());
-  const int H = options_.horizon;
-  const std::size_t C = candidates.size();
-  std::size_t leaves = 1;  // continuations of `first`: C^(H-1), indexed in base C, step 2 the most significant
-  for (int h = 1; h < H; ++h) leaves *= C;
-  const double n = options_.samples;
-  struct Sum {
-    CostTerms terms;
-    double J = 0.0, kl_u = 0.0, modes = 0.0, eta_da = 0.0, truth_lost = 0.0, pruned = 0.0, max_cost = 0.0;
-  };
-  std::vector<Sum> sums(leaves);
-  const Gmm propagated_first = [&] {
-    Gmm g = propagate(belief, motion_, first);
-    normalize(g);
-    return g;
-  }();
-  // One step of a sequence on one sample: the belief after it, where the simulated robot is, and the
-  // cost and pruned weight so far.
-  struct State {
-    Gmm belief;
-    Eigen::VectorXd truth;
-    int floor = 0;
-    CostTerms terms;
-    double pruned = 0.0;
-    double max_cost = 0.0;  // of one step
-  };
-  auto add = [](CostTerms& a, const CostTerms& b) {
-    a.control += b.control;
-    a.goal += b.goal;
-    a.uncertainty += b.uncertainty;
-    a.ambiguity += b.ambiguity;
-    a.kl_association += b.kl_association;
-    a.total += b.total;
-  };
+struct Planner::Rollout {
+  Gmm belief;  // after the step's update
+  Eigen::VectorXd truth;
+  int floor = 0;
+  CostTerms terms;        // summed over the steps so far
+  double pruned = 0.0;    // weight the updates dropped, summed over the steps
+  double max_cost = 0.0;  // of one step
+  double eta_da = 0.0;    // of the last step
+};
+
+// The best sequence found below a prefix, and the least bound of those not scored to the end.
+struct Planner::Branch {
+  double J = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> sequence;  // after the first primitive, indices into the candidates
+  CostTerms terms;
+  double kl_u = 0.0, modes = 0.0, eta_da = 0.0, truth_lost = 0.0, pruned = 0.0, max_cost = 0.0;
+  double least_bound = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> bound_sequence;
+};
+
+// The least J found among the candidates that may be chosen (not blocked), shared by the workers.
+class Planner::Incumbent {
+ public:
+  double get() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return J_;
+  }
+  void offer(double J) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    J_ = std::min(J_, J);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  double J_ = std::numeric_limits<double>::infinity();
+};
+
+namespace {
+
+void add(CostTerms& a, const CostTerms& b) {
+  a.control += b.control;
+  a.goal += b.goal;
+  a.uncertainty += b.uncertainty;
+  a.ambiguity += b.ambiguity;
+  a.kl_association += b.kl_association;
+  a.total += b.total;
+}
+
+// Common random numbers: step h of sample s draws from the same generator in every sequence.
+std::mt19937_64 stepRng(std::uint64_t seed, int s, int h) {
+  std::seed_seq seq{seed, static_cast<std::uint64_t>(s), static_cast<std::uint64_t>(h)};
+  return std::mt19937_64(seq);
+}
+
+}  // namespace
+
+double Planner::stepBound(const Primitive& p, std::size_t components) const {
+  // The goal and uncertainty terms are >= 0. KL_A is at most the log of the association space's size,
+  // |A| x the components updated (or the components kept, if more), so c_w is at least its inverse.
+  const CostOptions& c = options_.cost;
+  double ambiguity = 0.0;
+  if (c.ambiguity_cost == AmbiguityCost::kKlInverse) {
+    const double space = std::max(static_cast<double>(events_.numScenes()) * static_cast<double>(components),
+                                  static_cast<double>(simulated_update_.max_components));
+    ambiguity = 1.0 / (std::log(std::max(space, 1.0)) + c.ambiguity_epsilon);
+  }
+  return c.control_weight * p.controlCost() + c.ambiguity_weight * ambiguity;
+}
+
+double Planner::laterStepBound(const std::vector<Primitive>& candidates) const {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Primitive& p : candidates)
+    least = std::min(least, stepBound(p, static_cast<std::size_t>(simulated_update_.max_components)));
+  return least;
+}
+
+std::vector<Planner::Rollout> Planner::firstStep(const Gmm& planned, const Primitive& first,
+                                                 const std::optional<Eigen::VectorXd>& goal,
+                                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated) const {
+  *propagated = propagate(planned, motion_, first);
+  normalize(*propagated);
+  std::vector<Rollout> out(options_.samples);
   for (int s = 0; s < options_.samples; ++s) {
     if (std::chrono::steady_clock::now() > deadline)
       throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" + first.name +
                         ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
-    // Common random numbers: step h of sample s draws from the same generator in every sequence.
-    auto rngOf = [&](int h) {
-      std::seed_seq seq{static_cast<std::uint64_t>(options_.seed), static_cast<std::uint64_t>(s), static_cast<std::uint64_t>(h)};
-      return std::mt19937_64(seq);
-    };
-    State start;
-    {
-      std::mt19937_64 rng = rngOf(0);
-      int component = 0;
-      for (int draw = 0; draw < options_.max_draws; ++draw) {
-        start.truth = sampleFrom(propagated_first, space_, rng, &component);
-        start.floor = propagated_first.components[component].floor;
-        if (observations_.admissible(start.truth, start.floor)) break;
-      }
-      double pruned = 0.0;
-      SampleOutcome out = observe(propagated_first, start.truth, start.floor, first.controlCost(), goal, rng, &pruned);
-      start.belief = std::move(out.posterior);
-      start.terms = out.cost;
-      start.pruned = pruned;
-      start.max_cost = out.cost.total;
+    std::mt19937_64 rng = stepRng(options_.seed, s, 0);
+    Rollout& r = out[s];
+    int component = 0;
+    for (int draw = 0; draw < options_.max_draws; ++draw) {
+      r.truth = sampleFrom(*propagated, space_, rng, &component);
+      r.floor = propagated->components[component].floor;
+      if (observations_.admissible(r.truth, r.floor)) break;
     }
-    // Depth first over the continuations, each step's outcome shared by the sequences it begins.
-    std::vector<State> path(H);
-    path[0] = std::move(start);
-    std::vector<std::size_t> digit(H, 0);
-    std::function<void(int, std::size_t)> descend = [&](int h, std::size_t prefix) {
-      for (std::size_t a = 0; a < C; ++a) {
-        const Primitive& p = candidates[a];
-        std::mt19937_64 rng = rngOf(h);
-        State& next = path[h];
-        const State& prev = path[h - 1];
-        next.floor = prev.floor;
-        for (int draw = 0; draw < options_.max_draws; ++draw) {
-          next.truth = moveTruth(motion_, prev.truth, p, space_, rng);
-          if (observations_.admissible(next.truth, next.floor)) break;
-        }
-        Gmm propagated = propagate(prev.belief, motion_, p);
-        normalize(propagated);
-        double pruned = 0.0;
-        SampleOutcome out = observe(propagated, next.truth, next.floor, p.controlCost(), goal, rng, &pruned);
-        next.terms = prev.terms;
-        add(next.terms, out.cost);
-        next.pruned = prev.pruned + pruned;
-        next.max_cost = std::max(prev.max_cost, out.cost.total);
-        const std::size_t index = prefix * C + a;
-        if (h + 1 < H) {
-          next.belief = std::move(out.posterior);
-          descend(h + 1, index);
-          continue;
-        }
-        Sum& sum = sums[index];
-        sum.J += next.terms.total / n;
-        add(sum.terms, next.terms);
-        sum.kl_u += klFromUniform(out.posterior) / n;
-        sum.modes += static_cast<double>(out.posterior.size()) / n;
-        sum.eta_da += out.eta_da / n;
-        if (out.eta_da < options_.lost_eta) sum.truth_lost += 1.0 / n;
-        sum.pruned += next.pruned / n;
-        sum.max_cost = std::max(sum.max_cost, next.max_cost);
+    SampleOutcome o = observe(*propagated, r.truth, r.floor, first.controlCost(), goal, rng, &r.pruned);
+    r.terms = o.cost;
+    r.max_cost = o.cost.total;
+    r.eta_da = o.eta_da;
+    r.belief = std::move(o.posterior);
+  }
+  return out;
+}
+
+bool Planner::extend(const std::vector<Rollout>& prev, const Primitive& p, int h, const std::optional<Eigen::VectorXd>& goal,
+                     std::chrono::steady_clock::time_point deadline, double threshold, double rest, std::vector<Rollout>* next,
+                     double* bound, std::size_t* updates) const {
+  const double n = static_cast<double>(prev.size());
+  // The bound of the sequence: the samples moved at their cost, the others at their cost so far plus
+  // this step's bound, and `rest` for the steps after.
+  std::vector<double> pending(prev.size());
+  double sum = 0.0;
+  for (std::size_t s = 0; s < prev.size(); ++s) sum += pending[s] = prev[s].terms.total + stepBound(p, prev[s].belief.size());
+  next->resize(prev.size());
+  for (std::size_t s = 0; s < prev.size(); ++s) {
+    *bound = sum / n + rest;
+    if (*bound >= threshold) return false;
+    if (std::chrono::steady_clock::now() > deadline)
+      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" + p.name +
+                        " at step " + std::to_string(h + 1) + ", sample " + std::to_string(s) + ")");
+    std::mt19937_64 rng = stepRng(options_.seed, static_cast<int>(s), h);
+    const Rollout& from = prev[s];
+    Rollout& r = (*next)[s];
+    r.floor = from.floor;
+    for (int draw = 0; draw < options_.max_draws; ++draw) {
+      r.truth = moveTruth(motion_, from.truth, p, space_, rng);
+      if (observations_.admissible(r.truth, r.floor)) break;
+    }
+    Gmm propagated = propagate(from.belief, motion_, p);
+    normalize(propagated);
+    double pruned = 0.0;
+    SampleOutcome o = observe(propagated, r.truth, r.floor, p.controlCost(), goal, rng, &pruned);
+    ++*updates;
+    r.terms = from.terms;
+    add(r.terms, o.cost);
+    r.pruned = from.pruned + pruned;
+    r.max_cost = std::max(from.max_cost, o.cost.total);
+    r.eta_da = o.eta_da;
+    r.belief = std::move(o.posterior);
+    sum += r.terms.total - pending[s];
+  }
+  *bound = sum / n + rest;
+  return true;
+}
+
+void Planner::descend(const std::vector<Rollout>& prev, int h, const std::vector<Primitive>& candidates,
+                      const std::vector<std::size_t>& order, const std::optional<Eigen::VectorXd>& goal,
+                      std::chrono::steady_clock::time_point deadline, const Incumbent& incumbent,
+                      std::vector<std::size_t>& prefix, Branch* branch, std::size_t* updates) const {
+  const int H = options_.horizon;
+  const double rest = (H - 1 - h) * laterStepBound(candidates);
+  const double n = static_cast<double>(prev.size());
+  std::vector<Rollout> next;
+  for (std::size_t a : order) {
+    const double threshold =
+        options_.branch_and_bound ? std::min(incumbent.get(), branch->J) : std::numeric_limits<double>::infinity();
+    double bound = 0.0;
+    prefix.push_back(a);
+    if (!extend(prev, candidates[a], h, goal, deadline, threshold, rest, &next, &bound, updates)) {
+      if (bound < branch->least_bound) {
+        branch->least_bound = bound;
+        branch->bound_sequence = prefix;
       }
-    };
-    descend(1, 0);
+    } else if (h + 1 < H) {
+      descend(next, h + 1, candidates, order, goal, deadline, incumbent, prefix, branch, updates);
+    } else if (bound < branch->J) {
+      Branch& b = *branch;
+      b.J = bound;
+      b.sequence = prefix;
+      b.terms = CostTerms();
+      b.kl_u = b.modes = b.eta_da = b.truth_lost = b.pruned = b.max_cost = 0.0;
+      for (const Rollout& r : next) {
+        add(b.terms, r.terms);
+        b.kl_u += klFromUniform(r.belief) / n;
+        b.modes += static_cast<double>(r.belief.size()) / n;
+        b.eta_da += r.eta_da / n;
+        if (r.eta_da < options_.lost_eta) b.truth_lost += 1.0 / n;
+        b.pruned += r.pruned / n;
+        b.max_cost = std::max(b.max_cost, r.max_cost);
+      }
+    }
+    prefix.pop_back();
   }
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < leaves; ++k)
-    if (sums[k].J < sums[best].J) best = k;
-  PrimitiveScore eval;
-  eval.primitive = first;
-  eval.propagated = propagated_first;
-  const Sum& b = sums[best];
-  eval.J = b.J;
-  eval.mean_terms = b.terms;
-  for (double* t : {&eval.mean_terms.control, &eval.mean_terms.goal, &eval.mean_terms.uncertainty, &eval.mean_terms.ambiguity,
-                    &eval.mean_terms.kl_association, &eval.mean_terms.total})
-    *t /= n;
-  eval.kl_u = b.kl_u;
-  eval.modes = b.modes;
-  eval.eta_da = b.eta_da;
-  eval.truth_lost = b.truth_lost;
-  eval.pruned_mass = b.pruned + prior_dropped;
-  eval.pruning_bound = 2.0 * eval.pruned_mass * b.max_cost;
-  for (int h = H - 1; h >= 1; --h) {
-    std::size_t d = best;
-    for (int k = h; k < H - 1; ++k) d /= C;
-    eval.continuation.insert(eval.continuation.begin(), candidates[d % C]);
+}
+
+PlanResult Planner::planSequences(const Gmm& planned, const std::vector<Primitive>& candidates, const std::vector<bool>& blocked,
+                                  const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
+                                  double prior_dropped) const {
+  const std::size_t C = candidates.size();
+  const double n = options_.samples;
+  PlanResult result;
+  result.scores.resize(C);
+  // Every candidate's first step, then the continuations, the candidates cheapest after their first
+  // step first (at every step too), so that a low incumbent bounds the rest early.
+  std::vector<std::vector<Rollout>> first(C);
+  std::vector<double> first_cost(C, 0.0);
+  forEach(C, [&](std::size_t a) {
+    first[a] = firstStep(planned, candidates[a], goal, deadline, &result.scores[a].propagated);
+    for (const Rollout& r : first[a]) first_cost[a] += r.terms.total / n;
+  });
+  result.updates = C * static_cast<std::size_t>(options_.samples);
+  std::vector<std::size_t> order(C);
+  for (std::size_t a = 0; a < C; ++a) order[a] = a;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return first_cost[x] < first_cost[y]; });
+  Incumbent incumbent;
+  std::vector<Branch> branches(C);
+  std::vector<std::size_t> updates(C, 0);
+  forEach(C, [&](std::size_t k) {
+    const std::size_t a = order[k];
+    std::vector<std::size_t> prefix;
+    descend(first[a], 1, candidates, order, goal, deadline, incumbent, prefix, &branches[a], &updates[a]);
+    if (!blocked[a] && std::isfinite(branches[a].J)) incumbent.offer(branches[a].J);
+  });
+  for (std::size_t a = 0; a < C; ++a) {
+    result.updates += updates[a];
+    PrimitiveScore& e = result.scores[a];
+    const Branch& b = branches[a];
+    e.primitive = candidates[a];
+    e.bounded = b.least_bound < b.J;
+    e.J = std::min(b.J, b.least_bound);
+    const bool scored = std::isfinite(b.J);
+    // What the figures are of: the best sequence scored, or (none scored to the end) the first step.
+    CostTerms terms;
+    double max_cost = 0.0;
+    if (scored) {
+      terms = b.terms;
+      e.kl_u = b.kl_u;
+      e.modes = b.modes;
+      e.eta_da = b.eta_da;
+      e.truth_lost = b.truth_lost;
+      e.pruned_mass = b.pruned;
+      max_cost = b.max_cost;
+    } else {
+      for (const Rollout& r : first[a]) {
+        add(terms, r.terms);
+        e.kl_u += klFromUniform(r.belief) / n;
+        e.modes += static_cast<double>(r.belief.size()) / n;
+        e.eta_da += r.eta_da / n;
+        if (r.eta_da < options_.lost_eta) e.truth_lost += 1.0 / n;
+        e.pruned_mass += r.pruned / n;
+        max_cost = std::max(max_cost, r.max_cost);
+      }
+    }
+    e.mean_terms = terms;
+    for (double* t : {&e.mean_terms.control, &e.mean_terms.goal, &e.mean_terms.uncertainty, &e.mean_terms.ambiguity,
+                      &e.mean_terms.kl_association, &e.mean_terms.total})
+      *t /= n;
+    e.pruned_mass += prior_dropped;
+    e.pruning_bound = 2.0 * e.pruned_mass * max_cost;
+    for (std::size_t c : scored ? b.sequence : b.bound_sequence) e.continuation.push_back(candidates[c]);
   }
-  return eval;
+  return result;
 }
 
 PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candidates,
@@ -335,6 +460,20 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
     throw std::invalid_argument("horizon " + std::to_string(options_.horizon) + " over " + std::to_string(candidates.size()) +
                                 " primitives makes " + std::to_string(static_cast<long long>(sequences)) +
                                 " sequences, more than max_sequences " + std::to_string(options_.max_sequences));
+  // The collision check first, on every mode: the plan needs a candidate that may be chosen, and only
+  // such a candidate bounds the others.
+  Gmm normalized = belief;
+  normalize(normalized);
+  std::vector<double> risk(candidates.size());
+  std::vector<bool> blocked(candidates.size());
+  for (std::size_t a = 0; a < candidates.size(); ++a) {
+    bool in_heaviest = false;
+    risk[a] = collisionRisk(normalized, candidates[a], motion_, observations_, &in_heaviest);
+    blocked[a] = in_heaviest || risk[a] > options_.max_collision_risk;
+  }
+  if (std::all_of(blocked.begin(), blocked.end(), [](bool b) { return b; }))
+    throw std::runtime_error("every candidate primitive leaves the free space in the heaviest mode or in more than " +
+                             std::to_string(options_.max_collision_risk) + " of the weight");
   // The budget holds for the belief planned from too: its heaviest components, renormalised.
   Gmm planned = belief;
   double dropped = 0.0;
@@ -342,51 +481,53 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
     normalize(planned);
     dropped = capComponents(planned, static_cast<std::size_t>(options_.hypothesis_budget));
   }
-  auto scoreOne = [&](const Primitive& first, std::chrono::steady_clock::time_point deadline) {
-    return options_.horizon == 1 ? scoreUntil(planned, first, goal, deadline, dropped)
-                                 : scoreSequences(planned, first, candidates, goal, deadline, dropped);
-  };
-  PlanResult result;
-  result.scores.resize(candidates.size());
   const auto deadline = options_.plan_timeout > 0.0
                             ? std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                                      std::chrono::duration<double>(options_.plan_timeout))
                             : std::chrono::steady_clock::time_point::max();
-  const std::size_t workers = std::min<std::size_t>(options_.threads, candidates.size());
-  if (workers <= 1) {
-    for (std::size_t a = 0; a < candidates.size(); ++a) result.scores[a] = scoreOne(candidates[a], deadline);
+  PlanResult result;
+  if (options_.horizon == 1) {
+    result.scores.resize(candidates.size());
+    forEach(candidates.size(),
+            [&](std::size_t a) { result.scores[a] = scoreUntil(planned, candidates[a], goal, deadline, dropped); });
+    result.updates = candidates.size() * static_cast<std::size_t>(options_.samples);
   } else {
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(workers);
-    for (std::size_t w = 0; w < workers; ++w) {
-      pool.emplace_back([&, w] {
-        try {
-          for (std::size_t a = w; a < candidates.size(); a += workers) result.scores[a] = scoreOne(candidates[a], deadline);
-        } catch (...) {
-          errors[w] = std::current_exception();
-        }
-      });
-    }
-    for (auto& t : pool) t.join();
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    result = planSequences(planned, candidates, blocked, goal, deadline, dropped);
   }
-  for (const PrimitiveScore& e : result.scores)
+  for (std::size_t a = 0; a < candidates.size(); ++a) {
+    PrimitiveScore& e = result.scores[a];
     if (!std::isfinite(e.J)) throw std::runtime_error("the expected cost of " + e.primitive.name + " is not finite");
-  Gmm normalized = belief;
-  normalize(normalized);
-  for (PrimitiveScore& e : result.scores) {
-    bool in_heaviest = false;
-    e.collision_risk = collisionRisk(normalized, e.primitive, motion_, observations_, &in_heaviest);
-    e.blocked = in_heaviest || e.collision_risk > options_.max_collision_risk;
+    e.collision_risk = risk[a];
+    e.blocked = blocked[a];
+    // A bounded candidate's J is a lower bound no less than the best's: it is never the best.
+    if (!e.blocked && !e.bounded && (result.best < 0 || e.J < result.scores[result.best].J)) result.best = static_cast<int>(a);
   }
-  for (std::size_t a = 0; a < result.scores.size(); ++a)
-    if (!result.scores[a].blocked && (result.best < 0 || result.scores[a].J < result.scores[result.best].J))
-      result.best = static_cast<int>(a);
-  if (result.best < 0)
-    throw std::runtime_error("every candidate primitive leaves the free space in the heaviest mode or in more than " +
-                             std::to_string(options_.max_collision_risk) + " of the weight");
   return result;
+}
+
+void Planner::forEach(std::size_t count, const std::function<void(std::size_t)>& job) const {
+  const std::size_t workers = std::min<std::size_t>(options_.threads, count);
+  if (workers <= 1) {
+    for (std::size_t k = 0; k < count; ++k) job(k);
+    return;
+  }
+  // Jobs taken in order by whichever worker is free.
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(workers);
+  for (std::size_t w = 0; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      try {
+        for (std::size_t k = next++; k < count; k = next++) job(k);
+      } catch (...) {
+        errors[w] = std::current_exception();
+        next = count;
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace da_bsp

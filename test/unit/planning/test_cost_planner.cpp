@@ -5,9 +5,11 @@
 #include <cmath>
 
 #include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/cost.h"
 #include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/paper/abstract_example.h"
 #include "laser_fixtures.h"
@@ -129,8 +131,11 @@ TEST_F(PlannerTest, HorizonTwoScoresTheBestTwoStepSequence) {
   ASSERT_EQ(r.scores.size(), 2u);
   for (const PrimitiveScore& s : r.scores) {
     ASSERT_EQ(s.continuation.size(), 1u) << s.primitive.name;
-    // c_u is summed over the steps: the first primitive's and its continuation's.
-    EXPECT_NEAR(s.mean_terms.control, s.primitive.controlCost() + s.continuation[0].controlCost(), 1e-9);
+    // c_u is summed over the steps: the first primitive's and its continuation's (a bounded
+    // candidate's figures may be of its first step alone).
+    if (!s.bounded) {
+      EXPECT_NEAR(s.mean_terms.control, s.primitive.controlCost() + s.continuation[0].controlCost(), 1e-9);
+    }
     // No worse than repeating the first primitive, a sequence it could have picked (the same
     // random numbers score it in both plans: common random numbers per sample and step).
     const PlanResult repeat = Planner(*w.motion, *w.model, *w.events, kPlane, p).plan(w.prior, {s.primitive});
@@ -173,6 +178,51 @@ TEST_F(PlannerTest, TheHypothesisBudgetReportsTheWeightItDrops) {
     ADD_FAILURE() << "a horizon of 13 was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("max_sequences"), std::string::npos) << e.what();
+  }
+}
+
+// Branch and bound changes how much is simulated, not what is chosen: at the four_floors elevator, as
+// a robot that wakes up there plans (its first scan's global hypotheses, the configured primitives and
+// the paths from the map, horizon 2), the choice and its J are those of the exhaustive search, every
+// bounded J is at most the exhaustive one, and far fewer updates run. With either ambiguity cost.
+TEST(PlannerBranchAndBound, TheSameChoiceWithFewerUpdates) {
+  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  const SceneEvents events(w);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  const Gmm belief = globalHypotheses(model, events, model.expectedScan(Pose2{2.0, 0.5, 0.3}, 1), GlobalSearchOptions()).belief;
+  std::vector<Primitive> candidates = loadPrimitives(sourcePath("config/primitives.yaml"));
+  for (Primitive& p : viewpointPaths(belief, w, ViewpointOptions())) candidates.push_back(std::move(p));
+  for (const AmbiguityCost cost : {AmbiguityCost::kKlInverse, AmbiguityCost::kModeEntropy}) {
+    PlannerOptions o;
+    o.samples = 6;
+    o.horizon = 2;
+    o.hypothesis_budget = 8;
+    o.cost.ambiguity_weight = 10.0;
+    o.cost.ambiguity_cost = cost;
+    o.branch_and_bound = false;
+    const PlanResult all = Planner(motion, model, events, StateSpace::se2(), o).plan(belief, candidates);
+    o.branch_and_bound = true;
+    const PlanResult bnb = Planner(motion, model, events, StateSpace::se2(), o).plan(belief, candidates);
+    std::printf("[bnb] %s: %zu updates against %zu; best %s\n", toString(cost), bnb.updates, all.updates,
+                candidates[all.best].name.c_str());
+    ASSERT_EQ(bnb.best, all.best) << toString(cost);
+    EXPECT_FALSE(bnb.scores[bnb.best].bounded);
+    EXPECT_NEAR(bnb.scores[bnb.best].J, all.scores[all.best].J, 1e-12);
+    int bounded = 0;
+    for (std::size_t a = 0; a < candidates.size(); ++a) {
+      const PrimitiveScore &b = bnb.scores[a], &e = all.scores[a];
+      EXPECT_FALSE(e.bounded);
+      std::printf("[bnb]   %-10s J %.4f%s, exhaustive %.4f\n", candidates[a].name.c_str(), b.J, b.bounded ? " (bound)" : "", e.J);
+      if (b.bounded) {
+        ++bounded;
+        EXPECT_LE(b.J, e.J + 1e-12) << candidates[a].name << ": a bound above the cost";
+      } else {
+        EXPECT_NEAR(b.J, e.J, 1e-12) << candidates[a].name;
+      }
+    }
+    EXPECT_GT(bounded, 0) << toString(cost);
+    EXPECT_LT(bnb.updates, all.updates / 2) << toString(cost);
   }
 }
 

@@ -6,12 +6,14 @@
 // same update), and the sequence's cost is the sum of its steps' costs. Simulated posteriors keep at
 // most hypothesis_budget components, and so does the belief planned from (its heaviest ones,
 // renormalised; the collision check still covers every mode); the weight the budget drops is
-// reported per candidate.
+// reported per candidate. Sequences that cannot beat the best found stop being simulated (branch and
+// bound on a lower bound of their cost): the same choice as scoring every one.
 #pragma once
 
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -37,6 +39,11 @@ struct PlannerOptions {
   int horizon = 1;                    // primitives per scored sequence (1: myopic), >= 1
   int hypothesis_budget = 0;          // components kept of the belief and per simulated posterior (0: update.max_components)
   int max_sequences = 4096;           // candidates^horizon above this is refused
+  // horizon > 1: stop scoring a sequence once a lower bound on its expected cost (exact control, the
+  // least ambiguity its association space allows, no goal or uncertainty cost) cannot beat the best
+  // found so far. The same choice, with fewer simulated updates; the other candidates' J may then be
+  // lower bounds (PrimitiveScore::bounded).
+  bool branch_and_bound = true;
   // A candidate is not chosen when, driven from the means of the components, it leaves the free space
   // (ObservationModel::admissible) in the heaviest one or in more weight than this.
   double max_collision_risk = 0.1;
@@ -71,8 +78,12 @@ struct PrimitiveScore {
   // Bound on how much that pruning could have moved J: 2 x pruned_mass x the largest step cost seen,
   // exact for the terms linear in the belief (control, goal), an estimate for the others.
   double pruning_bound = 0.0;
-  double collision_risk = 0.0;         // weight of the components in which the primitive leaves the free space
-  bool blocked = false;                // it does so in the heaviest one or in more than max_collision_risk: not chosen
+  double collision_risk = 0.0;  // weight of the components in which the primitive leaves the free space
+  bool blocked = false;         // it does so in the heaviest one or in more than max_collision_risk: not chosen
+  // Branch and bound stopped scoring some of its sequences once they could not beat the best: J is a
+  // lower bound of its expected cost, the other figures are of the best sequence it did score (or of
+  // its first step). Never the chosen candidate.
+  bool bounded = false;
   Gmm propagated;                      // b[X_{k+1}^-]
   std::vector<SampleOutcome> samples;  // only with keep_samples
 };
@@ -80,6 +91,7 @@ struct PrimitiveScore {
 struct PlanResult {
   std::vector<PrimitiveScore> scores;  // in the order of the candidates
   int best = -1;                       // index of the least J among the candidates not blocked
+  std::size_t updates = 0;             // simulated observations and updates run
 };
 
 // A plan that ran past PlannerOptions::plan_timeout.
@@ -108,10 +120,29 @@ class Planner {
   // with the simulated updates' pruning).
   PrimitiveScore scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
                             std::chrono::steady_clock::time_point deadline, double prior_dropped = 0.0) const;
-  // horizon > 1: the best sequence that starts with `first`, continued by `candidates`.
-  PrimitiveScore scoreSequences(const Gmm& belief, const Primitive& first, const std::vector<Primitive>& candidates,
-                                const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
-                                double prior_dropped) const;
+  // horizon > 1: one simulated robot's state after a prefix of a sequence, and the best sequences
+  // found below a prefix (planner.cpp).
+  struct Rollout;
+  struct Branch;
+  class Incumbent;
+  std::vector<Rollout> firstStep(const Gmm& planned, const Primitive& first, const std::optional<Eigen::VectorXd>& goal,
+                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated) const;
+  bool extend(const std::vector<Rollout>& prev, const Primitive& p, int h, const std::optional<Eigen::VectorXd>& goal,
+              std::chrono::steady_clock::time_point deadline, double threshold, double rest, std::vector<Rollout>* next,
+              double* bound, std::size_t* updates) const;
+  void descend(const std::vector<Rollout>& prev, int h, const std::vector<Primitive>& candidates,
+               const std::vector<std::size_t>& order, const std::optional<Eigen::VectorXd>& goal,
+               std::chrono::steady_clock::time_point deadline, const Incumbent& incumbent, std::vector<std::size_t>& prefix,
+               Branch* branch, std::size_t* updates) const;
+  // Lower bounds on a step's cost: from a belief of `components`, and a later step's (any belief
+  // within the budget, the cheapest candidate).
+  double stepBound(const Primitive& p, std::size_t components) const;
+  double laterStepBound(const std::vector<Primitive>& candidates) const;
+  PlanResult planSequences(const Gmm& planned, const std::vector<Primitive>& candidates, const std::vector<bool>& blocked,
+                           const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
+                           double prior_dropped) const;
+  // job(0) ... job(count - 1) over options_.threads workers, taken in order; rethrows a job's error.
+  void forEach(std::size_t count, const std::function<void(std::size_t)>& job) const;
   // One simulated observation from `true_pose` and the update of `propagated` with it (every
   // candidate, every step of a sequence: the same code).
   SampleOutcome observe(const Gmm& propagated, const Eigen::VectorXd& true_pose, int true_floor, double control,
