@@ -122,6 +122,18 @@ double collisionRisk(const Gmm& belief, const Primitive& p, const MotionModel& m
   return risk;
 }
 
+Eigen::VectorXd Planner::drawTruth(const Gmm& propagated, std::mt19937_64& rng, int* floor) const {
+  // The robot is not inside a wall: the belief restricted to the free space, by rejection.
+  Eigen::VectorXd x;
+  int component = 0;
+  for (int draw = 0; draw < options_.max_draws; ++draw) {
+    x = sampleFrom(propagated, space_, rng, &component);
+    *floor = propagated.components[component].floor;
+    if (observations_.admissible(x, *floor)) break;
+  }
+  return x;
+}
+
 PrimitiveScore Planner::score(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal) const {
   return scoreUntil(belief, primitive, goal, std::chrono::steady_clock::time_point::max());
 }
@@ -144,14 +156,8 @@ PrimitiveScore Planner::scoreUntil(const Gmm& belief, const Primitive& primitive
     // same random numbers (common random numbers), so J differences are not sampling noise.
     std::seed_seq seq{static_cast<std::uint64_t>(options_.seed), static_cast<std::uint64_t>(s)};
     std::mt19937_64 rng(seq);
-    Eigen::VectorXd true_pose;
-    int component = 0, true_floor = 0;
-    // The robot is not inside a wall: the belief restricted to the free space, by rejection.
-    for (int draw = 0; draw < options_.max_draws; ++draw) {
-      true_pose = sampleFrom(eval.propagated, space_, rng, &component);
-      true_floor = eval.propagated.components[component].floor;
-      if (observations_.admissible(true_pose, true_floor)) break;
-    }
+    int true_floor = 0;
+    const Eigen::VectorXd true_pose = drawTruth(eval.propagated, rng, &true_floor);
     double pruned = 0.0;
     SampleOutcome out = observe(eval.propagated, true_pose, true_floor, control, goal, rng, &pruned);
     eval.pruned_mass += pruned / n;
@@ -285,12 +291,7 @@ std::vector<Planner::Rollout> Planner::firstStep(const Gmm& planned, const Primi
                         ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
     std::mt19937_64 rng = stepRng(options_.seed, s, 0);
     Rollout& r = out[s];
-    int component = 0;
-    for (int draw = 0; draw < options_.max_draws; ++draw) {
-      r.truth = sampleFrom(*propagated, space_, rng, &component);
-      r.floor = propagated->components[component].floor;
-      if (observations_.admissible(r.truth, r.floor)) break;
-    }
+    r.truth = drawTruth(*propagated, rng, &r.floor);
     SampleOutcome o = observe(*propagated, r.truth, r.floor, first.controlCost(), goal, rng, &r.pruned);
     r.terms = o.cost;
     r.max_cost = o.cost.total;

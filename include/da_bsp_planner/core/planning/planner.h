@@ -143,6 +143,8 @@ class Planner {
                            double prior_dropped) const;
   // job(0) ... job(count - 1) over options_.threads workers, taken in order; rethrows a job's error.
   void forEach(std::size_t count, const std::function<void(std::size_t)>& job) const;
+  // A simulated robot drawn from `propagated` in the free space (the last draw after max_draws).
+  Eigen::VectorXd drawTruth(const Gmm& propagated, std::mt19937_64& rng, int* floor) const;
   // One simulated observation from `true_pose` and the update of `propagated` with it (every
   // candidate, every step of a sequence: the same code).
   SampleOutcome observe(const Gmm& propagated, const Eigen::VectorXd& true_pose, int true_floor, double control,
