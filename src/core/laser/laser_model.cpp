@@ -73,31 +73,48 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
     Pose2 pose;
     double score;
   };
+  // The free positions of the lattice inside the scene, the same at every yaw.
+  std::vector<Eigen::Vector2d> cells;
+  for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
+    for (double x = lo.x(); x <= hi.x() + 1e-9; x += step) {
+      const Eigen::Vector2d p(x, y);
+      if (floor.map->isFree(p) && s.region.contains(p)) cells.push_back(p);
+    }
   std::vector<Scored> scored;
+  scored.reserve(cells.size() * static_cast<std::size_t>(n_yaw));
   for (int k = 0; k < n_yaw; ++k) {
     const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
     const double c = std::cos(yaw), sn = std::sin(yaw);
+    double u_lo = 0.0, u_hi = 0.0, v_lo = 0.0, v_hi = 0.0;  // the returns' extent, in cells from the pose
     for (std::size_t b = 0; b < n_beams; ++b) {
       const Eigen::Vector2d& p = search_beams_.points[b];
       bu[b] = (c * p.x() - sn * p.y()) * inv_res;
       bv[b] = (sn * p.x() + c * p.y()) * inv_res;
+      u_lo = std::min(u_lo, bu[b]);
+      u_hi = std::max(u_hi, bu[b]);
+      v_lo = std::min(v_lo, bv[b]);
+      v_hi = std::max(v_hi, bv[b]);
     }
-    for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
-      for (double x = lo.x(); x <= hi.x() + 1e-9; x += step) {
-        const Eigen::Vector2d p(x, y);
-        if (!floor.map->isFree(p) || !s.region.contains(p)) continue;
-        const double u0 = (x - grid.origin.x()) * inv_res, v0 = (y - grid.origin.y()) * inv_res;
-        float sum = 0.0f;
+    const double yaw_offset = wrapAngle(yaw - prior.mean[2]), wrapped = wrapAngle(yaw);
+    for (const Eigen::Vector2d& p : cells) {
+      const double u0 = (p.x() - grid.origin.x()) * inv_res, v0 = (p.y() - grid.origin.y()) * inv_res;
+      float sum = 0.0f;
+      if (u0 + u_lo >= 0.0 && v0 + v_lo >= 0.0 && u0 + u_hi < grid.width && v0 + v_hi < grid.height) {
+        // Every return inside the grid (most poses): no test per return.
+        for (std::size_t b = 0; b < n_beams; ++b)
+          sum += grid.values[static_cast<std::size_t>(v0 + bv[b]) * grid.width + static_cast<std::size_t>(u0 + bu[b])];
+      } else {
         for (std::size_t b = 0; b < n_beams; ++b) {
           const double u = u0 + bu[b], v = v0 + bv[b];
           sum += u >= 0.0 && v >= 0.0 && u < grid.width && v < grid.height
                      ? grid.values[static_cast<std::size_t>(v) * grid.width + static_cast<std::size_t>(u)]
                      : grid.outside;
         }
-        // Scaled to the full (tempered) beam count, so the prior weighs as it will in the match.
-        const Eigen::Vector3d d(x - prior.mean[0], y - prior.mean[1], wrapAngle(yaw - prior.mean[2]));
-        scored.push_back({{x, y, wrapAngle(yaw)}, scale * sum - 0.5 * d.dot(info * d)});
       }
+      // Scaled to the full (tempered) beam count, so the prior weighs as it will in the match.
+      const Eigen::Vector3d d(p.x() - prior.mean[0], p.y() - prior.mean[1], yaw_offset);
+      scored.push_back({{p.x(), p.y(), wrapped}, scale * sum - 0.5 * d.dot(info * d)});
+    }
   }
   if (scored.empty()) return {Pose2{start.x(), start.y(), prior.mean[2]}};
   // The best first, greedily kept when 1 m or 0.5 rad from those kept: the head of the ranking is
