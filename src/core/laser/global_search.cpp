@@ -2,7 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -256,9 +255,6 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   constexpr int kDepthFirstLevel = 2;     // blocks of 4 x 4 cells are searched depth first
   constexpr double kLaplaceMargin = 3.0;  // the Laplace term moves a weight by a few nats at most
   const double margin = log_ratio + kLaplaceMargin;
-  // The bar, shared by the threads: it only rises, so a thread that reads it late prunes less, never
-  // more than it should.
-  std::atomic<double> best{-std::numeric_limits<double>::infinity()};
   // The best leaf per bucket, buckets about the scan matcher's basin: a coarser one would keep a
   // better-scoring neighbour from which the match does not reach the place's optimum.
   constexpr double kBucket = 0.35, kBucketYaw = 0.15;
@@ -272,13 +268,12 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     for (const std::ptrdiff_t d : linear[n.floor][n.yaw]) sum += base[d];
     return temper * sum + g.presenceAt(0, n.i, n.j);
   };
-  auto record = [&](const Node& n, Places& places) {
+  auto record = [&](const Node& n, Places& places, double& best) {
     const FloorGrids& g = *floors_[n.floor];
     const Eigen::Vector2d p = g.origin + res * Eigen::Vector2d(n.i + 0.5, n.j + 0.5);
     const double yaw = -M_PI + n.yaw * yaw_step;
     const double score = exact(n);
-    for (double b = best.load(std::memory_order_relaxed); score > b && !best.compare_exchange_weak(b, score);) {
-    }
+    best = std::max(best, score);
     const long long key =
         ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
          static_cast<long long>(std::floor(p.y() / kBucket))) *
@@ -292,13 +287,16 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   // Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
   // lattice score) come out best first, and when the budget ends the search the best places are in.
   // With several threads, each takes every threads-th yaw of the top level into its own queue (the
-  // yaws near the truth's are shared out alike); they share the node budget.
+  // yaws near the truth's are shared out alike), with its own bar and its share of the node budget:
+  // nothing one thread does depends on when another does it, so a scan gives the same hypotheses
+  // every time (a shared bar and budget made them depend on the threads' timing wherever the
+  // budget ends the search, as on the real Olin bag).
   const int threads = std::max(1, o.threads);
-  std::atomic<long> spent{0};  // nodes scored by all threads, flushed every kFlush of a thread's
-  constexpr long kFlush = 1024;
+  const long share = (o.max_search_nodes + threads - 1) / threads;
   struct Run {
     Places places;
-    long nodes = 0, unflushed = 0;
+    double best = -std::numeric_limits<double>::infinity();  // the bar: the best leaf's score so far
+    long nodes = 0;
     bool complete = true;
   };
   auto run = [&](int t, Run& out) {
@@ -309,10 +307,9 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
       for (const Eigen::Vector2i& c :
            {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
         if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
-        const double bar = best.load(std::memory_order_relaxed) - margin;
+        const double bar = out.best - margin;
         const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw, bar);
         ++out.nodes;
-        ++out.unflushed;
         if (b >= bar)
           keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
       }
@@ -326,7 +323,6 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
           for (int k = t; k < n_yaw; k += threads) {
             const double b = bound(static_cast<int>(f), top, i, j, k, -std::numeric_limits<double>::infinity());
             ++out.nodes;
-            ++out.unflushed;
             if (std::isfinite(b))
               open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
           }
@@ -334,18 +330,14 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     std::vector<Node> stack;
     while (!open.empty()) {
       const Node n = open.top();
-      if (n.bound < best.load(std::memory_order_relaxed) - margin) break;  // every node left is worse
-      if (out.unflushed >= kFlush) {
-        spent.fetch_add(out.unflushed, std::memory_order_relaxed);
-        out.unflushed = 0;
-      }
-      if (spent.load(std::memory_order_relaxed) + out.unflushed > o.max_search_nodes) {
+      if (n.bound < out.best - margin) break;  // every node left is worse
+      if (out.nodes > share) {
         out.complete = false;
         break;
       }
       open.pop();
       if (n.level == 0) {
-        record(n, out.places);
+        record(n, out.places, out.best);
         continue;
       }
       if (n.level <= kDepthFirstLevel) {
@@ -355,7 +347,7 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
           const Node m = stack.back();
           stack.pop_back();
           if (m.level == 0)
-            record(m, out.places);
+            record(m, out.places, out.best);
           else
             expand(m, [&](const Node& c) { stack.push_back(c); });
         }
@@ -372,7 +364,9 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     for (std::thread& th : pool) th.join();
   }
   Places places = std::move(runs[0].places);
+  double best = -std::numeric_limits<double>::infinity();
   for (int t = 0; t < threads; ++t) {
+    best = std::max(best, runs[t].best);
     result.nodes += runs[t].nodes;
     result.complete = result.complete && runs[t].complete;
     if (t == 0) continue;
@@ -391,7 +385,7 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   constexpr std::size_t kRanked = 4000;
   std::vector<Leaf> leaves;
   for (const auto& [key, leaf] : places)
-    if (leaf.score >= best.load() - margin) leaves.push_back(leaf);
+    if (leaf.score >= best - margin) leaves.push_back(leaf);
   std::sort(leaves.begin(), leaves.end(), better);
   if (leaves.size() > kRanked) leaves.resize(kRanked);
   for (Leaf& l : leaves) {

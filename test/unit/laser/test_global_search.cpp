@@ -116,6 +116,35 @@ INSTANTIATE_TEST_SUITE_P(Worlds, EveryWorld,
                                            std::make_pair("willow_005", 200), std::make_pair("mac_1st_floor", 200)),
                          [](const auto& info) { return std::string(info.param.first); });
 
+// The same scan gives the same hypotheses every time: a rostest on a bag, or two runs of an
+// evaluation, must not depend on how the threads were scheduled. In mac_1st_floor's labs the node
+// budget ends the search, where a bar and a budget shared by the threads made the weights move by
+// 0.02 and the hypotheses change from run to run (active_loc mac_1st_floor run 9).
+TEST(GlobalSearch, TheSameScanGivesTheSameHypothesesEveryTime) {
+  SKIP_WITHOUT_SHARED_DATA();
+  const World w = loadWorld(sourcePath("config/worlds/mac_1st_floor.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  const SceneEvents events(w);
+  GlobalSearchOptions o;
+  ASSERT_GE(o.threads, 2);
+  const GlobalSearcher searcher(model, events, o);
+  const LaserScan scan = model.expectedScan(Pose2{24.93, -26.81, 1.01}, 0);
+  const GlobalHypotheses first = searcher.search(scan);
+  std::printf("[global] mac_1st_floor lab: %zu hypotheses, %ld nodes, complete %d\n", first.belief.size(), first.nodes,
+              first.complete);
+  EXPECT_FALSE(first.complete) << "the budget should end this search (else the threads cannot disagree)";
+  int differ = 0;
+  for (int k = 0; k < 6; ++k) {
+    const GlobalHypotheses again = searcher.search(scan);
+    bool same = again.nodes == first.nodes && again.belief.size() == first.belief.size();
+    for (std::size_t c = 0; same && c < first.belief.size(); ++c)
+      same = again.belief.components[c].weight == first.belief.components[c].weight &&
+             again.belief.components[c].mean == first.belief.components[c].mean;
+    differ += !same;
+  }
+  EXPECT_EQ(differ, 0) << "of 6 searches of the same scan";
+}
+
 TEST(GlobalSearch, EveryFloorsCopyOfAnAliasedPoseComesBackWithWeightsWithinAFactorTwo) {
   const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
   const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());

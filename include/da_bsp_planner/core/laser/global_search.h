@@ -33,13 +33,16 @@ struct GlobalSearchOptions {
   double search_sigma = 0.15;          // [m] sigma of the beam model that scores lattice poses
   int search_beams = 48;               // returns scored in the search
   int max_levels = 6;                  // of the block pyramid (blocks of up to 2^6 cells)
-  long max_search_nodes = 2000000;     // budget of scored search nodes; past it the search is incomplete
-  int max_refine = 96;                 // places refined by Ceres, best first; up to 4x as many while the rest would hold > 1%
-  double min_separation = 1.0;         // [m] hypotheses closer than this (and in yaw) are one
-  double min_separation_yaw = 0.5;     // [rad]
-  double prior_sigma_xy = 10.0;        // [m] the uninformative prior of the final match
-  double prior_sigma_yaw = 3.0;        // [rad]
-  int threads = 2;                     // of the branch and bound (the result does not depend on it)
+  // Budget of scored search nodes, an even share per thread; past it the search is incomplete.
+  long max_search_nodes = 2000000;
+  int max_refine = 96;              // places refined by Ceres, best first; up to 4x as many while the rest would hold > 1%
+  double min_separation = 1.0;      // [m] hypotheses closer than this (and in yaw) are one
+  double min_separation_yaw = 0.5;  // [rad]
+  double prior_sigma_xy = 10.0;     // [m] the uninformative prior of the final match
+  double prior_sigma_yaw = 3.0;     // [rad]
+  // Of the branch and bound. The same scan gives the same hypotheses at every run; where the node
+  // budget ends the search, they depend on the count (each thread's share is searched alone).
+  int threads = 2;
 
   void validate() const;
 };
