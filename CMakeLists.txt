@@ -60,6 +60,7 @@ add_library(da_bsp_core
   src/core/laser/beam_set.cpp
   src/core/laser/global_search.cpp
   src/core/laser/laser_model.cpp
+  src/core/laser/loose_direction.cpp
   src/core/laser/scan_matcher.cpp
   src/core/models/event_likelihood.cpp
   src/core/models/motion_model.cpp

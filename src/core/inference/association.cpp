@@ -59,8 +59,12 @@ struct Hypothesis {
   int prior_index;
   int scene;
   double log_weight;  // log xi_j + log w_ij
-  Gaussian posterior;
+  LocalPosterior local;
 };
+
+// Hypotheses this far below the best by Laplace's evidence are pruned whatever a refine makes of
+// either (prune_relative's 7 nats at 1e-3, and a refine moves an evidence by a few nats at most).
+constexpr double kRefineMargin = 15.0;
 
 // log w_ij of one hypothesis under `policy`, or -inf when it cannot explain z.
 double logWeight(AssociationPolicy policy, const Component& prior, int scene, const LocalPosterior& local,
@@ -75,6 +79,7 @@ double logWeight(AssociationPolicy policy, const Component& prior, int scene, co
   }
   const double p = events.expectedProbability(scene, local.posterior);
   if (!(p >= min_event_probability)) return minus_inf;
+  if (local.log_evidence) return *local.log_evidence + std::log(p);
   // Laplace's method for the integral of eq:wi_def around the MAP x*.
   return local.log_likelihood + logDensity(prior.gaussian(), local.posterior.mean, space) + 0.5 * logDet2Pi(local.posterior.cov) +
          std::log(p);
@@ -108,7 +113,7 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
         if (!local.usable() || !local.posterior.mean.allFinite() || !isCovariance(local.posterior.cov)) continue;
         const double log_w = logWeight(options.policy, c, i, local, likelihood, events, space, options.min_event_probability);
         if (!std::isfinite(log_w)) continue;
-        from_j.push_back({static_cast<int>(j), i, std::log(c.weight) + log_w, local.posterior});
+        from_j.push_back({static_cast<int>(j), i, std::log(c.weight) + log_w, local});
       }
     }
     if (options.policy == AssociationPolicy::kMl && from_j.size() > 1) {
@@ -117,6 +122,22 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
       from_j = {*best};
     }
     hypotheses.insert(hypotheses.end(), from_j.begin(), from_j.end());
+  }
+  // The hypotheses that may keep weight, integrated where the model does better than Laplace.
+  if (options.policy != AssociationPolicy::kPoint && !hypotheses.empty()) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Hypothesis& h : hypotheses) best = std::max(best, h.log_weight);
+    for (Hypothesis& h : hypotheses) {
+      if (h.log_weight < best - kRefineMargin) continue;
+      const Component& c = normalized_prior.components[h.prior_index];
+      likelihood.refine(c.gaussian(), h.scene, &h.local);
+      if (h.local.log_evidence)
+        h.log_weight = std::log(c.weight) +
+                       logWeight(options.policy, c, h.scene, h.local, likelihood, events, space, options.min_event_probability);
+    }
+    hypotheses.erase(
+        std::remove_if(hypotheses.begin(), hypotheses.end(), [](const Hypothesis& h) { return !std::isfinite(h.log_weight); }),
+        hypotheses.end());
   }
 
   if (hypotheses.empty()) {
@@ -139,8 +160,8 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
   for (const Hypothesis& h : hypotheses) {
     Component c;
     c.weight = std::exp(h.log_weight - result.log_evidence);
-    c.mean = h.posterior.mean;
-    c.cov = h.posterior.cov;
+    c.mean = h.local.posterior.mean;
+    c.cov = h.local.posterior.cov;
     c.floor = normalized_prior.components[h.prior_index].floor;
     c.scene = h.scene;
     result.posterior.components.push_back(std::move(c));

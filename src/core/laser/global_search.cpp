@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/laser/loose_direction.h"
 
 namespace da_bsp {
 
@@ -445,32 +446,18 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   // Laplace would count the broad prior's 10 m as the place's extent and outweigh every well-defined
   // look-alike (two_rooms, four_floors: 0.92-0.95 on a corridor against the truth's office). Along
   // that direction the place's evidence and spread come from the beam model itself, summed over a
-  // line of poses until it falls kPlateauDrop below the optimum (or off the free space): returns the
+  // line of poses until it falls 12 nats below the optimum (or off the free space): returns the
   // correction to the Laplace evidence, and moves `comp`'s mean and variance along the line to the
   // profile's.
   auto alongPlateau = [&](int f, double peak, Component* comp) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(Eigen::Matrix3d(comp->cov));
-    const Eigen::Vector3d v = eig.eigenvectors().col(2);
-    const double lambda = eig.eigenvalues()(2);
-    constexpr double kPlateauDrop = 12.0;  // [nats]: what lies beyond holds < 1e-5 of a step's weight
     // Steps of half a cell, or of reach / 100 along a long line, so that a corridor of tens of metres
     // costs at most 200 evaluations.
-    const double reach = 3.0 * std::sqrt(lambda), h = std::max(0.5 * res, reach / 100.0);
-    const Eigen::Vector3d mean = comp->mean;
-    double mass = 1.0, first = 0.0, second = 0.0;  // of exp(score - peak), in steps of h; t = 0 counted
-    for (const double dir : {-1.0, 1.0})
-      for (double t = h; t <= reach; t += h) {
-        const Eigen::Vector3d x = mean + dir * t * v;
-        const double w = std::exp(fullScore(f, Pose2::fromVector(x)) - peak);
-        if (!(w > std::exp(-kPlateauDrop))) break;
-        mass += w;
-        first += w * dir * t;
-        second += w * t * t;
-      }
-    const double shift = first / mass, var = std::max(second / mass - shift * shift, h * h / 12.0);
-    comp->mean = mean + shift * v;
-    comp->cov = comp->cov + (var - lambda) * v * v.transpose();
-    return std::log(mass * h) - 0.5 * std::log(2.0 * M_PI * lambda);
+    const Eigen::Matrix3d cov = comp->cov;
+    const LooseProfile p = profileAlongLoosest([&](const Eigen::Vector3d& x) { return fullScore(f, Pose2::fromVector(x)); },
+                                               comp->mean, cov, peak, cov, LooseSteps{0.5 * res, 100, 0.0});
+    comp->mean = p.mean;
+    comp->cov = p.cov;
+    return p.log_correction;
   };
   // Ceres from a leaf; its Laplace evidence weighs the place. The matcher's cost is a smooth surrogate
   // of the beam model (no ray casting): where the scan leaves a direction loose (a corridor) it can

@@ -1,12 +1,16 @@
 #include "da_bsp_planner/core/laser/laser_model.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "da_bsp_planner/core/common/se2.h"
+#include "da_bsp_planner/core/common/state_space.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/laser/loose_direction.h"
 
 namespace da_bsp {
 
@@ -188,6 +192,30 @@ std::vector<LocalPosterior> LaserLikelihood::solveAll(const Gaussian& prior, int
   }
   if (out.empty()) out.push_back(LocalPosterior());
   return out;
+}
+
+void LaserLikelihood::refine(const Gaussian& prior, int scene, LocalPosterior* local) const {
+  const Eigen::Matrix3d cov = local->posterior.cov;
+  const double sigma_hit = model_.options().beams.sigma_hit;
+  if (local->status != SolveStatus::kDegenerate &&
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Eigen::Matrix2d(cov.topLeftCorner<2, 2>())).eigenvalues()(1) <=
+          sigma_hit * sigma_hit)
+    return;
+  // A match looser than sigma_hit in some direction spans the likelihood's features there, where the
+  // curvature at one point says little (copies of one corridor 7 cm apart: 0.105 m against 0.452 m,
+  // 1.5 nats): along it, the integral summed over a line of poses in half sigmas out to 3 of the
+  // prior's sigmas there, as the global search does along a plateau.
+  const StateSpace se2 = StateSpace::se2();
+  const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];
+  auto score = [&](const Eigen::Vector3d& x) { return logLikelihood(x, scene) + logDensity(prior, x, se2); };
+  const Eigen::Vector3d mean = local->posterior.mean;
+  const double peak = local->log_likelihood + logDensity(prior, mean, se2);
+  const LooseProfile p =
+      profileAlongLoosest(score, mean, cov, peak, prior.cov, LooseSteps{0.5 * floor.map->resolution(), 1000, 0.5});
+  local->log_evidence = peak + 0.5 * logDet2Pi(cov) + p.log_correction;
+  local->posterior.mean = p.mean;
+  local->posterior.mean[2] = wrapAngle(local->posterior.mean[2]);
+  local->posterior.cov = p.cov;
 }
 
 LaserModel::LaserModel(const World& world, const Pose2& base_to_laser, LaserScan layout, LaserModelOptions options)

@@ -143,5 +143,51 @@ TEST(LaserSymmetry, IdenticalCorridorsKeepTheirWeightsThroughAnUpdate) {
   EXPECT_EQ(apart, 0);
 }
 
+// The same corridors with components a metre wide along them, as after a global localization and a
+// few metres of odometry, the copies up to 20 cm apart along the corridor, facing along it: each
+// copy's match sees the same scan from the same spot, so the update must weigh them as their priors
+// do (within a nat). Laplace's spread comes from the curvature of the matcher's robust cost at each
+// copy's optimum, which on a scan that pins the corridor's axis only weakly moved with a few
+// centimetres: 0.105 m against 0.452 m along the axis at the same place, 1.5 nats (active_loc
+// two_corridors run 29: the copies at 0.997 / 0.003 two scans later).
+TEST(LaserSymmetry, WideComponentsInIdenticalCorridorsKeepTheirWeights) {
+  const World w = loadWorld(sourcePath("config/worlds/two_corridors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  const SceneEvents events(w);
+  std::mt19937_64 rng(29);
+  std::normal_distribution<double> along(0.0, 0.1), across(0.0, 0.02), turn(0.0, 0.01);
+  const Eigen::Matrix3d cov = Eigen::Vector3d(1.0 * 1.0, 0.1 * 0.1, 0.03 * 0.03).asDiagonal();
+  int apart = 0, trials = 0;
+  double worst = 0.0;
+  for (; trials < 300; ++trials) {
+    // Facing along the corridor, 4 sigmas from its ends.
+    Pose2 truth = freePoseIn(w, 5.0, 21.0, 7.5, 9.5, rng);
+    truth.yaw = (trials % 2 ? 0.0 : M_PI) + turn(rng);
+    const auto z = model.bind(noisyScan(model, truth, 0, model.options().range_noise, rng));
+    Gmm prior;
+    for (const double dy : {0.0, -6.0})
+      prior.components.push_back(
+          makeComponent(0.5, Eigen::Vector3d(truth.x + along(rng), truth.y + dy + across(rng), truth.yaw + turn(rng)), cov));
+    // The likelihood is far narrower than the priors: their densities at the truth weigh the copies.
+    double log_prior_ratio = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d x(truth.x, truth.y - 6.0 * k, truth.yaw);
+      log_prior_ratio += (k == 0 ? 1.0 : -1.0) * logDensity(prior.components[k].gaussian(), x, StateSpace::se2());
+    }
+    const UpdateResult r = update(prior, *z, events, StateSpace::se2(), UpdateOptions());
+    ASSERT_TRUE(isValidBelief(r.posterior, 3));
+    double upper = 0.0, lower = 0.0;
+    for (const Component& c : r.posterior.components) (c.mean[1] > 5.5 ? upper : lower) += c.weight;
+    const double d = upper * lower > 0.0 ? std::abs(std::log(upper / lower) - log_prior_ratio) : 99.0;
+    worst = std::max(worst, d);
+    apart += d > 1.0;
+  }
+  std::printf(
+      "[symmetry] two_corridors, wide along the axis: %d of %d updates weigh the copies > 1 nat from the priors' ratio "
+      "(worst %.2f)\n",
+      apart, trials, worst);
+  EXPECT_EQ(apart, 0);
+}
+
 }  // namespace
 }  // namespace da_bsp

@@ -54,6 +54,8 @@ class LaserLikelihood final : public ObservationLikelihood {
   double logLikelihood(const Eigen::VectorXd& x, int scene) const override;
   LocalPosterior solve(const Gaussian& prior, int scene) const override;
   std::vector<LocalPosterior> solveAll(const Gaussian& prior, int scene) const override;
+  // A match looser than sigma_hit (or degenerate): its loose direction's profile (LooseProfile).
+  void refine(const Gaussian& prior, int scene, LocalPosterior* local) const override;
 
   // Solves of one update, per likelihood: not for concurrent solves on one likelihood.
   const BeamSet& beams() const { return beams_; }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct LocalPosterior {
   Gaussian posterior;
   double log_likelihood = 0.0;
   SolveStatus status = SolveStatus::kNoInformation;
+  // log of the integral of p(z | x) N(x; prior) over x, where the model sums it better than Laplace's
+  // method at the optimum does (a scan's loose direction); empty: Laplace's.
+  std::optional<double> log_evidence;
 
   bool usable() const {
     return status == SolveStatus::kConverged || status == SolveStatus::kNotConverged || status == SolveStatus::kDegenerate;
@@ -41,6 +45,10 @@ class ObservationLikelihood {
   // observation fits (a corridor's doors), and keeping only the best one can drop the truth. By
   // default, the one of solve().
   virtual std::vector<LocalPosterior> solveAll(const Gaussian& prior, int scene) const { return {solve(prior, scene)}; }
+  // Where the model integrates better than Laplace's method at the optimum (a scan's loose
+  // direction), sets local's log_evidence and moves its posterior to the integral's. The update calls
+  // it on the hypotheses that may keep weight only. By default, nothing.
+  virtual void refine(const Gaussian& /*prior*/, int /*scene*/, LocalPosterior* /*local*/) const {}
 };
 
 class ObservationModel {
