@@ -100,6 +100,23 @@ TEST(LaserSymmetry, IdenticalPlacesScoreTheSameAtNearbyPoses) {
   EXPECT_EQ(flips, 0);
 }
 
+// A component in each of two_corridors' corridors, corridor 2's first and its copy 6 m below, updated
+// with z: how far [nats] the posterior weighs the corridors apart from their priors' densities at the
+// truth (the likelihood being far narrower than the priors, those densities weigh the copies); 99
+// when a copy is dropped.
+double copiesOffTheirPriors(const Gmm& prior, const Pose2& truth, const ObservationLikelihood& z, const SceneEvents& events) {
+  double log_prior_ratio = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d x(truth.x, truth.y - 6.0 * k, truth.yaw);
+    log_prior_ratio += (k == 0 ? 1.0 : -1.0) * logDensity(prior.components[k].gaussian(), x, StateSpace::se2());
+  }
+  const UpdateResult r = update(prior, z, events, StateSpace::se2(), UpdateOptions());
+  EXPECT_TRUE(isValidBelief(r.posterior, 3));
+  double upper = 0.0, lower = 0.0;
+  for (const Component& c : r.posterior.components) (c.mean[1] > 5.5 ? upper : lower) += c.weight;
+  return upper * lower > 0.0 ? std::abs(std::log(upper / lower) - log_prior_ratio) : 99.0;
+}
+
 // The same two corridors through a DA update: a component in each, on the same spot up to a
 // centimetre (both copies move by the same odometry; their matches differ by millimetres), must keep
 // the weights their priors give them. The free-space check is a step: a ray that runs along a wall
@@ -122,19 +139,7 @@ TEST(LaserSymmetry, IdenticalCorridorsKeepTheirWeightsThroughAnUpdate) {
     for (const double dy : {0.0, -6.0})
       prior.components.push_back(
           makeComponent(0.5, Eigen::Vector3d(truth.x + offset(rng), truth.y + dy + offset(rng), truth.yaw + turn(rng)), cov));
-    // The prior's own offsets weigh the copies apart by their densities at the truth.
-    double log_prior_ratio = 0.0;
-    for (int k = 0; k < 2; ++k) {
-      const Eigen::Vector3d m = prior.components[k].mean;
-      const Eigen::Vector3d d(m[0] - truth.x, m[1] - (truth.y - 6.0 * k), m[2] - truth.yaw);
-      log_prior_ratio += (k == 0 ? -0.5 : 0.5) * d.dot(cov.inverse() * d);
-    }
-    const UpdateResult r = update(prior, *z, events, StateSpace::se2(), UpdateOptions());
-    ASSERT_TRUE(isValidBelief(r.posterior, 3));
-    double upper = 0.0, lower = 0.0;
-    for (const Component& c : r.posterior.components) (c.mean[1] > 5.5 ? upper : lower) += c.weight;
-    // A copy dropped counts as apart.
-    const double d = upper * lower > 0.0 ? std::abs(std::log(upper / lower) - log_prior_ratio) : 99.0;
+    const double d = copiesOffTheirPriors(prior, truth, *z, events);
     worst = std::max(worst, d);
     apart += d > 2.0;
   }
@@ -168,17 +173,7 @@ TEST(LaserSymmetry, WideComponentsInIdenticalCorridorsKeepTheirWeights) {
     for (const double dy : {0.0, -6.0})
       prior.components.push_back(
           makeComponent(0.5, Eigen::Vector3d(truth.x + along(rng), truth.y + dy + across(rng), truth.yaw + turn(rng)), cov));
-    // The likelihood is far narrower than the priors: their densities at the truth weigh the copies.
-    double log_prior_ratio = 0.0;
-    for (int k = 0; k < 2; ++k) {
-      const Eigen::Vector3d x(truth.x, truth.y - 6.0 * k, truth.yaw);
-      log_prior_ratio += (k == 0 ? 1.0 : -1.0) * logDensity(prior.components[k].gaussian(), x, StateSpace::se2());
-    }
-    const UpdateResult r = update(prior, *z, events, StateSpace::se2(), UpdateOptions());
-    ASSERT_TRUE(isValidBelief(r.posterior, 3));
-    double upper = 0.0, lower = 0.0;
-    for (const Component& c : r.posterior.components) (c.mean[1] > 5.5 ? upper : lower) += c.weight;
-    const double d = upper * lower > 0.0 ? std::abs(std::log(upper / lower) - log_prior_ratio) : 99.0;
+    const double d = copiesOffTheirPriors(prior, truth, *z, events);
     worst = std::max(worst, d);
     apart += d > 1.0;
   }
