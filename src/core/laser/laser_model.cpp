@@ -195,16 +195,14 @@ std::vector<LocalPosterior> LaserLikelihood::solveAll(const Gaussian& prior, int
 }
 
 void LaserLikelihood::refine(const Gaussian& prior, int scene, LocalPosterior* local) const {
+  // A degenerate match (the scan leaves a direction looser than degenerate_sigma: a corridor's axis)
+  // has a near-flat likelihood along that direction, where Laplace's spread is the inverse curvature
+  // of the matcher's robust cost at one point, which moves with which returns are inliers there
+  // (copies of one corridor place 7 cm apart: 0.105 m against 0.452 m along the axis, 1.5 nats).
+  // Along the loosest direction, the beam model times the prior is summed over a line of poses in
+  // half sigmas out to 3 of the prior's sigmas there, as the global search does along a plateau.
+  if (local->status != SolveStatus::kDegenerate) return;
   const Eigen::Matrix3d cov = local->posterior.cov;
-  const double sigma_hit = model_.options().beams.sigma_hit;
-  if (local->status != SolveStatus::kDegenerate &&
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Eigen::Matrix2d(cov.topLeftCorner<2, 2>())).eigenvalues()(1) <=
-          sigma_hit * sigma_hit)
-    return;
-  // A match looser than sigma_hit in some direction spans the likelihood's features there, where the
-  // curvature at one point says little (copies of one corridor 7 cm apart: 0.105 m against 0.452 m,
-  // 1.5 nats): along it, the integral summed over a line of poses in half sigmas out to 3 of the
-  // prior's sigmas there, as the global search does along a plateau.
   const StateSpace se2 = StateSpace::se2();
   const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];
   auto score = [&](const Eigen::Vector3d& x) { return logLikelihood(x, scene) + logDensity(prior, x, se2); };

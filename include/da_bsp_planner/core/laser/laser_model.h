@@ -54,7 +54,7 @@ class LaserLikelihood final : public ObservationLikelihood {
   double logLikelihood(const Eigen::VectorXd& x, int scene) const override;
   LocalPosterior solve(const Gaussian& prior, int scene) const override;
   std::vector<LocalPosterior> solveAll(const Gaussian& prior, int scene) const override;
-  // A match looser than sigma_hit (or degenerate): its loose direction's profile (LooseProfile).
+  // A degenerate match: its loose direction's profile (LooseProfile) instead of Laplace's curvature.
   void refine(const Gaussian& prior, int scene, LocalPosterior* local) const override;
 
   // Solves of one update, per likelihood: not for concurrent solves on one likelihood.
