@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 #include <Eigen/LU>
@@ -100,6 +101,15 @@ TEST(LaserSymmetry, IdenticalPlacesScoreTheSameAtNearbyPoses) {
   EXPECT_EQ(flips, 0);
 }
 
+// Two components of weight 0.5 and covariance `cov`: at the truth in corridor 2 and at its copy 6 m
+// below in corridor 1, each moved by its own `offset()` (x, y, yaw).
+Gmm corridorCopies(const Pose2& truth, const Eigen::Matrix3d& cov, const std::function<Eigen::Vector3d()>& offset) {
+  Gmm prior;
+  for (const double dy : {0.0, -6.0})
+    prior.components.push_back(makeComponent(0.5, Eigen::Vector3d(truth.x, truth.y + dy, truth.yaw) + offset(), cov));
+  return prior;
+}
+
 // A component in each of two_corridors' corridors, corridor 2's first and its copy 6 m below, updated
 // with z: how far [nats] the posterior weighs the corridors apart from their priors' densities at the
 // truth (the likelihood being far narrower than the priors, those densities weigh the copies); 99
@@ -135,10 +145,7 @@ TEST(LaserSymmetry, IdenticalCorridorsKeepTheirWeightsThroughAnUpdate) {
   for (; trials < 1000; ++trials) {
     const Pose2 truth = freePoseIn(w, 1.5, 24.5, 7.2, 9.8, rng);  // in corridor 2
     const auto z = model.bind(noisyScan(model, truth, 0, model.options().range_noise, rng));
-    Gmm prior;
-    for (const double dy : {0.0, -6.0})
-      prior.components.push_back(
-          makeComponent(0.5, Eigen::Vector3d(truth.x + offset(rng), truth.y + dy + offset(rng), truth.yaw + turn(rng)), cov));
+    const Gmm prior = corridorCopies(truth, cov, [&] { return Eigen::Vector3d(offset(rng), offset(rng), turn(rng)); });
     const double d = copiesOffTheirPriors(prior, truth, *z, events);
     worst = std::max(worst, d);
     apart += d > 2.0;
@@ -171,10 +178,7 @@ TEST(LaserSymmetry, WideComponentsInIdenticalCorridorsKeepTheirWeights) {
     Pose2 truth = freePoseIn(w, 5.0, 21.0, 7.5, 9.5, rng);
     truth.yaw = (trials % 2 ? 0.0 : M_PI) + turn(rng);
     const auto z = model.bind(noisyScan(model, truth, 0, model.options().range_noise, rng));
-    Gmm prior;
-    for (const double dy : {0.0, -6.0})
-      prior.components.push_back(
-          makeComponent(0.5, Eigen::Vector3d(truth.x + along(rng), truth.y + dy + across(rng), truth.yaw + turn(rng)), cov));
+    const Gmm prior = corridorCopies(truth, cov, [&] { return Eigen::Vector3d(along(rng), across(rng), turn(rng)); });
     const double d = copiesOffTheirPriors(prior, truth, *z, events);
     worst = std::max(worst, d);
     apart += d > 1.0;
