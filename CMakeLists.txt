@@ -55,6 +55,7 @@ add_library(da_bsp_core
   src/core/inference/association.cpp
   src/core/inference/belief_tracker.cpp
   src/core/inference/input_checks.cpp
+  src/core/inference/track_report.cpp
   src/core/laser/aliasing_map.cpp
   src/core/laser/beam_model.cpp
   src/core/laser/beam_set.cpp
@@ -95,7 +96,8 @@ add_library(da_bsp_paper
   src/paper/linear_motion_model.cpp
   src/paper/range_bearing_model.cpp
   src/paper/scan_map_builder.cpp
-  src/paper/stripe_events.cpp)
+  src/paper/stripe_events.cpp
+  src/paper/whole_run.cpp)
 target_link_libraries(da_bsp_paper PUBLIC da_bsp_core PRIVATE yaml-cpp ZLIB::ZLIB)
 target_compile_options(da_bsp_core PRIVATE ${DA_BSP_WARNINGS})
 target_compile_options(da_bsp_paper PRIVATE ${DA_BSP_WARNINGS})
@@ -152,6 +154,10 @@ add_executable(calibrate src/tools/calibrate_main.cpp)
 target_link_libraries(calibrate PRIVATE da_bsp_paper)
 target_compile_options(calibrate PRIVATE ${DA_BSP_WARNINGS})
 
+add_executable(realdata src/tools/realdata_main.cpp)
+target_link_libraries(realdata PRIVATE da_bsp_paper)
+target_compile_options(realdata PRIVATE ${DA_BSP_WARNINGS})
+
 add_executable(make_octomap src/tools/make_octomap_main.cpp)
 target_link_libraries(make_octomap PRIVATE da_bsp_core)
 target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
@@ -160,13 +166,13 @@ target_compile_options(make_octomap PRIVATE ${DA_BSP_WARNINGS})
 install(TARGETS da_bsp_core da_bsp_paper da_bsp_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS abstract_example active_loc aliased_world_sim aliasing_map calibrate ${PROJECT_NAME}_node evaluate make_octomap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS abstract_example active_loc aliased_world_sim aliasing_map calibrate ${PROJECT_NAME}_node evaluate make_octomap realdata RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS da_bsp_rviz LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES rviz_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/bag_to_carmen scripts/grade_run scripts/plot_calibration scripts/make_worlds scripts/plan_and_execute scripts/plot_abstract_example
-  scripts/evaluate_live scripts/plot_active_localization scripts/plot_evaluation scripts/plot_mixture scripts/record_bags
+  scripts/evaluate_live scripts/plot_active_localization scripts/plot_evaluation scripts/plot_mixture scripts/plot_realdata scripts/record_bags
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Not installed: the rostests' nodes (rostest runs them from the package's test/rostest), the

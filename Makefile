@@ -7,7 +7,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bi
   -Dda_bsp_planner_REPO_ROOT=$(CURDIR)
 JOBS ?= 2
 
-.PHONY: all deps sync build demo test bench fuzz evaluation evaluation-live calibration active-localization aliasing-maps clean
+.PHONY: all deps sync build demo test bench fuzz evaluation evaluation-live calibration realdata evo active-localization aliasing-maps clean
 all: build
 
 deps:
@@ -72,6 +72,16 @@ evaluation: build
 CALIBRATION_TRIALS ?= 500
 calibration: build
 	bash scripts/dev/run_calibration.sh $(WS) $(CALIBRATION_TRIALS)
+
+# Whole runs on real logs whose map was made at another time (docs/realdata.md): the Wean Hall and
+# Olin bags tracked from a global localization as the node tracks them, every belief message scored
+# against a reference; build/realdata/realdata.json (read by make bench), docs/realdata_<log>.png.
+# The absolute pose error also by evo_ape (evo from PyPI, in the venv build/evo). About a minute.
+realdata: build evo
+	bash scripts/dev/run_realdata.sh $(WS)
+
+evo:
+	bash scripts/install_deps.sh --evo build/evo
 
 # Active global localization (docs/active_localization.md): per world, ACTIVE_STARTS random free start
 # poses with no belief, each policy from each (scripts/dev/run_active_localization.sh, two worlds at a

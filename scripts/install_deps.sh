@@ -3,6 +3,21 @@
 # Idempotent: it only calls apt-get when a package is missing. Needs root (or sudo).
 set -euo pipefail
 
+# install_deps.sh --evo DIR: evo (PyPI; evo_ape for make realdata) in a venv at DIR, as Debian's
+# python3 refuses pip installs outside one (PEP 668).
+if [ "${1:-}" = "--evo" ]; then
+  DIR=${2:?install_deps.sh --evo DIR}
+  [ -x "$DIR/bin/evo_ape" ] && { echo "install_deps: evo present in $DIR"; exit 0; }
+  dpkg-query -W -f='${Status}' python3-venv 2>/dev/null | grep -q "install ok installed" || {
+    SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends python3-venv
+  }
+  /usr/bin/python3 -m venv "$DIR"
+  "$DIR/bin/pip" install -q evo
+  echo "install_deps: evo $("$DIR/bin/pip" show evo | sed -n 's/^Version: //p') in $DIR"
+  exit 0
+fi
+
 PKGS=(
   # build tools and the ROS 1 core from Debian
   build-essential cmake rsync catkin python3-catkin-pkg catkin-lint

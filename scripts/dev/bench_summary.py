@@ -103,6 +103,10 @@ def main(out_dir, files):
     if os.path.exists(active):
         with open(active) as f:
             results.update(json.load(f))
+    realdata = os.path.join(out_dir, "..", "realdata", "realdata.json")  # from make realdata
+    if os.path.exists(realdata):
+        with open(realdata) as f:
+            results.update(json.load(f))
     cpu = platform.processor() or platform.machine()
     try:
         with open("/proc/cpuinfo") as f:

@@ -142,7 +142,7 @@ bool DaBspPlannerNode::timeJumpedBack() {
   ++time_jumps_;
   odom_.reset();
   last_odom_stamp_ = last_scan_stamp_ = ros::Time();
-  map_to_odom_.reset();
+  reporter_.reset();
   if (!start_belief_.empty()) {
     tracker_.setBelief(start_belief_);
     ROS_WARN("da_bsp_planner: time jumped back; the belief is reset to the start belief (%zu components)", start_belief_.size());
@@ -221,7 +221,7 @@ void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStam
   c.mean = pose.vector();
   c.cov = cov;
   c.floor = options_.initialpose_floor;
-  map_to_odom_.reset();
+  reporter_.reset();
   bool split = false;
   try {
     split = tracker_.setInitialPose(c);
@@ -318,7 +318,7 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   }
   global_dropped_mass_ = step.global ? step.global_dropped_mass : global_dropped_mass_;
   if (step.global) {
-    map_to_odom_.reset();  // a new belief: no incumbent mode
+    reporter_.reset();  // a new belief: no incumbent mode
     ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(),
              da_bsp::heaviest(tracker_.belief()).weight);
   } else if (tracker_.globalPending() || (!step.updated && !step.message.empty())) {
@@ -351,16 +351,12 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
 void DaBspPlannerNode::publish(const ros::Time& stamp) {
   const da_bsp::Gmm& gmm = tracker_.belief();
   if (gmm.empty()) return;
-  const std::optional<da_bsp::Pose2>& odom_at_update = tracker_.odomAtUpdate();
   da_bsp_planner::GmmBelief belief = toBeliefMsg(gmm, world_);
   belief.header.stamp = stamp;
   belief_pub_.publish(belief);
-  // The reported mode with the mixture's spread about it (pose_report.h), with hysteresis.
-  std::optional<da_bsp::Pose2> previous;
-  if (map_to_odom_ && odom_at_update) previous = da_bsp::compose(*map_to_odom_, *odom_at_update);
-  da_bsp::PoseReport report = reporter_.report(gmm, previous, report_floor_);
-  report.weight *= 1.0 - tracker_.unrepresented();  // the places the mixture does not hold (belief_tracker.h)
-  report_floor_ = report.floor;
+  // The reported mode with the mixture's spread about it, with hysteresis (track_report.h).
+  const da_bsp::TrackReport tracked = reporter_.report(tracker_);
+  const da_bsp::PoseReport& report = tracked.pose;
   const double elevation = world_.floors[report.floor].elevation;
   geometry_msgs::PoseWithCovarianceStamped pose;
   pose.header = belief.header;
@@ -375,7 +371,7 @@ void DaBspPlannerNode::publish(const ros::Time& stamp) {
   }
   pose.pose.covariance[2 * 6 + 2] = z_var;
   pose_pub_.publish(pose);
-  const da_bsp::LocalizationState state = reporter_.state(report, tracker_.lost());
+  const da_bsp::LocalizationState state = tracked.state;
   if (state != state_) {
     ROS_INFO("da_bsp_planner: localization state %s -> %s (mode weight %.3f)", da_bsp::toString(state_), da_bsp::toString(state),
              report.weight);
@@ -393,14 +389,12 @@ void DaBspPlannerNode::publish(const ros::Time& stamp) {
     map_floor_ = best;
     map_pub_.publish(floor_grids_[best]);
   }
-  if (odom_at_update) {
-    // map->odom = map->base (the reported mode) * (odom->base)^-1, per REP-105.
-    map_to_odom_ = da_bsp::compose(da_bsp::Pose2::fromVector(report.mean), da_bsp::inverse(*odom_at_update));
+  if (tracked.map_to_odom) {  // map->odom = map->base (the reported mode) * (odom->base)^-1, per REP-105
     geometry_msgs::TransformStamped t;
     t.header.stamp = stamp + ros::Duration(options_.transform_tolerance);
     t.header.frame_id = world_.frame;
     t.child_frame_id = options_.odom_frame;
-    t.transform = toTransformMsg(*map_to_odom_, elevation);
+    t.transform = toTransformMsg(*tracked.map_to_odom, elevation);
     tf_broadcaster_.sendTransform(t);
   }
 }

@@ -47,6 +47,7 @@
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/inference/track_report.h"
 #include "da_bsp_planner/core/laser/aliasing_map.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
@@ -121,9 +122,7 @@ class DaBspPlannerNode {
   std::vector<nav_msgs::OccupancyGrid> floor_grids_;
   ros::Publisher map_pub_;  // `map`: the floor the belief is most on, for RViz and map users
   int map_floor_ = -1;
-  da_bsp::PoseReporter reporter_;
-  std::optional<da_bsp::Pose2> map_to_odom_;  // the last published map->odom, for the report's hysteresis
-  int report_floor_ = 0;
+  da_bsp::TrackReporter reporter_;  // pose, state and map->odom, as the whole-run evaluation says them
   da_bsp::LocalizationState state_ = da_bsp::LocalizationState::kUninitialized;
   ros::Publisher state_pub_;  // localization_state (latched)
   ros::ServiceServer global_srv_, nomotion_srv_;

@@ -1,0 +1,103 @@
+// Whole-run evaluation on a real log (make realdata): the log's scans and odometry go through the
+// BeliefTracker and the TrackReporter exactly as the node runs them (a global localization before the
+// first scan, then every scan), and every belief the node would publish is scored against a
+// reference track. Single-update calibration cannot see what this measures: consecutive scans share
+// the same map error, so a belief can drift scan after scan from the truth to a look-alike place.
+//
+// Per belief message (one per scan once there is a belief):
+// - confidently wrong: a mode (pose_report.h's, its weight a share of the whole belief) above
+//   `confident` more than `wrong_distance` from the reference;
+// - the truth's weight (the components within wrong_distance of the reference) and the heaviest
+//   other mode's;
+// - the reported pose's error (absolute pose error, translation; evo_ape on the TUM files agrees).
+// A hijack: the state is `localized` where the last `localized` report, carried by the odometry
+// since, is more than wrong_distance away. A global localization every `global_every` seconds of the
+// log (a fresh tracker per scan) is right (localized within wrong_distance), confidently wrong (a mode
+// above `confident` beyond it) or ambiguous (neither).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "da_bsp_planner/core/belief/pose_report.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
+#include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/paper/carmen_log.h"
+
+namespace da_bsp {
+
+// A reference track: the robot's pose in the map at log times, interpolated between its rows.
+struct ReferenceTrack {
+  std::vector<double> t;  // [s], increasing
+  std::vector<Pose2> pose;
+  bool has_yaw = false;
+  // The pose at time `time`, or nothing outside the track (more than max_gap from a row).
+  std::optional<Pose2> at(double time, double max_gap = 0.5) const;
+};
+
+// A CSV with a header and the columns t_s, x_m, y_m[, yaw_rad]; `time_offset` is added to each t.
+// Throws std::runtime_error naming the file and line.
+ReferenceTrack readReferenceCsv(const std::string& path, double time_offset = 0.0);
+// Where the map has no reference track: every scan matched against the map from the last matched pose
+// moved by the odometry since, from `start` (a single hypothesis: no association, no weights, so it
+// says nothing the mixture decides). Laser poses, as the log's odometry.
+ReferenceTrack matchedTrack(const LaserModel& model, const std::vector<CarmenScan>& log, const Pose2& start);
+
+struct WholeRunOptions {
+  double wrong_distance = 2.0;  // [m] a mode farther than this from the reference is another place
+  double confident = 0.9;       // a mode weight above this is a confident claim
+  double settle = 5.0;          // [s] after the first belief, the figures "after settle" start
+  double global_every = 10.0;   // [s] of log time between two global localizations; 0: none
+};
+
+struct RunSample {
+  double t = 0.0;  // [s] log time
+  bool updated = false, recovered = false, lost = false;
+  LocalizationState state = LocalizationState::kUninitialized;
+  Pose2 reported;  // the reported mode carried by the odometry to this scan
+  double reported_weight = 0.0;
+  double error = 0.0;         // [m] of `reported` from the reference
+  double truth_weight = 0.0;  // of the components within wrong_distance of the reference
+  double other_weight = 0.0;  // of the heaviest mode beyond it
+  bool confident_wrong = false;
+  bool hijack = false;
+  std::size_t components = 0;
+  double unrepresented = 0.0;
+  bool scored = false;  // the reference has a pose at t
+  Pose2 truth;
+};
+
+struct GlobalTrial {
+  double t = 0.0;
+  double weight = 0.0;      // of the reported mode
+  double error = 0.0;       // [m] of the reported mode
+  bool truth_held = false;  // a component within wrong_distance of the reference
+  enum Outcome { kRight, kConfidentWrong, kAmbiguous } outcome = kAmbiguous;
+};
+
+struct WholeRunSummary {
+  std::size_t messages = 0, messages_after_settle = 0;
+  std::size_t confident_wrong = 0, confident_wrong_after_settle = 0;
+  std::size_t hijacks = 0, recoveries = 0, updates = 0;
+  double seconds_localized = 0.0, seconds_ambiguous = 0.0, seconds_lost = 0.0;
+  double ape_rmse = 0.0, ape_median = 0.0, ape_max = 0.0;  // [m] of the reported pose, every message
+  double ape_rmse_localized = 0.0;                         // [m] over the messages that say `localized`
+  std::size_t global_right = 0, global_confident_wrong = 0, global_ambiguous = 0;
+  double cpu_s = 0.0;  // of the tracked run
+};
+
+struct WholeRun {
+  std::vector<RunSample> samples;
+  std::vector<GlobalTrial> global;
+  WholeRunSummary summary;
+};
+
+// `base_to_laser`: the reference is the base's track when it is not the laser's (the log's poses are
+// the laser's); scans without a reference pose are run but not scored.
+WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const Se2MotionModel& motion,
+                     const BeliefTrackerOptions& tracker, const PoseReportOptions& report, const std::vector<CarmenScan>& log,
+                     const ReferenceTrack& reference, const Pose2& base_to_laser,
+                     const WholeRunOptions& options = WholeRunOptions());
+
+}  // namespace da_bsp

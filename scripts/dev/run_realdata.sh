@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Whole runs on real logs whose map was made at another time (make realdata): each bag converted by
+# scripts/bag_to_carmen, tracked by the realdata tool as the node tracks it, scored against its
+# reference (Wean: the shared reference track; Olin: the laser's track matched scan by scan), the
+# absolute pose error by evo_ape on the same poses, the weight plot per log (docs/realdata_<log>.png),
+# and build/realdata/realdata.json (read by make bench). Usage: run_realdata.sh WORKSPACE
+set -euo pipefail
+WS=${1:-build/ws}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+DATA="$ROOT/../shared/data"
+OUT="$ROOT/build/realdata"
+EVO="$ROOT/build/evo/bin"
+set +u
+# shellcheck disable=SC1091
+source "$WS/devel/setup.bash"
+set -u
+mkdir -p "$OUT"
+for f in recordings/wean_robotdata1.bag recordings/wean_robotdata1_reference.csv recordings/macfirst_floor_take_2.bag; do
+  [ -f "$DATA/$f" ] || { echo "run_realdata: no $DATA/$f (../shared/data beside the repository)" >&2; exit 1; }
+done
+TOOL="$WS/devel/lib/da_bsp_planner/realdata"
+
+# name, bag, world, reference arguments
+run() {
+  local name=$1 bag=$2 world=$3
+  shift 3
+  /usr/bin/python3 "$ROOT/scripts/bag_to_carmen" "$DATA/recordings/$bag" "$OUT/$name.log" > /dev/null
+  "$TOOL" --log "$OUT/$name.log" --world "$ROOT/config/worlds/$world.yaml" --name "$name" "$@" \
+    --json "$OUT/$name.json" --samples-csv "$OUT/$name.csv" --tum-est "$OUT/${name}_est.tum" --tum-ref "$OUT/${name}_ref.tum"
+  if [ -x "$EVO/evo_ape" ]; then
+    # Both tracks in the map frame: no alignment; the translation part, as realdata's APE.
+    "$EVO/evo_ape" tum "$OUT/${name}_ref.tum" "$OUT/${name}_est.tum" --pose_relation trans_part --save_results "$OUT/${name}_ape.zip" \
+      --no_warnings > "$OUT/${name}_ape.txt"
+    sed -n '/rmse/p;/median/p;/max/p' "$OUT/${name}_ape.txt" | sed "s/^/evo_ape $name: /"
+  else
+    echo "run_realdata: no evo_ape in $EVO (scripts/install_deps.sh --evo): the APE is realdata's own" >&2
+  fi
+  /usr/bin/python3 "$ROOT/scripts/plot_realdata" "$OUT/$name.csv" "$ROOT/docs/realdata_$name.png" "$name"
+}
+
+run wean1 wean_robotdata1.bag wean --reference "$DATA/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000
+run olin macfirst_floor_take_2.bag mac_1st_floor --start global
+/usr/bin/python3 - "$OUT" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+flat = {}
+for name in ("wean1", "olin"):
+    with open(os.path.join(out, name + ".json")) as f:
+        r = json.load(f)
+    flat["realdata_confident_wrong_share_%s" % name] = round(r["confident_wrong_share"], 4)
+    flat["realdata_hijacks_%s" % name] = r["hijacks"]
+    flat["realdata_ape_rmse_%s_m" % name] = round(r["ape_rmse_m"], 3)
+    flat["realdata_seconds_localized_%s" % name] = round(r["seconds_localized"], 1)
+    flat["realdata_seconds_ambiguous_%s" % name] = round(r["seconds_ambiguous"], 1)
+    flat["realdata_seconds_lost_%s" % name] = round(r["seconds_lost"], 1)
+    flat["realdata_global_right_%s" % name] = r["global_right"]
+    flat["realdata_global_confident_wrong_%s" % name] = r["global_confident_wrong"]
+    flat["realdata_global_ambiguous_%s" % name] = r["global_ambiguous"]
+with open(os.path.join(out, "realdata.json"), "w") as f:
+    json.dump(flat, f, indent=2, sort_keys=True)
+print("wrote %s" % os.path.join(out, "realdata.json"))
+PY

@@ -1,0 +1,228 @@
+#include "da_bsp_planner/paper/whole_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "da_bsp_planner/core/inference/track_report.h"
+
+namespace da_bsp {
+
+std::optional<Pose2> ReferenceTrack::at(double time, double max_gap) const {
+  if (t.empty()) return std::nullopt;
+  const auto it = std::lower_bound(t.begin(), t.end(), time);
+  if (it == t.end()) {
+    if (time - t.back() > max_gap) return std::nullopt;
+    return pose.back();
+  }
+  const std::size_t k = static_cast<std::size_t>(it - t.begin());
+  if (k == 0) {
+    if (t.front() - time > max_gap) return std::nullopt;
+    return pose.front();
+  }
+  const double dt = t[k] - t[k - 1];
+  if (dt > 2.0 * max_gap) return std::nullopt;
+  const double f = dt > 0.0 ? (time - t[k - 1]) / dt : 0.0;
+  const Pose2& a = pose[k - 1];
+  const Pose2& b = pose[k];
+  return Pose2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), wrapAngle(a.yaw + f * wrapAngle(b.yaw - a.yaw))};
+}
+
+ReferenceTrack readReferenceCsv(const std::string& path, double time_offset) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the reference track");
+  ReferenceTrack track;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) {  // the header names the columns
+      track.has_yaw = line.find("yaw") != std::string::npos;
+      continue;
+    }
+    if (line.empty()) continue;
+    std::stringstream row(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(row, cell, ',');) {
+      try {
+        v.push_back(std::stod(cell));
+      } catch (const std::exception&) {
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number: '" + cell + "'");
+      }
+    }
+    if (v.size() < 3 || (track.has_yaw && v.size() < 4))
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected t_s, x_m, y_m" +
+                               (track.has_yaw ? ", yaw_rad" : ""));
+    for (double x : v)
+      if (!std::isfinite(x)) throw std::runtime_error(path + ":" + std::to_string(number) + ": a value is not finite");
+    const double t = v[0] + time_offset;
+    if (!track.t.empty() && !(t > track.t.back()))
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": times must increase");
+    track.t.push_back(t);
+    track.pose.push_back(Pose2{v[1], v[2], track.has_yaw ? v[3] : 0.0});
+  }
+  if (track.t.empty()) throw std::runtime_error(path + ": no rows");
+  return track;
+}
+
+ReferenceTrack matchedTrack(const LaserModel& model, const std::vector<CarmenScan>& log, const Pose2& start) {
+  ReferenceTrack track;
+  track.has_yaw = true;
+  Pose2 at = start;
+  const Floor& floor = model.world().floors.front();
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    if (k > 0) at = compose(at, between(log[k - 1].odometry, log[k].odometry));
+    const auto z = model.bind(log[k].scan);
+    Gaussian prior{at.vector(), Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.03 * 0.03).asDiagonal()};
+    const ScanMatch m = model.matcher().match(z->beams(), *floor.field, prior, at);
+    if (m.status == SolveStatus::kConverged || m.status == SolveStatus::kNotConverged || m.status == SolveStatus::kDegenerate)
+      at = Pose2::fromVector(m.posterior.mean);
+    track.t.push_back(log[k].timestamp);
+    track.pose.push_back(at);
+  }
+  return track;
+}
+
+namespace {
+
+// The base's pose from the laser's.
+Pose2 baseOf(const Pose2& laser, const Pose2& base_to_laser) {
+  return compose(laser, inverse(base_to_laser));
+}
+
+double distance(const Pose2& a, const Pose2& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+}  // namespace
+
+WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const Se2MotionModel& motion,
+                     const BeliefTrackerOptions& tracker_options, const PoseReportOptions& report_options,
+                     const std::vector<CarmenScan>& log, const ReferenceTrack& reference, const Pose2& base_to_laser,
+                     const WholeRunOptions& o) {
+  WholeRun run;
+  WholeRunSummary& s = run.summary;
+  BeliefTracker tracker(events, motion, tracker_options);
+  TrackReporter reporter(report_options);
+  tracker.requestGlobalLocalization();
+  std::optional<Pose2> last_localized, odom_at_localized;
+  std::optional<double> first_belief;
+  const std::clock_t cpu_start = std::clock();
+  for (const CarmenScan& scan : log) {
+    const TrackStep step = tracker.onScan(model, scan.scan, scan.odometry);
+    if (step.global) reporter.reset();
+    if (!tracker.hasBelief() || !tracker.odomAtUpdate()) continue;
+    const TrackReport report = reporter.report(tracker);
+    const Pose2 moved = between(*tracker.odomAtUpdate(), scan.odometry);  // since the update
+    RunSample r;
+    r.t = scan.timestamp;
+    r.updated = step.updated;
+    r.recovered = step.recovered;
+    r.lost = tracker.lost();
+    r.state = report.state;
+    r.reported = baseOf(compose(Pose2::fromVector(report.pose.mean), moved), base_to_laser);
+    r.reported_weight = report.pose.weight;
+    r.components = tracker.belief().size();
+    r.unrepresented = tracker.unrepresented();
+    s.updates += step.updated && !step.global;
+    s.recoveries += step.recovered;
+    if (r.state == LocalizationState::kLocalized) {
+      if (last_localized &&
+          distance(compose(*last_localized, between(*odom_at_localized, scan.odometry)), r.reported) > o.wrong_distance)
+        r.hijack = true;
+      last_localized = r.reported;
+      odom_at_localized = scan.odometry;
+    }
+    const std::optional<Pose2> truth = reference.at(scan.timestamp);
+    if (!first_belief) first_belief = scan.timestamp;
+    if (truth) {
+      r.scored = true;
+      r.truth = *truth;
+      r.error = distance(r.reported, *truth);
+      const double held = 1.0 - tracker.unrepresented();
+      for (const Component& c : tracker.belief().components) {
+        const Pose2 at = baseOf(compose(Pose2::fromVector(c.mean), moved), base_to_laser);
+        if (distance(at, *truth) <= o.wrong_distance) {
+          r.truth_weight += c.weight * held;
+        } else {
+          const double w = modeWeight(tracker.belief(), c, report_options) * held;
+          r.other_weight = std::max(r.other_weight, w);
+          r.confident_wrong = r.confident_wrong || w > o.confident;
+        }
+      }
+      ++s.messages;
+      s.confident_wrong += r.confident_wrong;
+      if (scan.timestamp >= *first_belief + o.settle) {
+        ++s.messages_after_settle;
+        s.confident_wrong_after_settle += r.confident_wrong;
+      }
+    }
+    s.hijacks += r.hijack;
+    run.samples.push_back(r);
+  }
+  s.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+
+  // Time in each state: each message's state until the next one.
+  std::vector<double> errors, localized_sq;
+  double sq = 0.0;
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const RunSample& r = run.samples[k];
+    const double dt = k + 1 < run.samples.size() ? run.samples[k + 1].t - r.t : 0.0;
+    (r.state == LocalizationState::kLocalized ? s.seconds_localized
+     : r.state == LocalizationState::kLost    ? s.seconds_lost
+                                              : s.seconds_ambiguous) += dt;
+    if (!r.scored) continue;
+    errors.push_back(r.error);
+    sq += r.error * r.error;
+    if (r.state == LocalizationState::kLocalized) localized_sq.push_back(r.error * r.error);
+  }
+  if (!errors.empty()) {
+    s.ape_rmse = std::sqrt(sq / errors.size());
+    s.ape_max = *std::max_element(errors.begin(), errors.end());
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    s.ape_median = errors[errors.size() / 2];
+  }
+  if (!localized_sq.empty()) {
+    double sum = 0.0;
+    for (double e : localized_sq) sum += e;
+    s.ape_rmse_localized = std::sqrt(sum / localized_sq.size());
+  }
+
+  // A global localization every global_every seconds of the log, each from a fresh tracker.
+  if (o.global_every > 0.0 && !log.empty()) {
+    double next = log.front().timestamp;
+    for (const CarmenScan& scan : log) {
+      if (scan.timestamp < next) continue;
+      next = scan.timestamp + o.global_every;
+      const std::optional<Pose2> truth = reference.at(scan.timestamp);
+      if (!truth) continue;
+      BeliefTracker fresh(events, motion, tracker_options);
+      fresh.requestGlobalLocalization();
+      fresh.onScan(model, scan.scan, scan.odometry);
+      GlobalTrial g;
+      g.t = scan.timestamp;
+      if (fresh.hasBelief()) {
+        TrackReporter once(report_options);
+        const TrackReport rep = once.report(fresh);
+        g.weight = rep.pose.weight;
+        g.error = distance(baseOf(Pose2::fromVector(rep.pose.mean), base_to_laser), *truth);
+        for (const Component& c : fresh.belief().components)
+          g.truth_held = g.truth_held || distance(baseOf(Pose2::fromVector(c.mean), base_to_laser), *truth) <= o.wrong_distance;
+        if (rep.state == LocalizationState::kLocalized && g.error <= o.wrong_distance)
+          g.outcome = GlobalTrial::kRight;
+        else if (g.weight > o.confident && g.error > o.wrong_distance)
+          g.outcome = GlobalTrial::kConfidentWrong;
+      }
+      (g.outcome == GlobalTrial::kRight            ? s.global_right
+       : g.outcome == GlobalTrial::kConfidentWrong ? s.global_confident_wrong
+                                                   : s.global_ambiguous) += 1;
+      run.global.push_back(g);
+    }
+  }
+  return run;
+}
+
+}  // namespace da_bsp

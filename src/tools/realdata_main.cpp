@@ -1,0 +1,186 @@
+// realdata: a real robot log tracked from a global localization, as the node tracks it, every belief
+// message scored against a reference track (paper/whole_run.h). Run by make realdata
+// (scripts/dev/run_realdata.sh) on the Wean Hall and Olin bags, converted by scripts/bag_to_carmen.
+//   realdata --log LOG --world WORLD.yaml --name NAME (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
+//            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
+//            [--effective-beams N]
+// --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
+// log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
+// (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the reference. The log's header
+// gives the laser's mount (base->laser).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "da_bsp_planner/core/inference/track_report.h"
+#include "da_bsp_planner/core/world/world.h"
+#include "da_bsp_planner/paper/whole_run.h"
+
+namespace {
+
+using namespace da_bsp;
+
+Pose2 parsePose(const std::string& s, const std::string& flag) {
+  Pose2 p;
+  char c1 = 0, c2 = 0;
+  std::stringstream in(s);
+  if (!(in >> p.x >> c1 >> p.y >> c2 >> p.yaw) || c1 != ',' || c2 != ',')
+    throw std::invalid_argument(flag + " takes X,Y,YAW (got '" + s + "')");
+  return p;
+}
+
+const char* stateName(LocalizationState s) {
+  return toString(s);
+}
+
+void writeTum(const std::string& path, const WholeRun& run, bool reference) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  out.setf(std::ios::fixed);
+  out.precision(6);
+  for (const RunSample& r : run.samples) {
+    if (!r.scored) continue;
+    const Pose2& p = reference ? r.truth : r.reported;
+    out << r.t << ' ' << p.x << ' ' << p.y << " 0 0 0 " << std::sin(p.yaw / 2) << ' ' << std::cos(p.yaw / 2) << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
+  double time_offset = 0.0, effective_beams = std::nan("");
+  WholeRunOptions wo;
+  try {
+    for (int k = 1; k < argc; ++k) {
+      const std::string a = argv[k];
+      if (a == "--help" || a == "-h") {
+        std::cout << "usage: realdata --log LOG --world WORLD.yaml --name NAME (--reference CSV [--time-offset S] | "
+                     "--start X,Y,YAW) [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] "
+                     "[--global-every S] [--effective-beams N]\n";
+        return 0;
+      }
+      if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      const std::string v = argv[++k];
+      if (a == "--log")
+        log_path = v;
+      else if (a == "--world")
+        world_path = v;
+      else if (a == "--name")
+        name = v;
+      else if (a == "--reference")
+        reference_path = v;
+      else if (a == "--time-offset")
+        time_offset = std::stod(v);
+      else if (a == "--start")
+        start = v;
+      else if (a == "--json")
+        json_path = v;
+      else if (a == "--samples-csv")
+        samples_path = v;
+      else if (a == "--tum-est")
+        tum_est = v;
+      else if (a == "--tum-ref")
+        tum_ref = v;
+      else if (a == "--global-every")
+        wo.global_every = std::stod(v);
+      else if (a == "--effective-beams")
+        effective_beams = std::stod(v);
+      else
+        throw std::invalid_argument("unknown option " + a);
+    }
+    if (log_path.empty() || world_path.empty() || name.empty() || (reference_path.empty() == start.empty()))
+      throw std::invalid_argument("--log, --world, --name and one of --reference, --start are required");
+
+    std::ifstream head(log_path);
+    std::string hash, key;
+    CarmenOptions co;
+    Pose2 mount;
+    if (!(head >> hash >> key >> co.fov) || key != "fov")
+      throw std::runtime_error(log_path + ": not a bag_to_carmen log (run scripts/bag_to_carmen)");
+    int beams = 0;
+    head >> key >> co.range_min >> key >> co.range_max >> key >> beams >> key;
+    if (key == "mount") head >> mount.x >> mount.y >> mount.yaw;
+    const std::vector<CarmenScan> log = readCarmenLog(log_path, co);
+    if (log.empty()) throw std::runtime_error(log_path + ": no scans");
+    const World world = loadWorld(world_path);
+    LaserModelOptions lo;  // the node's defaults (config/da_bsp_planner.yaml), with this laser's range
+    lo.beams.laser_range_max = co.range_max;
+    if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;
+    const LaserModel model(world, Pose2{}, log.front().scan, lo);
+    const SceneEvents events(world);
+    const Se2MotionModel motion{Se2MotionOptions()};
+    ReferenceTrack reference;
+    Pose2 base_to_laser = mount;
+    if (!reference_path.empty()) {
+      reference = readReferenceCsv(reference_path, time_offset);
+    } else {
+      Pose2 from;
+      if (start == "global") {  // the first scan's global localization's mode, when it is sure
+        BeliefTracker first(events, motion, BeliefTrackerOptions());
+        first.requestGlobalLocalization();
+        first.onScan(model, log.front().scan, log.front().odometry);
+        TrackReporter once;
+        if (!first.hasBelief()) throw std::runtime_error("--start global: the first scan's global localization found nothing");
+        const TrackReport r = once.report(first);
+        if (!(r.pose.weight > 0.9))
+          throw std::runtime_error("--start global: the first scan's global localization has no mode above 0.9 (mode at " +
+                                   std::to_string(r.pose.mean[0]) + ", " + std::to_string(r.pose.mean[1]) + ", " +
+                                   std::to_string(r.pose.mean[2]) + " with weight " + std::to_string(r.pose.weight) +
+                                   "); give --start X,Y,YAW");
+        from = Pose2::fromVector(r.pose.mean);
+        std::printf("realdata %s: reference from the first scan's global localization at (%.3f, %.3f, %.3f)\n", name.c_str(),
+                    from.x, from.y, from.yaw);
+      } else {
+        from = parsePose(start, "--start");
+      }
+      reference = matchedTrack(model, log, from);
+      base_to_laser = Pose2{};  // the matched track is the laser's
+    }
+    const WholeRun run =
+        runWholeLog(model, events, motion, BeliefTrackerOptions(), PoseReportOptions(), log, reference, base_to_laser, wo);
+    const WholeRunSummary& s = run.summary;
+    std::printf(
+        "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), hijacks %zu, recoveries %zu; "
+        "localized %.1f s, ambiguous %.1f s, lost %.1f s; APE rmse %.3f m (localized %.3f m), median %.3f, max %.3f; "
+        "global every %.0f s: right %zu, confidently wrong %zu, ambiguous %zu; tracking CPU %.2f s\n",
+        name.c_str(), s.messages, s.confident_wrong, s.confident_wrong_after_settle, s.messages_after_settle, wo.settle,
+        s.hijacks, s.recoveries, s.seconds_localized, s.seconds_ambiguous, s.seconds_lost, s.ape_rmse, s.ape_rmse_localized,
+        s.ape_median, s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong, s.global_ambiguous, s.cpu_s);
+    if (!samples_path.empty()) {
+      std::ofstream out(samples_path);
+      out.precision(12);
+      out << "t_s,state,x_m,y_m,yaw_rad,weight,error_m,truth_weight,other_weight,confident_wrong,hijack,components,"
+             "unrepresented,updated,recovered\n";
+      for (const RunSample& r : run.samples)
+        out << r.t << ',' << stateName(r.state) << ',' << r.reported.x << ',' << r.reported.y << ',' << r.reported.yaw << ','
+            << r.reported_weight << ',' << r.error << ',' << r.truth_weight << ',' << r.other_weight << ',' << r.confident_wrong
+            << ',' << r.hijack << ',' << r.components << ',' << r.unrepresented << ',' << r.updated << ',' << r.recovered << '\n';
+    }
+    if (!tum_est.empty()) writeTum(tum_est, run, false);
+    if (!tum_ref.empty()) writeTum(tum_ref, run, true);
+    if (!json_path.empty()) {
+      std::ofstream out(json_path);
+      const double share =
+          s.messages_after_settle ? static_cast<double>(s.confident_wrong_after_settle) / s.messages_after_settle : 0.0;
+      out << "{\"log\": \"" << name << "\", \"messages\": " << s.messages << ", \"confident_wrong\": " << s.confident_wrong
+          << ", \"confident_wrong_after_settle\": " << s.confident_wrong_after_settle
+          << ", \"messages_after_settle\": " << s.messages_after_settle << ", \"confident_wrong_share\": " << share
+          << ", \"hijacks\": " << s.hijacks << ", \"recoveries\": " << s.recoveries << ", \"updates\": " << s.updates
+          << ", \"seconds_localized\": " << s.seconds_localized << ", \"seconds_ambiguous\": " << s.seconds_ambiguous
+          << ", \"seconds_lost\": " << s.seconds_lost << ", \"ape_rmse_m\": " << s.ape_rmse
+          << ", \"ape_rmse_localized_m\": " << s.ape_rmse_localized << ", \"ape_median_m\": " << s.ape_median
+          << ", \"ape_max_m\": " << s.ape_max << ", \"global_right\": " << s.global_right
+          << ", \"global_confident_wrong\": " << s.global_confident_wrong << ", \"global_ambiguous\": " << s.global_ambiguous
+          << ", \"tracking_cpu_s\": " << s.cpu_s << "}\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "realdata: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
