@@ -22,6 +22,8 @@ recover: true              # when lost, the scan's global hypotheses join the mi
 recovery_share: 0.5        # the weight they get
 max_unrepresented: 0.1     # the weight of places a global search's cap left out above which the scan is searched again
 recovery_cooldown: 5       # updates between two recoveries
+view_cell: 0.5             # [m] a return counts in the weights only where its cell of the odometry frame was not seen ...
+view_memory: 100           # ... by the last this many updates (0 view_cell: every return of every scan counts)
 # what pose, map->odom and localization_state report
 mode_switch_margin: 0.1    # another mode must outweigh the reported one by this to take over (hysteresis)
 localized_weight: 0.9      # localization_state is `localized` above this mode weight ...

@@ -27,7 +27,9 @@ run() {
   /usr/bin/python3 "$ROOT/scripts/bag_to_carmen" "$DATA/recordings/$bag" "$OUT/$name.log" > /dev/null
   "$TOOL" --log "$OUT/$name.log" --world "$ROOT/config/worlds/$world.yaml" --name "$name" "$@" \
     --json "$OUT/$name.json" --samples-csv "$OUT/$name.csv" --tum-est "$OUT/${name}_est.tum" --tum-ref "$OUT/${name}_ref.tum"
-  if [ -x "$EVO/evo_ape" ]; then
+  if [ -n "${EVO_SKIP:-}" ]; then
+    :  # make test's check: realdata's own APE only
+  elif [ -x "$EVO/evo_ape" ]; then
     # Both tracks in the map frame: no alignment; the translation part, as realdata's APE.
     "$EVO/evo_ape" tum "$OUT/${name}_ref.tum" "$OUT/${name}_est.tum" --pose_relation trans_part --save_results "$OUT/${name}_ape.zip" \
       --no_warnings > "$OUT/${name}_ape.txt"
@@ -35,7 +37,7 @@ run() {
   else
     echo "run_realdata: no evo_ape in $EVO (scripts/install_deps.sh --evo): the APE is realdata's own" >&2
   fi
-  /usr/bin/python3 "$ROOT/scripts/plot_realdata" "$OUT/$name.csv" "$ROOT/docs/realdata_$name.png" "$name"
+  [ -n "${EVO_SKIP:-}" ] || /usr/bin/python3 "$ROOT/scripts/plot_realdata" "$OUT/$name.csv" "$ROOT/docs/realdata_$name.png" "$name"
 }
 
 run wean1 wean_robotdata1.bag wean --reference "$DATA/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000

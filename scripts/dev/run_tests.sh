@@ -58,6 +58,13 @@ panel_out=$(bash "$ROOT/scripts/dev/check_rviz_panel.sh" "$WS" 2>&1) || panel_rc
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/rviz_panel.xml" rviz_panel "$panel_rc" "$panel_out"
 [ "$panel_rc" -eq 0 ] || { echo "$panel_out" | tail -20; status=1; }
 
+# Whole runs on the real Wean Hall and Olin bags (scripts/dev/check_realdata.sh), one case.
+realdata_rc=0
+realdata_out=$(bash "$ROOT/scripts/dev/check_realdata.sh" "$WS" 2>&1) || realdata_rc=$?
+echo "$realdata_out" | tail -4
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_realdata.xml" check_realdata "$realdata_rc" "$realdata_out"
+[ "$realdata_rc" -eq 0 ] || status=1
+
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
 bash "$ROOT/scripts/dev/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
 

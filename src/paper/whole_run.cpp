@@ -127,6 +127,7 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
     r.reported_weight = report.pose.weight;
     r.components = tracker.belief().size();
     r.unrepresented = tracker.unrepresented();
+    r.repeated_share = step.repeated_share;
     s.updates += step.updated && !step.global;
     s.recoveries += step.recovered;
     if (r.state == LocalizationState::kLocalized) {

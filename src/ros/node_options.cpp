@@ -63,6 +63,8 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o)
   DA_BSP_LOAD(o, recovery_share);
   DA_BSP_LOAD(o, max_unrepresented);
   DA_BSP_LOAD(o, recovery_cooldown);
+  DA_BSP_LOAD(o, view_cell);
+  DA_BSP_LOAD(o, view_memory);
   loadFromParams(pnh, o.update);
   loadFromParams(pnh, o.global);
 }

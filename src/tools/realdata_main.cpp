@@ -3,7 +3,7 @@
 // (scripts/dev/run_realdata.sh) on the Wean Hall and Olin bags, converted by scripts/bag_to_carmen.
 //   realdata --log LOG --world WORLD.yaml --name NAME (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
-//            [--effective-beams N]
+//            [--effective-beams N] [--view-cell M] [--view-memory N]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the reference. The log's header
@@ -55,13 +55,14 @@ int main(int argc, char** argv) {
   std::string log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
   double time_offset = 0.0, effective_beams = std::nan("");
   WholeRunOptions wo;
+  BeliefTrackerOptions tracker_options;  // the node's defaults
   try {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
       if (a == "--help" || a == "-h") {
         std::cout << "usage: realdata --log LOG --world WORLD.yaml --name NAME (--reference CSV [--time-offset S] | "
                      "--start X,Y,YAW) [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] "
-                     "[--global-every S] [--effective-beams N]\n";
+                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -90,6 +91,10 @@ int main(int argc, char** argv) {
         wo.global_every = std::stod(v);
       else if (a == "--effective-beams")
         effective_beams = std::stod(v);
+      else if (a == "--view-cell")
+        tracker_options.view_cell = std::stod(v);
+      else if (a == "--view-memory")
+        tracker_options.view_memory = std::stoi(v);
       else
         throw std::invalid_argument("unknown option " + a);
     }
@@ -121,7 +126,7 @@ int main(int argc, char** argv) {
     } else {
       Pose2 from;
       if (start == "global") {  // the first scan's global localization's mode, when it is sure
-        BeliefTracker first(events, motion, BeliefTrackerOptions());
+        BeliefTracker first(events, motion, tracker_options);
         first.requestGlobalLocalization();
         first.onScan(model, log.front().scan, log.front().odometry);
         TrackReporter once;
@@ -142,7 +147,7 @@ int main(int argc, char** argv) {
       base_to_laser = Pose2{};  // the matched track is the laser's
     }
     const WholeRun run =
-        runWholeLog(model, events, motion, BeliefTrackerOptions(), PoseReportOptions(), log, reference, base_to_laser, wo);
+        runWholeLog(model, events, motion, tracker_options, PoseReportOptions(), log, reference, base_to_laser, wo);
     const WholeRunSummary& s = run.summary;
     std::printf(
         "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), hijacks %zu, recoveries %zu; "
@@ -155,11 +160,12 @@ int main(int argc, char** argv) {
       std::ofstream out(samples_path);
       out.precision(12);
       out << "t_s,state,x_m,y_m,yaw_rad,weight,error_m,truth_weight,other_weight,confident_wrong,hijack,components,"
-             "unrepresented,updated,recovered\n";
+             "unrepresented,updated,recovered,repeated_share\n";
       for (const RunSample& r : run.samples)
         out << r.t << ',' << stateName(r.state) << ',' << r.reported.x << ',' << r.reported.y << ',' << r.reported.yaw << ','
             << r.reported_weight << ',' << r.error << ',' << r.truth_weight << ',' << r.other_weight << ',' << r.confident_wrong
-            << ',' << r.hijack << ',' << r.components << ',' << r.unrepresented << ',' << r.updated << ',' << r.recovered << '\n';
+            << ',' << r.hijack << ',' << r.components << ',' << r.unrepresented << ',' << r.updated << ',' << r.recovered << ','
+            << r.repeated_share << '\n';
     }
     if (!tum_est.empty()) writeTum(tum_est, run, false);
     if (!tum_ref.empty()) writeTum(tum_ref, run, true);

@@ -64,7 +64,8 @@ struct RunSample {
   bool hijack = false;
   std::size_t components = 0;
   double unrepresented = 0.0;
-  bool scored = false;  // the reference has a pose at t
+  double repeated_share = 0.0;  // of the update's returns, seen before (belief_tracker.h)
+  bool scored = false;          // the reference has a pose at t
   Pose2 truth;
 };
 

@@ -75,14 +75,16 @@ double logWeight(AssociationPolicy policy, const Component& prior, int scene, co
     // No pose uncertainty inside a hypothesis: the likelihood at the prior mean decides.
     const double p = events.probability(scene, prior.mean);
     if (!(p >= min_event_probability)) return minus_inf;
-    return likelihood.logLikelihood(prior.mean, scene) + std::log(p);
+    return likelihood.logLikelihood(prior.mean, scene) - likelihood.repeatedLogLikelihood(prior.mean, scene) + std::log(p);
   }
   const double p = events.expectedProbability(scene, local.posterior);
   if (!(p >= min_event_probability)) return minus_inf;
-  if (local.log_evidence) return *local.log_evidence + std::log(p);
+  // The returns whose part of the scene earlier updates weighed already count in those weights.
+  const double repeated = likelihood.repeatedLogLikelihood(local.posterior.mean, scene);
+  if (local.log_evidence) return *local.log_evidence - repeated + std::log(p);
   // Laplace's method for the integral of eq:wi_def around the MAP x*.
-  return local.log_likelihood + logDensity(prior.gaussian(), local.posterior.mean, space) + 0.5 * logDet2Pi(local.posterior.cov) +
-         std::log(p);
+  return local.log_likelihood - repeated + logDensity(prior.gaussian(), local.posterior.mean, space) +
+         0.5 * logDet2Pi(local.posterior.cov) + std::log(p);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/common/validation.h"
@@ -24,6 +25,8 @@ void BeliefTrackerOptions::validate() const {
   if (!(lost_explained < 1.0)) throw std::invalid_argument("lost_explained must be below 1");
   requireOpenUnit("recovery_share", recovery_share);
   requireAtLeast("recovery_cooldown", recovery_cooldown, 0);
+  requireNonNegative("view_cell", view_cell);
+  requireAtLeast("view_memory", view_memory, 1);
   if (!(max_unrepresented >= 0.0 && max_unrepresented <= 1.0)) throw std::invalid_argument("max_unrepresented must be in [0, 1]");
   update.validate();
   global.validate();
@@ -57,6 +60,7 @@ void BeliefTracker::setBelief(Gmm belief) {
       throw std::invalid_argument("belief component on floor " + std::to_string(c.floor) + ", not a floor of the world");
   state_.belief = std::move(belief);
   state_.odom_at_update.reset();
+  forgetViews();
   state_.explained_count = 0;
   state_.since_recovery = options_.recovery_cooldown;
   state_.unrepresented = 0.0;
@@ -66,6 +70,7 @@ void BeliefTracker::setBelief(Gmm belief) {
 }
 
 void BeliefTracker::clear() {
+  forgetViews();
   state_.belief = Gmm();
   state_.unrepresented = 0.0;
   state_.odom_at_update.reset();
@@ -138,6 +143,7 @@ bool BeliefTracker::setInitialPose(const Component& pose) {
 
 void BeliefTracker::reportKidnap() {
   state_.odom_at_update.reset();
+  forgetViews();
   state_.kidnapped = true;
 }
 
@@ -163,9 +169,18 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
   // nothing but the odometry reference (sensor data must never abort the node or poison the belief).
   const State before = state_;
   TrackStep result;
+  pending_cells_.clear();
   try {
     result = step(laser, scan, odom);
     if (result.updated && !usable(state_.belief)) throw std::runtime_error("the update gave an invalid belief");
+    if (result.updated) {  // the scan's cells are seen from now on
+      ++views_;
+      for (std::int64_t cell : pending_cells_) seen_[cell] = views_;
+      if (seen_.size() > 20000) {  // forget what the memory no longer holds
+        for (auto it = seen_.begin(); it != seen_.end();)
+          it = views_ - it->second >= options_.view_memory ? seen_.erase(it) : std::next(it);
+      }
+    }
   } catch (const std::exception& e) {
     const bool anchored = before.odom_at_update.has_value();
     state_ = before;
@@ -222,6 +237,8 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
   state_.kidnapped = false;
   step.updated = step.global = step.informative = true;
   const auto z = laser.bind(scan);
+  seen_.clear();  // a new belief: what it was found from is its first view
+  repeatedReturns(*z, odom);
   measureFit(laser, *z, step);
 }
 
@@ -249,6 +266,11 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
     c.cov = g.cov;
   }
   const auto z = laser.bind(scan);
+  const std::vector<bool> repeated = repeatedReturns(*z, odom);
+  if (!repeated.empty()) {
+    z->setRepeated(repeated);
+    step.repeated_share = static_cast<double>(std::count(repeated.begin(), repeated.end(), true)) / repeated.size();
+  }
   const UpdateResult r = update(propagated, *z, events_, StateSpace::se2(), options_.update);
   state_.belief = r.posterior;  // the propagated prior when no hypothesis explained the scan
   // The places not held explain the scan as well as the best held hypothesis (see the header).
@@ -281,6 +303,8 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
     step.global_dropped_mass = found.dropped_mass;
     if (!found.belief.empty()) {
       joinGlobal(found, options_.recovery_share, state_.unrepresented * (1.0 - options_.recovery_share));
+      // The places that joined were not weighed on the scans before: the next ones count in full.
+      seen_.clear();
       step.recovered = true;
       step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(state_.explained) + ")") + ": " +
                      std::to_string(found.belief.size()) + " global hypotheses joined the belief";
@@ -301,6 +325,25 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   }
   step.unrepresented = state_.unrepresented;
   return step;
+}
+
+std::vector<bool> BeliefTracker::repeatedReturns(const LaserLikelihood& z, const Pose2& odom) {
+  if (!(options_.view_cell > 0.0)) return {};
+  const std::vector<Eigen::Vector2d>& points = z.beams().points;
+  std::vector<bool> repeated(points.size(), false);
+  const double c = std::cos(odom.yaw), s = std::sin(odom.yaw), inv = 1.0 / options_.view_cell;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double x = odom.x + c * points[k].x() - s * points[k].y();
+    const double y = odom.y + s * points[k].x() + c * points[k].y();
+    if (!(std::abs(x) < 1e6 && std::abs(y) < 1e6)) continue;  // odometry far beyond any building: not a cell
+    const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(x * inv)));
+    const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(y * inv)));
+    const auto cell = static_cast<std::int64_t>((static_cast<std::uint64_t>(ix) << 32) | iy);
+    const auto it = seen_.find(cell);
+    repeated[k] = it != seen_.end() && views_ - it->second < options_.view_memory;
+    pending_cells_.push_back(cell);
+  }
+  return repeated;
 }
 
 void BeliefTracker::joinGlobal(const GlobalHypotheses& found, double share, double carried) {

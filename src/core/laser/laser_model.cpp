@@ -1,5 +1,7 @@
 #include "da_bsp_planner/core/laser/laser_model.h"
 
+#include <stdexcept>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -47,6 +49,25 @@ LaserLikelihood::LaserLikelihood(const LaserModel& model, const LaserScan& scan)
 double LaserLikelihood::logLikelihood(const Eigen::VectorXd& x, int scene) const {
   const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];
   return model_.beamModel().logLikelihood(beams_, Pose2{x[0], x[1], x[2]}, *floor.field, floor.raycaster.get());
+}
+
+double LaserLikelihood::repeatedLogLikelihood(const Eigen::VectorXd& x, int scene) const {
+  if (repeated_.points.empty()) return 0.0;
+  const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];
+  const BeamModel& bm = model_.beamModel();
+  // logLikelihood tempers by the subset's size; the whole scan's tempering applies to its part.
+  const double rescale = bm.tempering(beams_.points.size()) / bm.tempering(repeated_.points.size());
+  return rescale * bm.logLikelihood(repeated_, Pose2{x[0], x[1], x[2]}, *floor.field, floor.raycaster.get());
+}
+
+void LaserLikelihood::setRepeated(const std::vector<bool>& repeated) {
+  if (repeated.size() != beams_.points.size())
+    throw std::invalid_argument("setRepeated: " + std::to_string(repeated.size()) + " flags for " +
+                                std::to_string(beams_.points.size()) + " returns");
+  repeated_ = BeamSet();
+  repeated_.origin = beams_.origin;
+  for (std::size_t k = 0; k < repeated.size(); ++k)
+    if (repeated[k]) repeated_.points.push_back(beams_.points[k]);
 }
 
 std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scene, int count) const {

@@ -118,6 +118,8 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"recovery_share", t.recovery_share},
                   {"max_unrepresented", t.max_unrepresented},
                   {"recovery_cooldown", t.recovery_cooldown},
+                  {"view_cell", t.view_cell},
+                  {"view_memory", t.view_memory},
                   {"mode_switch_margin", r.mode_switch_margin},
                   {"localized_weight", r.localized_weight},
                   {"localized_sigma_xy", r.localized_sigma_xy},

@@ -131,6 +131,30 @@ TEST(BeliefTracker, ARequestedUpdateRunsOnTheNextScanWithoutMotionOnce) {
   EXPECT_FALSE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).updated);  // once
 }
 
+// Evidence per newly seen part of the scene (belief_tracker.h): the same scan again from the same
+// odometry pose sees nothing new, so none of its returns counts in the weights; a new belief forgets.
+TEST(BeliefTracker, AScanSeenAgainCountsOnlyItsNewReturns) {
+  Fixture f("two_rooms");
+  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+  const Pose2 truth{3.0, 5.5, 1.2};
+  tracker.setBelief(tightAt(truth, 0));
+  const LaserScan scan = f.scan(truth, 0);
+  const TrackStep first = tracker.onScan(f.model, scan, Pose2{});
+  ASSERT_TRUE(first.updated);
+  EXPECT_EQ(first.repeated_share, 0.0);
+  tracker.requestUpdate();
+  const TrackStep again = tracker.onScan(f.model, scan, Pose2{});
+  ASSERT_TRUE(again.updated);
+  EXPECT_EQ(again.repeated_share, 1.0);
+  // Turned half a turn in place, it sees the other side of the room: mostly new.
+  const Pose2 turned{0.0, 0.0, M_PI};
+  const TrackStep other = tracker.onScan(f.model, f.scan(compose(truth, turned), 0), turned);
+  ASSERT_TRUE(other.updated);
+  EXPECT_LT(other.repeated_share, 0.5);
+  tracker.setBelief(tightAt(truth, 0));
+  EXPECT_EQ(tracker.onScan(f.model, scan, Pose2{}).repeated_share, 0.0);
+}
+
 TEST(BeliefTracker, ARequestedGlobalLocalizationReplacesTheBelief) {
   Fixture f("two_rooms");
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());

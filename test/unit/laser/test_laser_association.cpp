@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 #include <Eigen/LU>
 
@@ -44,6 +46,38 @@ TEST_F(LaserAssociation, AComponentSpanningTwoAliasedOfficesSplitsInTwo) {
     EXPECT_NEAR(c.weight, 0.5, 0.15);  // the prior is symmetric about the gap between the offices
   }
   EXPECT_NE(r.posterior.components[0].scene, r.posterior.components[1].scene);
+}
+
+// Returns marked repeated (the tracker's "seen before") are the same share of the log-likelihood at
+// any pose, and a scan whose every return was seen before moves neither pose nor weight by its fit:
+// two components, one at the truth and one 0.6 m off in the other office, keep their prior weights
+// within what Laplace's terms move, where the whole scan rules the wrong one out.
+TEST_F(LaserAssociation, ReturnsSeenBeforeLeaveTheWeightsToTheNewOnes) {
+  std::mt19937_64 rng(8);
+  const Pose2 truth{3.0, 5.5, 1.2};
+  const LaserScan scan = noisyScan(model, truth, 0, 0.01, rng);
+  const auto z = model.bind(scan);
+  const int scene = events.sceneAt(0, Eigen::Vector2d(truth.x, truth.y));
+  EXPECT_EQ(z->repeatedLogLikelihood(truth.vector(), scene), 0.0);
+  z->setRepeated(std::vector<bool>(z->beams().points.size(), true));
+  EXPECT_NEAR(z->repeatedLogLikelihood(truth.vector(), scene), z->logLikelihood(truth.vector(), scene), 1e-9);
+  EXPECT_THROW(z->setRepeated(std::vector<bool>(1, true)), std::invalid_argument);
+
+  Gmm prior;
+  const Eigen::Matrix3d tight = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.02 * 0.02).asDiagonal();
+  prior.components = {makeComponent(0.5, truth.vector(), tight), makeComponent(0.5, Eigen::Vector3d(10.6, 5.5, 1.2), tight)};
+  const auto fresh = model.bind(scan);
+  const UpdateResult whole = update(prior, *fresh, events, se2, UpdateOptions());
+  const UpdateResult seen = update(prior, *z, events, se2, UpdateOptions());
+  ASSERT_TRUE(whole.informative && seen.informative);
+  auto onTruth = [&](const Gmm& g) {
+    double w = 0.0;
+    for (const Component& c : g.components) w += std::hypot(c.mean[0] - truth.x, c.mean[1] - truth.y) < 0.3 ? c.weight : 0.0;
+    return w;
+  };
+  EXPECT_GT(onTruth(whole.posterior), 0.99);
+  EXPECT_LT(onTruth(seen.posterior), 0.9);
+  EXPECT_GT(onTruth(seen.posterior), 0.1);
 }
 
 TEST_F(LaserAssociation, AComponentInsideOnePlaceDoesNotSplit) {

@@ -16,6 +16,15 @@
 // join the mixture with `recovery_share` of the weight while the current components stay, and the
 // following scans decide between them.
 //
+// Evidence per newly seen part of the scene: consecutive scans are not independent. Driving along a
+// corridor, the robot sees the same walls, the same open door, the same map error from twenty poses in a
+// row; multiplied in at every update, one map error moved the weight from the truth to a look-alike 6 m
+// away within eight updates on the real Wean Hall log (make realdata). So each update's weights count only
+// the returns whose end falls in a cell of the odometry frame (view_cell) that no update of the last
+// view_memory updates saw: the others' share of each hypothesis' log-likelihood is taken out of its weight
+// (ObservationLikelihood::repeatedLogLikelihood), not out of its pose. A part of the scene seen again
+// after the memory, or after a new belief, a recovery or a kidnap, counts again.
+//
 // Unrepresented mass: a global search that keeps 32 of 201 look-alike places has not ruled out the
 // other 169; renormalising the 32 would claim it had (willow, a 3 m laser: the truth among the dropped,
 // weight 1.0 on a wrong office after one turn). The weight it drops stays in the belief as
@@ -29,9 +38,12 @@
 // one elsewhere), and what that search drops in turn stays unrepresented.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/laser/global_search.h"
@@ -53,6 +65,9 @@ struct BeliefTrackerOptions {
   double recovery_share = 0.5;             // the weight they get, (0, 1)
   double max_unrepresented = 0.1;          // search again above this unrepresented weight, [0, 1]
   int recovery_cooldown = 5;               // updates to wait after a recovery before the next one
+  double view_cell = 0.5;                  // [m] cell of the odometry frame a seen return marks; 0: every
+                                           // return of every scan counts, as independent evidence
+  int view_memory = 100;                   // updates a cell stays seen, >= 1
   UpdateOptions update;
   GlobalSearchOptions global;
 
@@ -68,6 +83,7 @@ struct TrackStep {
   double pruned_mass = 0.0;          // weight the update's pruning dropped
   double global_dropped_mass = 0.0;  // weight the global search's cap dropped
   double unrepresented = 0.0;        // weight of the places the mixture does not hold, after this scan
+  double repeated_share = 0.0;       // of the update's returns, those whose part of the scene was seen before
   bool researched = false;           // the unrepresented weight made the scan be searched again
   double scan_fit = 0.0;             // share of returns within fit_distance of an obstacle at the heaviest mode
   double explained = 0.0;            // this scan's (see above), before smoothing; above 1 for a scan that fits
@@ -92,7 +108,10 @@ class BeliefTracker {
   // The next scan updates the belief even if the robot has not moved (AMCL's request_nomotion_update).
   void requestUpdate() { state_.update_pending = true; }
   // Forget the odometry reference (odometry restarted, time jumped): the next scan re-anchors it.
-  void resetOdometry() { state_.odom_at_update.reset(); }
+  void resetOdometry() {
+    state_.odom_at_update.reset();
+    forgetViews();
+  }
   // An initial pose (a user's, e.g. RViz's initialpose): one component when it is narrower than two
   // distinct places (the global search's min_separation, min_separation_yaw); wider, it holds
   // several places and one Gaussian would slide to the nearest match, so it becomes the global
@@ -137,6 +156,13 @@ class BeliefTracker {
   void researchUnrepresented(const GlobalHypotheses& found);
   // Normalises and caps the components; `held` and `missing` are the held and unrepresented weight.
   void capAndKeepUnrepresented(double held, double missing);
+  // The returns of `z` whose cell of the odometry frame an update of the last view_memory saw; their
+  // cells wait in pending_cells_ until the update is kept.
+  std::vector<bool> repeatedReturns(const LaserLikelihood& z, const Pose2& odom);
+  void forgetViews() {
+    seen_.clear();
+    pending_cells_.clear();
+  }
 
   const SceneEvents& events_;
   const Se2MotionModel& motion_;
@@ -156,6 +182,11 @@ class BeliefTracker {
     int since_search = 0;  // updates since the last global search
   };
   State state_;
+  // The odometry frame's cells seen by the returns of recent updates: cell -> the update that saw it
+  // last. Outside State: a rejected update only leaves its pending cells uncommitted.
+  std::unordered_map<std::int64_t, int> seen_;
+  std::vector<std::int64_t> pending_cells_;
+  int views_ = 0;  // updates whose cells were committed
   std::unique_ptr<GlobalSearcher> searcher_;
   std::optional<double> right_explained_;        // expectedReturnLogLikelihood of the laser's beam model,
   const LaserModel* explained_laser_ = nullptr;  // of this laser

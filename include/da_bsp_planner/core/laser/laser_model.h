@@ -57,6 +57,12 @@ class LaserLikelihood final : public ObservationLikelihood {
   // A degenerate match: its loose direction's profile (LooseProfile) instead of Laplace's curvature.
   void refine(const Gaussian& prior, int scene, LocalPosterior* local) const override;
 
+  // The tempered log-likelihood of the returns marked repeated (setRepeated), at the whole scan's
+  // tempering: the share of logLikelihood they make.
+  double repeatedLogLikelihood(const Eigen::VectorXd& x, int scene) const override;
+  // Marks the returns of beams() whose part of the scene an earlier update weighed (one flag per point).
+  void setRepeated(const std::vector<bool>& repeated);
+
   // Solves of one update, per likelihood: not for concurrent solves on one likelihood.
   const BeamSet& beams() const { return beams_; }
   const std::string& error() const { return error_; }  // why the scan was rejected, if it was
@@ -71,6 +77,7 @@ class LaserLikelihood final : public ObservationLikelihood {
   const LaserModel& model_;
   BeamSet beams_;
   BeamSet search_beams_;
+  BeamSet repeated_;  // the returns of beams_ marked repeated
   std::string error_;
   // Earlier solves: a scene whose search starts at an optimum already found from the same prior
   // would converge to it again, so it shares that posterior (its weight still takes its own E[P]).

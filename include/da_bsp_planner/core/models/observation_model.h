@@ -49,6 +49,11 @@ class ObservationLikelihood {
   // direction), sets local's log_evidence and moves its posterior to the integral's. The update calls
   // it on the hypotheses that may keep weight only. By default, nothing.
   virtual void refine(const Gaussian& /*prior*/, int /*scene*/, LocalPosterior* /*local*/) const {}
+  // The part of logLikelihood(x, scene) that comes from parts of the scene earlier updates already
+  // weighed (the same wall, the same map error, seen again a step later): the update takes it out of
+  // the hypotheses' weights, not their poses (belief_tracker.h, "Evidence per newly seen part").
+  // By default, nothing was seen before.
+  virtual double repeatedLogLikelihood(const Eigen::VectorXd& /*x*/, int /*scene*/) const { return 0.0; }
 };
 
 class ObservationModel {

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The real-data regression of make test, one JUnit case: make realdata's whole runs (without evo), then
+# what a user of a robot with an old map must see. Wean Hall: no belief message confidently wrong after
+# the first 5 s, no hijack, every 10 s global localization never confidently wrong; the control, the
+# same run with every return of every scan counted as independent evidence (--view-cell 0, the update
+# before "evidence per newly seen part of the scene"), must be confidently wrong, or the check cannot
+# fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
+# Usage: check_realdata.sh WORKSPACE
+set -euo pipefail
+WS=${1:-build/ws}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+OUT="$ROOT/build/realdata"
+EVO_SKIP=1 bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.check.log" 2>&1 || { cat "$OUT.check.log"; exit 1; }
+cat "$OUT.check.log" | grep "^realdata"
+set +u
+# shellcheck disable=SC1091
+source "$WS/devel/setup.bash"
+set -u
+"$WS/devel/lib/da_bsp_planner/realdata" --log "$OUT/wean1.log" --world "$ROOT/config/worlds/wean.yaml" --name wean1_control \
+  --reference "$ROOT/../shared/data/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 \
+  --global-every 0 --view-cell 0 --json "$OUT/wean1_control.json"
+/usr/bin/python3 - "$OUT" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+load = lambda n: json.load(open(os.path.join(out, n + ".json")))
+wean, control, olin = load("wean1"), load("wean1_control"), load("olin")
+failures = []
+if wean["confident_wrong_after_settle"] != 0:
+    failures.append("wean1: %d belief messages confidently wrong after 5 s" % wean["confident_wrong_after_settle"])
+if wean["hijacks"] != 0:
+    failures.append("wean1: %d hijacks" % wean["hijacks"])
+if wean["global_confident_wrong"] != 0:
+    failures.append("wean1: %d global localizations confidently wrong" % wean["global_confident_wrong"])
+if control["confident_wrong_after_settle"] == 0:
+    failures.append("control (--view-cell 0) is never confidently wrong: the check cannot fail")
+if olin["messages"] < 350 or olin["ape_max_m"] > 0.3 or olin["confident_wrong"] != 0 or olin["hijacks"] != 0:
+    failures.append("olin: %d messages, APE max %.3f m, %d confidently wrong, %d hijacks"
+                    % (olin["messages"], olin["ape_max_m"], olin["confident_wrong"], olin["hijacks"]))
+print("check_realdata: wean1 %d/%d confidently wrong after 5 s (control %d), %d hijacks; olin APE max %.3f m"
+      % (wean["confident_wrong_after_settle"], wean["messages_after_settle"], control["confident_wrong_after_settle"],
+         wean["hijacks"], olin["ape_max_m"]))
+for f in failures:
+    print("check_realdata: FAILED: " + f)
+sys.exit(1 if failures else 0)
+PY
