@@ -10,7 +10,7 @@ set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/realdata"
-EVO_SKIP=1 bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.check.log" 2>&1 || { cat "$OUT.check.log"; exit 1; }
+EVO_SKIP=1 REALDATA_LOGS="wean1 olin" bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.check.log" 2>&1 || { cat "$OUT.check.log"; exit 1; }
 cat "$OUT.check.log" | grep "^realdata"
 set +u
 # shellcheck disable=SC1091

@@ -3,7 +3,8 @@
 # scripts/bag_to_carmen, tracked by the realdata tool as the node tracks it, scored against its
 # reference (Wean: the shared reference track; Olin: the laser's track matched scan by scan), the
 # absolute pose error by evo_ape on the same poses, the weight plot per log (docs/realdata_<log>.png),
-# and build/realdata/realdata.json (read by make bench). Usage: run_realdata.sh WORKSPACE
+# and build/realdata/realdata.json (read by make bench); the five CARMEN buildings with their map from
+# the log's first half. Usage: run_realdata.sh WORKSPACE (REALDATA_LOGS: which, default all)
 set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -40,13 +41,31 @@ run() {
   [ -n "${EVO_SKIP:-}" ] || /usr/bin/python3 "$ROOT/scripts/plot_realdata" "$OUT/$name.csv" "$ROOT/docs/realdata_$name.png" "$name"
 }
 
-run wean1 wean_robotdata1.bag wean --reference "$DATA/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000
-run olin macfirst_floor_take_2.bag mac_1st_floor --start global
-/usr/bin/python3 - "$OUT" <<'PY'
+# A CARMEN building: its map from the log's first half, the run its second half (realdata --carmen).
+carmen() {
+  local name=$1
+  "$TOOL" --carmen "$DATA/recordings/$name-corrected.log.gz" --name "$name" --json "$OUT/$name.json" --samples-csv "$OUT/$name.csv"
+  [ -n "${EVO_SKIP:-}" ] || /usr/bin/python3 "$ROOT/scripts/plot_realdata" "$OUT/$name.csv" "$ROOT/docs/realdata_$name.png" "$name"
+}
+
+LOGS=${REALDATA_LOGS:-wean1 olin intel csail freiburg-101 orebro seattle}
+pids=()
+for name in $LOGS; do  # two at a time
+  case $name in
+    wean1) run wean1 wean_robotdata1.bag wean --reference "$DATA/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 ;;
+    olin) run olin macfirst_floor_take_2.bag mac_1st_floor --start global ;;
+    *) carmen "$name" ;;
+  esac > "$OUT/$name.out" 2>&1 &
+  pids+=($!)
+  if [ ${#pids[@]} -ge 2 ]; then wait "${pids[0]}" || { cat "$OUT/${LOGS%% *}.out"; exit 1; }; pids=("${pids[@]:1}"); fi
+done
+for p in "${pids[@]}"; do wait "$p" || exit 1; done
+for name in $LOGS; do cat "$OUT/$name.out"; done
+/usr/bin/python3 - "$OUT" $LOGS <<'PY'
 import json, os, sys
 out = sys.argv[1]
 flat = {}
-for name in ("wean1", "olin"):
+for name in sys.argv[2:]:
     with open(os.path.join(out, name + ".json")) as f:
         r = json.load(f)
     flat["realdata_confident_wrong_share_%s" % name] = round(r["confident_wrong_share"], 4)
@@ -58,6 +77,7 @@ for name in ("wean1", "olin"):
     flat["realdata_global_right_%s" % name] = r["global_right"]
     flat["realdata_global_confident_wrong_%s" % name] = r["global_confident_wrong"]
     flat["realdata_global_ambiguous_%s" % name] = r["global_ambiguous"]
+    flat["realdata_recoveries_%s" % name] = r["recoveries"]
 with open(os.path.join(out, "realdata.json"), "w") as f:
     json.dump(flat, f, indent=2, sort_keys=True)
 print("wrote %s" % os.path.join(out, "realdata.json"))

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "da_bsp_planner/core/inference/track_report.h"
+#include "da_bsp_planner/paper/scan_map_builder.h"
 
 namespace da_bsp {
 
@@ -86,6 +87,34 @@ ReferenceTrack matchedTrack(const LaserModel& model, const std::vector<CarmenSca
   return track;
 }
 
+CarmenBuilding splitCarmenLog(const std::vector<CarmenScan>& log, const std::string& name, double map_share, double fov,
+                              double range_max) {
+  if (!(map_share > 0.0 && map_share < 1.0)) throw std::invalid_argument("splitCarmenLog: map_share must be in (0, 1)");
+  const std::size_t split = static_cast<std::size_t>(map_share * log.size());
+  if (split < 10 || log.size() - split < 10) throw std::invalid_argument("splitCarmenLog: " + name + " has too few scans");
+  CarmenBuilding b;
+  std::vector<PosedScan> mapped;
+  for (std::size_t k = 0; k < split; ++k) mapped.push_back({log[k].pose, log[k].scan});
+  ScanMapOptions mo;
+  mo.max_range = 20.0;
+  addFloor(b.world, name, 0.0, buildScanMap(mapped, mo), 2.0);
+  partitionScenes(b.world, 4.0);
+  b.reference.has_yaw = true;
+  Pose2 odom;
+  for (std::size_t k = split; k < log.size(); ++k) {
+    CarmenScan s = log[k];
+    // The log's odometry restarts at the corrected pose after every scan: only increments are raw.
+    if (k > split) odom = compose(odom, between(log[k - 1].pose, log[k].odometry));
+    s.odometry = odom;
+    s.timestamp = static_cast<double>(k - split);
+    s.scan = cropScan(s.scan, fov, range_max);
+    b.reference.t.push_back(s.timestamp);
+    b.reference.pose.push_back(s.pose);
+    b.run.push_back(std::move(s));
+  }
+  return b;
+}
+
 namespace {
 
 // The base's pose from the laser's.
@@ -95,6 +124,30 @@ Pose2 baseOf(const Pose2& laser, const Pose2& base_to_laser) {
 
 double distance(const Pose2& a, const Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+// The share of the scan's returns within 0.2 m of an obstacle of the map with the laser at `laser`.
+double fitAt(const LaserModel& model, const LaserScan& scan, const Pose2& laser) {
+  const auto z = model.bind(scan);
+  const BeamSet& beams = z->beams();
+  if (beams.points.empty()) return 0.0;
+  const DistanceField& field = *model.world().floors.front().field;
+  std::size_t near = 0;
+  for (const Eigen::Vector2d& p : beams.points) {
+    const Pose2 end = compose(laser, Pose2{p.x(), p.y(), 0.0});
+    near += field.bilinear(end.x, end.y) <= 0.2;
+  }
+  return static_cast<double>(near) / beams.points.size();
+}
+
+// Whether the map holds the place of the scan: where the reference has a yaw, the scan fits the map
+// at the reference (a map from part of a log misses what the robot sees elsewhere); else assumed.
+bool onMap(const LaserModel& model, const ReferenceTrack& reference, const LaserScan& scan, const Pose2& truth,
+           const Pose2& base_to_laser, double min_fit, double* fit) {
+  *fit = std::nan("");
+  if (!reference.has_yaw) return true;
+  *fit = fitAt(model, scan, compose(truth, base_to_laser));
+  return *fit >= min_fit;
 }
 
 }  // namespace
@@ -108,7 +161,7 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
   BeliefTracker tracker(events, motion, tracker_options);
   TrackReporter reporter(report_options);
   tracker.requestGlobalLocalization();
-  std::optional<Pose2> last_localized, odom_at_localized;
+  std::optional<bool> last_localized_right;  // whether the last `localized` report held the truth
   std::optional<double> first_belief;
   const std::clock_t cpu_start = std::clock();
   for (const CarmenScan& scan : log) {
@@ -130,16 +183,12 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
     r.repeated_share = step.repeated_share;
     s.updates += step.updated && !step.global;
     s.recoveries += step.recovered;
-    if (r.state == LocalizationState::kLocalized) {
-      if (last_localized &&
-          distance(compose(*last_localized, between(*odom_at_localized, scan.odometry)), r.reported) > o.wrong_distance)
-        r.hijack = true;
-      last_localized = r.reported;
-      odom_at_localized = scan.odometry;
-    }
     const std::optional<Pose2> truth = reference.at(scan.timestamp);
     if (!first_belief) first_belief = scan.timestamp;
-    if (truth) {
+    if (truth && !onMap(model, reference, scan.scan, *truth, base_to_laser, o.min_truth_fit, &r.truth_fit)) {
+      ++s.off_map;  // scored apart: no update can be right where the map does not hold the place
+      r.off_map = true;
+    } else if (truth) {
       r.scored = true;
       r.truth = *truth;
       r.error = distance(r.reported, *truth);
@@ -154,6 +203,12 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
           r.confident_wrong = r.confident_wrong || w > o.confident;
         }
       }
+      if (r.state == LocalizationState::kLocalized) {
+        // A hijack: localized somewhere else after being localized at the truth.
+        const bool right = r.error <= o.wrong_distance;
+        r.hijack = !right && last_localized_right && *last_localized_right;
+        last_localized_right = right;
+      }
       ++s.messages;
       s.confident_wrong += r.confident_wrong;
       if (scan.timestamp >= *first_belief + o.settle) {
@@ -162,6 +217,7 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
       }
     }
     s.hijacks += r.hijack;
+    if (r.off_map) s.confident_wrong_off_map += r.other_weight > o.confident || (r.reported_weight > o.confident);
     run.samples.push_back(r);
   }
   s.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -199,7 +255,12 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
       if (scan.timestamp < next) continue;
       next = scan.timestamp + o.global_every;
       const std::optional<Pose2> truth = reference.at(scan.timestamp);
+      double fit = 0.0;
       if (!truth) continue;
+      if (!onMap(model, reference, scan.scan, *truth, base_to_laser, o.min_truth_fit, &fit)) {
+        ++s.global_off_map;
+        continue;
+      }
       BeliefTracker fresh(events, motion, tracker_options);
       fresh.requestGlobalLocalization();
       fresh.onScan(model, scan.scan, scan.odometry);

@@ -1,13 +1,15 @@
 // realdata: a real robot log tracked from a global localization, as the node tracks it, every belief
 // message scored against a reference track (paper/whole_run.h). Run by make realdata
 // (scripts/dev/run_realdata.sh) on the Wean Hall and Olin bags, converted by scripts/bag_to_carmen.
-//   realdata --log LOG --world WORLD.yaml --name NAME (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
+//   realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
+//                         | --carmen CARMEN.log.gz)
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
 //            [--effective-beams N] [--view-cell M] [--view-memory N]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
-// (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the reference. The log's header
-// gives the laser's mount (base->laser).
+// (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
+// reference. The log's header gives the laser's mount (base->laser). --carmen: a CARMEN log with
+// corrected poses, its first half the map, its second half the run (paper/whole_run.h, splitCarmenLog).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -18,6 +20,7 @@
 
 #include "da_bsp_planner/core/inference/track_report.h"
 #include "da_bsp_planner/core/world/world.h"
+#include "da_bsp_planner/paper/carmen_log.h"
 #include "da_bsp_planner/paper/whole_run.h"
 
 namespace {
@@ -52,7 +55,7 @@ void writeTum(const std::string& path, const WholeRun& run, bool reference) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
+  std::string carmen_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
   double time_offset = 0.0, effective_beams = std::nan("");
   WholeRunOptions wo;
   BeliefTrackerOptions tracker_options;  // the node's defaults
@@ -60,14 +63,17 @@ int main(int argc, char** argv) {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
       if (a == "--help" || a == "-h") {
-        std::cout << "usage: realdata --log LOG --world WORLD.yaml --name NAME (--reference CSV [--time-offset S] | "
-                     "--start X,Y,YAW) [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] "
+        std::cout << "usage: realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | "
+                     "--start X,Y,YAW|global) | --carmen CARMEN.log.gz) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
+                     "[--tum-ref FILE] "
                      "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       const std::string v = argv[++k];
-      if (a == "--log")
+      if (a == "--carmen")
+        carmen_path = v;
+      else if (a == "--log")
         log_path = v;
       else if (a == "--world")
         world_path = v;
@@ -98,32 +104,44 @@ int main(int argc, char** argv) {
       else
         throw std::invalid_argument("unknown option " + a);
     }
-    if (log_path.empty() || world_path.empty() || name.empty() || (reference_path.empty() == start.empty()))
-      throw std::invalid_argument("--log, --world, --name and one of --reference, --start are required");
+    const bool carmen = !carmen_path.empty();
+    if (name.empty() || (carmen ? !log_path.empty() || !world_path.empty()
+                                : log_path.empty() || world_path.empty() || reference_path.empty() == start.empty()))
+      throw std::invalid_argument("--name and either --carmen, or --log, --world and one of --reference, --start are required");
 
-    std::ifstream head(log_path);
-    std::string hash, key;
-    CarmenOptions co;
-    Pose2 mount;
-    if (!(head >> hash >> key >> co.fov) || key != "fov")
-      throw std::runtime_error(log_path + ": not a bag_to_carmen log (run scripts/bag_to_carmen)");
-    int beams = 0;
-    head >> key >> co.range_min >> key >> co.range_max >> key >> beams >> key;
-    if (key == "mount") head >> mount.x >> mount.y >> mount.yaw;
-    const std::vector<CarmenScan> log = readCarmenLog(log_path, co);
-    if (log.empty()) throw std::runtime_error(log_path + ": no scans");
-    const World world = loadWorld(world_path);
+    std::vector<CarmenScan> log;
+    World world;
+    ReferenceTrack reference;
+    Pose2 base_to_laser;  // the reference's frame to the laser's
+    double range_max = 8.0;
+    if (carmen) {  // the building's map from the log's first half, the run its second half
+      CarmenBuilding b = splitCarmenLog(readCarmenLog(carmen_path), name);
+      world = std::move(b.world);
+      log = std::move(b.run);
+      reference = std::move(b.reference);
+    } else {
+      std::ifstream head(log_path);
+      std::string hash, key;
+      CarmenOptions co;
+      if (!(head >> hash >> key >> co.fov) || key != "fov")
+        throw std::runtime_error(log_path + ": not a bag_to_carmen log (run scripts/bag_to_carmen)");
+      int beams = 0;
+      head >> key >> co.range_min >> key >> co.range_max >> key >> beams >> key;
+      if (key == "mount") head >> base_to_laser.x >> base_to_laser.y >> base_to_laser.yaw;
+      log = readCarmenLog(log_path, co);
+      world = loadWorld(world_path);
+      range_max = co.range_max;
+    }
+    if (log.empty()) throw std::runtime_error(name + ": no scans");
     LaserModelOptions lo;  // the node's defaults (config/da_bsp_planner.yaml), with this laser's range
-    lo.beams.laser_range_max = co.range_max;
+    lo.beams.laser_range_max = range_max;
     if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;
     const LaserModel model(world, Pose2{}, log.front().scan, lo);
     const SceneEvents events(world);
     const Se2MotionModel motion{Se2MotionOptions()};
-    ReferenceTrack reference;
-    Pose2 base_to_laser = mount;
     if (!reference_path.empty()) {
       reference = readReferenceCsv(reference_path, time_offset);
-    } else {
+    } else if (!carmen) {
       Pose2 from;
       if (start == "global") {  // the first scan's global localization's mode, when it is sure
         BeliefTracker first(events, motion, tracker_options);
@@ -152,10 +170,12 @@ int main(int argc, char** argv) {
     std::printf(
         "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), hijacks %zu, recoveries %zu; "
         "localized %.1f s, ambiguous %.1f s, lost %.1f s; APE rmse %.3f m (localized %.3f m), median %.3f, max %.3f; "
-        "global every %.0f s: right %zu, confidently wrong %zu, ambiguous %zu; tracking CPU %.2f s\n",
+        "global every %.0f s: right %zu, confidently wrong %zu, ambiguous %zu; off the map %zu messages (%zu above 0.9), %zu "
+        "global; tracking CPU %.2f s\n",
         name.c_str(), s.messages, s.confident_wrong, s.confident_wrong_after_settle, s.messages_after_settle, wo.settle,
         s.hijacks, s.recoveries, s.seconds_localized, s.seconds_ambiguous, s.seconds_lost, s.ape_rmse, s.ape_rmse_localized,
-        s.ape_median, s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong, s.global_ambiguous, s.cpu_s);
+        s.ape_median, s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong, s.global_ambiguous, s.off_map,
+        s.confident_wrong_off_map, s.global_off_map, s.cpu_s);
     if (!samples_path.empty()) {
       std::ofstream out(samples_path);
       out.precision(12);
@@ -182,7 +202,9 @@ int main(int argc, char** argv) {
           << ", \"ape_rmse_localized_m\": " << s.ape_rmse_localized << ", \"ape_median_m\": " << s.ape_median
           << ", \"ape_max_m\": " << s.ape_max << ", \"global_right\": " << s.global_right
           << ", \"global_confident_wrong\": " << s.global_confident_wrong << ", \"global_ambiguous\": " << s.global_ambiguous
-          << ", \"tracking_cpu_s\": " << s.cpu_s << "}\n";
+          << ", \"tracking_cpu_s\": " << s.cpu_s << ", \"off_map\": " << s.off_map
+          << ", \"confident_wrong_off_map\": " << s.confident_wrong_off_map << ", \"global_off_map\": " << s.global_off_map
+          << "}\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "realdata: " << e.what() << "\n";

@@ -10,10 +10,10 @@
 // - the truth's weight (the components within wrong_distance of the reference) and the heaviest
 //   other mode's;
 // - the reported pose's error (absolute pose error, translation; evo_ape on the TUM files agrees).
-// A hijack: the state is `localized` where the last `localized` report, carried by the odometry
-// since, is more than wrong_distance away. A global localization every `global_every` seconds of the
-// log (a fresh tracker per scan) is right (localized within wrong_distance), confidently wrong (a mode
-// above `confident` beyond it) or ambiguous (neither).
+// A hijack: a `localized` report more than wrong_distance from the reference after a `localized`
+// report that held it (the robot's own odometry cannot judge that over a long ambiguous stretch). A global localization every
+// `global_every` seconds of the log (a fresh tracker per scan) is right (localized within wrong_distance), confidently wrong (a
+// mode above `confident` beyond it) or ambiguous (neither).
 #pragma once
 
 #include <optional>
@@ -23,6 +23,7 @@
 #include "da_bsp_planner/core/belief/pose_report.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/world/world.h"
 #include "da_bsp_planner/paper/carmen_log.h"
 
 namespace da_bsp {
@@ -44,11 +45,27 @@ ReferenceTrack readReferenceCsv(const std::string& path, double time_offset = 0.
 // says nothing the mixture decides). Laser poses, as the log's odometry.
 ReferenceTrack matchedTrack(const LaserModel& model, const std::vector<CarmenScan>& log, const Pose2& start);
 
+// A CARMEN log (corrected poses, raw odometry increments) as a building with a map made at another
+// time than the run: the map from the scans of the first `map_share` of the log at their corrected
+// poses (a mapper's output), the run the rest of the log, its odometry chained from the raw
+// increments, its reference the corrected poses (the laser's), one scan per second of log time (some
+// logs' own stamps are unusable: orebro's are all 0), each scan cropped to `fov` and `range_max`.
+struct CarmenBuilding {
+  World world;
+  std::vector<CarmenScan> run;
+  ReferenceTrack reference;
+};
+CarmenBuilding splitCarmenLog(const std::vector<CarmenScan>& log, const std::string& name, double map_share = 0.5,
+                              double fov = M_PI, double range_max = 8.0);
+
 struct WholeRunOptions {
   double wrong_distance = 2.0;  // [m] a mode farther than this from the reference is another place
   double confident = 0.9;       // a mode weight above this is a confident claim
   double settle = 5.0;          // [s] after the first belief, the figures "after settle" start
   double global_every = 10.0;   // [s] of log time between two global localizations; 0: none
+  // Where the reference has a yaw: a message whose scan fits the map at the reference worse than
+  // this (the share of returns within 0.2 m of an obstacle) is off the map, and scored apart.
+  double min_truth_fit = 0.5;
 };
 
 struct RunSample {
@@ -65,7 +82,9 @@ struct RunSample {
   std::size_t components = 0;
   double unrepresented = 0.0;
   double repeated_share = 0.0;  // of the update's returns, seen before (belief_tracker.h)
-  bool scored = false;          // the reference has a pose at t
+  bool scored = false;     // the reference has a pose at t and the map holds it
+  bool off_map = false;    // the reference has a pose at t, but the scan does not fit the map there
+  double truth_fit = 0.0;  // of the scan at the reference (NaN without the reference's yaw)
   Pose2 truth;
 };
 
@@ -85,6 +104,8 @@ struct WholeRunSummary {
   double ape_rmse = 0.0, ape_median = 0.0, ape_max = 0.0;  // [m] of the reported pose, every message
   double ape_rmse_localized = 0.0;                         // [m] over the messages that say `localized`
   std::size_t global_right = 0, global_confident_wrong = 0, global_ambiguous = 0;
+  std::size_t off_map = 0, confident_wrong_off_map = 0;  // messages off the map (min_truth_fit), above 0.9 there
+  std::size_t global_off_map = 0;
   double cpu_s = 0.0;  // of the tracked run
 };
 
