@@ -126,8 +126,9 @@ double distance(const Pose2& a, const Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
 
-// The share of the scan's returns within 0.2 m of an obstacle of the map with the laser at `laser`.
-double fitAt(const LaserModel& model, const LaserScan& scan, const Pose2& laser) {
+}  // namespace
+
+double scanFit(const LaserModel& model, const LaserScan& scan, const Pose2& laser) {
   const auto z = model.bind(scan);
   const BeamSet& beams = z->beams();
   if (beams.points.empty()) return 0.0;
@@ -140,13 +141,15 @@ double fitAt(const LaserModel& model, const LaserScan& scan, const Pose2& laser)
   return static_cast<double>(near) / beams.points.size();
 }
 
+namespace {
+
 // Whether the map holds the place of the scan: where the reference has a yaw, the scan fits the map
 // at the reference (a map from part of a log misses what the robot sees elsewhere); else assumed.
 bool onMap(const LaserModel& model, const ReferenceTrack& reference, const LaserScan& scan, const Pose2& truth,
            const Pose2& base_to_laser, double min_fit, double* fit) {
   *fit = std::nan("");
   if (!reference.has_yaw) return true;
-  *fit = fitAt(model, scan, compose(truth, base_to_laser));
+  *fit = scanFit(model, scan, compose(truth, base_to_laser));
   return *fit >= min_fit;
 }
 

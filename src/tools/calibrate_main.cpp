@@ -4,14 +4,17 @@
 // default each data set's configured pair: da_bsp_planner.yaml's effective_beams and global_effective_beams
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
-//   calibrate [--data sim,intel,olin] [--olin-log F] [--trials N] [--effective-beams 0,8,...] [--global-effective-beams N]
+//   calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log F] [--trials N]
+//   [--effective-beams 0,8,...] [--global-effective-beams N]
 //             [--see-through-tolerance M] [--root REPO] [--shared DIR]
-//             [--json FILE] [--bins-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
+//             [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
 // Data sets: sim, the shipped worlds (four_floors, two_rooms, two_corridors, willow) with ray-cast
 // 181-beam scans and 1 cm noise; intel, the Intel Research Lab log (corrected poses as the truth),
 // each scan localised in a map built from the other half of the log; olin, the real robot bag on the
 // Olin College floor (converted by scripts/bag_to_carmen), its truth the run as the BeliefTracker
-// tracks it from the global localization of its first scan, kept where the scan fits the map.
+// tracks it from the global localization of its first scan, kept where the scan fits the map; the
+// buildings (intel-split, csail, freiburg-101, orebro, seattle), each CARMEN log's later half in a map
+// of its first half (runBuilding).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +34,7 @@
 #include "da_bsp_planner/paper/calibration_trials.h"
 #include "da_bsp_planner/paper/carmen_log.h"
 #include "da_bsp_planner/paper/scan_map_builder.h"
+#include "da_bsp_planner/paper/whole_run.h"
 
 namespace {
 
@@ -152,6 +156,36 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
   return r;
 }
 
+// A CARMEN building (intel, csail, freiburg-101, orebro, seattle): the map from the log's first half,
+// the cases the second half's scans that the map holds (paper/whole_run.h, splitCarmenLog; never
+// interleaved scans of one pass, whose map would have seen the test scan's own returns a second before).
+Result runBuilding(const std::string& shared, const std::string& name, int trials, double effective_beams, std::uint64_t seed) {
+  LaserModelOptions lo;
+  if (!std::isnan(effective_beams)) lo.beams.effective_beams = lo.global_effective_beams = effective_beams;
+  applyTolerance(lo);
+  Result r{name, lo.beams.effective_beams, lo.global_effective_beams, {}, {}};
+  const CarmenBuilding b = splitCarmenLog(readCarmenLog(shared + "/recordings/" + name + "-corrected.log.gz"), name, 0.5,
+                                          g_fov > 0.0 ? g_fov : M_PI, g_fov > 0.0 ? g_range : 8.0);
+  lo.beams.laser_range_max = g_fov > 0.0 ? g_range : 8.0;
+  const LaserModel model(b.world, Pose2{}, b.run.front().scan, lo);
+  const SceneEvents events(b.world);
+  std::vector<TrialCase> held;
+  for (const CarmenScan& s : b.run)
+    if (scanFit(model, s.scan, s.pose) >= 0.5) held.push_back({s.pose, 0, s.scan});
+  std::vector<TrialCase> cases;
+  for (int k = 0; k < trials && !held.empty(); ++k) cases.push_back(held[static_cast<std::size_t>(k) * held.size() / trials]);
+  std::fprintf(stderr, "%s: %zu of %zu scans of the second half held by the map of the first\n", name.c_str(), held.size(),
+               b.run.size());
+  TrialRecorders rec;
+  TrialOptions to;
+  to.seed = seed;
+  to.list_confident_wrong = g_list;
+  to.progress = progressOf(name);
+  runTrials(model, events, cases, to, rec);
+  finish(r, rec);
+  return r;
+}
+
 // The Olin bag's scans, at the poses the tracker gives them.
 Result runOlin(const std::string& root, const std::string& log_path, int trials, double effective_beams, std::uint64_t seed) {
   Result r{"olin", 0.0, 0.0, {}, {}};
@@ -228,7 +262,8 @@ void print(const Result& r, const char* kind, const CalibrationSummary& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data = "sim,intel,olin", root = ".", shared, json_path, bins_path, sweep, olin_log = "build/calib/olin.log";
+  std::string data = "sim,intel,olin", root = ".", shared, json_path, bins_path, sweep_path, sweep,
+              olin_log = "build/calib/olin.log";
   int trials = 500;
   std::uint64_t seed = 1;
   for (int a = 1; a < argc; ++a) {
@@ -238,11 +273,11 @@ int main(int argc, char** argv) {
       continue;
     }
     if (k == "--help" || k == "-h" || a + 1 >= argc) {
-      std::cerr
-          << "usage: calibrate [--data sim,intel,olin] [--olin-log FILE] [--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
-             "                 [--global-effective-beams N] [--see-through-tolerance M]\n"
-             "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--seed S]\n"
-             "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
+      std::cerr << "usage: calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log FILE] "
+                   "[--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
+                   "                 [--global-effective-beams N] [--see-through-tolerance M]\n"
+                   "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S]\n"
+                   "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
       return k == "--help" || k == "-h" ? 0 : 2;
     }
     const std::string v = argv[++a];
@@ -260,6 +295,8 @@ int main(int argc, char** argv) {
       json_path = v;
     else if (k == "--bins-csv")
       bins_path = v;
+    else if (k == "--sweep-csv")
+      sweep_path = v;
     else if (k == "--seed")
       seed = std::stoull(v);
     else if (k == "--olin-log")
@@ -289,16 +326,20 @@ int main(int argc, char** argv) {
   // The data sets run side by side (one per core); each sweeps the temperings in turn.
   std::vector<std::future<std::vector<Result>>> jobs;
   for (const std::string& d : split(data)) {
-    if (d != "sim" && d != "intel" && d != "olin") {
-      std::cerr << "calibrate: unknown data set '" << d << "' (sim, intel, olin)\n";
+    const bool building = d == "csail" || d == "freiburg-101" || d == "orebro" || d == "seattle" || d == "intel-split";
+    if (d != "sim" && d != "intel" && d != "olin" && !building) {
+      std::cerr << "calibrate: unknown data set '" << d
+                << "' (sim, intel, olin; the buildings intel-split, csail, freiburg-101, orebro, seattle)\n";
       return 2;
     }
     jobs.push_back(std::async(std::launch::async, [=] {
       std::vector<Result> out;
       for (double b : beams) {
-        out.push_back(d == "sim"     ? runSim(root, trials, b, seed)
+        out.push_back(building       ? runBuilding(shared, d == "intel-split" ? "intel" : d, trials, b, seed)
+                      : d == "sim"   ? runSim(root, trials, b, seed)
                       : d == "intel" ? runIntel(shared, trials, b, seed)
                                      : runOlin(root, olin_log, trials, b, seed));
+        if (d == "intel-split") out.back().data = d;
         print(out.back(), "global", out.back().global);
         print(out.back(), "update", out.back().update);
       }
@@ -312,6 +353,15 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "calibrate: " << e.what() << "\n";
     return 1;
+  }
+  if (!sweep_path.empty()) {  // one row per data set, kind and tempering (scripts/dev/lobo.py reads it)
+    std::ofstream out(sweep_path);
+    out << "data,kind,effective_beams,trials,right,confident_wrong,ece,brier\n";
+    for (const Result& r : results)
+      for (const auto& [kind, s] :
+           {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}})
+        out << r.data << "," << kind << "," << (std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams)
+            << "," << s->trials << "," << s->right << "," << s->confident_wrong << "," << s->ece << "," << s->brier << "\n";
   }
   if (!bins_path.empty()) {
     std::ofstream out(bins_path);

@@ -58,6 +58,10 @@ struct CarmenBuilding {
 CarmenBuilding splitCarmenLog(const std::vector<CarmenScan>& log, const std::string& name, double map_share = 0.5,
                               double fov = M_PI, double range_max = 8.0);
 
+// The share of the scan's returns within 0.2 m of an obstacle of the map's first floor, the laser at
+// `laser`: whether the map holds the place the scan was taken at.
+double scanFit(const LaserModel& model, const LaserScan& scan, const Pose2& laser);
+
 struct WholeRunOptions {
   double wrong_distance = 2.0;  // [m] a mode farther than this from the reference is another place
   double confident = 0.9;       // a mode weight above this is a confident claim
@@ -82,9 +86,9 @@ struct RunSample {
   std::size_t components = 0;
   double unrepresented = 0.0;
   double repeated_share = 0.0;  // of the update's returns, seen before (belief_tracker.h)
-  bool scored = false;     // the reference has a pose at t and the map holds it
-  bool off_map = false;    // the reference has a pose at t, but the scan does not fit the map there
-  double truth_fit = 0.0;  // of the scan at the reference (NaN without the reference's yaw)
+  bool scored = false;          // the reference has a pose at t and the map holds it
+  bool off_map = false;         // the reference has a pose at t, but the scan does not fit the map there
+  double truth_fit = 0.0;       // of the scan at the reference (NaN without the reference's yaw)
   Pose2 truth;
 };
 

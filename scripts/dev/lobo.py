@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Leave one building out: a swept constant chosen on the other buildings, reported on the one left out.
+
+usage: lobo.py SWEEP.csv [--kind update] [--configured 4]
+SWEEP.csv is calibrate --sweep-csv's (data, kind, effective_beams, trials, right, confident_wrong, ece,
+brier), one row per building, kind and value. Per building left out: the value whose trial-weighted
+ECE over the other buildings is least, the left-out building's ECE and confident-wrong count at that
+value, and at the configured one. Prints a Markdown table."""
+import argparse
+import collections
+import csv
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("sweep")
+    parser.add_argument("--kind", default="update", help="the trials the value is chosen on: update or global")
+    parser.add_argument("--configured", type=float, default=4.0, help="the shipped value, for comparison")
+    args = parser.parse_args()
+    rows = collections.defaultdict(dict)  # building -> value -> row
+    with open(args.sweep) as f:
+        for r in csv.DictReader(f):
+            if r["kind"] == args.kind:
+                rows[r["data"]][float(r["effective_beams"])] = r
+    buildings = sorted(rows)
+    values = sorted(set.intersection(*(set(v) for v in rows.values())))
+    if len(buildings) < 2 or not values:
+        raise SystemExit("lobo.py: need at least two buildings swept over the same values")
+
+    def pooled(names, value):
+        n = sum(int(rows[b][value]["trials"]) for b in names)
+        return sum(float(rows[b][value]["ece"]) * int(rows[b][value]["trials"]) for b in names) / n
+
+    print("| left out | chosen on the others (their ECE) | left out's ECE there | confident wrong there | at the shipped %g: ECE, confident wrong |"
+          % args.configured)
+    print("|---|---|---|---|---|")
+    for b in buildings:
+        others = [o for o in buildings if o != b]
+        best = min(values, key=lambda v: pooled(others, v))
+        at = rows[b][best]
+        shipped = rows[b].get(args.configured)
+        print("| %s | %g (%.3f) | %.3f | %s | %s |" % (
+            b, best, pooled(others, best), float(at["ece"]), at["confident_wrong"],
+            "%.3f, %s" % (float(shipped["ece"]), shipped["confident_wrong"]) if shipped else "not swept"))
+
+
+if __name__ == "__main__":
+    main()

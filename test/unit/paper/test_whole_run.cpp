@@ -1,0 +1,67 @@
+// The whole-run evaluation's inputs (paper/whole_run.h): a reference track read from its CSV, with a
+// clear error naming the file and line for a bad one; interpolated between rows, nothing outside.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "da_bsp_planner/paper/whole_run.h"
+
+namespace da_bsp {
+namespace {
+
+std::string writeTemp(const std::string& text) {
+  char name[] = "/tmp/da_bsp_reference_XXXXXX";
+  const int fd = mkstemp(name);
+  EXPECT_GE(fd, 0);
+  std::ofstream(name) << text;
+  return name;
+}
+
+std::string errorOf(const std::string& text) {
+  const std::string path = writeTemp(text);
+  try {
+    readReferenceCsv(path);
+  } catch (const std::runtime_error& e) {
+    std::remove(path.c_str());
+    return e.what();
+  }
+  std::remove(path.c_str());
+  return "";
+}
+
+TEST(ReferenceTrack, ABadRowIsRefusedNamingFileAndLine) {
+  EXPECT_NE(errorOf("t_s,x_m,y_m\n0.0,1,2\n0.5,x,2\n").find(":3: not a number: 'x'"), std::string::npos);
+  EXPECT_NE(errorOf("t_s,x_m,y_m\n0.0,1,2\n0.5,1\n").find(":3: expected t_s, x_m, y_m"), std::string::npos);
+  EXPECT_NE(errorOf("t_s,x_m,y_m\n0.5,1,2\n0.5,1,2\n").find(":3: times must increase"), std::string::npos);
+  EXPECT_NE(errorOf("t_s,x_m,y_m\n0.0,nan,2\n").find(":2: a value is not finite"), std::string::npos);
+  EXPECT_NE(errorOf("t_s,x_m,y_m\n").find("no rows"), std::string::npos);
+  EXPECT_NE(errorOf("t_s,x_m,y_m,yaw_rad\n0.0,1,2\n").find(":2: expected t_s, x_m, y_m, yaw_rad"), std::string::npos);
+  EXPECT_THROW(readReferenceCsv("/nonexistent/reference.csv"), std::runtime_error);
+}
+
+TEST(ReferenceTrack, InterpolatesBetweenRowsAndGivesNothingOutside) {
+  const std::string path = writeTemp("t_s,x_m,y_m,yaw_rad\n10.0,0,0,3.0\n10.2,1,2,-3.0\n20.0,5,5,0\n");
+  const ReferenceTrack t = readReferenceCsv(path, 100.0);
+  std::remove(path.c_str());
+  ASSERT_TRUE(t.has_yaw);
+  const auto mid = t.at(110.1);
+  ASSERT_TRUE(mid);
+  EXPECT_NEAR(mid->x, 0.5, 1e-9);
+  EXPECT_NEAR(mid->y, 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(mid->yaw), M_PI, 1e-6);  // through +-pi, not through 0
+  EXPECT_FALSE(t.at(115.0));                    // between rows 9.8 s apart: no reference
+  EXPECT_FALSE(t.at(50.0));
+  EXPECT_FALSE(t.at(121.0));
+  EXPECT_TRUE(t.at(120.3));  // within max_gap of the last row
+}
+
+TEST(CarmenBuilding, ALogTooShortToSplitIsRefused) {
+  std::vector<CarmenScan> log(12);
+  EXPECT_THROW(splitCarmenLog(log, "tiny"), std::invalid_argument);
+  EXPECT_THROW(splitCarmenLog(log, "tiny", 1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace da_bsp
