@@ -338,6 +338,7 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
   pruned_mass_ = step.pruned_mass;
   explained_ = step.explained;
+  repeated_share_ = step.repeated_share;
   ++updates_;
   last_update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (update_ms_.size() >= 2000) update_ms_.erase(update_ms_.begin(), update_ms_.begin() + 1000);
@@ -487,6 +488,7 @@ void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("pruned mass (last update)", std::to_string(pruned_mass_));
   kv("explained (last scan)", std::to_string(explained_));
   kv("explained (fast average)", std::to_string(tracker_.smoothedExplained()));
+  kv("returns seen before (last update)", std::to_string(repeated_share_));
   kv("explained (slow average)", std::to_string(tracker_.usualExplained()));
   kv("recoveries", std::to_string(recoveries_));
   kv("odometry jumps", std::to_string(odom_jumps_));

@@ -103,6 +103,7 @@ class DaBspPlannerNode {
   std::size_t recoveries_ = 0;
   double pruned_mass_ = 0.0;          // weight the last update pruned, before renormalising
   double explained_ = 0.0;            // the last scan's (BeliefTracker)
+  double repeated_share_ = 0.0;       // of the last update's returns, seen before: not in the weights
   double global_dropped_mass_ = 0.0;  // weight the last global localization's cap dropped
   std::string last_drop_;
   double last_update_ms_ = 0.0;
