@@ -71,6 +71,7 @@ add_library(da_bsp_core
   src/core/planning/planner.cpp
   src/core/planning/viewpoints.cpp
   src/core/sim/diff_drive_sim.cpp
+  src/core/sim/map_mismatch.cpp
   src/core/sim/scenario.cpp
   src/core/world/distance_field.cpp
   src/core/world/map_io.cpp
@@ -200,7 +201,7 @@ if(CATKIN_ENABLE_TESTING)
   da_bsp_gtest(test_laser test/unit/laser/test_aliasing_map.cpp test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp)
   da_bsp_gtest(test_world test/unit/world/test_world.cpp test/unit/world/test_map_io.cpp test/unit/world/test_raycaster.cpp)
   da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp test/unit/planning/test_viewpoints.cpp)
-  da_bsp_gtest(test_sim test/unit/sim/test_diff_drive_sim.cpp test/unit/sim/test_scenario.cpp)
+  da_bsp_gtest(test_sim test/unit/sim/test_diff_drive_sim.cpp test/unit/sim/test_scenario.cpp test/unit/sim/test_map_mismatch.cpp)
   da_bsp_gtest(test_paper test/unit/paper/test_abstract_example.cpp test/unit/paper/test_calibration.cpp test/unit/paper/test_evaluation.cpp test/unit/paper/test_intel_log.cpp test/unit/paper/test_paper_worlds.cpp test/unit/paper/test_whole_run.cpp)
   da_bsp_gtest(test_config test/unit/config/test_config_defaults.cpp test/unit/config/test_options.cpp)
   da_bsp_gtest(test_ros test/unit/ros/test_msg_conversion.cpp)

@@ -34,3 +34,8 @@ odom_scale_error: 0.01    # relative wheel-scale error (systematic drift)
 odom_yaw_bias: 0.005      # [rad/m] systematic yaw drift
 range_noise: 0.01         # [m] laser range noise std. dev.
 seed: 1                   # same seed, same run
+# a world that is not its map (core/sim/map_mismatch.h): 0 rates, the world is the map
+mismatch_added_per_100m2: 0.0    # unmapped objects added in the free space, per 100 m2 of it
+mismatch_removed_per_100m2: 0.0  # mapped obstacles removed (a patch of mismatch_object_size made free), per 100 m2
+mismatch_object_size: 0.5        # [m]
+mismatch_seed: 1

@@ -4,12 +4,14 @@
 # reference (Wean: the shared reference track; Olin: the laser's track matched scan by scan), the
 # absolute pose error by evo_ape on the same poses, the weight plot per log (docs/realdata_<log>.png),
 # and build/realdata/realdata.json (read by make bench); the five CARMEN buildings with their map from
-# the log's first half. Usage: run_realdata.sh WORKSPACE (REALDATA_LOGS: which, default all)
+# the log's first half. Usage: run_realdata.sh WORKSPACE (REALDATA_LOGS: which, default all;
+# REALDATA_ARGS: more realdata options; REALDATA_OUT: the folder, default build/realdata)
 set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 DATA="$ROOT/../shared/data"
-OUT="$ROOT/build/realdata"
+OUT=${REALDATA_OUT:-$ROOT/build/realdata}
+read -r -a EXTRA <<< "${REALDATA_ARGS:-}"  # more realdata options for every log (a sweep: --view-cell 1)
 EVO="$ROOT/build/evo/bin"
 set +u
 # shellcheck disable=SC1091
@@ -26,7 +28,7 @@ run() {
   local name=$1 bag=$2 world=$3
   shift 3
   /usr/bin/python3 "$ROOT/scripts/bag_to_carmen" "$DATA/recordings/$bag" "$OUT/$name.log" > /dev/null
-  "$TOOL" --log "$OUT/$name.log" --world "$ROOT/config/worlds/$world.yaml" --name "$name" "$@" \
+  "$TOOL" --log "$OUT/$name.log" --world "$ROOT/config/worlds/$world.yaml" --name "$name" "$@" "${EXTRA[@]}" \
     --json "$OUT/$name.json" --samples-csv "$OUT/$name.csv" --tum-est "$OUT/${name}_est.tum" --tum-ref "$OUT/${name}_ref.tum"
   if [ -n "${EVO_SKIP:-}" ]; then
     :  # make test's check: realdata's own APE only
@@ -44,7 +46,8 @@ run() {
 # A CARMEN building: its map from the log's first half, the run its second half (realdata --carmen).
 carmen() {
   local name=$1
-  "$TOOL" --carmen "$DATA/recordings/$name-corrected.log.gz" --name "$name" --json "$OUT/$name.json" --samples-csv "$OUT/$name.csv"
+  "$TOOL" --carmen "$DATA/recordings/$name-corrected.log.gz" --name "$name" "${EXTRA[@]}" --json "$OUT/$name.json" \
+    --samples-csv "$OUT/$name.csv"
   [ -n "${EVO_SKIP:-}" ] || /usr/bin/python3 "$ROOT/scripts/plot_realdata" "$OUT/$name.csv" "$ROOT/docs/realdata_$name.png" "$name"
 }
 

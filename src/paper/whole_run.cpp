@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "da_bsp_planner/core/inference/track_report.h"
+#include "da_bsp_planner/core/sim/diff_drive_sim.h"
+#include "da_bsp_planner/paper/calibration_trials.h"
 #include "da_bsp_planner/paper/scan_map_builder.h"
 
 namespace da_bsp {
@@ -113,6 +115,46 @@ CarmenBuilding splitCarmenLog(const std::vector<CarmenScan>& log, const std::str
     b.run.push_back(std::move(s));
   }
   return b;
+}
+
+SimulatedRun simulateRun(const World& map, const SimulatedRunOptions& o) {
+  SimulatedRun out;
+  out.layout = makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
+  std::mt19937_64 rng(o.seed);
+  const Pose2 start = sampleFreePose(map, 0, rng, 0.8);
+  MapMismatchOptions mo = o.mismatch;
+  mo.seed = o.seed + 1000;
+  const MapMismatch truth_world = mismatchWorld(map, mo, 0, Eigen::Vector2d(start.x, start.y));
+  out.added = truth_world.added;
+  out.removed = truth_world.removed;
+  DiffDriveSimOptions so;
+  so.seed = o.seed;
+  DiffDriveSim sim(truth_world.world, out.layout, out.base_to_laser, so, start, 0);
+  const DistanceField& field = *truth_world.world.floors.front().field;
+  std::uniform_real_distribution<double> wander(-0.3, 0.3);
+  const int steps_per_scan = std::max(1, static_cast<int>(std::lround(o.scan_period / 0.05)));
+  double now = 0.0, turn = 0.0;
+  out.reference.has_yaw = true;
+  for (int k = 0; k < o.scans; ++k) {
+    for (int i = 0; i < steps_per_scan; ++i) {
+      const Pose2 ahead = compose(sim.truth(), Pose2{1.0, 0.0, 0.0});
+      const bool blocked = field.distance(ahead.x, ahead.y) < 0.5 || sim.bumped();
+      if (blocked && turn == 0.0) turn = wander(rng) < 0.0 ? -1.2 : 1.2;
+      if (!blocked) turn = 0.0;
+      sim.command(blocked ? 0.05 : o.speed, blocked ? turn : wander(rng), now);
+      sim.step(0.05, now);
+      now += 0.05;
+    }
+    CarmenScan s;
+    s.timestamp = now;
+    s.scan = sim.scan();
+    s.pose = sim.truth();
+    s.odometry = sim.odometry();
+    out.reference.t.push_back(now);
+    out.reference.pose.push_back(sim.truth());
+    out.log.push_back(std::move(s));
+  }
+  return out;
 }
 
 namespace {

@@ -69,6 +69,10 @@ AliasedWorldSimOptions AliasedWorldSimOptions::fromParams(const ros::NodeHandle&
   load(pnh, "odom_yaw_bias", r.odom_yaw_bias);
   load(pnh, "range_noise", r.range_noise);
   load(pnh, "seed", r.seed);
+  load(pnh, "mismatch_added_per_100m2", o.mismatch.added_per_100m2);
+  load(pnh, "mismatch_removed_per_100m2", o.mismatch.removed_per_100m2);
+  load(pnh, "mismatch_object_size", o.mismatch.object_size);
+  load(pnh, "mismatch_seed", o.mismatch.seed);
   o.validate();
   return o;
 }
@@ -95,6 +99,7 @@ void AliasedWorldSimOptions::validate() const {
   requireNonNegative("laser_range_min", laser_range_min);
   if (!(laser_range_min < laser_range_max)) throw std::invalid_argument("laser_range_min must be below laser_range_max");
   robot.validate();
+  mismatch.validate();
   if (odom_frame.empty() || base_frame.empty() || laser_frame.empty())
     throw std::invalid_argument("frame names must not be empty");
 }
@@ -106,9 +111,15 @@ AliasedWorldSimNode::AliasedWorldSimNode(ros::NodeHandle nh, ros::NodeHandle pnh
                              options_.laser_range_min, options_.laser_range_max);
   if (options_.start_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("start_floor " + std::to_string(options_.start_floor) + " is not a floor of " + options_.world);
+  if (options_.mismatch.any()) {
+    truth_ = da_bsp::mismatchWorld(world_, options_.mismatch, options_.start_floor,
+                                   Eigen::Vector2d(options_.start_x, options_.start_y));
+    ROS_INFO("aliased_world_sim: the world is not its map: %zu objects added, %zu removed (seed %lu)", truth_->added,
+             truth_->removed, static_cast<unsigned long>(options_.mismatch.seed));
+  }
   sim_ = std::make_unique<da_bsp::DiffDriveSim>(
-      world_, layout, da_bsp::Pose2{options_.laser_x, options_.laser_y, options_.laser_yaw}, options_.robot,
-      da_bsp::Pose2{options_.start_x, options_.start_y, options_.start_yaw}, options_.start_floor);
+      truth_ ? truth_->world : world_, layout, da_bsp::Pose2{options_.laser_x, options_.laser_y, options_.laser_yaw},
+      options_.robot, da_bsp::Pose2{options_.start_x, options_.start_y, options_.start_yaw}, options_.start_floor);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &AliasedWorldSimNode::onCmdVel, this);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);

@@ -2,7 +2,7 @@
 // message scored against a reference track (paper/whole_run.h). Run by make realdata
 // (scripts/dev/run_realdata.sh) on the Wean Hall and Olin bags, converted by scripts/bag_to_carmen.
 //   realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
-//                         | --carmen CARMEN.log.gz)
+//                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N] [--seed S])
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
 //            [--effective-beams N] [--view-cell M] [--view-memory N]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
@@ -10,6 +10,8 @@
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
 // reference. The log's header gives the laser's mount (base->laser). --carmen: a CARMEN log with
 // corrected poses, its first half the map, its second half the run (paper/whole_run.h, splitCarmenLog).
+// --sim: the package's simulator driving in the world with --mismatch objects added and removed per
+// 100 m² of free space (core/sim/map_mismatch.h), tracked on the world's own map (simulateRun).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -55,16 +57,18 @@ void writeTum(const std::string& path, const WholeRun& run, bool reference) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string carmen_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
+  std::string carmen_path, sim_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
   double time_offset = 0.0, effective_beams = std::nan("");
   WholeRunOptions wo;
   BeliefTrackerOptions tracker_options;  // the node's defaults
+  SimulatedRunOptions sim_options;
   try {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
       if (a == "--help" || a == "-h") {
         std::cout << "usage: realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | "
-                     "--start X,Y,YAW|global) | --carmen CARMEN.log.gz) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
+                     "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
+                     "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
                      "[--tum-ref FILE] "
                      "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N]\n";
         return 0;
@@ -73,7 +77,18 @@ int main(int argc, char** argv) {
       const std::string v = argv[++k];
       if (a == "--carmen")
         carmen_path = v;
-      else if (a == "--log")
+      else if (a == "--sim")
+        sim_path = v;
+      else if (a == "--scans")
+        sim_options.scans = std::stoi(v);
+      else if (a == "--seed")
+        sim_options.seed = std::stoull(v);
+      else if (a == "--mismatch") {
+        char comma = 0;
+        std::stringstream in(v);
+        if (!(in >> sim_options.mismatch.added_per_100m2 >> comma >> sim_options.mismatch.removed_per_100m2) || comma != ',')
+          throw std::invalid_argument("--mismatch takes ADDED,REMOVED per 100 m2 (got '" + v + "')");
+      } else if (a == "--log")
         log_path = v;
       else if (a == "--world")
         world_path = v;
@@ -104,17 +119,29 @@ int main(int argc, char** argv) {
       else
         throw std::invalid_argument("unknown option " + a);
     }
-    const bool carmen = !carmen_path.empty();
-    if (name.empty() || (carmen ? !log_path.empty() || !world_path.empty()
-                                : log_path.empty() || world_path.empty() || reference_path.empty() == start.empty()))
-      throw std::invalid_argument("--name and either --carmen, or --log, --world and one of --reference, --start are required");
+    const bool carmen = !carmen_path.empty(), simulated = !sim_path.empty();
+    if (name.empty() || (carmen || simulated ? !log_path.empty() || !world_path.empty() || (carmen && simulated)
+                                             : log_path.empty() || world_path.empty() || reference_path.empty() == start.empty()))
+      throw std::invalid_argument(
+          "--name and either --carmen, --sim, or --log, --world and one of --reference, --start are required");
 
     std::vector<CarmenScan> log;
     World world;
     ReferenceTrack reference;
     Pose2 base_to_laser;  // the reference's frame to the laser's
     double range_max = 8.0;
-    if (carmen) {  // the building's map from the log's first half, the run its second half
+    Pose2 mount;  // the model's base->laser
+    LaserScan layout;
+    if (simulated) {  // the simulator in a world that is not its map
+      world = loadWorld(sim_path);
+      SimulatedRun r = simulateRun(world, sim_options);
+      std::printf("realdata %s: simulated %zu scans, %zu objects added to the map's world, %zu removed\n", name.c_str(),
+                  r.log.size(), r.added, r.removed);
+      log = std::move(r.log);
+      reference = std::move(r.reference);
+      mount = r.base_to_laser;
+      layout = r.layout;
+    } else if (carmen) {  // the building's map from the log's first half, the run its second half
       CarmenBuilding b = splitCarmenLog(readCarmenLog(carmen_path), name);
       world = std::move(b.world);
       log = std::move(b.run);
@@ -136,12 +163,12 @@ int main(int argc, char** argv) {
     LaserModelOptions lo;  // the node's defaults (config/da_bsp_planner.yaml), with this laser's range
     lo.beams.laser_range_max = range_max;
     if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;
-    const LaserModel model(world, Pose2{}, log.front().scan, lo);
+    const LaserModel model(world, mount, simulated ? layout : log.front().scan, lo);
     const SceneEvents events(world);
     const Se2MotionModel motion{Se2MotionOptions()};
     if (!reference_path.empty()) {
       reference = readReferenceCsv(reference_path, time_offset);
-    } else if (!carmen) {
+    } else if (!carmen && !simulated) {
       Pose2 from;
       if (start == "global") {  // the first scan's global localization's mode, when it is sure
         BeliefTracker first(events, motion, tracker_options);

@@ -23,6 +23,7 @@
 #include "da_bsp_planner/core/belief/pose_report.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/sim/map_mismatch.h"
 #include "da_bsp_planner/core/world/world.h"
 #include "da_bsp_planner/paper/carmen_log.h"
 
@@ -57,6 +58,25 @@ struct CarmenBuilding {
 };
 CarmenBuilding splitCarmenLog(const std::vector<CarmenScan>& log, const std::string& name, double map_share = 0.5,
                               double fov = M_PI, double range_max = 8.0);
+
+// A whole run in the package's simulator, in a world that is not its map (core/sim/map_mismatch.h):
+// the robot drives at `speed`, turning away from what is ahead, a scan every scan_period; the log's
+// odometry is the simulator's (drift and noise), its reference the true base pose.
+struct SimulatedRunOptions {
+  int scans = 600;
+  double scan_period = 0.2;  // [s]
+  double speed = 0.5;        // [m/s]
+  std::uint64_t seed = 1;
+  MapMismatchOptions mismatch;
+};
+struct SimulatedRun {
+  std::vector<CarmenScan> log;  // base poses: the model's mount is base_to_laser
+  ReferenceTrack reference;
+  Pose2 base_to_laser{0.1, 0.0, 0.0};
+  LaserScan layout;  // 181 beams over 180 degrees to 8 m, as the real logs' SICK
+  std::size_t added = 0, removed = 0;
+};
+SimulatedRun simulateRun(const World& map, const SimulatedRunOptions& options);
 
 // The share of the scan's returns within 0.2 m of an obstacle of the map's first floor, the laser at
 // `laser`: whether the map holds the place the scan was taken at.

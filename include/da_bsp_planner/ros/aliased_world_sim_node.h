@@ -23,10 +23,12 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "da_bsp_planner/Teleport.h"
 #include "da_bsp_planner/core/sim/diff_drive_sim.h"
+#include "da_bsp_planner/core/sim/map_mismatch.h"
 #include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
@@ -47,6 +49,7 @@ struct AliasedWorldSimOptions {
   double laser_angle_min = -M_PI / 2, laser_angle_max = M_PI / 2;  // [rad]
   double laser_range_min = 0.05, laser_range_max = 8.0;            // [m]
   da_bsp::DiffDriveSimOptions robot;
+  da_bsp::MapMismatchOptions mismatch;  // the true world's changes from the map (none by default)
 
   static AliasedWorldSimOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
   void validate() const;
@@ -67,7 +70,8 @@ class AliasedWorldSimNode {
 
   ros::NodeHandle nh_, pnh_;
   AliasedWorldSimOptions options_;
-  da_bsp::World world_;
+  da_bsp::World world_;                       // the map
+  std::optional<da_bsp::MapMismatch> truth_;  // the world the robot is in, when it is not the map
   std::unique_ptr<da_bsp::DiffDriveSim> sim_;
   ros::Subscriber cmd_sub_;
   ros::Publisher odom_pub_, scan_pub_, truth_pub_, clock_pub_;

@@ -22,6 +22,7 @@
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/core/sim/diff_drive_sim.h"
+#include "da_bsp_planner/core/sim/map_mismatch.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {
@@ -42,6 +43,7 @@ void expectDefaults(const std::string& file, const std::map<std::string, double>
 
 TEST(ConfigDefaults, SimYamlHoldsTheSimulatorDefaults) {
   const DiffDriveSimOptions o;
+  const MapMismatchOptions mm;
   expectDefaults("config/aliased_world_sim.yaml",
                  {{"max_linear_speed", o.max_linear_speed},
                   {"max_angular_speed", o.max_angular_speed},
@@ -56,7 +58,11 @@ TEST(ConfigDefaults, SimYamlHoldsTheSimulatorDefaults) {
                   {"odom_scale_error", o.odom_scale_error},
                   {"odom_yaw_bias", o.odom_yaw_bias},
                   {"range_noise", o.range_noise},
-                  {"seed", static_cast<double>(o.seed)}},
+                  {"seed", static_cast<double>(o.seed)},
+                  {"mismatch_added_per_100m2", mm.added_per_100m2},
+                  {"mismatch_removed_per_100m2", mm.removed_per_100m2},
+                  {"mismatch_object_size", mm.object_size},
+                  {"mismatch_seed", static_cast<double>(mm.seed)}},
                  {});
 }
 
