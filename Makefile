@@ -74,11 +74,13 @@ calibration: build
 	bash scripts/dev/run_calibration.sh $(WS) $(CALIBRATION_TRIALS)
 
 # Whole runs on real logs whose map was made at another time (docs/realdata.md): the Wean Hall and
-# Olin bags tracked from a global localization as the node tracks them, every belief message scored
+# Olin bags and five CARMEN buildings (map from the first half) tracked from a global localization as the node tracks them, every belief message scored
 # against a reference; build/realdata/realdata.json (read by make bench), docs/realdata_<log>.png.
-# The absolute pose error also by evo_ape (evo from PyPI, in the venv build/evo). About a minute.
+# The absolute pose error also by evo_ape (evo from PyPI, in the venv build/evo); then the simulator in
+# a world that is not its map (scripts/dev/run_sim_mismatch.sh). About 8 minutes.
 realdata: build evo
 	bash scripts/dev/run_realdata.sh $(WS)
+	bash scripts/dev/run_sim_mismatch.sh $(WS)
 
 evo:
 	bash scripts/install_deps.sh --evo build/evo

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Simulated whole runs in a world that is not its map (make realdata): per world, mismatch rate and
+# view_cell, six seeds of `realdata --sim` (400 scans, 80 s), and the table of docs/realdata.md
+# (build/realdata/sim_mismatch.md). Usage: run_sim_mismatch.sh WORKSPACE
+set -euo pipefail
+WS=${1:-build/ws}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+OUT="$ROOT/build/realdata/sim"
+set +u
+# shellcheck disable=SC1091
+source "$WS/devel/setup.bash"
+set -u
+mkdir -p "$OUT"
+TOOL="$WS/devel/lib/da_bsp_planner/realdata"
+for w in mac_1st_floor willow; do
+  for m in 3,3 8,8; do
+    for v in 0 0.5; do
+      for s in 1 2 3 4 5 6; do
+        "$TOOL" --sim "$ROOT/config/worlds/$w.yaml" --name "${w}_${m}_${v}_$s" --mismatch "$m" --view-cell "$v" --scans 400 \
+          --seed "$s" --global-every 0 --json "$OUT/${w}_${m}_${v}_$s.json" > "$OUT/${w}_${m}_${v}_$s.txt" 2>&1 &
+        while [ "$(jobs -r | wc -l)" -ge 2 ]; do sleep 0.2; done
+      done
+    done
+  done
+done
+wait
+/usr/bin/python3 - "$OUT" <<'PY' | tee "$OUT/../sim_mismatch.md"
+import collections, glob, json, os, sys
+agg = collections.defaultdict(lambda: [0, 0, 0, 0, 0])
+for f in glob.glob(os.path.join(sys.argv[1], "*.json")):
+    w, m, v, _ = os.path.basename(f)[:-5].rsplit("_", 3)
+    r = json.load(open(f))
+    a = agg[(w, m, v)]
+    a[0] += r["confident_wrong_after_settle"]; a[1] += r["messages_after_settle"]; a[2] += r["hijacks"]
+    a[3] += r["confident_wrong_after_settle"] > 0; a[4] += 1
+print("| world | added, removed per 100 m2 | view_cell | confidently wrong after 5 s | hijacks | runs with any |")
+print("|---|---|---|---|---|---|")
+for (w, m, v), a in sorted(agg.items()):
+    print("| %s | %s | %s | %d of %d | %d | %d of %d |" % (w, m.replace(",", ", "), v, a[0], a[1], a[2], a[3], a[4]))
+PY
