@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     const SceneEvents events(world);
     const std::vector<Primitive> primitives = loadPrimitives(root + "/config/primitives.yaml");
     ActiveLocOptions o;
+    o.tracker = simulatedTrackerOptions();  // the exact-map simulator, as its laser options
     o.max_steps = max_steps;
     o.verbose = verbose;
     o.planner.samples = samples;

@@ -32,6 +32,12 @@ void BeliefTrackerOptions::validate() const {
   global.validate();
 }
 
+BeliefTrackerOptions simulatedTrackerOptions() {
+  BeliefTrackerOptions o;
+  o.view_cell = 0.0;
+  return o;
+}
+
 double expectedReturnLogLikelihood(const BeamModel& model) {
   const BeamModelOptions& o = model.options();
   // E over d ~ N(0, sigma) by the midpoint rule on +-6 sigma.

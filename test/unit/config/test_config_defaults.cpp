@@ -146,6 +146,8 @@ TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
   EXPECT_DOUBLE_EQ(doc["effective_beams"].as<double>(), simulatedLaserOptions().beams.effective_beams);
   ASSERT_TRUE(doc["global_effective_beams"]);
   EXPECT_DOUBLE_EQ(doc["global_effective_beams"].as<double>(), simulatedLaserOptions().global_effective_beams);
+  ASSERT_TRUE(doc["view_cell"]);
+  EXPECT_DOUBLE_EQ(doc["view_cell"].as<double>(), simulatedTrackerOptions().view_cell);
   ASSERT_TRUE(doc["see_through_tolerance"]);
   EXPECT_DOUBLE_EQ(doc["see_through_tolerance"].as<double>(), simulatedLaserOptions().beams.see_through_tolerance);
 }

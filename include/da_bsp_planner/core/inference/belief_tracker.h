@@ -74,6 +74,13 @@ struct BeliefTrackerOptions {
   void validate() const;
 };
 
+// The tracker behind the package's simulator (aliased_world_sim on the exact map, the active_loc
+// tool): its returns are independent scan after scan too (independent noise on the map itself), so no
+// return counts as seen before (view_cell 0), as simulatedLaserOptions() does not temper them;
+// config/simulated_laser.yaml says the same to the node. A simulator with map mismatch is a real
+// robot's case: the defaults.
+BeliefTrackerOptions simulatedTrackerOptions();
+
 struct TrackStep {
   bool updated = false;              // the belief changed (an update or a global localization)
   bool informative = false;          // the update's scan was explained by some hypothesis
