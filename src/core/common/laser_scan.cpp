@@ -25,6 +25,10 @@ std::string checkScan(const LaserScan& scan) {
     why << "scan range limits are invalid (range_min " << scan.range_min << ", range_max " << scan.range_max << ")";
     return why.str();
   }
+  if (scan.range_max > kMaxLaserRange) {
+    why << "scan range_max " << scan.range_max << " m is beyond any planar laser (at most " << kMaxLaserRange << " m)";
+    return why.str();
+  }
   if (scan.range_min >= scan.range_max) {
     why << "scan range_min " << scan.range_min << " >= range_max " << scan.range_max;
     return why.str();

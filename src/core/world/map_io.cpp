@@ -12,6 +12,9 @@
 namespace da_bsp {
 namespace {
 
+constexpr double kMinResolution = 1e-3;    // [m] a finer cell is no building map
+constexpr double kMaxMapCoordinate = 1e6;  // [m] as the belief's coordinates (input_checks.h)
+
 [[noreturn]] void fail(const std::string& file, const std::string& what) {
   throw std::runtime_error(file + ": " + what);
 }
@@ -103,9 +106,15 @@ OccupancyMap loadMapServerMap(const std::string& yaml_path) {
   if (image[0] != '/') image = directoryOf(yaml_path) + "/" + image;
   const double resolution = required<double>(doc, "resolution", yaml_path);
   if (!(resolution > 0.0) || !std::isfinite(resolution)) fail(yaml_path, "field 'resolution' must be > 0");
+  // A cell under a millimetre is no building map (1e-12 once passed, and its grids overflowed).
+  if (resolution < kMinResolution)
+    fail(yaml_path, "field 'resolution' " + std::to_string(resolution) + " m is below " + std::to_string(kMinResolution) + " m");
   const auto origin = required<std::vector<double>>(doc, "origin", yaml_path);
   if (origin.size() != 3 || !std::isfinite(origin[0]) || !std::isfinite(origin[1]))
     fail(yaml_path, "field 'origin' must be [x, y, yaw]");
+  // Cell indices and distances are taken relative to the origin: 1e300 once crashed start-up.
+  if (std::abs(origin[0]) > kMaxMapCoordinate || std::abs(origin[1]) > kMaxMapCoordinate)
+    fail(yaml_path, "field 'origin' must lie within " + std::to_string(static_cast<long>(kMaxMapCoordinate)) + " m of 0");
   if (std::abs(origin[2]) > 1e-9) fail(yaml_path, "field 'origin': a rotated map (yaw != 0) is not supported");
   const int negate = doc["negate"] ? doc["negate"].as<int>() : 0;
   const double occupied = required<double>(doc, "occupied_thresh", yaml_path);

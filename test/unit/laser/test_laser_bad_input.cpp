@@ -35,6 +35,21 @@ class LaserBadInput : public ::testing::Test {
   }
 };
 
+// Issue "Nothing crashes, round 2", item 6: a scan whose limits and readings are absurd but finite
+// (range_max 3e38, every range 1e30) once crashed the node (SIGSEGV).
+TEST_F(LaserBadInput, AScanOfAbsurdlyFarReadingsIsRefusedOrHarmless) {
+  LaserScan scan = good;
+  scan.range_max = 3e38f;
+  for (float& r : scan.ranges) r = 1e30f;
+  EXPECT_NE(checkScan(scan).find("range_max"), std::string::npos) << checkScan(scan);
+  EXPECT_FALSE(model.bind(scan)->error().empty());
+  const UpdateResult r = run(scan);
+  EXPECT_FALSE(r.informative);
+  scan.range_max = 999.0f;  // within the bound: readings beyond range_max are no returns
+  EXPECT_TRUE(checkScan(scan).empty());
+  EXPECT_FALSE(run(scan).informative);
+}
+
 TEST_F(LaserBadInput, NanAndInfRangesAreNoReturn) {
   LaserScan scan = good;
   for (std::size_t k = 0; k < scan.ranges.size(); k += 2) scan.ranges[k] = std::numeric_limits<float>::quiet_NaN();

@@ -72,6 +72,9 @@ TEST(MapIo, BadFilesNameTheFileAndField) {
     }
   };
   expectError(mapYaml("", 0.0), "resolution");
+  // Issue "Nothing crashes, round 2", item 7 (a SIGSEGV at start-up) and item 11.
+  expectError(mapYaml("").replace(mapYaml("").find("[1.0, 2.0, 0.0]"), 15, "[1e300, 0, 0]"), "origin");
+  expectError(mapYaml("", 1e-12), "resolution");
   expectError(mapYaml("", -0.1), "resolution");
   expectError(mapYaml("mode: raw\n"), "mode");
   expectError("resolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n", "image");

@@ -22,6 +22,9 @@ struct LaserScan {
 
 // More readings than any planar laser gives (a SICK LMS at 0.1667 deg has 2161): a corrupt scan.
 constexpr std::size_t kMaxReadings = 10000;
+// [m] no planar laser reaches this far; a range_max beyond it is a corrupt message, and would turn
+// into ray lengths and cell indices no map holds.
+constexpr double kMaxLaserRange = 1000.0;
 
 // Empty when the scan's metadata is usable; otherwise why not (empty ranges, non-finite angles,
 // zero increment, a range count that does not match the angles, range_min > range_max, ...).
