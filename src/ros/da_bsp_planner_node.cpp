@@ -21,6 +21,9 @@
 namespace da_bsp_ros {
 
 namespace {
+constexpr uint32_t kScanQueue = 100;  // scans: 10 s of a 10 Hz laser
+constexpr uint32_t kOdomQueue = 1000;  // odometry: 10 s at 100 Hz
+
 // The first grid on `topic` (latched by map_server), as a one-floor world.
 da_bsp::World waitForMap(ros::NodeHandle& nh, const std::string& topic) {
   ROS_INFO("da_bsp_planner: waiting for the map on %s", topic.c_str());
@@ -93,16 +96,19 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
       throw std::invalid_argument("aliasing_map: no layer " + options_.aliasing_map +
                                   "_<floor>.yaml for any floor (run aliasing_map)");
   }
-  scan_sub_.subscribe(nh_, "scan", 5);
-  scan_filter_ =
-      std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame, 10, nh_);
+  // Queues deep enough for a global search's second or two inside the scan callback (AMCL's scan
+  // queue is 100): one spinner thread runs the callbacks in arrival order, so every queued scan is
+  // applied after the odometry that came before it, and a search drops none of them.
+  scan_sub_.subscribe(nh_, "scan", kScanQueue);
+  scan_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame,
+                                                                                  kScanQueue, nh_);
   scan_filter_->registerCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(m); });
   scan_filter_->registerFailureCallback(
       [this](const sensor_msgs::LaserScan::ConstPtr& m, tf2_ros::filter_failure_reasons::FilterFailureReason) {
         std::lock_guard<std::mutex> lock(belief_mutex_);
         drop("no transform " + options_.base_frame + " -> '" + m->header.frame_id + "' at the scan's stamp");
       });
-  odom_sub_ = nh_.subscribe("odom", 50, &DaBspPlannerNode::onOdom, this);
+  odom_sub_ = nh_.subscribe("odom", kOdomQueue, &DaBspPlannerNode::onOdom, this);
   initialpose_sub_ = nh_.subscribe("initialpose", 2, &DaBspPlannerNode::onInitialPose, this);
   global_srv_ = nh_.advertiseService("global_localization", &DaBspPlannerNode::onGlobalLocalization, this);
   nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &DaBspPlannerNode::onNoMotionUpdate, this);
