@@ -23,7 +23,8 @@ sync:
 	rsync -a --checksum --delete --exclude /build --exclude /.git ./ $(PKG)/
 
 build: deps sync
-	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
+	start=$$(date +%s) && cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) && \
+	  echo "[time] catkin_make: $$(( $$(date +%s) - start )) s"
 
 # The main job: the closed loop in the simulated four-floor building (simulator, DA-BSP planner,
 # executive; headless, on its own ROS master port), then the paper's abstract example (Table 1, Fig. 3).

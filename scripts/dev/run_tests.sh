@@ -14,11 +14,16 @@ export PATH=/usr/bin:$PATH
 rm -rf "$RESULTS"
 mkdir -p "$RESULTS/da_bsp_planner"
 status=0
+# Wall time per phase, printed as it ends ("[time] phase: N s"): where CI's 20 minutes go.
+phase_start=$SECONDS
+phase() { echo "[time] $1: $((SECONDS - phase_start)) s"; phase_start=$SECONDS; }
 
 build_rc=0
 (cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" tests) || build_rc=$?
+phase "build the tests"
 # Test failures show in the results below; run_tests' own exit code is not relied on.
 (cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" run_tests) || true
+phase "run_tests (gtest, rostest)"
 # A test target that fails to build writes no result: record the build step, so it counts as failed.
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/build_tests.xml" \
   build_tests "$build_rc" "catkin_make tests exited $build_rc"
@@ -51,12 +56,14 @@ install_out=$(CATKIN_ARGS="${CATKIN_ARGS[*]}" bash "$ROOT/scripts/dev/check_inst
 echo "$install_out" | tail -3
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_install.xml" check_install "$install_rc" "$install_out"
 [ "$install_rc" -eq 0 ] || status=1
+phase "catkin_lint, layers, clang-format, install"
 
 # RViz loads the BeliefPanel plugin from rviz/da_bsp.rviz, headless under Xvfb, one case.
 panel_rc=0
 panel_out=$(bash "$ROOT/scripts/dev/check_rviz_panel.sh" "$WS" 2>&1) || panel_rc=$?
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/rviz_panel.xml" rviz_panel "$panel_rc" "$panel_out"
 [ "$panel_rc" -eq 0 ] || { echo "$panel_out" | tail -20; status=1; }
+phase "rviz panel"
 
 # Whole runs on the real Wean Hall and Olin bags (scripts/dev/check_realdata.sh), one case.
 realdata_rc=0
@@ -64,9 +71,11 @@ realdata_out=$(bash "$ROOT/scripts/dev/check_realdata.sh" "$WS" 2>&1) || realdat
 echo "$realdata_out" | tail -4
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_realdata.xml" check_realdata "$realdata_rc" "$realdata_out"
 [ "$realdata_rc" -eq 0 ] || status=1
+phase "check_realdata"
 
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
 bash "$ROOT/scripts/dev/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
+phase "fuzz smoke (its build included)"
 
 catkin_test_results --all "$RESULTS" || status=1
 /usr/bin/python3 "$ROOT/scripts/dev/count_results.py" "$RESULTS" || status=1

@@ -1,4 +1,5 @@
 // da_bsp_planner: see include/da_bsp_planner/ros/da_bsp_planner_node.h.
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "da_bsp_planner/ros/da_bsp_planner_node.h"
@@ -6,12 +7,21 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "da_bsp_planner");
   ros::NodeHandle nh, pnh("~");
+  std::unique_ptr<da_bsp_ros::DaBspPlannerNode> node;
   try {
-    da_bsp_ros::DaBspPlannerNode node(nh, pnh, da_bsp_ros::DaBspPlannerOptions::fromParams(pnh));
-    ros::spin();
+    node = std::make_unique<da_bsp_ros::DaBspPlannerNode>(nh, pnh, da_bsp_ros::DaBspPlannerOptions::fromParams(pnh));
   } catch (const std::exception& e) {
     ROS_FATAL("da_bsp_planner: %s", e.what());
     return 1;
+  }
+  // ros::spin(), but a callback that throws (tf2's listener on a clock beyond a ros::Duration, say)
+  // loses its message, not the node.
+  while (ros::ok()) {
+    try {
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.1));
+    } catch (const std::exception& e) {
+      node->callbackFailed(e.what());
+    }
   }
   return 0;
 }

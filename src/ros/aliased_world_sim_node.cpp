@@ -9,6 +9,7 @@
 
 #include "da_bsp_planner/GroundTruth.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/sim/scenario.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
@@ -207,26 +208,32 @@ void AliasedWorldSimNode::run() {
   const double odom_period = 1.0 / options_.odom_rate, scan_period = 1.0 / options_.scan_rate;
   double next_odom = 0.0, next_scan = 0.0, t = 0.0;  // simulated seconds since start
   const ros::WallTime wall_start = ros::WallTime::now();
-  const ros::Time ros_start = ros::Time::now();
+  // Stamps in double seconds, checked before a ros::Time is built from them: another node's /clock
+  // near the end of ROS time would make ros::Time throw.
+  const double ros_start = ros::Time::now().toSec();
   while (ros::ok()) {
     ros::spinOnce();
-    const ros::Time stamp = options_.publish_clock ? ros::Time(sim_time_) : ros_start + ros::Duration(t);
-    sim_->step(dt, stamp.toSec());
+    sim_->step(dt, options_.publish_clock ? sim_time_ : ros_start + t);
     t += dt;
     sim_time_ += dt;
-    if (options_.publish_clock) {
-      rosgraph_msgs::Clock clock;
-      clock.clock = ros::Time(sim_time_);
-      clock_pub_.publish(clock);
-    }
-    const ros::Time after = options_.publish_clock ? ros::Time(sim_time_) : ros_start + ros::Duration(t);
-    if (t + 1e-9 >= next_odom) {
-      publishOdometry(after);
-      next_odom += odom_period;
-    }
-    if (t + 1e-9 >= next_scan) {
-      publishScan(after);
-      next_scan += scan_period;
+    const double after_s = options_.publish_clock ? sim_time_ : ros_start + t;
+    if (after_s > da_bsp::kRosTimeEnd - da_bsp::kStampHeadroom) {
+      ROS_ERROR_THROTTLE(5.0, "aliased_world_sim: the clock is at %.0f s, the end of ROS time: nothing is published", after_s);
+    } else {
+      const ros::Time after(after_s);
+      if (options_.publish_clock) {
+        rosgraph_msgs::Clock clock;
+        clock.clock = after;
+        clock_pub_.publish(clock);
+      }
+      if (t + 1e-9 >= next_odom) {
+        publishOdometry(after);
+        next_odom += odom_period;
+      }
+      if (t + 1e-9 >= next_scan) {
+        publishScan(after);
+        next_scan += scan_period;
+      }
     }
     // Pace: real time, real_time_factor times real time, or (0) as fast as possible.
     const double factor = options_.publish_clock ? options_.real_time_factor : 1.0;

@@ -43,7 +43,9 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
       motion_(options_.motion),
       primitives_(da_bsp::loadPrimitives(options_.primitives)),
       tracker_(events_, motion_, options_.tracker),
-      tf_listener_(tf_buffer_),
+      // Its callbacks on the node's queue (not a thread of its own): main's spin loop catches what
+      // tf2 throws on a clock beyond a ros::Duration, and timeJumped() replaces it.
+      tf_listener_(std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_, false)),
       reporter_(options_.report) {
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " +
@@ -131,56 +133,62 @@ DaBspPlannerNode::~DaBspPlannerNode() {
   if (plan_spinner_) plan_spinner_->stop();
 }
 
+void DaBspPlannerNode::callbackFailed(const std::string& what) {
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  ++callback_errors_;
+  last_drop_ = "a callback threw: " + what;
+  ROS_ERROR_THROTTLE(2.0, "da_bsp_planner: a callback threw (its message is lost): %s", what.c_str());
+}
+
 void DaBspPlannerNode::drop(const std::string& why) {
   ++dropped_;
   last_drop_ = why;
   ROS_WARN_THROTTLE(2.0, "da_bsp_planner: dropped: %s", why.c_str());
 }
 
-bool DaBspPlannerNode::timeJumpedBack() {
-  // The clock went back (a bag looped with --clock, a simulator restarted): every stamp and the
-  // odometry chain before it belong to another run. Start again from the start belief, as
-  // robot_localization resets on a jump; with no start belief, from a global localization.
-  const ros::Time now = ros::Time::now();
-  const bool jumped = !last_now_.isZero() && now + ros::Duration(1.0) < last_now_;
+bool DaBspPlannerNode::timeJumped() {
+  // The clock went back (a bag looped with --clock, a simulator restarted) or leapt ahead by more
+  // than a day: every stamp and the odometry chain before it belong to another run. Start again from
+  // the start belief, as robot_localization resets on a jump; with no start belief, from a global
+  // localization. In double seconds: the difference of two ROS times may not fit a ros::Duration.
+  const double now = ros::Time::now().toSec();
+  const da_bsp::ClockJump jump = da_bsp::clockJump(last_now_, now, da_bsp::kMaxTimeParameter);
+  const double by = now - last_now_;
   last_now_ = now;
-  if (!jumped) return false;
+  if (jump == da_bsp::ClockJump::kNone) return false;
   ++time_jumps_;
   odom_.reset();
-  last_odom_stamp_ = last_scan_stamp_ = ros::Time();
+  last_odom_stamp_ = last_scan_stamp_ = 0.0;
   reporter_.reset();
+  // tf2's listener measures its own jump as a ros::Duration, which a jump beyond 68 years overflows
+  // (it throws at every message after it): a new listener, and a buffer with nothing from before.
+  tf_listener_.reset();
+  tf_buffer_.clear();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_, false);
+  const char* how = jump == da_bsp::ClockJump::kBack ? "back" : "forward";
   if (!start_belief_.empty()) {
     tracker_.setBelief(start_belief_);
-    ROS_WARN("da_bsp_planner: time jumped back; the belief is reset to the start belief (%zu components)", start_belief_.size());
+    ROS_WARN("da_bsp_planner: time jumped %s by %.1f s; the belief is reset to the start belief (%zu components)", how, by,
+             start_belief_.size());
   } else {
     tracker_.clear();
     tracker_.requestGlobalLocalization();
-    ROS_WARN("da_bsp_planner: time jumped back; the belief is reset by a global localization at the next scan");
+    ROS_WARN("da_bsp_planner: time jumped %s by %.1f s; the belief is reset by a global localization at the next scan", how, by);
   }
   return true;
 }
 
-std::string DaBspPlannerNode::checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const {
-  // Before the first /clock message (use_sim_time) there is no now to compare with; the stamp must
-  // still leave room for the transform tolerance within ROS time's range.
-  const ros::Time now = ros::Time::now();
-  if (stamp.sec > 4294967295u - 100000u) return std::string(what) + " stamped at the end of ROS time";
-  if (!now.isZero()) {
-    const std::string why = da_bsp::checkStamp(stamp.toSec(), now.toSec(), options_.max_stamp_offset);
-    if (!why.empty()) return std::string(what) + " " + why;
-  } else if (stamp.isZero()) {
-    return std::string(what) + " stamp is zero";
-  }
-  if (!last.isZero() && stamp < last)
-    return std::string(what) + " older than the last one by " + std::to_string((last - stamp).toSec()) + " s (out of order)";
-  return {};
+std::string DaBspPlannerNode::checkStamp(const ros::Time& stamp, double last, const char* what) const {
+  // Before the first /clock message (use_sim_time) now is zero: only the stamp itself is checked.
+  const std::string why = da_bsp::checkStamp(stamp.toSec(), ros::Time::now().toSec(), options_.max_stamp_offset, last);
+  return why.empty() ? why : std::string(what) + " " + why;
 }
 
 void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   const auto& p = msg->pose.pose;
   double yaw;
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  timeJumpedBack();
+  timeJumped();
   if (!msg->child_frame_id.empty() && msg->child_frame_id != options_.base_frame)
     return drop("odometry of child frame '" + msg->child_frame_id + "', not base_frame " + options_.base_frame);
   if (const std::string why = checkStamp(msg->header.stamp, last_odom_stamp_, "odometry"); !why.empty()) return drop(why);
@@ -188,8 +196,8 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     return drop("odometry with a non-unit quaternion");
   const da_bsp::Pose2 pose{p.position.x, p.position.y, yaw};
   if (const std::string why = da_bsp::checkOdometry(pose, planarCovariance(msg->pose.covariance)); !why.empty()) return drop(why);
-  if (odom_ && !last_odom_stamp_.isZero()) {
-    const double dt = (msg->header.stamp - last_odom_stamp_).toSec();
+  if (odom_ && last_odom_stamp_ > 0.0) {
+    const double dt = msg->header.stamp.toSec() - last_odom_stamp_;
     const std::string why = da_bsp::checkOdometryStep(*odom_, pose, dt, options_.max_odom_jump, options_.max_odom_speed);
     if (!why.empty()) {
       // The odometry frame moved under the robot (a driver reset, a fault) or the robot was carried:
@@ -202,7 +210,7 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     }
   }
   odom_ = pose;
-  last_odom_stamp_ = msg->header.stamp;
+  last_odom_stamp_ = msg->header.stamp.toSec();
 }
 
 void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
@@ -309,12 +317,12 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   const auto start = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(belief_mutex_);
   ++scans_;
-  timeJumpedBack();
+  timeJumped();
   da_bsp::LaserScan scan = fromMsg(*msg);
   if (const std::string why = da_bsp::checkScan(scan); !why.empty()) return drop(why);
   if (const std::string why = checkStamp(msg->header.stamp, last_scan_stamp_, "scan"); !why.empty()) return drop(why);
   if (const std::string why = updateLaser(*msg, scan); !why.empty()) return drop(why);
-  last_scan_stamp_ = msg->header.stamp;
+  last_scan_stamp_ = msg->header.stamp.toSec();
   if (!odom_) return drop("no odometry yet");
   if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update
   const da_bsp::TrackStep step = tracker_.onScan(*laser_, scan, *odom_);
@@ -499,6 +507,7 @@ void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("recoveries", std::to_string(recoveries_));
   kv("odometry jumps", std::to_string(odom_jumps_));
   kv("time jumps", std::to_string(time_jumps_));
+  kv("callback errors", std::to_string(callback_errors_));
   kv("rejected updates", std::to_string(rejected_updates_));
   kv("laser changes", std::to_string(laser_changes_));
   kv("global localization dropped mass", std::to_string(global_dropped_mass_));

@@ -4,6 +4,7 @@
 
 #include "da_bsp_planner/core/belief/belief_io.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/sim/scenario.h"
 #include "da_bsp_planner/ros/params.h"
 
@@ -175,7 +176,10 @@ DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) 
 void DaBspPlannerOptions::validate() const {
   using namespace da_bsp;
   requireNonNegative("transform_tolerance", transform_tolerance);
+  requireAtMost("transform_tolerance", transform_tolerance, 10.0,
+                "map->odom is stamped this far ahead, and every tf listener takes it as valid until then");
   requirePositive("max_stamp_offset", max_stamp_offset);
+  requireAtMost("max_stamp_offset", max_stamp_offset, kMaxTimeParameter, "a day; a clock further off is a wrong clock");
   requirePositive("max_odom_jump", max_odom_jump);
   requirePositive("max_odom_speed", max_odom_speed);
   requireAtLeast("max_samples", plan_limits.max_samples, 1);
@@ -194,6 +198,8 @@ void DaBspPlannerOptions::validate() const {
   events.validate();
   report.validate();
   if (odom_frame.empty() || base_frame.empty()) throw std::invalid_argument("odom_frame and base_frame must not be empty");
+  if (odom_frame == base_frame)
+    throw std::invalid_argument("odom_frame and base_frame are both '" + odom_frame + "' (odometry is odom_frame -> base_frame)");
 }
 
 da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, const DaBspPlannerOptions& options, int num_floors) {

@@ -47,6 +47,7 @@ class Feeder(threading.Thread):
         self.t = 100.0
         self.odom_offset = 0.0
         self.after_scan = None  # f(now) -> a LaserScan to publish after each good one
+        self.clock_override = None  # a rospy.Time published on /clock instead of the sim time
         self.lock = threading.Lock()
         self.clock = rospy.Publisher("/clock", Clock, queue_size=10)
         self.scan_pub = rospy.Publisher("scan", LaserScan, queue_size=10)
@@ -63,7 +64,8 @@ class Feeder(threading.Thread):
                 self.t += 0.01
                 stamp = rospy.Time.from_sec(self.t)
                 offset = self.odom_offset
-            self.clock.publish(Clock(clock=stamp))
+                override = self.clock_override
+            self.clock.publish(Clock(clock=override or stamp))
             if k % 5 == 0:
                 o = copy.deepcopy(self.odom)
                 o.header.stamp = stamp
@@ -129,9 +131,12 @@ class TestBadInput(unittest.TestCase):
         for c in b.components:  # the two_rooms map spans (0, 0) - (14, 9)
             self.assertTrue(-1.0 <= c.mean.x <= 15.0 and -1.0 <= c.mean.y <= 10.0, "%s: a component at (%g, %g)" % (what, c.mean.x, c.mean.y))
 
-    def assertMapOdomNotAhead(self, what):
+    def assertMapOdomNotAhead(self, what, since=None):
+        """No map->odom of the last 50 (or of those from index `since` on) stamped 5 s or more ahead."""
+        if since is not None:
+            self.assertTrue(wait_for(lambda: len(self.map_odom) > since, 15.0), "%s: no map->odom after it" % what)
         now = self.feeder.now()
-        ahead = [t.header.stamp.to_sec() - now.to_sec() for t in self.map_odom[-50:]]
+        ahead = [t.header.stamp.to_sec() - now.to_sec() for t in self.map_odom[-50 if since is None else since:]]
         self.assertTrue(ahead and max(ahead) < 5.0, "%s: map->odom stamped %s s ahead" % (what, max(ahead or [0])))
 
     def bad_scan(self, **fields):
@@ -300,6 +305,75 @@ class TestBadInput(unittest.TestCase):
                                   capture_output=True, text=True, timeout=60)
             self.assertNotEqual(proc.returncode, 0, name)
             out = proc.stdout + proc.stderr
+            self.assertIn(name, out, "the start-up error does not name %s: %s" % (name, out[-300:]))
+
+    # --- round 2 (issue "Nothing crashes, round 2"), in its numbering ---
+    def test_17_r2_1_one_clock_at_the_end_of_ros_time_then_the_normal_clock(self):
+        def end_of_time():  # 0.3 s of /clock at secs 4294967295 (odometry and scans go on at the normal clock)
+            with self.feeder.lock:
+                self.feeder.clock_override = rospy.Time(4294967295)
+            time.sleep(0.3)
+            with self.feeder.lock:
+                self.feeder.clock_override = None
+        self.assertRises("time jumps", 2, end_of_time, "a /clock at secs 4294967295 (forward, then back)")
+        self.assertBeliefOnTheMap("a /clock at the end of ROS time")
+        self.assertMapOdomNotAhead("a /clock at the end of ROS time", since=len(self.map_odom))
+
+    def test_18_r2_2_10_the_clock_and_every_stamp_jumping_70_years_ahead_and_back(self):
+        def ahead():
+            with self.feeder.lock:
+                self.feeder.t += 2.3e9
+        self.assertRises("time jumps", 1, ahead, "the clock and stamps +70 years")
+        self.assertBeliefOnTheMap("the clock +70 years")
+        self.assertMapOdomNotAhead("the clock +70 years", since=len(self.map_odom))
+
+        def back():
+            with self.feeder.lock:
+                self.feeder.t -= 2.3e9
+        self.assertRises("time jumps", 1, back, "the clock and stamps back 70 years")
+        self.assertBeliefOnTheMap("the clock back 70 years")
+
+    def run_node(self, name, params, remaps=(), timeout=60):
+        """A second planner node `name` with `params`; returns (return code or None if it ran past
+        `timeout`, its output)."""
+        for k in ("world", "primitives"):
+            rospy.set_param("/%s/%s" % (name, k), rospy.get_param("/da_bsp_planner/%s" % k))
+        for k, v in params.items():
+            rospy.set_param("/%s/%s" % (name, k), v)
+        proc = subprocess.Popen(["rosrun", PKG, "da_bsp_planner", "__name:=%s" % name] + list(remaps),
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        try:
+            out, _ = proc.communicate(timeout=timeout)
+            return proc.returncode, out
+        except subprocess.TimeoutExpired:
+            proc.send_signal(2)
+            out, _ = proc.communicate(timeout=20)
+            return None, out
+
+    def test_19_r2_3_a_fresh_node_before_the_first_clock_gets_odometry_1s_then_4294800000s(self):
+        odom = rospy.Publisher("/fresh/odom", Odometry, queue_size=10)
+        result = {}
+
+        def run():
+            result["rc"], result["out"] = self.run_node("fresh_clock", {}, ["/clock:=/fresh/clock", "odom:=/fresh/odom",
+                                                                               "scan:=/fresh/scan"], timeout=20)
+        t = threading.Thread(target=run)
+        t.start()
+        self.assertTrue(wait_for(lambda: odom.get_num_connections() > 0, 30.0), "the fresh node did not subscribe")
+        for secs in (1, 4294800000, 2):
+            o = copy.deepcopy(self.feeder.odom)
+            o.header.stamp = rospy.Time(secs)
+            odom.publish(o)
+            time.sleep(0.2)
+        t.join()
+        self.assertIsNone(result["rc"], "the fresh node exited (%s): %s" % (result["rc"], result["out"][-400:]))
+
+    def test_20_r2_4_5_11_absurd_time_parameters_and_frames_stop_startup_naming_them(self):
+        for name, value in (("max_stamp_offset", 1e10), ("transform_tolerance", 3e9), ("transform_tolerance", 1e6),
+                            ("odom_frame", "base_link")):
+            rc, out = self.run_node("bad_%s" % name, {name: value}, timeout=15)
+            self.assertIsNotNone(rc, "%s %s was accepted (the node ran)" % (name, value))
+            self.assertNotEqual(rc, 0, name)
             self.assertIn(name, out, "the start-up error does not name %s: %s" % (name, out[-300:]))
 
 

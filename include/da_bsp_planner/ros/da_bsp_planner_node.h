@@ -62,6 +62,8 @@ class DaBspPlannerNode {
  public:
   DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options);
   ~DaBspPlannerNode();
+  // A callback threw `what` (main's spin loop caught it): counted, in the diagnostics, logged.
+  void callbackFailed(const std::string& what);
 
  private:
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
@@ -73,8 +75,8 @@ class DaBspPlannerNode {
   void publish(const ros::Time& stamp);  // with belief_mutex_ held
   void publishDiagnostics(const ros::WallTimerEvent&);
   void drop(const std::string& why);
-  bool timeJumpedBack();  // with belief_mutex_ held; resets the belief when the clock went back
-  std::string checkStamp(const ros::Time& stamp, const ros::Time& last, const char* what) const;
+  bool timeJumped();  // with belief_mutex_ held; resets the belief when the clock jumped back or far ahead
+  std::string checkStamp(const ros::Time& stamp, double last, const char* what) const;
   // Sets up laser_ for this scan's frame, mount and layout, and mirrors `scan` when the laser is upside
   // down; empty, or why the scan cannot be used.
   std::string updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan);
@@ -96,11 +98,11 @@ class DaBspPlannerNode {
 
   std::mutex belief_mutex_;            // guards everything below
   std::optional<da_bsp::Pose2> odom_;  // the latest odometry pose
-  ros::Time last_scan_stamp_, last_odom_stamp_;
-  ros::Time last_now_;  // the clock at the last message, to see it jump back
+  double last_scan_stamp_ = 0.0, last_odom_stamp_ = 0.0;  // [s] 0: none yet
+  double last_now_ = 0.0;  // [s] the clock at the last message, to see it jump
   std::size_t odom_jumps_ = 0, time_jumps_ = 0, rejected_updates_ = 0, laser_changes_ = 0;
   std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
-  std::size_t recoveries_ = 0;
+  std::size_t recoveries_ = 0, callback_errors_ = 0;
   double pruned_mass_ = 0.0;          // weight the last update pruned, before renormalising
   double explained_ = 0.0;            // the last scan's (BeliefTracker)
   double repeated_share_ = 0.0;       // of the last update's returns, seen before: not in the weights
@@ -110,7 +112,7 @@ class DaBspPlannerNode {
   std::vector<double> update_ms_;  // the last updates' durations, for the diagnostics' percentiles
 
   tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   // Scans wait in a tf2 MessageFilter until base->laser is known at their stamp.
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;

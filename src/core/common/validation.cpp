@@ -31,6 +31,13 @@ void requireOpenUnit(const std::string& name, double value) {
 void requireAtLeast(const std::string& name, long value, long minimum) {
   if (value < minimum) fail(name, "must be at least " + std::to_string(minimum), static_cast<double>(value));
 }
+void requireAtMost(const std::string& name, double value, double maximum, const std::string& why) {
+  if (!(std::isfinite(value) && value <= maximum)) {
+    std::ostringstream m;
+    m << "at most " << maximum << " (" << why << ")";
+    fail(name, m.str(), value);
+  }
+}
 void requireFinite(const std::string& name, const Eigen::MatrixXd& value) {
   if (!value.allFinite()) throw std::invalid_argument(name + " must be finite (has NaN or inf)");
 }

@@ -52,13 +52,24 @@ std::string checkPosition(const Pose2& p) {
 
 }  // namespace
 
-std::string checkStamp(double stamp, double now, double max_offset) {
+std::string checkStamp(double stamp, double now, double max_offset, double last) {
   if (!std::isfinite(stamp) || stamp <= 0.0) return "stamp is zero";
-  const double offset = stamp - now;
-  if (std::abs(offset) > max_offset)
-    return "stamped " + str(offset) + " s from now (more than max_stamp_offset " + str(max_offset) +
-           " s; play bags with --clock)";
+  if (stamp > kRosTimeEnd - kStampHeadroom) return "stamped at the end of ROS time (" + str(stamp) + " s)";
+  if (now > 0.0) {
+    const double offset = stamp - now;
+    if (std::abs(offset) > max_offset)
+      return "stamped " + str(offset) + " s from now (more than max_stamp_offset " + str(max_offset) +
+             " s; play bags with --clock)";
+  }
+  if (last > 0.0 && stamp < last) return "older than the last one by " + str(last - stamp) + " s (out of order)";
   return {};
+}
+
+ClockJump clockJump(double last_now, double now, double max_forward) {
+  if (!(last_now > 0.0)) return ClockJump::kNone;
+  if (now + 1.0 < last_now) return ClockJump::kBack;
+  if (now - last_now > max_forward) return ClockJump::kForward;
+  return ClockJump::kNone;
 }
 
 std::string checkOdometry(const Pose2& pose, const Eigen::Matrix3d& cov) {

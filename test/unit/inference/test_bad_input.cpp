@@ -47,6 +47,21 @@ TEST(BadInput, StampsFarFromNowAreRefused) {
   EXPECT_NE(checkStamp(now + 1e6, now, 10.0).find("max_stamp_offset"), std::string::npos);
 }
 
+// Round 2, 1-4 and 10: before a clock (now 0) only the stamp itself counts; out of order by more than a
+// ros::Duration holds (4294800000 s after 1 s) is a reason, not an exception; a clock that leapt
+// 60 years ahead or went back is a jump.
+TEST(BadInput, StampsWithoutAClockOrFarOutOfOrderAndClockJumps) {
+  EXPECT_EQ(checkStamp(1.0, 0.0, 10.0), "");
+  EXPECT_EQ(checkStamp(4294800000.0, 0.0, 10.0, 1.0), "");
+  EXPECT_NE(checkStamp(1.0, 0.0, 10.0, 4294800000.0).find("out of order"), std::string::npos);
+  EXPECT_NE(checkStamp(4294967295.0, 0.0, 10.0).find("end of ROS time"), std::string::npos);
+  EXPECT_EQ(clockJump(0.0, 100.0, kMaxTimeParameter), ClockJump::kNone);  // the first reading
+  EXPECT_EQ(clockJump(100.0, 100.5, kMaxTimeParameter), ClockJump::kNone);
+  EXPECT_EQ(clockJump(100.0, 99.5, kMaxTimeParameter), ClockJump::kNone);  // within 1 s: jitter
+  EXPECT_EQ(clockJump(4294967295.0, 100.0, kMaxTimeParameter), ClockJump::kBack);
+  EXPECT_EQ(clockJump(100.0, 100.0 + 1.9e9, kMaxTimeParameter), ClockJump::kForward);
+}
+
 // 2, 15: odometry at 1e12 m, 1e160 m; its covariance NaN, 1.797e308, not PSD.
 TEST(BadInput, OdometryBeyondAnyRobotOrWithABadCovarianceIsRefused) {
   EXPECT_NE(checkOdometry({1e12, 0.0, 0.0}, kZero), "");

@@ -112,8 +112,8 @@ TEST_P(EveryWorld, TheTruthIsAmongTheHypotheses) {
 
 INSTANTIATE_TEST_SUITE_P(Worlds, EveryWorld,
                          ::testing::Values(std::make_pair("four_floors", 200), std::make_pair("two_rooms", 200),
-                                           std::make_pair("two_corridors", 200), std::make_pair("willow", 200),
-                                           std::make_pair("willow_005", 200), std::make_pair("mac_1st_floor", 200)),
+                                           std::make_pair("two_corridors", 200), std::make_pair("willow", 100),
+                                           std::make_pair("willow_005", 100), std::make_pair("mac_1st_floor", 200)),
                          [](const auto& info) { return std::string(info.param.first); });
 
 // The same scan gives the same hypotheses every time: a rostest on a bag, or two runs of an

@@ -12,6 +12,7 @@ void requirePositive(const std::string& name, double value);     // > 0 and fini
 void requireNonNegative(const std::string& name, double value);  // >= 0 and finite
 void requireOpenUnit(const std::string& name, double value);     // in (0, 1)
 void requireAtLeast(const std::string& name, long value, long minimum);
+void requireAtMost(const std::string& name, double value, double maximum, const std::string& why);  // finite, <= maximum
 void requireFinite(const std::string& name, const Eigen::MatrixXd& value);
 // Symmetric, finite and positive definite (a Cholesky factorisation exists).
 void requireCovariance(const std::string& name, const Eigen::MatrixXd& cov);

@@ -21,8 +21,22 @@ constexpr double kMaxCoordinate = 1e6;
 // The least variance of an initial pose [m^2, rad^2].
 constexpr double kMinVariance = 1e-12;
 
-// A stamp `offset` = stamp - now [s] is usable when it is within max_offset of now.
-std::string checkStamp(double stamp, double now, double max_offset);
+// ROS time is unsigned 32-bit seconds; a ros::Duration signed 32-bit. Every stamp difference is taken
+// in double seconds (a difference of two valid stamps can exceed a Duration: ros::Duration throws),
+// and a stamp must leave kStampHeadroom below the end of ROS time for what is added to it.
+constexpr double kRosTimeEnd = 4294967295.0;  // [s]
+constexpr double kStampHeadroom = 1e5;        // [s] above every tolerance a parameter may add (kMaxTimeParameter)
+constexpr double kMaxTimeParameter = 86400.0;  // [s] the largest time tolerance or offset a parameter may set: a day
+
+// A stamp [s] is usable when it is not zero, leaves kStampHeadroom to the end of ROS time and, with
+// a clock (now > 0), is within max_offset of now. `last` > 0: also not older than the last one.
+std::string checkStamp(double stamp, double now, double max_offset, double last = 0.0);
+
+// How the clock moved between two readings [s] (0: no reading yet): back by more than 1 s (a bag
+// looped with --clock, a simulator restarted) or forward by more than max_forward (a clock set
+// decades ahead): either way every stamp before it belongs to another run.
+enum class ClockJump { kNone, kBack, kForward };
+ClockJump clockJump(double last_now, double now, double max_forward);
 
 // An odometry pose and its x, y, yaw covariance (all zeros: not given, as many drivers send).
 std::string checkOdometry(const Pose2& pose, const Eigen::Matrix3d& cov);
