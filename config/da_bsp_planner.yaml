@@ -10,6 +10,7 @@ max_plan_primitives: 64    # plan_action refuses requests naming more primitives
 max_plan_updates: 20000  # plan_action refuses more simulated updates (samples x (C + ... + C^horizon))
 plan_timeout: 5.0          # [s] a plan running longer fails with the reason
 max_stamp_offset: 10.0     # [s] scans and odometry stamped farther from now are dropped (play bags with --clock)
+odom_tolerance: 0.5        # [s] a scan stamped this far past the newest odometry takes its pose (farther: dropped); earlier ones are interpolated
 max_odom_jump: 0.5         # [m] odometry moving more than this + max_odom_speed * dt between two messages
 max_odom_speed: 3.0        # [m/s]  jumped: it is treated as a kidnap
 fit_distance: 0.2          # [m] scan_fit counts the returns this close to the map's obstacles

@@ -21,7 +21,7 @@
 namespace da_bsp_ros {
 
 namespace {
-constexpr uint32_t kScanQueue = 100;  // scans: 10 s of a 10 Hz laser
+constexpr uint32_t kScanQueue = 100;   // scans: 10 s of a 10 Hz laser
 constexpr uint32_t kOdomQueue = 1000;  // odometry: 10 s at 100 Hz
 
 // The first grid on `topic` (latched by map_server), as a one-floor world.
@@ -158,6 +158,8 @@ bool DaBspPlannerNode::timeJumped() {
   if (jump == da_bsp::ClockJump::kNone) return false;
   ++time_jumps_;
   odom_.reset();
+  odom_buffer_.clear();
+  pending_.reset();
   last_odom_stamp_ = last_scan_stamp_ = 0.0;
   reporter_.reset();
   // tf2's listener measures its own jump as a ros::Duration, which a jump beyond 68 years overflows
@@ -207,10 +209,17 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
       ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s: treated as a kidnap", why.c_str());
       last_drop_ = why;
       tracker_.reportKidnap();
+      odom_buffer_.clear();  // no scan is weighed at a pose between the two sides of the jump
     }
   }
   odom_ = pose;
   last_odom_stamp_ = msg->header.stamp.toSec();
+  odom_buffer_.add(last_odom_stamp_, pose);
+  if (pending_ && pending_->stamp.toSec() <= last_odom_stamp_) {
+    PendingScan scan = std::move(*pending_);
+    pending_.reset();
+    applyScan(scan);
+  }
 }
 
 void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
@@ -314,7 +323,6 @@ std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_
 }
 
 void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
-  const auto start = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(belief_mutex_);
   ++scans_;
   timeJumped();
@@ -323,9 +331,28 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   if (const std::string why = checkStamp(msg->header.stamp, last_scan_stamp_, "scan"); !why.empty()) return drop(why);
   if (const std::string why = updateLaser(*msg, scan); !why.empty()) return drop(why);
   last_scan_stamp_ = msg->header.stamp.toSec();
-  if (!odom_) return drop("no odometry yet");
+  if (odom_buffer_.empty()) return drop("no odometry yet");
   if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update
-  const da_bsp::TrackStep step = tracker_.onScan(*laser_, scan, *odom_);
+  PendingScan next{msg->header.stamp, std::move(scan), laser_};
+  if (last_scan_stamp_ <= odom_buffer_.newest()) return applyScan(next);
+  // The odometry of the scan's stamp has not come yet: the scan waits for the next message. A scan
+  // arriving first sends the waiting one on with the newest odometry (within odom_tolerance).
+  if (pending_) {
+    PendingScan waited = std::move(*pending_);
+    pending_.reset();
+    applyScan(waited);
+  }
+  pending_ = std::move(next);
+}
+
+void DaBspPlannerNode::applyScan(const PendingScan& pending) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string why;
+  const std::optional<da_bsp::Pose2> odom = odom_buffer_.at(pending.stamp.toSec(), options_.odom_tolerance, &why);
+  if (!odom) return drop(why);
+  const da_bsp::LaserScan& scan = pending.scan;
+  const ros::Time& stamp = pending.stamp;
+  const da_bsp::TrackStep step = tracker_.onScan(*pending.laser, scan, *odom);
   if (step.rejected) {
     ++rejected_updates_;
     return drop(step.message);
@@ -346,7 +373,7 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     ROS_WARN("da_bsp_planner: %s", step.message.c_str());
   }
   if (!step.updated) {
-    publish(msg->header.stamp);
+    publish(stamp);
     return;
   }
   if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
@@ -360,7 +387,7 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std_msgs::Float64 fit;
   fit.data = step.scan_fit;
   fit_pub_.publish(fit);
-  publish(msg->header.stamp);
+  publish(stamp);
 }
 
 void DaBspPlannerNode::publish(const ros::Time& stamp) {

@@ -154,6 +154,7 @@ DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) 
   DA_BSP_LOAD(o, base_frame);
   DA_BSP_LOAD(o, transform_tolerance);
   DA_BSP_LOAD(o, max_stamp_offset);
+  DA_BSP_LOAD(o, odom_tolerance);
   DA_BSP_LOAD(o, max_odom_jump);
   DA_BSP_LOAD(o, max_odom_speed);
   DA_BSP_LOAD(o, initialpose_floor);
@@ -180,6 +181,9 @@ void DaBspPlannerOptions::validate() const {
                 "map->odom is stamped this far ahead, and every tf listener takes it as valid until then");
   requirePositive("max_stamp_offset", max_stamp_offset);
   requireAtMost("max_stamp_offset", max_stamp_offset, kMaxTimeParameter, "a day; a clock further off is a wrong clock");
+  requirePositive("odom_tolerance", odom_tolerance);
+  requireAtMost("odom_tolerance", odom_tolerance, 10.0,
+                "the odometry kept: a scan takes the pose of at most this long before it");
   requirePositive("max_odom_jump", max_odom_jump);
   requirePositive("max_odom_speed", max_odom_speed);
   requireAtLeast("max_samples", plan_limits.max_samples, 1);

@@ -4,9 +4,9 @@ global localization before the first scan. No belief message after the first 5 s
 on one place (the components within 1 m of each other) more than 2 m from the reference track
 (recordings/wean_robotdata1_reference.csv, base x, y at bag time - 1.7e9 s): counted at every scan,
 the same map error moved the weight to a look-alike place 6 m away and said `localized` there
-(make realdata, docs/realdata.md). The node handles at least 85% of the scans at 2x: a recovery's
-global search runs 1-2 s inside the scan callback and the subscriber queue drops what arrives
-meanwhile (issue "A drop-in that a move_base robot can trust", item 5)."""
+(make realdata, docs/realdata.md). The node handles every scan at 2x (99%): a recovery's
+global search runs 1-2 s inside the scan callback; the scans that arrive meanwhile wait in the
+subscriber queue, each applied later with the odometry of its own stamp."""
 import bisect
 import csv
 import math
@@ -41,15 +41,15 @@ def reference_at(times, rows, t):
     return x0 + f * (x1 - x0), y0 + f * (y1 - y0)
 
 
-def confidently_wrong(belief, truth):
-    """The weight of the heaviest place more than 2 m from the truth, if it is above 0.9."""
+def heaviest_wrong(belief, truth):
+    """The weight of the heaviest place (the components within 1 m of one) more than 2 m from the truth."""
+    heaviest = 0.0
     for c in belief.components:
         if math.hypot(c.mean.x - truth[0], c.mean.y - truth[1]) <= 2.0:
             continue
         mode = sum(o.weight for o in belief.components if math.hypot(o.mean.x - c.mean.x, o.mean.y - c.mean.y) <= 1.0)
-        if mode > 0.9:
-            return mode
-    return None
+        heaviest = max(heaviest, mode)
+    return heaviest
 
 
 class TestWeanBag(unittest.TestCase):
@@ -72,25 +72,26 @@ class TestWeanBag(unittest.TestCase):
             time.sleep(0.1)
         self.assertGreater(scans[0], 650, "the bag did not play")
         first = beliefs[0].header.stamp.to_sec() - T0
-        scored, wrong = 0, []
+        scored, wrong, most = 0, [], 0.0
         for b in beliefs:
             t = b.header.stamp.to_sec() - T0
             truth = reference_at(times, rows, t)
             if truth is None or t < first + 5.0:
                 continue
             scored += 1
-            w = confidently_wrong(b, truth)
-            if w is not None:
+            w = heaviest_wrong(b, truth)
+            most = max(most, w)
+            if w > 0.9:
                 wrong.append((round(t, 1), round(w, 3)))
-        print("[wean bag] %d scans, %d belief messages, %d scored after 5 s, %d confidently wrong %s"
-              % (scans[0], len(beliefs), scored, len(wrong), wrong[:5]))
+        print("[wean bag] %d scans, %d belief messages, %d scored after 5 s, %d confidently wrong %s; the most on a "
+              "wrong place %.3f" % (scans[0], len(beliefs), scored, len(wrong), wrong[:5], most))
         self.assertTrue(wait_for_newer(diagnostics), "no diagnostics after the bag")
         values = {v.key: v.value for v in diagnostics[-1].status[0].values}
         print("[wean bag] the node handled %s of %d scans; update p50 %s ms, p99 %s ms"
               % (values["scans"], scans[0], values.get("update p50 [ms]"), values.get("update p99 [ms]")))
         self.assertGreater(scored, 480)
         self.assertEqual(wrong, [], "belief messages above 0.9 on a place more than 2 m from the reference (t, weight)")
-        self.assertGreaterEqual(int(values["scans"]), 0.85 * scans[0])
+        self.assertGreaterEqual(int(values["scans"]), 0.99 * scans[0])
 
 
 if __name__ == "__main__":

@@ -47,6 +47,7 @@
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/inference/odometry_buffer.h"
 #include "da_bsp_planner/core/inference/track_report.h"
 #include "da_bsp_planner/core/laser/aliasing_map.h"
 #include "da_bsp_planner/core/laser/global_search.h"
@@ -66,7 +67,14 @@ class DaBspPlannerNode {
   void callbackFailed(const std::string& what);
 
  private:
+  // A checked scan with the laser model of its frame, mount and layout.
+  struct PendingScan {
+    ros::Time stamp;
+    da_bsp::LaserScan scan;
+    std::shared_ptr<const da_bsp::LaserModel> laser;
+  };
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void applyScan(const PendingScan& scan);  // with the odometry at its stamp; belief_mutex_ held
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   bool onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res);
@@ -96,10 +104,12 @@ class DaBspPlannerNode {
   bool laser_upside_down_ = false;
   da_bsp::Gmm start_belief_;  // initial_components, restored when time jumps back
 
-  std::mutex belief_mutex_;            // guards everything below
-  std::optional<da_bsp::Pose2> odom_;  // the latest odometry pose
+  std::mutex belief_mutex_;                               // guards everything below
+  std::optional<da_bsp::Pose2> odom_;                     // the latest odometry pose
+  da_bsp::OdometryBuffer odom_buffer_;                    // the last 10 s of it, for the pose at each scan's stamp
+  std::optional<PendingScan> pending_;                    // a scan newer than every odometry message, waiting for the next
   double last_scan_stamp_ = 0.0, last_odom_stamp_ = 0.0;  // [s] 0: none yet
-  double last_now_ = 0.0;  // [s] the clock at the last message, to see it jump
+  double last_now_ = 0.0;                                 // [s] the clock at the last message, to see it jump
   std::size_t odom_jumps_ = 0, time_jumps_ = 0, rejected_updates_ = 0, laser_changes_ = 0;
   std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
   std::size_t recoveries_ = 0, callback_errors_ = 0;
