@@ -4,24 +4,32 @@
 # inputs of past findings), seeds from the test bags and config files, and a growing corpus in
 # build/fuzz/corpus. Prints one line per target (executions, crashes) and exits non-zero on any crash;
 # a crash's input is left in build/fuzz/findings. With --junit DIR (make test's smoke), writes one
-# JUnit case per target there. Usage: run_fuzz.sh [SECONDS] [--junit DIR] [TARGET...]
+# JUnit case per target there. --build-only builds and stops; --no-build runs what is built.
+# Usage: run_fuzz.sh [SECONDS] [--junit DIR] [--build-only | --no-build] [TARGET...]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/fuzz"
 SECONDS_EACH=${FUZZ_SECONDS:-60}
 JUNIT=""
+BUILD=1
+RUN=1
 TARGETS=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --junit) JUNIT=$2; shift 2 ;;
+    --build-only) RUN=0; shift ;;
+    --no-build) BUILD=0; shift ;;
     [0-9]*) SECONDS_EACH=$1; shift ;;
     *) TARGETS+=("$1"); shift ;;
   esac
 done
 [ ${#TARGETS[@]} -gt 0 ] || TARGETS=(scan odometry initialpose plan_request world_file map_file primitives_file belief_file)
 
-cmake -S "$ROOT/fuzz" -B "$OUT" -DCMAKE_CXX_COMPILER=clang++-14 > "$OUT.configure.log" 2>&1 || { cat "$OUT.configure.log"; exit 1; }
-cmake --build "$OUT" -j"${JOBS:-2}" > "$OUT.build.log" 2>&1 || { tail -40 "$OUT.build.log"; exit 1; }
+if [ "$BUILD" -eq 1 ]; then
+  cmake -S "$ROOT/fuzz" -B "$OUT" -DCMAKE_CXX_COMPILER=clang++-14 > "$OUT.configure.log" 2>&1 || { cat "$OUT.configure.log"; exit 1; }
+  cmake --build "$OUT" -j"${JOBS:-2}" > "$OUT.build.log" 2>&1 || { tail -40 "$OUT.build.log"; exit 1; }
+fi
+[ "$RUN" -eq 1 ] || exit 0
 rm -rf "$OUT/seeds"
 /usr/bin/python3 "$ROOT/scripts/dev/fuzz_seeds.py" "$ROOT" "$OUT/seeds" || exit 1
 

@@ -21,6 +21,11 @@ phase() { echo "[time] $1: $((SECONDS - phase_start)) s"; phase_start=$SECONDS; 
 build_rc=0
 (cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" tests) || build_rc=$?
 phase "build the tests"
+# The fuzz targets' own clang build (about 5 minutes on 2 cores), niced, beside the tests: most
+# rostests wait on their clock, and at nice 19 the build takes only the CPU they leave.
+mkdir -p "$ROOT/build"
+nice -n 19 bash "$ROOT/scripts/dev/run_fuzz.sh" --build-only > "$ROOT/build/fuzz.smoke_build.log" 2>&1 &
+fuzz_build=$!
 # Test failures show in the results below; run_tests' own exit code is not relied on.
 (cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" run_tests) || true
 phase "run_tests (gtest, rostest)"
@@ -74,8 +79,17 @@ echo "$realdata_out" | tail -4
 phase "check_realdata"
 
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
-bash "$ROOT/scripts/dev/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --junit "$RESULTS/da_bsp_planner" || status=1
-phase "fuzz smoke (its build included)"
+fuzz_build_rc=0
+wait "$fuzz_build" || fuzz_build_rc=$?
+phase "fuzz build (the rest of it, after the tests)"
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/fuzz_build.xml" fuzz_build "$fuzz_build_rc" \
+  "$(tail -40 "$ROOT/build/fuzz.smoke_build.log")"
+if [ "$fuzz_build_rc" -eq 0 ]; then
+  bash "$ROOT/scripts/dev/run_fuzz.sh" "${FUZZ_SMOKE_SECONDS:-3}" --no-build --junit "$RESULTS/da_bsp_planner" || status=1
+else
+  tail -40 "$ROOT/build/fuzz.smoke_build.log"; status=1
+fi
+phase "fuzz smoke"
 
 catkin_test_results --all "$RESULTS" || status=1
 /usr/bin/python3 "$ROOT/scripts/dev/count_results.py" "$RESULTS" || status=1

@@ -232,7 +232,10 @@ void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStam
     return drop("initialpose with a non-unit quaternion");
   const da_bsp::Pose2 pose{p.position.x, p.position.y, yaw};
   Eigen::Matrix3d cov = planarCovariance(msg->pose.covariance);
-  const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(world_, options_.initialpose_floor, pose, cov);
+  std::string why;
+  const int floor = da_bsp::initialPoseFloor(world_, options_.initialpose_floor, p.position.z, &why);
+  if (floor < 0) return drop(why);
+  const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(world_, floor, pose, cov);
   if (!check.error.empty()) return drop(check.error);
   if (check.no_covariance) {
     const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
@@ -243,7 +246,7 @@ void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStam
   da_bsp::Component c;
   c.mean = pose.vector();
   c.cov = cov;
-  c.floor = options_.initialpose_floor;
+  c.floor = floor;
   reporter_.reset();
   bool split = false;
   try {

@@ -333,6 +333,15 @@ class TestBadInput(unittest.TestCase):
         self.assertRises("time jumps", 1, back, "the clock and stamps back 70 years")
         self.assertBeliefOnTheMap("the clock back 70 years")
 
+    def test_21_r2_9_an_initial_pose_whose_z_is_no_floors_elevation_is_dropped(self):
+        p = self.pose(x=9.0)
+        p.pose.pose.position.z = 6.0  # two_rooms has one floor, at 0 m (four_floors' floor3 is at 6 m)
+        seen = len(self.beliefs)
+        self.assertRises("dropped", 1, lambda: self.initialpose.publish(p), "an initialpose at z 6 m")
+        self.assertTrue(wait_for(lambda: len(self.beliefs) > seen, 15.0))
+        top = max(self.beliefs[-1].components, key=lambda c: c.weight)
+        self.assertGreater(abs(top.mean.x - 9.0), 1.0, "the pose at z 6 m was taken on floor 0")
+
     def run_node(self, name, params, remaps=(), timeout=60):
         """A second planner node `name` with `params`; returns (return code or None if it ran past
         `timeout`, its output)."""

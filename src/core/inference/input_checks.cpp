@@ -159,4 +159,17 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primi
   return {};
 }
 
+int initialPoseFloor(const World& world, int configured, double z, std::string* why) {
+  constexpr double kTolerance = 0.5;  // [m]
+  const bool valid = configured >= 0 && configured < static_cast<int>(world.floors.size());
+  if (valid && (z == 0.0 || std::abs(z - world.floors[configured].elevation) <= kTolerance)) return configured;
+  std::string elevations;
+  for (std::size_t f = 0; f < world.floors.size(); ++f) {
+    if (std::isfinite(z) && std::abs(z - world.floors[f].elevation) <= kTolerance) return static_cast<int>(f);
+    elevations += (f ? ", " : "") + world.floors[f].name + " " + str(world.floors[f].elevation) + " m";
+  }
+  if (why) *why = "initialpose at z = " + str(z) + " m is on no floor (" + elevations + ")";
+  return -1;
+}
+
 }  // namespace da_bsp

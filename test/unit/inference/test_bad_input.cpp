@@ -62,6 +62,21 @@ TEST(BadInput, StampsWithoutAClockOrFarOutOfOrderAndClockJumps) {
   EXPECT_EQ(clockJump(100.0, 100.0 + 1.9e9, kMaxTimeParameter), ClockJump::kForward);
 }
 
+// Round 2, 9: an initialpose at z 6.0 m (floor3's elevation) while initialpose_floor is 0 was taken on
+// floor 0 and then `localized` there at weight 1.0. Its z names its floor; z 0 (RViz) keeps the
+// configured one; a z between floors is refused.
+TEST(BadInput, AnInitialPoseWhoseZNamesAFloorIsOnThatFloor) {
+  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
+  std::string why;
+  EXPECT_EQ(initialPoseFloor(w, 0, 6.0, &why), 2);
+  EXPECT_EQ(initialPoseFloor(w, 2, 0.0, &why), 2);  // RViz's 2D Pose Estimate: the configured floor
+  EXPECT_EQ(initialPoseFloor(w, 0, 0.0, &why), 0);
+  EXPECT_EQ(initialPoseFloor(w, 1, 9.2, &why), 3);
+  EXPECT_EQ(initialPoseFloor(w, 0, 4.5, &why), -1);
+  EXPECT_NE(why.find("on no floor"), std::string::npos) << why;
+  EXPECT_EQ(initialPoseFloor(w, 0, std::nan(""), &why), -1);
+}
+
 // 2, 15: odometry at 1e12 m, 1e160 m; its covariance NaN, 1.797e308, not PSD.
 TEST(BadInput, OdometryBeyondAnyRobotOrWithABadCovarianceIsRefused) {
   EXPECT_NE(checkOdometry({1e12, 0.0, 0.0}, kZero), "");

@@ -24,8 +24,8 @@ constexpr double kMinVariance = 1e-12;
 // ROS time is unsigned 32-bit seconds; a ros::Duration signed 32-bit. Every stamp difference is taken
 // in double seconds (a difference of two valid stamps can exceed a Duration: ros::Duration throws),
 // and a stamp must leave kStampHeadroom below the end of ROS time for what is added to it.
-constexpr double kRosTimeEnd = 4294967295.0;  // [s]
-constexpr double kStampHeadroom = 1e5;        // [s] above every tolerance a parameter may add (kMaxTimeParameter)
+constexpr double kRosTimeEnd = 4294967295.0;   // [s]
+constexpr double kStampHeadroom = 1e5;         // [s] above every tolerance a parameter may add (kMaxTimeParameter)
 constexpr double kMaxTimeParameter = 86400.0;  // [s] the largest time tolerance or offset a parameter may set: a day
 
 // A stamp [s] is usable when it is not zero, leaves kStampHeadroom to the end of ROS time and, with
@@ -52,6 +52,11 @@ struct InitialPoseCheck {
 // An initial pose on `floor` of `world` with its x, y, yaw covariance: in the map, not in an
 // occupied cell, its covariance one that setBelief accepts (or all zeros).
 InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& pose, const Eigen::Matrix3d& cov);
+
+// The floor an initial pose at height `z` [m] is on: `configured` (initialpose_floor) when z is 0 (as
+// RViz's "2D Pose Estimate" sends) or that floor's elevation; otherwise the floor whose elevation is
+// within 0.5 m of z. -1 and `why` when none is.
+int initialPoseFloor(const World& world, int configured, double z, std::string* why);
 
 struct PlanRequestLimits {
   int max_samples = 500;          // per primitive
