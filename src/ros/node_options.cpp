@@ -62,6 +62,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o)
   DA_BSP_LOAD(o, lost_explained);
   DA_BSP_LOAD(o, recover);
   DA_BSP_LOAD(o, recovery_share);
+  DA_BSP_LOAD(o, confirm_weight);
   DA_BSP_LOAD(o, max_unrepresented);
   DA_BSP_LOAD(o, recovery_cooldown);
   DA_BSP_LOAD(o, view_cell);

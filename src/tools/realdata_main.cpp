@@ -4,7 +4,7 @@
 //   realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
 //                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N] [--seed S])
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
-//            [--effective-beams N] [--view-cell M] [--view-memory N]
+//            [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
                      "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
                      "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
                      "[--tum-ref FILE] "
-                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N]\n";
+                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
         wo.global_every = std::stod(v);
       else if (a == "--effective-beams")
         effective_beams = std::stod(v);
+      else if (a == "--confirm-weight")
+        tracker_options.confirm_weight = std::stod(v);
       else if (a == "--view-cell")
         tracker_options.view_cell = std::stod(v);
       else if (a == "--view-memory")

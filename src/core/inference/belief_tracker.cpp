@@ -24,6 +24,7 @@ void BeliefTrackerOptions::validate() const {
   requireNonNegative("lost_explained", lost_explained);
   if (!(lost_explained < 1.0)) throw std::invalid_argument("lost_explained must be below 1");
   requireOpenUnit("recovery_share", recovery_share);
+  if (!(confirm_weight >= 0.0 && confirm_weight < 1.0)) throw std::invalid_argument("confirm_weight must be in [0, 1)");
   requireAtLeast("recovery_cooldown", recovery_cooldown, 0);
   requireNonNegative("view_cell", view_cell);
   requireAtLeast("view_memory", view_memory, 1);
@@ -35,6 +36,7 @@ void BeliefTrackerOptions::validate() const {
 BeliefTrackerOptions simulatedTrackerOptions() {
   BeliefTrackerOptions o;
   o.view_cell = 0.0;
+  o.confirm_weight = 0.0;
   return o;
 }
 
@@ -71,7 +73,7 @@ void BeliefTracker::setBelief(Gmm belief) {
   state_.since_recovery = options_.recovery_cooldown;
   state_.unrepresented = 0.0;
   // A belief the user sets supersedes a pending global localization or kidnap.
-  state_.global_pending = state_.kidnapped = false;
+  state_.global_pending = state_.kidnapped = state_.confirm_pending = false;
   state_.global_prior.reset();
 }
 
@@ -155,6 +157,18 @@ void BeliefTracker::reportKidnap() {
 
 namespace {
 
+// The weight of the heaviest place: the heaviest component with those within the global search's
+// separation of it (one place, as the search tells places apart).
+double placeWeight(const Gmm& belief, const GlobalSearchOptions& g) {
+  const Component& h = heaviest(belief);
+  double w = 0.0;
+  for (const Component& c : belief.components)
+    if (c.floor == h.floor && std::hypot(c.mean[0] - h.mean[0], c.mean[1] - h.mean[1]) < g.min_separation &&
+        std::abs(wrapAngle(c.mean[2] - h.mean[2])) < g.min_separation_yaw)
+      w += c.weight;
+  return w;
+}
+
 // A belief the tracker may keep: components with finite means, covariances, weights.
 bool usable(const Gmm& gmm) {
   if (gmm.empty()) return false;
@@ -202,6 +216,7 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
   state_.global_pending = false;
   GlobalHypotheses found = searchGlobally(laser, scan);
   step.global_dropped_mass = found.dropped_mass;
+  const bool unconstrained = !state_.global_prior;  // a user's wide initial pose bounds the search: no confirming beyond it
   if (state_.global_prior) {
     // Weighted by the prior's density; outside its 99.9% region (chi2, 3 dof) left out.
     const Component& p = *state_.global_prior;
@@ -241,6 +256,7 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
   state_.explained_count = 0;
   state_.since_recovery = options_.recovery_cooldown;
   state_.kidnapped = false;
+  state_.confirm_pending = unconstrained;
   step.updated = step.global = step.informative = true;
   const auto z = laser.bind(scan);
   seen_.clear();  // a new belief: what it was found from is its first view
@@ -315,6 +331,20 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
       step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(state_.explained) + ")") + ": " +
                      std::to_string(found.belief.size()) + " global hypotheses joined the belief";
       state_.since_recovery = 0;
+      state_.confirm_pending = true;
+    }
+  } else if (state_.confirm_pending && options_.confirm_weight > 0.0 &&
+             (1.0 - state_.unrepresented) * placeWeight(state_.belief, options_.global) > options_.confirm_weight) {
+    // See the header: before a searched belief says `localized`, a search of this scan.
+    state_.confirm_pending = false;
+    const GlobalHypotheses found = searchGlobally(laser, scan);
+    step.global_dropped_mass = found.dropped_mass;
+    if (!found.belief.empty()) {
+      const double share = 1.0 - options_.confirm_weight;  // what the belief does not claim yet
+      joinGlobal(found, share, state_.unrepresented * (1.0 - share));
+      seen_.clear();
+      step.confirmed = true;
+      step.message = "confirming: " + std::to_string(found.belief.size()) + " global hypotheses of this scan joined the belief";
     }
   } else if (state_.unrepresented > options_.max_unrepresented && state_.since_search >= options_.recovery_cooldown) {
     // Places not held: search this scan again, its hypotheses get the unrepresented weight.

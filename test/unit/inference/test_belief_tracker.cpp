@@ -167,6 +167,35 @@ TEST(BeliefTracker, ARequestedGlobalLocalizationReplacesTheBelief) {
   EXPECT_THROW(tracker.setBelief(Gmm()), std::invalid_argument);
 }
 
+// Confirmation (belief_tracker.h): a belief a global search found is searched again once, at the first
+// scan on which one of its places passes confirm_weight, and a place the search finds again keeps its
+// weight. With confirm_weight 0 (the simulator's), never.
+TEST(BeliefTracker, ASearchedBeliefIsSearchedAgainOnceWhenAPlacePassesConfirmWeight) {
+  Fixture f("two_rooms");
+  const Pose2 truth{12.5, 1.8, 0.0};  // the corridor's east end, facing its wall
+  double near_truth[2] = {0.0, 0.0};
+  for (const int confirm : {1, 0}) {
+    BeliefTrackerOptions o;
+    o.confirm_weight = confirm ? 0.8 : 0.0;
+    BeliefTracker tracker(f.events, f.motion, o);
+    tracker.requestGlobalLocalization();
+    ASSERT_TRUE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).global);
+    int confirmations = 0;
+    for (int k = 0; k < 4; ++k) {
+      tracker.requestUpdate();
+      const TrackStep s = tracker.onScan(f.model, f.scan(truth, 0), Pose2{});
+      ASSERT_TRUE(s.updated);
+      confirmations += s.confirmed;
+    }
+    EXPECT_EQ(confirmations, confirm) << "confirm_weight " << o.confirm_weight;
+    for (const Component& c : tracker.belief().components)
+      if (std::hypot(c.mean[0] - truth.x, c.mean[1] - truth.y) < 1.0) near_truth[confirm] += c.weight;
+  }
+  std::printf("[confirm] two_rooms east end: %.3f near the truth confirmed, %.3f not\n", near_truth[1], near_truth[0]);
+  EXPECT_GT(near_truth[0], 0.5);
+  EXPECT_GT(near_truth[1], near_truth[0] - 0.05);
+}
+
 // Willow with a 3 m laser: the first scan fits 200 places within the evidence ratio, the search keeps
 // 32 and the truth is not among them. The robot turns on the spot (active_loc's random walk, run 10 of
 // `active_loc --world willow --range 3 --starts 12`): the held look-alikes fail one by one, and before

@@ -36,6 +36,15 @@
 // (from where the robot has moved or turned to, the look-alikes may be fewer): the unrepresented weight
 // goes to the places it finds by their evidence (to a held component at a place found again, as a new
 // one elsewhere), and what that search drops in turn stays unrepresented.
+//
+// Confirmation: a belief found by a search (a global localization, a recovery) is weighed from then on
+// only among the places it holds, and a place that explains a map of another time a little better
+// than the truth can win among them while the truth, pruned or never found, explains the scans better
+// still (freiburg-101, make realdata: `localized` 20 m off after a recovery). So the first time one
+// place of such a belief passes `confirm_weight`, that scan is searched again and its places join with
+// 1 - confirm_weight of the weight, by their evidence (the held place among them, if the scan fits it); the
+// next scans decide between them. A wide initial pose bounds its search: its belief is not confirmed
+// beyond it. The simulator on its exact map has nothing to confirm (simulatedTrackerOptions: 0).
 #pragma once
 
 #include <cstdint>
@@ -65,6 +74,7 @@ struct BeliefTrackerOptions {
   double recovery_share = 0.5;             // the weight they get, (0, 1)
   double max_unrepresented = 0.1;          // search again above this unrepresented weight, [0, 1]
   int recovery_cooldown = 5;               // updates to wait after a recovery before the next one
+  double confirm_weight = 0.8;             // a searched belief's place passing this: search that scan again; 0: never
   double view_cell = 0.5;                  // [m] cell of the odometry frame a seen return marks; 0: every
                                            // return of every scan counts, as independent evidence
   int view_memory = 100;                   // updates a cell stays seen, >= 1
@@ -92,6 +102,7 @@ struct TrackStep {
   double unrepresented = 0.0;        // weight of the places the mixture does not hold, after this scan
   double repeated_share = 0.0;       // of the update's returns, those whose part of the scene was seen before
   bool researched = false;           // the unrepresented weight made the scan be searched again
+  bool confirmed = false;            // a searched belief's place passed confirm_weight: the scan was searched again
   double scan_fit = 0.0;             // share of returns within fit_distance of an obstacle at the heaviest mode
   double explained = 0.0;            // this scan's (see above), before smoothing; above 1 for a scan that fits
                                      // better than the sensor model expects of a right pose
@@ -186,7 +197,8 @@ class BeliefTracker {
     int explained_count = 0;  // scans in the averages since the belief was set
     int since_recovery = 0;
     double unrepresented = 0.0;
-    int since_search = 0;  // updates since the last global search
+    int since_search = 0;          // updates since the last global search
+    bool confirm_pending = false;  // the belief came from a search and no place of it passed confirm_weight yet
   };
   State state_;
   // The odometry frame's cells seen by the returns of recent updates: cell -> the update that saw it
