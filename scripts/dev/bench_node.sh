@@ -8,9 +8,9 @@ WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/bench"
 mkdir -p "$OUT"
-set +u  # the ROS setup scripts read unset variables
-source "$WS/devel/setup.bash"
-set -u
+# shellcheck source=workspace_env.sh
+source "$(dirname "$0")/workspace_env.sh"
+use_workspace "$WS"
 PORT=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$PORT
 WORLD="$ROOT/config/worlds/willow_005.yaml"

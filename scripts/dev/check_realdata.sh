@@ -12,10 +12,9 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/realdata"
 EVO_SKIP=1 REALDATA_LOGS="wean1 olin" bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.check.log" 2>&1 || { cat "$OUT.check.log"; exit 1; }
 cat "$OUT.check.log" | grep "^realdata"
-set +u
-# shellcheck disable=SC1091
-source "$WS/devel/setup.bash"
-set -u
+# shellcheck source=workspace_env.sh
+source "$(dirname "$0")/workspace_env.sh"
+use_workspace "$WS"
 "$WS/devel/lib/da_bsp_planner/realdata" --log "$OUT/wean1.log" --world "$ROOT/config/worlds/wean.yaml" --name wean1_control \
   --reference "$ROOT/../shared/data/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 \
   --global-every 0 --view-cell 0 --json "$OUT/wean1_control.json"

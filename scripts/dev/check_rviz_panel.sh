@@ -5,10 +5,9 @@ set -euo pipefail
 WS=${1:-build/ws}
 SHOT=${2:-}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-set +u  # the ROS setup scripts read unset variables
-# shellcheck disable=SC1091
-source "$WS/devel/setup.bash"
-set -u
+# shellcheck source=workspace_env.sh
+source "$(dirname "$0")/workspace_env.sh"
+use_workspace "$WS"
 LOG=$(mktemp -d)
 # A master of its own on a free port: never joins one that is already running.
 PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')

@@ -7,11 +7,9 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/bench"
 mkdir -p "$OUT"
 BIN="$WS/devel/lib/da_bsp_planner"
-# The workspace's environment: $DA_BSP_SHARED_DATA for the real buildings' maps (willow_005).
-set +u
-# shellcheck disable=SC1091
-source "$WS/devel/setup.bash"
-set -u
+# shellcheck source=workspace_env.sh
+source "$(dirname "$0")/workspace_env.sh"
+use_workspace "$WS"
 for b in bench_core bench_laser; do
   "$BIN/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_out="$OUT/$b.json" --benchmark_out_format=json

@@ -6,11 +6,9 @@ WS=${1:-build/ws}
 TRIALS=${2:-500}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/calib"
-# The workspace's environment: $DA_BSP_SHARED_DATA for the real buildings' maps (willow).
-set +u
-# shellcheck disable=SC1091
-source "$WS/devel/setup.bash"
-set -u
+# shellcheck source=workspace_env.sh
+source "$(dirname "$0")/workspace_env.sh"
+use_workspace "$WS"
 mkdir -p "$OUT"
 BAG="$ROOT/../shared/data/recordings/macfirst_floor_take_2.bag"
 if [ ! -f "$BAG" ]; then

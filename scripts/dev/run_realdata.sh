@@ -13,10 +13,9 @@ DATA="$ROOT/../shared/data"
 OUT=${REALDATA_OUT:-$ROOT/build/realdata}
 read -r -a EXTRA <<< "${REALDATA_ARGS:-}"  # more realdata options for every log (a sweep: --view-cell 1)
 EVO="$ROOT/build/evo/bin"
-set +u
-# shellcheck disable=SC1091
-source "$WS/devel/setup.bash"
-set -u
+# shellcheck source=workspace_env.sh
+source "$(dirname "$0")/workspace_env.sh"
+use_workspace "$WS"
 mkdir -p "$OUT"
 for f in recordings/wean_robotdata1.bag recordings/wean_robotdata1_reference.csv recordings/macfirst_floor_take_2.bag; do
   [ -f "$DATA/$f" ] || { echo "run_realdata: no $DATA/$f (../shared/data beside the repository)" >&2; exit 1; }

@@ -6,10 +6,9 @@ set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/realdata/sim"
-set +u
-# shellcheck disable=SC1091
-source "$WS/devel/setup.bash"
-set -u
+# shellcheck source=workspace_env.sh
+source "$(dirname "$0")/workspace_env.sh"
+use_workspace "$WS"
 mkdir -p "$OUT"
 TOOL="$WS/devel/lib/da_bsp_planner/realdata"
 for w in mac_1st_floor willow; do
