@@ -56,6 +56,7 @@ add_library(da_bsp_core
   src/core/inference/belief_tracker.cpp
   src/core/inference/input_checks.cpp
   src/core/inference/odometry_buffer.cpp
+  src/core/inference/recent_scans.cpp
   src/core/inference/track_report.cpp
   src/core/laser/aliasing_map.cpp
   src/core/laser/beam_model.cpp

@@ -9,3 +9,4 @@ global_effective_beams: 0.0
 see_through_tolerance: 0.05  # [m] a see-through here is pose error, not a map that disagrees (beam_model.h)
 view_cell: 0.0  # its returns are independent scan after scan too: none counts as seen before (simulatedTrackerOptions())
 confirm_weight: 0.0  # its map is the world: a searched belief has nothing a search of a later scan could add (simulatedTrackerOptions())
+look_alike_window: 0  # its map is the world: what the scans tell apart is real, no floor under look-alikes (simulatedTrackerOptions())

@@ -5,24 +5,32 @@
 # same run with every return of every scan counted as independent evidence (--view-cell 0, the update
 # before "evidence per newly seen part of the scene"), must be confidently wrong, or the check cannot
 # fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
+# freiburg-101 (the later half of the CARMEN log on a map of its first half): no message confidently
+# wrong after 5 s, no hijack, no confidently wrong global localization; its control, the same run
+# without look-alikes held over time (--look-alike-window 0), must hijack.
 # Usage: check_realdata.sh WORKSPACE
 set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 OUT="$ROOT/build/realdata"
-EVO_SKIP=1 REALDATA_LOGS="wean1 olin" bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.check.log" 2>&1 || { cat "$OUT.check.log"; exit 1; }
+EVO_SKIP=1 REALDATA_LOGS="wean1 olin freiburg-101" bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.check.log" 2>&1 || { cat "$OUT.check.log"; exit 1; }
 cat "$OUT.check.log" | grep "^realdata"
 # shellcheck source=workspace_env.sh
 source "$(dirname "$0")/workspace_env.sh"
 use_workspace "$WS"
 "$WS/devel/lib/da_bsp_planner/realdata" --log "$OUT/wean1.log" --world "$ROOT/config/worlds/wean.yaml" --name wean1_control \
   --reference "$ROOT/../shared/data/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 \
-  --global-every 0 --view-cell 0 --json "$OUT/wean1_control.json"
+  --global-every 0 --view-cell 0 --json "$OUT/wean1_control.json" &
+wean_control=$!
+"$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/freiburg-101-corrected.log.gz" \
+  --name freiburg-101_control --global-every 0 --look-alike-window 0 --json "$OUT/freiburg-101_control.json"
+wait "$wean_control"
 /usr/bin/python3 - "$OUT" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 load = lambda n: json.load(open(os.path.join(out, n + ".json")))
 wean, control, olin = load("wean1"), load("wean1_control"), load("olin")
+freiburg, freiburg_control = load("freiburg-101"), load("freiburg-101_control")
 failures = []
 if wean["confident_wrong_after_settle"] != 0:
     failures.append("wean1: %d belief messages confidently wrong after 5 s" % wean["confident_wrong_after_settle"])
@@ -32,12 +40,20 @@ if wean["global_confident_wrong"] != 0:
     failures.append("wean1: %d global localizations confidently wrong" % wean["global_confident_wrong"])
 if control["confident_wrong_after_settle"] == 0:
     failures.append("control (--view-cell 0) is never confidently wrong: the check cannot fail")
+for name, r in (("freiburg-101", freiburg),):
+    if r["confident_wrong_after_settle"] or r["hijacks"] or r["global_confident_wrong"]:
+        failures.append("%s: %d confidently wrong after 5 s, %d hijacks, %d global localizations confidently wrong"
+                        % (name, r["confident_wrong_after_settle"], r["hijacks"], r["global_confident_wrong"]))
+if freiburg_control["hijacks"] == 0:
+    failures.append("control (freiburg-101, --look-alike-window 0) never hijacks: the check cannot fail")
 if olin["messages"] < 350 or olin["ape_max_m"] > 0.3 or olin["confident_wrong"] != 0 or olin["hijacks"] != 0:
     failures.append("olin: %d messages, APE max %.3f m, %d confidently wrong, %d hijacks"
                     % (olin["messages"], olin["ape_max_m"], olin["confident_wrong"], olin["hijacks"]))
-print("check_realdata: wean1 %d/%d confidently wrong after 5 s (control %d), %d hijacks; olin APE max %.3f m"
+print("check_realdata: wean1 %d/%d confidently wrong after 5 s (control %d), %d hijacks; olin APE max %.3f m; "
+      "freiburg-101 %d/%d confidently wrong after 5 s, %d hijacks (control %d, %d)"
       % (wean["confident_wrong_after_settle"], wean["messages_after_settle"], control["confident_wrong_after_settle"],
-         wean["hijacks"], olin["ape_max_m"]))
+         wean["hijacks"], olin["ape_max_m"], freiburg["confident_wrong_after_settle"], freiburg["messages_after_settle"],
+         freiburg["hijacks"], freiburg_control["confident_wrong_after_settle"], freiburg_control["hijacks"]))
 for f in failures:
     print("check_realdata: FAILED: " + f)
 sys.exit(1 if failures else 0)

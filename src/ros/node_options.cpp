@@ -67,6 +67,9 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o)
   DA_BSP_LOAD(o, recovery_cooldown);
   DA_BSP_LOAD(o, view_cell);
   DA_BSP_LOAD(o, view_memory);
+  DA_BSP_LOAD(o, look_alike_window);
+  DA_BSP_LOAD(o, look_alike_margin);
+  DA_BSP_LOAD(o, look_alike_floor);
   loadFromParams(pnh, o.update);
   loadFromParams(pnh, o.global);
 }

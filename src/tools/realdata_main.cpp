@@ -4,7 +4,8 @@
 //   realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
 //                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N] [--seed S])
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
-//            [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W]
+//            [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] [--look-alike-window N]
+//            [--look-alike-margin S] [--look-alike-floor R]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
@@ -70,7 +71,8 @@ int main(int argc, char** argv) {
                      "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
                      "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
                      "[--tum-ref FILE] "
-                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W]\n";
+                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
+                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -118,6 +120,12 @@ int main(int argc, char** argv) {
         tracker_options.view_cell = std::stod(v);
       else if (a == "--view-memory")
         tracker_options.view_memory = std::stoi(v);
+      else if (a == "--look-alike-window")
+        tracker_options.look_alike_window = std::stoi(v);
+      else if (a == "--look-alike-margin")
+        tracker_options.look_alike_margin = std::stod(v);
+      else if (a == "--look-alike-floor")
+        tracker_options.look_alike_floor = std::stod(v);
       else
         throw std::invalid_argument("unknown option " + a);
     }
@@ -173,7 +181,11 @@ int main(int argc, char** argv) {
     } else if (!carmen && !simulated) {
       Pose2 from;
       if (start == "global") {  // the first scan's global localization's mode, when it is sure
-        BeliefTracker first(events, motion, tracker_options);
+        // The search's own weights: the ambiguity floor would hold the look-alikes one scan cannot
+        // rule out, and the reference needs the place this scan fits best.
+        BeliefTrackerOptions search_only = tracker_options;
+        search_only.look_alike_window = 0;
+        BeliefTracker first(events, motion, search_only);
         first.requestGlobalLocalization();
         first.onScan(model, log.front().scan, log.front().odometry);
         TrackReporter once;

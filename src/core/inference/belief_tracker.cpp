@@ -29,6 +29,10 @@ void BeliefTrackerOptions::validate() const {
   requireNonNegative("view_cell", view_cell);
   requireAtLeast("view_memory", view_memory, 1);
   if (!(max_unrepresented >= 0.0 && max_unrepresented <= 1.0)) throw std::invalid_argument("max_unrepresented must be in [0, 1]");
+  requireAtLeast("look_alike_window", look_alike_window, 0);
+  requireAtMost("look_alike_window", look_alike_window, 1000, "updates kept in memory");
+  requireNonNegative("look_alike_margin", look_alike_margin);
+  if (!(look_alike_floor >= 0.0 && look_alike_floor < 1.0)) throw std::invalid_argument("look_alike_floor must be in [0, 1)");
   update.validate();
   global.validate();
 }
@@ -37,6 +41,7 @@ BeliefTrackerOptions simulatedTrackerOptions() {
   BeliefTrackerOptions o;
   o.view_cell = 0.0;
   o.confirm_weight = 0.0;
+  o.look_alike_window = 0;
   return o;
 }
 
@@ -58,6 +63,7 @@ double expectedReturnLogLikelihood(const BeamModel& model) {
 BeliefTracker::BeliefTracker(const SceneEvents& events, const Se2MotionModel& motion, BeliefTrackerOptions options)
     : events_(events), motion_(motion), options_(std::move(options)) {
   options_.validate();
+  state_.recent = RecentScans(static_cast<std::size_t>(options_.look_alike_window));
 }
 
 void BeliefTracker::setBelief(Gmm belief) {
@@ -110,13 +116,87 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
   const double n = static_cast<double>(beams.points.size());
   const double per_return =
       bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
+  step.explained = explainedScale(laser, per_return);
+}
+
+double BeliefTracker::explainedScale(const LaserModel& laser, double per_return) {
+  const BeamModel& bm = laser.beamModel();
   const double random = std::log(bm.options().z_rand / bm.options().laser_range_max);
   if (!right_explained_ || explained_laser_ != &laser) {  // once per laser model, not per scan
     right_explained_ = expectedReturnLogLikelihood(bm);
     explained_laser_ = &laser;
   }
-  const double right = *right_explained_;
-  step.explained = std::clamp((per_return - random) / (right - random), 0.0, 2.0);
+  return std::clamp((per_return - random) / (*right_explained_ - random), 0.0, 2.0);
+}
+
+int BeliefTracker::holdLookAlikes(const LaserModel& laser, const Pose2& odom, const Gmm& before) {
+  const GlobalSearchOptions& g = options_.global;
+  const auto same = [&g](const Component& a, const Component& b) {
+    return a.floor == b.floor && std::hypot(a.mean[0] - b.mean[0], a.mean[1] - b.mean[1]) < g.min_separation &&
+           std::abs(wrapAngle(a.mean[2] - b.mean[2])) < g.min_separation_yaw;
+  };
+  std::vector<Component>& held = state_.belief.components;
+  // The places of the belief, heaviest first: a place is its heaviest component and those near it.
+  std::vector<std::size_t> order(held.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&held](std::size_t a, std::size_t b) { return held[a].weight > held[b].weight; });
+  struct Place {
+    std::size_t at;
+    double weight = 0.0;
+    std::vector<std::size_t> members;
+  };
+  std::vector<Place> places;
+  for (std::size_t k : order) {
+    auto it = std::find_if(places.begin(), places.end(), [&](const Place& p) { return same(held[k], held[p.at]); });
+    if (it == places.end()) it = places.insert(places.end(), Place{k, 0.0, {}});
+    it->weight += held[k].weight;
+    it->members.push_back(k);
+  }
+  // What this update dropped is carried for the window; what the belief holds again is not.
+  auto& dropped = state_.dropped;
+  for (const Component& c : before.components) {
+    const auto near = [&](const Component& h) { return same(c, h); };
+    if (std::none_of(held.begin(), held.end(), near) &&
+        std::none_of(dropped.begin(), dropped.end(), [&](const State::Dropped& d) { return same(c, d.place); }))
+      dropped.push_back({c, 0});
+  }
+  dropped.erase(std::remove_if(dropped.begin(), dropped.end(),
+                               [&](const State::Dropped& d) {
+                                 return std::any_of(held.begin(), held.end(),
+                                                    [&](const Component& h) { return same(d.place, h); });
+                               }),
+                dropped.end());
+  if (places.empty()) return 0;
+  const BeamModel& bm = laser.beamModel();
+  const auto score = [&](const Component& c) {
+    const Floor& floor = laser.world().floors[c.floor];
+    return explainedScale(laser, state_.recent.perReturn(bm, floor, Pose2::fromVector(c.mean), odom));
+  };
+  std::vector<double> place_score(places.size()), dropped_score(dropped.size());
+  double best = -1.0;
+  for (std::size_t p = 0; p < places.size(); ++p) best = std::max(best, place_score[p] = score(held[places[p].at]));
+  for (std::size_t d = 0; d < dropped.size(); ++d) best = std::max(best, dropped_score[d] = score(dropped[d].place));
+  const double least = options_.look_alike_floor * places.front().weight, bar = best - options_.look_alike_margin;
+  int n = 0;
+  for (std::size_t p = 1; p < places.size(); ++p) {
+    if (place_score[p] < bar || places[p].weight >= least || !(places[p].weight > 0.0)) continue;
+    for (std::size_t k : places[p].members) held[k].weight *= least / places[p].weight;
+    ++n;
+  }
+  std::vector<State::Dropped> kept;
+  for (std::size_t d = 0; d < dropped.size(); ++d) {
+    if (dropped_score[d] >= bar) {
+      Component c = dropped[d].place;
+      c.weight = least;
+      held.push_back(std::move(c));
+      ++n;
+    } else {
+      kept.push_back(dropped[d]);
+    }
+  }
+  dropped = std::move(kept);
+  if (n > 0) normalize(state_.belief);
+  return n;
 }
 
 GlobalHypotheses BeliefTracker::searchGlobally(const LaserModel& laser, const LaserScan& scan) {
@@ -261,6 +341,12 @@ void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, c
   const auto z = laser.bind(scan);
   seen_.clear();  // a new belief: what it was found from is its first view
   repeatedReturns(*z, odom);
+  state_.recent.clear();
+  state_.dropped.clear();
+  if (options_.look_alike_window > 0) {
+    state_.recent.add(z->beams(), odom);
+    step.held_look_alikes = holdLookAlikes(laser, odom, Gmm());
+  }
   measureFit(laser, *z, step);
 }
 
@@ -287,6 +373,15 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
     c.mean = g.mean;
     c.cov = g.cov;
   }
+  for (State::Dropped& d : state_.dropped) {  // carried as the belief is; forgotten after the window
+    const Gaussian g = motion_.propagate(d.place.gaussian(), delta.vector());
+    d.place.mean = g.mean;
+    d.place.cov = g.cov;
+    ++d.age;
+  }
+  state_.dropped.erase(std::remove_if(state_.dropped.begin(), state_.dropped.end(),
+                                      [this](const State::Dropped& d) { return d.age > options_.look_alike_window; }),
+                       state_.dropped.end());
   const auto z = laser.bind(scan);
   const std::vector<bool> repeated = repeatedReturns(*z, odom);
   if (!repeated.empty()) {
@@ -328,6 +423,8 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
       // The places that joined were not weighed on the scans before: the next ones count in full.
       seen_.clear();
       step.recovered = true;
+      state_.recent.clear();  // lost or kidnapped: the scans before may be of another place
+      state_.dropped.clear();
       step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(state_.explained) + ")") + ": " +
                      std::to_string(found.belief.size()) + " global hypotheses joined the belief";
       state_.since_recovery = 0;
@@ -358,6 +455,10 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
       step.message = std::to_string(found.belief.size()) + " global hypotheses joined with the unrepresented weight " +
                      std::to_string(before) + " (now " + std::to_string(state_.unrepresented) + ")";
     }
+  }
+  if (options_.look_alike_window > 0 && r.informative) {
+    state_.recent.add(z->beams(), odom);
+    step.held_look_alikes = holdLookAlikes(laser, odom, propagated);
   }
   step.unrepresented = state_.unrepresented;
   return step;

@@ -169,7 +169,8 @@ TEST(BeliefTracker, ARequestedGlobalLocalizationReplacesTheBelief) {
 
 // Confirmation (belief_tracker.h): a belief a global search found is searched again once, at the first
 // scan on which one of its places passes confirm_weight, and a place the search finds again keeps its
-// weight. With confirm_weight 0 (the simulator's), never.
+// weight. With confirm_weight 0 (the simulator's), never. The ambiguity floor is off: it holds the
+// corridor's west end (which the robot standing still never tells apart) at 0.15 of this place.
 TEST(BeliefTracker, ASearchedBeliefIsSearchedAgainOnceWhenAPlacePassesConfirmWeight) {
   Fixture f("two_rooms");
   const Pose2 truth{12.5, 1.8, 0.0};  // the corridor's east end, facing its wall
@@ -177,6 +178,7 @@ TEST(BeliefTracker, ASearchedBeliefIsSearchedAgainOnceWhenAPlacePassesConfirmWei
   for (const int confirm : {1, 0}) {
     BeliefTrackerOptions o;
     o.confirm_weight = confirm ? 0.8 : 0.0;
+    o.look_alike_window = 0;
     BeliefTracker tracker(f.events, f.motion, o);
     tracker.requestGlobalLocalization();
     ASSERT_TRUE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).global);
@@ -194,6 +196,56 @@ TEST(BeliefTracker, ASearchedBeliefIsSearchedAgainOnceWhenAPlacePassesConfirmWei
   std::printf("[confirm] two_rooms east end: %.3f near the truth confirmed, %.3f not\n", near_truth[1], near_truth[0]);
   EXPECT_GT(near_truth[0], 0.5);
   EXPECT_GT(near_truth[1], near_truth[0] - 0.05);
+}
+
+// Look-alikes held over time (belief_tracker.h): two identical offices, the robot turning on the spot
+// in office A with a belief that holds office B at 5e-4 (below prune_relative: the first update drops
+// it). B explains the recent scans as well as A, so it comes back at look_alike_floor of A's weight and
+// the belief is never `localized` at A; a place that does not explain them (office B turned by 1 rad)
+// is dropped for good. With the floor off (window 0, the simulator's), B is pruned and A holds 1.0.
+TEST(BeliefTracker, ALookAlikeThatExplainsTheRecentScansAsWellIsHeldAtTheFloor) {
+  Fixture f("two_rooms");
+  const Pose2 a{3.0, 5.5, 1.2}, b{10.0, 5.5, 1.2}, turned{10.0, 5.5, 2.2};
+  const Eigen::Matrix3d tight = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
+  for (const int window : {10, 0}) {
+    for (const Pose2& other : {b, turned}) {
+      BeliefTrackerOptions o;
+      o.look_alike_window = window;
+      BeliefTracker tracker(f.events, f.motion, o);
+      Gmm g;
+      g.components = {makeComponent(1.0 - 5e-4, a.vector(), tight, 0), makeComponent(5e-4, other.vector(), tight, 0)};
+      tracker.setBelief(g);
+      Pose2 truth = a, odom;
+      int held = 0;
+      for (int k = 0; k < 12; ++k) {
+        const TrackStep s = tracker.onScan(f.model, f.scan(truth, 0), odom);
+        ASSERT_TRUE(s.updated);
+        held += s.held_look_alikes;
+        const Pose2 turn{0.0, 0.0, k % 4 < 2 ? 0.25 : -0.25};  // within +-0.5 rad of facing north
+        if (k < 11) {
+          truth = compose(truth, turn);
+          odom = compose(odom, turn);
+        }
+      }
+      double at_a = 0.0, at_other = 0.0;
+      for (const Component& c : tracker.belief().components) {
+        const double da = std::hypot(c.mean[0] - truth.x, c.mean[1] - truth.y);
+        const double db = std::hypot(c.mean[0] - truth.x - 7.0, c.mean[1] - truth.y);
+        if (da < 1.0) at_a += c.weight;
+        if (db < 1.0 && std::abs(wrapAngle(c.mean[2] - truth.yaw - (other.yaw - a.yaw))) < 0.3) at_other += c.weight;
+      }
+      std::printf("[look-alike] window %d, other turned %.1f rad: A %.3f, other %.3f, held %d times\n", window, other.yaw - a.yaw,
+                  at_a, at_other, held);
+      if (window > 0 && other.yaw == b.yaw) {
+        EXPECT_GT(held, 0);
+        EXPECT_GE(at_other, 0.9 * o.look_alike_floor * at_a) << "the look-alike is held at the floor";
+        EXPECT_LT(at_a, 0.9) << "never localized at A while B explains the scans as well";
+      } else {
+        EXPECT_LT(at_other, 1e-3) << "dropped: " << (window > 0 ? "it explains the scans worse" : "no floor");
+        EXPECT_GT(at_a, 0.99);
+      }
+    }
+  }
 }
 
 // Willow with a 3 m laser: the first scan fits 200 places within the evidence ratio, the search keeps

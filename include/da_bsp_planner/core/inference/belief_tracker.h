@@ -45,6 +45,18 @@
 // 1 - confirm_weight of the weight, by their evidence (the held place among them, if the scan fits it); the
 // next scans decide between them. A wide initial pose bounds its search: its belief is not confirmed
 // beyond it. The simulator on its exact map has nothing to confirm (simulatedTrackerOptions: 0).
+//
+// Look-alikes held over time: on a map of another time, a look-alike can explain a run of scans a
+// little better than the truth (a door the map has closed, shelves moved), and the evidence of each
+// scan, multiplied in, prunes the truth and claims the look-alike (freiburg-101, intel: weights of
+// 0.91-0.98 on places 5-28 m off). What an old map cannot tell is how well a place explains the scans
+// within its error. So every place is scored on the returns of the last `look_alike_window` updates
+// (RecentScans, from where the odometry since puts it), on the `explained` scale above; a place within
+// `look_alike_margin` of the best keeps at least `look_alike_floor` of the heaviest place's weight (two
+// such places: at most 1 / (1 + floor) each, never `localized`), and a place the mixture dropped is
+// carried by the odometry for the window and joins again at that floor when it scores so. Once the
+// robot sees where they differ, the recent scans tell them apart by more than the margin and the
+// floor lets go. The simulator's world is its map (simulatedTrackerOptions: window 0, off).
 #pragma once
 
 #include <cstdint>
@@ -55,6 +67,7 @@
 #include <vector>
 
 #include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/inference/recent_scans.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
@@ -78,6 +91,9 @@ struct BeliefTrackerOptions {
   double view_cell = 0.5;                  // [m] cell of the odometry frame a seen return marks; 0: every
                                            // return of every scan counts, as independent evidence
   int view_memory = 100;                   // updates a cell stays seen, >= 1
+  int look_alike_window = 10;              // updates whose returns score a place (see above); 0: off
+  double look_alike_margin = 0.1;          // a place this close to the best one's score (explained scale), >= 0 ...
+  double look_alike_floor = 0.15;          // ... keeps this share of the heaviest place's weight, [0, 1)
   UpdateOptions update;
   GlobalSearchOptions global;
 
@@ -103,6 +119,7 @@ struct TrackStep {
   double repeated_share = 0.0;       // of the update's returns, those whose part of the scene was seen before
   bool researched = false;           // the unrepresented weight made the scan be searched again
   bool confirmed = false;            // a searched belief's place passed confirm_weight: the scan was searched again
+  int held_look_alikes = 0;          // places the ambiguity floor held (or brought back from the dropped)
   double scan_fit = 0.0;             // share of returns within fit_distance of an obstacle at the heaviest mode
   double explained = 0.0;            // this scan's (see above), before smoothing; above 1 for a scan that fits
                                      // better than the sensor model expects of a right pose
@@ -180,7 +197,14 @@ class BeliefTracker {
   void forgetViews() {
     seen_.clear();
     pending_cells_.clear();
+    state_.recent.clear();
+    state_.dropped.clear();
   }
+  // The ambiguity floor (see above) on the belief after this update; `before` are the places the
+  // update started from (propagated): those it dropped are carried as state_.dropped.
+  int holdLookAlikes(const LaserModel& laser, const Pose2& odom, const Gmm& before);
+  // `explained` of a mean log-likelihood per return under `laser`'s beam model.
+  double explainedScale(const LaserModel& laser, double per_return);
 
   const SceneEvents& events_;
   const Se2MotionModel& motion_;
@@ -199,6 +223,12 @@ class BeliefTracker {
     double unrepresented = 0.0;
     int since_search = 0;          // updates since the last global search
     bool confirm_pending = false;  // the belief came from a search and no place of it passed confirm_weight yet
+    RecentScans recent{0};         // the returns of the last look_alike_window updates
+    struct Dropped {
+      Component place;  // carried by the odometry since it was dropped
+      int age = 0;      // updates since
+    };
+    std::vector<Dropped> dropped;  // places the mixture dropped within the window
   };
   State state_;
   // The odometry frame's cells seen by the returns of recent updates: cell -> the update that saw it
