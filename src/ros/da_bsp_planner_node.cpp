@@ -215,6 +215,10 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   odom_ = pose;
   last_odom_stamp_ = msg->header.stamp.toSec();
   odom_buffer_.add(last_odom_stamp_, pose);
+  if (odom_gap_ > 0.0) {  // the next scan updates (missedMotion asked for it) and tightens the belief again
+    ROS_INFO("da_bsp_planner: odometry usable again after %.1f s", odom_gap_);
+    odom_gap_ = 0.0;
+  }
   if (pending_ && pending_->stamp.toSec() <= last_odom_stamp_) {
     PendingScan scan = std::move(*pending_);
     pending_.reset();
@@ -352,7 +356,19 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   const auto start = std::chrono::steady_clock::now();
   std::string why;
   const std::optional<da_bsp::Pose2> odom = odom_buffer_.at(pending.stamp.toSec(), options_.odom_tolerance, &why);
-  if (!odom) return drop(why);
+  if (!odom) {
+    // Scans come and odometry does not (dropped, silent): the robot may be moving unseen. Past
+    // odom_timeout the belief's covariance grows with the gap, so its state stops saying `localized`.
+    const double gap = odom_buffer_.empty() ? 0.0 : pending.stamp.toSec() - odom_buffer_.newest();
+    if (gap > options_.odom_timeout && tracker_.hasBelief()) {
+      tracker_.missedMotion(odom_gap_, gap);
+      odom_gap_ = gap;
+      ROS_WARN_THROTTLE(2.0, "da_bsp_planner: no usable odometry for %.1f s (last dropped: %s): the belief's covariance grows",
+                        gap, last_drop_.c_str());
+      publish(pending.stamp);
+    }
+    return drop(why);
+  }
   const da_bsp::LaserScan& scan = pending.scan;
   const ros::Time& stamp = pending.stamp;
   const da_bsp::TrackStep step = tracker_.onScan(*pending.laser, scan, *odom);
@@ -517,6 +533,10 @@ void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   const da_bsp::Gmm& gmm = tracker_.belief();
   s.level = gmm.empty() ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
   s.message = gmm.empty() ? "no belief yet" : (dropped_ ? "running; some input dropped" : "running");
+  if (odom_gap_ > 0.0) {
+    s.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    s.message = "no usable odometry for " + std::to_string(odom_gap_) + " s: the covariance grows";
+  }
   auto kv = [&](const std::string& k, const std::string& v) {
     diagnostic_msgs::KeyValue p;
     p.key = k;
@@ -536,6 +556,7 @@ void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("explained (slow average)", std::to_string(tracker_.usualExplained()));
   kv("recoveries", std::to_string(recoveries_));
   kv("odometry jumps", std::to_string(odom_jumps_));
+  kv("odometry gap [s]", std::to_string(odom_gap_));
   kv("time jumps", std::to_string(time_jumps_));
   kv("callback errors", std::to_string(callback_errors_));
   kv("rejected updates", std::to_string(rejected_updates_));

@@ -67,6 +67,8 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o)
   DA_BSP_LOAD(o, recovery_cooldown);
   DA_BSP_LOAD(o, view_cell);
   DA_BSP_LOAD(o, view_memory);
+  DA_BSP_LOAD(o, unseen_speed);
+  DA_BSP_LOAD(o, unseen_yaw_rate);
   DA_BSP_LOAD(o, look_alike_window);
   DA_BSP_LOAD(o, look_alike_margin);
   DA_BSP_LOAD(o, look_alike_floor);
@@ -159,6 +161,7 @@ DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) 
   DA_BSP_LOAD(o, transform_tolerance);
   DA_BSP_LOAD(o, max_stamp_offset);
   DA_BSP_LOAD(o, odom_tolerance);
+  DA_BSP_LOAD(o, odom_timeout);
   DA_BSP_LOAD(o, max_odom_jump);
   DA_BSP_LOAD(o, max_odom_speed);
   DA_BSP_LOAD(o, initialpose_floor);
@@ -188,6 +191,8 @@ void DaBspPlannerOptions::validate() const {
   requirePositive("odom_tolerance", odom_tolerance);
   requireAtMost("odom_tolerance", odom_tolerance, 10.0,
                 "the odometry kept: a scan takes the pose of at most this long before it");
+  requireAtLeast("odom_timeout", odom_timeout, odom_tolerance);  // below it a scan still takes the newest pose
+  requireAtMost("odom_timeout", odom_timeout, kMaxTimeParameter, "a day");
   requirePositive("max_odom_jump", max_odom_jump);
   requirePositive("max_odom_speed", max_odom_speed);
   requireAtLeast("max_samples", plan_limits.max_samples, 1);

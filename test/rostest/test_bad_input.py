@@ -19,6 +19,7 @@ import rostest
 import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
+from std_msgs.msg import String
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock, Log
 from sensor_msgs.msg import LaserScan
@@ -46,6 +47,7 @@ class Feeder(threading.Thread):
         self.scan, self.odom = scan, odom
         self.t = 100.0
         self.odom_offset = 0.0
+        self.odom_covariance = None  # replaces each odometry message's pose covariance (a broken driver)
         self.after_scan = None  # f(now) -> a LaserScan to publish after each good one
         self.clock_override = None  # a rospy.Time published on /clock instead of the sim time
         self.lock = threading.Lock()
@@ -64,12 +66,15 @@ class Feeder(threading.Thread):
                 self.t += 0.01
                 stamp = rospy.Time.from_sec(self.t)
                 offset = self.odom_offset
+                covariance = self.odom_covariance
                 override = self.clock_override
             self.clock.publish(Clock(clock=override or stamp))
             if k % 5 == 0:
                 o = copy.deepcopy(self.odom)
                 o.header.stamp = stamp
                 o.pose.pose.position.x += offset
+                if covariance is not None:
+                    o.pose.covariance = covariance
                 self.odom_pub.publish(o)
             if k % 10 == 0:
                 s = copy.deepcopy(self.scan)
@@ -95,6 +100,11 @@ class TestBadInput(unittest.TestCase):
         cls.static.sendTransform(mount)
         cls.beliefs, cls.diagnostics, cls.map_odom, cls.warnings = [], [], [], []
         rospy.Subscriber("belief", GmmBelief, cls.beliefs.append)
+        cls.states, cls.poses = [], []
+        # The node under test's, not those of the nodes test_19 and test_20 start beside it.
+        ours = lambda m: m._connection_header.get("callerid") == "/da_bsp_planner"
+        rospy.Subscriber("localization_state", String, lambda m: cls.states.append(m.data) if ours(m) else None)
+        rospy.Subscriber("pose", PoseWithCovarianceStamped, lambda m: cls.poses.append(m) if ours(m) else None)
         rospy.Subscriber("/diagnostics", DiagnosticArray, cls.diagnostics.append)
         rospy.Subscriber("/tf", TFMessage, lambda m: cls.map_odom.extend(
             t for t in m.transforms if t.child_frame_id == "odom"))
@@ -385,6 +395,31 @@ class TestBadInput(unittest.TestCase):
             self.assertNotEqual(rc, 0, name)
             self.assertIn(name, out, "the start-up error does not name %s: %s" % (name, out[-300:]))
 
+
+    def test_22_r2_12_seconds_without_usable_odometry_are_not_localized(self):
+        # Odometry with a NaN covariance for 3 s while scans keep coming: every message is dropped, and
+        # past odom_timeout (1 s) the belief's covariance grows with the gap, so the state leaves
+        # `localized`; usable odometry again, and the next scan updates and tightens it.
+        self.initialpose.publish(self.pose())  # where the feeder's robot stands
+        self.assertTrue(wait_for(lambda: self.states and self.states[-1] == "localized", 30.0),
+                        "not localized before the gap: %s" % self.states[-3:])
+        nan = [0.0] * 36
+        nan[0] = float("nan")
+        with self.feeder.lock:
+            self.feeder.odom_covariance = nan
+        try:
+            left = wait_for(lambda: self.states[-1] != "localized", 3.0)
+            gap = wait_for(lambda: float({v.key: v.value for v in self.diagnostics[-1].status[0].values}.get("odometry gap [s]", 0)) > 1.0, 3.0)
+            sigma = self.poses[-1].pose.covariance[0] ** 0.5
+        finally:
+            with self.feeder.lock:
+                self.feeder.odom_covariance = None
+        self.assertTrue(left, "still localized after 3 s without usable odometry: %s" % self.states[-3:])
+        self.assertTrue(gap, "no 'odometry gap [s]' above 1 s in /diagnostics")
+        self.assertGreater(sigma, 0.5, "pose sigma x %.3f m after 3 s of unseen motion" % sigma)
+        self.assertTrue(wait_for(lambda: self.states[-1] == "localized", 20.0),
+                        "not localized again after odometry came back: %s" % self.states[-3:])
+        self.assertBeliefOnTheMap("odometry back after a gap")
 
 if __name__ == "__main__":
     rostest.rosrun(PKG, "test_bad_input", TestBadInput, sys.argv)

@@ -118,6 +118,7 @@ class DaBspPlannerNode {
   double repeated_share_ = 0.0;       // of the last update's returns, seen before: not in the weights
   double global_dropped_mass_ = 0.0;  // weight the last global localization's cap dropped
   std::string last_drop_;
+  double odom_gap_ = 0.0;  // [s] of no usable odometry while scans came, its covariance growth applied (0: none)
   double last_update_ms_ = 0.0;
   std::vector<double> update_ms_;  // the last updates' durations, for the diagnostics' percentiles
 

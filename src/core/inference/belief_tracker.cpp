@@ -29,6 +29,8 @@ void BeliefTrackerOptions::validate() const {
   requireNonNegative("view_cell", view_cell);
   requireAtLeast("view_memory", view_memory, 1);
   if (!(max_unrepresented >= 0.0 && max_unrepresented <= 1.0)) throw std::invalid_argument("max_unrepresented must be in [0, 1]");
+  requirePositive("unseen_speed", unseen_speed);
+  requirePositive("unseen_yaw_rate", unseen_yaw_rate);
   requireAtLeast("look_alike_window", look_alike_window, 0);
   requireAtMost("look_alike_window", look_alike_window, 1000, "updates kept in memory");
   requireNonNegative("look_alike_margin", look_alike_margin);
@@ -227,6 +229,15 @@ bool BeliefTracker::setInitialPose(const Component& pose) {
   requestGlobalLocalization(pose);  // checks the component first: a refused pose loses nothing
   clear();
   return true;
+}
+
+void BeliefTracker::missedMotion(double gap_before, double gap_now) {
+  if (!(gap_now > gap_before) || !(gap_before >= 0.0) || !std::isfinite(gap_now)) return;
+  const double t2 = gap_now * gap_now - gap_before * gap_before;
+  const double xy = options_.unseen_speed * options_.unseen_speed * t2;
+  const double yaw = options_.unseen_yaw_rate * options_.unseen_yaw_rate * t2;
+  for (Component& c : state_.belief.components) c.cov += Eigen::Vector3d(xy, xy, yaw).asDiagonal();
+  state_.update_pending = true;
 }
 
 void BeliefTracker::reportKidnap() {

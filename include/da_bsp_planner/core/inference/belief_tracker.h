@@ -91,6 +91,8 @@ struct BeliefTrackerOptions {
   double view_cell = 0.5;                  // [m] cell of the odometry frame a seen return marks; 0: every
                                            // return of every scan counts, as independent evidence
   int view_memory = 100;                   // updates a cell stays seen, >= 1
+  double unseen_speed = 1.0;               // [m/s] how fast the robot may have moved while no odometry was usable ...
+  double unseen_yaw_rate = 1.0;            // [rad/s] ... and turned (missedMotion), > 0
   int look_alike_window = 10;              // updates whose returns score a place (see above); 0: off
   double look_alike_margin = 0.1;          // a place this close to the best one's score (explained scale), >= 0 ...
   double look_alike_floor = 0.15;          // ... keeps this share of the heaviest place's weight, [0, 1)
@@ -153,6 +155,11 @@ class BeliefTracker {
   // hypotheses of the next scan inside it. Throws std::invalid_argument for an invalid component.
   // Returns true when it was split.
   bool setInitialPose(const Component& pose);
+  // No usable odometry from `gap_before` to `gap_now` seconds after the last usable message: the robot
+  // may have moved unseen, by up to unseen_speed and unseen_yaw_rate, so every component's variance
+  // grows from (v gap_before)^2 to (v gap_now)^2 (its sigma with the gap). The next scan with
+  // odometry updates without waiting for motion.
+  void missedMotion(double gap_before, double gap_now);
   // The robot moved in a way odometry did not follow (odometry jumped, a kidnap): forget the odometry
   // reference, and at the next scan add the global hypotheses as a lost belief does (with `recover`).
   void reportKidnap();
