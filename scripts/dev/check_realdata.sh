@@ -2,9 +2,9 @@
 # The real-data regression of make test, one JUnit case: make realdata's whole runs (without evo), then
 # what a user of a robot with an old map must see. Wean Hall: no belief message confidently wrong after
 # the first 5 s, no hijack, every 10 s global localization never confidently wrong; the control, the
-# same run with every return of every scan counted as independent evidence (--view-cell 0, the update
-# before "evidence per newly seen part of the scene"), must be confidently wrong, or the check cannot
-# fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
+# same run with the update before "evidence per newly seen part of the scene", confirmation and
+# look-alikes held over time (--view-cell 0 --confirm-weight 0 --look-alike-window 0: every return of
+# every scan independent evidence), must be confidently wrong, or the check cannot fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
 # freiburg-101 (the later half of the CARMEN log on a map of its first half): no message confidently
 # wrong after 5 s, no hijack, no confidently wrong global localization; its control, the same run
 # without look-alikes held over time (--look-alike-window 0), must hijack.
@@ -20,7 +20,7 @@ source "$(dirname "$0")/workspace_env.sh"
 use_workspace "$WS"
 "$WS/devel/lib/da_bsp_planner/realdata" --log "$OUT/wean1.log" --world "$ROOT/config/worlds/wean.yaml" --name wean1_control \
   --reference "$ROOT/../shared/data/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 \
-  --global-every 0 --view-cell 0 --json "$OUT/wean1_control.json" &
+  --global-every 0 --view-cell 0 --confirm-weight 0 --look-alike-window 0 --json "$OUT/wean1_control.json" &
 wean_control=$!
 "$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/freiburg-101-corrected.log.gz" \
   --name freiburg-101_control --global-every 0 --look-alike-window 0 --json "$OUT/freiburg-101_control.json"
@@ -39,7 +39,7 @@ if wean["hijacks"] != 0:
 if wean["global_confident_wrong"] != 0:
     failures.append("wean1: %d global localizations confidently wrong" % wean["global_confident_wrong"])
 if control["confident_wrong_after_settle"] == 0:
-    failures.append("control (--view-cell 0) is never confidently wrong: the check cannot fail")
+    failures.append("control (--view-cell 0 --confirm-weight 0 --look-alike-window 0) is never confidently wrong: the check cannot fail")
 for name, r in (("freiburg-101", freiburg),):
     if r["confident_wrong_after_settle"] or r["hijacks"] or r["global_confident_wrong"]:
         failures.append("%s: %d confidently wrong after 5 s, %d hijacks, %d global localizations confidently wrong"
