@@ -392,7 +392,7 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
     ROS_WARN("da_bsp_planner: %s", step.message.c_str());
   }
   if (!step.updated) {
-    publish(stamp);
+    publish(stamp, *odom);
     return;
   }
   if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
@@ -406,10 +406,10 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   std_msgs::Float64 fit;
   fit.data = step.scan_fit;
   fit_pub_.publish(fit);
-  publish(stamp);
+  publish(stamp, *odom);
 }
 
-void DaBspPlannerNode::publish(const ros::Time& stamp) {
+void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bsp::Pose2>& odom) {
   const da_bsp::Gmm& gmm = tracker_.belief();
   if (gmm.empty()) return;
   da_bsp_planner::GmmBelief belief = toBeliefMsg(gmm, world_);
@@ -421,7 +421,9 @@ void DaBspPlannerNode::publish(const ros::Time& stamp) {
   const double elevation = world_.floors[report.floor].elevation;
   geometry_msgs::PoseWithCovarianceStamped pose;
   pose.header = belief.header;
-  pose.pose.pose = toPoseMsg(da_bsp::Pose2::fromVector(report.mean), elevation);
+  const da_bsp::Pose2 mode =
+      odom && tracked.map_to_odom ? da_bsp::compose(*tracked.map_to_odom, *odom) : da_bsp::Pose2::fromVector(report.mean);
+  pose.pose.pose = toPoseMsg(mode, elevation);
   setPlanarCovariance(report.cov, pose.pose.covariance);
   // z: the spread of the floors the mixture is on, about the reported one (a belief shared by
   // identical floors has a tight x, y and a wide z).

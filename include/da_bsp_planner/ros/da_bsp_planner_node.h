@@ -80,7 +80,9 @@ class DaBspPlannerNode {
   bool onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res);
   bool onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
-  void publish(const ros::Time& stamp);  // with belief_mutex_ held
+  // With belief_mutex_ held. `odom`: odom->base at `stamp`, so that `pose` between updates is the
+  // last update's mode carried by the odometry to it (never an old pose under a new stamp).
+  void publish(const ros::Time& stamp, const std::optional<da_bsp::Pose2>& odom = std::nullopt);
   void publishDiagnostics(const ros::WallTimerEvent&);
   void drop(const std::string& why);
   bool timeJumped();  // with belief_mutex_ held; resets the belief when the clock jumped back or far ahead
