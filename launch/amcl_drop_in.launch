@@ -15,6 +15,14 @@
   <arg name="base_frame_id" default="base_link"/>
   <arg name="params" default="$(find da_bsp_planner)/config/da_bsp_planner.yaml"/>
   <arg name="simulated_laser" default="false"/>
+  <!-- AMCL's start pose and its defaults: with no initialpose the node starts there, as AMCL does, and
+       publishes map->odom from the first scan -->
+  <arg name="initial_pose_x" default="0.0"/>
+  <arg name="initial_pose_y" default="0.0"/>
+  <arg name="initial_pose_a" default="0.0"/>
+  <arg name="initial_cov_xx" default="0.25"/>
+  <arg name="initial_cov_yy" default="0.25"/>
+  <arg name="initial_cov_aa" default="0.0685"/>
 
   <remap from="pose" to="amcl_pose"/>
   <remap unless="$(arg use_map_topic)" from="map" to="da_bsp_planner/map"/>
@@ -29,4 +37,12 @@
     <arg name="odom_frame" value="$(arg odom_frame_id)"/>
     <arg name="base_frame" value="$(arg base_frame_id)"/>
   </include>
+  <group ns="da_bsp_planner">
+    <param name="initial_pose_x" value="$(arg initial_pose_x)"/>
+    <param name="initial_pose_y" value="$(arg initial_pose_y)"/>
+    <param name="initial_pose_a" value="$(arg initial_pose_a)"/>
+    <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
+    <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
+    <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
+  </group>
 </launch>

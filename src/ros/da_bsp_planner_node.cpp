@@ -55,7 +55,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     start_belief_ = tracker_.belief();
   }
   belief_pub_ = nh_.advertise<da_bsp_planner::GmmBelief>("belief", 5);
-  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5);
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);  // latched, as AMCL's amcl_pose
   belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);
   plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
   plan_result_pub_ = nh_.advertise<da_bsp_planner::PlanResult>("plan_result", 1, true);

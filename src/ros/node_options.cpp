@@ -1,5 +1,6 @@
 #include "da_bsp_planner/ros/node_options.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/belief/belief_io.h"
@@ -217,9 +218,41 @@ void DaBspPlannerOptions::validate() const {
 
 da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, const DaBspPlannerOptions& options, int num_floors) {
   if (!options.scenario.empty()) return da_bsp::loadBelief(options.scenario, num_floors, options.initial);
+  const bool amcl = pnh.hasParam("initial_pose_x") || pnh.hasParam("initial_pose_y") || pnh.hasParam("initial_pose_a");
   XmlRpc::XmlRpcValue list;
-  if (!pnh.getParam("initial_components", list)) return {};
-  return da_bsp::parseBelief(toYaml(list), num_floors, "initial_components", options.initial);
+  if (pnh.getParam("initial_components", list)) {
+    if (amcl) throw std::invalid_argument("set initial_components or AMCL's initial_pose_x/y/a, not both");
+    return da_bsp::parseBelief(toYaml(list), num_floors, "initial_components", options.initial);
+  }
+  if (!amcl) return {};
+  // AMCL's start pose, with AMCL's defaults (0, 0, 0; 0.5 m, 0.5 m, pi/12 rad of sigma), on
+  // initialpose_floor.
+  double x = 0.0, y = 0.0, a = 0.0, xx = 0.25, yy = 0.25, aa = std::pow(M_PI / 12.0, 2);
+  load(pnh, "initial_pose_x", x);
+  load(pnh, "initial_pose_y", y);
+  load(pnh, "initial_pose_a", a);
+  load(pnh, "initial_cov_xx", xx);
+  load(pnh, "initial_cov_yy", yy);
+  load(pnh, "initial_cov_aa", aa);
+  for (const auto& [name, v] :
+       {std::pair<const char*, double>{"initial_pose_x", x}, {"initial_pose_y", y}, {"initial_pose_a", a}})
+    if (!(std::abs(v) <= da_bsp::kMaxCoordinate))
+      throw std::invalid_argument(paramName(pnh, name) + " must be finite, within 1e6");
+  for (const auto& [name, v] :
+       {std::pair<const char*, double>{"initial_cov_xx", xx}, {"initial_cov_yy", yy}, {"initial_cov_aa", aa}})
+    if (!(v > 0.0 && v < 1e12)) throw std::invalid_argument(paramName(pnh, name) + " must be a variance above 0");
+  da_bsp::Component c;
+  c.weight = 1.0;
+  c.mean = Eigen::Vector3d(x, y, da_bsp::wrapAngle(a));
+  c.cov = Eigen::Vector3d(xx, yy, aa).asDiagonal();
+  c.floor = options.initialpose_floor;
+  da_bsp::Gmm g;
+  g.components = {c};
+  ROS_INFO(
+      "da_bsp_planner: start belief from AMCL's initial_pose_x/y/a (%.3f m, %.3f m, %.3f rad), initial_cov_xx/yy/aa "
+      "(%.3g m2, %.3g m2, %.3g rad2), on floor %d",
+      x, y, a, xx, yy, aa, options.initialpose_floor);
+  return g;
 }
 
 }  // namespace da_bsp_ros

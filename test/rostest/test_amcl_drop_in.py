@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest (amcl_drop_in.test): the node where AMCL ran. An initialpose as RViz sends it, at the bag's
-start, gives amcl_pose in the map frame within 0.3 m of the truth; global_localization and
+start, gives amcl_pose in the map frame within 0.3 m of the truth; before it, as AMCL, the node starts
+from initial_pose_x/y/a (0, 0, 0), publishes map->odom from the first scan and latches amcl_pose; global_localization and
 request_nomotion_update answer; the node's own grid is on da_bsp_planner/map, not on map. With
 ~map_topic (amcl_map_topic.test) the map comes from map_server's stand-in and the node publishes none."""
 import math
@@ -14,6 +15,7 @@ import rostest
 import rosservice
 from da_bsp_planner.msg import GroundTruth
 from geometry_msgs.msg import PoseWithCovarianceStamped
+from tf2_msgs.msg import TFMessage
 from std_srvs.srv import Empty
 
 PKG = "da_bsp_planner"
@@ -22,17 +24,25 @@ PKG = "da_bsp_planner"
 class TestAmclDropIn(unittest.TestCase):
     def test_amcl_names_and_pose(self):
         rospy.init_node("test_amcl_drop_in")
-        poses, truths = [], []
+        poses, truths, map_odom = [], [], []
         rospy.Subscriber("amcl_pose", PoseWithCovarianceStamped, poses.append)
+        rospy.Subscriber("/tf", TFMessage, lambda m: map_odom.extend(t for t in m.transforms if t.child_frame_id == "odom"))
         rospy.Subscriber("ground_truth", GroundTruth, truths.append)
         for name in ("global_localization", "request_nomotion_update"):
             rospy.wait_for_service(name, timeout=30.0)
-            rospy.ServiceProxy(name, Empty)()  # answers
         # The first ground truth: the bag plays; the robot's start, where an AMCL user would click.
         deadline = time.time() + 40.0
         while not truths and time.time() < deadline:
             time.sleep(0.05)
         self.assertTrue(truths, "the bag did not play")
+        # No initialpose yet: AMCL's start pose is the belief, so amcl_pose and map->odom come with the scans.
+        while time.time() < deadline and not (poses and map_odom):
+            time.sleep(0.05)
+        self.assertTrue(poses, "no amcl_pose before an initialpose (AMCL starts from initial_pose_x/y/a)")
+        self.assertTrue(map_odom, "no map->odom before an initialpose (move_base would wait forever)")
+        self.assertEqual(poses[0]._connection_header.get("latching"), "1", "amcl_pose is not latched")
+        for name in ("global_localization", "request_nomotion_update"):
+            rospy.ServiceProxy(name, Empty)()  # answers
         start = truths[0]
         initial = PoseWithCovarianceStamped()
         initial.header.frame_id = "map"
