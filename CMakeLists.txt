@@ -113,7 +113,8 @@ add_library(da_bsp_ros
   src/ros/markers.cpp
   src/ros/msg_conversion.cpp
   src/ros/node_options.cpp
-  src/ros/params.cpp)
+  src/ros/params.cpp
+  src/ros/amcl_params.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)
 target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES} yaml-cpp)
 target_compile_options(da_bsp_ros PRIVATE ${DA_BSP_WARNINGS})

@@ -23,6 +23,7 @@
   <arg name="initial_cov_xx" default="0.25"/>
   <arg name="initial_cov_yy" default="0.25"/>
   <arg name="initial_cov_aa" default="0.0685"/>
+  <arg name="save_pose_rate" default="0.5"/>
 
   <remap from="pose" to="amcl_pose"/>
   <remap unless="$(arg use_map_topic)" from="map" to="da_bsp_planner/map"/>
@@ -36,13 +37,15 @@
     <arg name="odom" value="$(arg odom)"/>
     <arg name="odom_frame" value="$(arg odom_frame_id)"/>
     <arg name="base_frame" value="$(arg base_frame_id)"/>
+    <arg name="node_name" value="amcl"/>
   </include>
-  <group ns="da_bsp_planner">
+  <group ns="amcl">
     <param name="initial_pose_x" value="$(arg initial_pose_x)"/>
     <param name="initial_pose_y" value="$(arg initial_pose_y)"/>
     <param name="initial_pose_a" value="$(arg initial_pose_a)"/>
     <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
     <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
     <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
+    <param name="save_pose_rate" value="$(arg save_pose_rate)"/>
   </group>
 </launch>

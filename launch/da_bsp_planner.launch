@@ -16,8 +16,10 @@
   <arg name="base_frame" default="base_link"/>
   <!-- true with the package's simulator (or its bags): config/simulated_laser.yaml on top of params -->
   <arg name="simulated_laser" default="false"/>
+  <!-- amcl_drop_in.launch names it amcl, so that a move_base launch's remaps and tools keep working -->
+  <arg name="node_name" default="da_bsp_planner"/>
 
-  <node pkg="da_bsp_planner" type="da_bsp_planner" name="da_bsp_planner" output="screen" required="true">
+  <node pkg="da_bsp_planner" type="da_bsp_planner" name="$(arg node_name)" output="screen" required="true">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam if="$(arg simulated_laser)" command="load" file="$(find da_bsp_planner)/config/simulated_laser.yaml"/>
     <param if="$(eval bool(arg('scenario')))" name="scenario" value="$(arg scenario)"/>

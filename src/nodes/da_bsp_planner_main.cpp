@@ -2,6 +2,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include "da_bsp_planner/ros/amcl_params.h"
 #include "da_bsp_planner/ros/da_bsp_planner_node.h"
 
 int main(int argc, char** argv) {
@@ -9,7 +10,9 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   std::unique_ptr<da_bsp_ros::DaBspPlannerNode> node;
   try {
+    const da_bsp_ros::AmclNamesRead amcl = da_bsp_ros::readAmclNames(pnh);  // a launch file written for AMCL
     node = std::make_unique<da_bsp_ros::DaBspPlannerNode>(nh, pnh, da_bsp_ros::DaBspPlannerOptions::fromParams(pnh));
+    node->setAmclNamesRead(amcl);
   } catch (const std::exception& e) {
     ROS_FATAL("da_bsp_planner: %s", e.what());
     return 1;

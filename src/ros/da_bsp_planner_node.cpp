@@ -115,6 +115,11 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   global_srv_ = nh_.advertiseService("global_localization", &DaBspPlannerNode::onGlobalLocalization, this);
   nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &DaBspPlannerNode::onNoMotionUpdate, this);
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &DaBspPlannerNode::publishDiagnostics, this);
+  if (options_.save_pose_rate > 0.0) {
+    if (pnh_.hasParam("initial_components"))
+      throw std::invalid_argument("save_pose_rate writes ~initial_pose_*, and initial_components is set: set one");
+    save_pose_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / options_.save_pose_rate), &DaBspPlannerNode::savePose, this);
+  }
 
   ros::AdvertiseServiceOptions plan_options = ros::AdvertiseServiceOptions::create<da_bsp_planner::PlanAction>(
       "plan_action",
@@ -434,6 +439,7 @@ void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bs
   }
   pose.pose.covariance[2 * 6 + 2] = z_var;
   pose_pub_.publish(pose);
+  last_pose_ = pose.pose;
   const da_bsp::LocalizationState state = tracked.state;
   if (state != state_) {
     ROS_INFO("da_bsp_planner: localization state %s -> %s (mode weight %.3f)", da_bsp::toString(state_), da_bsp::toString(state),
@@ -525,6 +531,27 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   return true;
 }
 
+void DaBspPlannerNode::setAmclNamesRead(const AmclNamesRead& read) {
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  amcl_ignored_.clear();
+  for (const std::string& s : read.ignored) amcl_ignored_ += (amcl_ignored_.empty() ? "" : "; ") + s;
+}
+
+void DaBspPlannerNode::savePose(const ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  if (!last_pose_) return;
+  const geometry_msgs::Pose& p = last_pose_->pose;
+  const auto& q = p.orientation;
+  double yaw = 0.0;
+  if (!yawFromQuaternion(q.x, q.y, q.z, q.w, &yaw)) return;
+  pnh_.setParam("initial_pose_x", p.position.x);
+  pnh_.setParam("initial_pose_y", p.position.y);
+  pnh_.setParam("initial_pose_a", yaw);
+  pnh_.setParam("initial_cov_xx", last_pose_->covariance[0]);
+  pnh_.setParam("initial_cov_yy", last_pose_->covariance[7]);
+  pnh_.setParam("initial_cov_aa", last_pose_->covariance[35]);
+}
+
 void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
@@ -559,6 +586,7 @@ void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
   kv("recoveries", std::to_string(recoveries_));
   kv("odometry jumps", std::to_string(odom_jumps_));
   kv("odometry gap [s]", std::to_string(odom_gap_));
+  if (!amcl_ignored_.empty()) kv("AMCL parameters ignored", amcl_ignored_);
   kv("time jumps", std::to_string(time_jumps_));
   kv("callback errors", std::to_string(callback_errors_));
   kv("rejected updates", std::to_string(rejected_updates_));

@@ -16,6 +16,7 @@ import rosservice
 from da_bsp_planner.msg import GroundTruth
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from tf2_msgs.msg import TFMessage
+from diagnostic_msgs.msg import DiagnosticArray
 from std_srvs.srv import Empty
 
 PKG = "da_bsp_planner"
@@ -30,6 +31,13 @@ class TestAmclDropIn(unittest.TestCase):
         rospy.Subscriber("ground_truth", GroundTruth, truths.append)
         for name in ("global_localization", "request_nomotion_update"):
             rospy.wait_for_service(name, timeout=30.0)
+        # The node is `amcl`, and AMCL's names in its namespace were read (or warned about).
+        if not rospy.get_param("~map_topic", False):
+            self.assertEqual(rospy.get_param("/amcl/max_beams", None), 30, "laser_max_beams not read as max_beams")
+            self.assertAlmostEqual(rospy.get_param("/amcl/odom_alpha_rot_rot", 0.0), 0.2, 9, "odom_alpha1 not read")
+            diagnostics = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=10.0)
+            values = {v.key: v.value for v in diagnostics.status[0].values}
+            self.assertIn("min_particles", values.get("AMCL parameters ignored", ""), "min_particles ignored in silence")
         # The first ground truth: the bag plays; the robot's start, where an AMCL user would click.
         deadline = time.time() + 40.0
         while not truths and time.time() < deadline:
@@ -66,6 +74,12 @@ class TestAmclDropIn(unittest.TestCase):
         err = math.hypot(p.pose.pose.position.x - truth.pose.position.x, p.pose.pose.position.y - truth.pose.position.y)
         print("[amcl drop-in] amcl_pose %.2f m from the truth" % err)
         self.assertLess(err, 0.3)
+        # save_pose_rate (0.5 Hz, AMCL's): ~initial_pose_* follow the pose, so a restart resumes there.
+        name = "/amcl/initial_pose_x"
+        deadline = time.time() + 5.0
+        while time.time() < deadline and abs(rospy.get_param(name, 0.0) - poses[-1].pose.pose.position.x) > 0.3:
+            time.sleep(0.1)
+        self.assertLess(abs(rospy.get_param(name, 0.0) - poses[-1].pose.pose.position.x), 0.3, "%s not kept up to date" % name)
         topics = dict(rospy.get_published_topics())
         if rospy.get_param("~map_topic", False):
             # The map came from map_server (its stand-in); the node publishes none of its own.

@@ -55,6 +55,7 @@
 #include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/scene_events.h"
+#include "da_bsp_planner/ros/amcl_params.h"
 #include "da_bsp_planner/ros/node_options.h"
 
 namespace da_bsp_ros {
@@ -64,6 +65,8 @@ class DaBspPlannerNode {
   DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options);
   ~DaBspPlannerNode();
   // A callback threw `what` (main's spin loop caught it): counted, in the diagnostics, logged.
+  // What readAmclNames did with a launch file's AMCL names, shown in /diagnostics.
+  void setAmclNamesRead(const AmclNamesRead& read);
   void callbackFailed(const std::string& what);
 
  private:
@@ -84,6 +87,8 @@ class DaBspPlannerNode {
   // last update's mode carried by the odometry to it (never an old pose under a new stamp).
   void publish(const ros::Time& stamp, const std::optional<da_bsp::Pose2>& odom = std::nullopt);
   void publishDiagnostics(const ros::WallTimerEvent&);
+  void savePose(const ros::WallTimerEvent&);
+  std::string amcl_ignored_;  // AMCL's parameters set and ignored (readAmclNames), for /diagnostics
   void drop(const std::string& why);
   bool timeJumped();  // with belief_mutex_ held; resets the belief when the clock jumped back or far ahead
   std::string checkStamp(const ros::Time& stamp, double last, const char* what) const;
@@ -143,6 +148,8 @@ class DaBspPlannerNode {
   ros::Publisher state_pub_;  // localization_state (latched)
   ros::ServiceServer global_srv_, nomotion_srv_;
   ros::WallTimer diagnostics_timer_;
+  ros::WallTimer save_pose_timer_;                              // save_pose_rate: ~initial_pose_* for a restart, as AMCL's
+  std::optional<geometry_msgs::PoseWithCovariance> last_pose_;  // the last published `pose`
   // Planning runs on its own queue and thread.
   ros::CallbackQueue plan_queue_;
   ros::ServiceServer plan_srv_;
