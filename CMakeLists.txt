@@ -45,6 +45,7 @@ set(${PROJECT_NAME}_REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH "the repo
 add_library(da_bsp_core
   src/core/belief/belief_io.cpp
   src/core/belief/gmm.cpp
+  src/core/belief/gmm_samples.cpp
   src/core/belief/pose_report.cpp
   src/core/common/gaussian.cpp
   src/core/common/laser_scan.cpp

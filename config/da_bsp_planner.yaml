@@ -11,6 +11,7 @@ max_plan_updates: 20000  # plan_action refuses more simulated updates (samples x
 plan_timeout: 5.0          # [s] a plan running longer fails with the reason
 max_stamp_offset: 10.0     # [s] scans and odometry stamped farther from now are dropped (play bags with --clock)
 odom_tolerance: 0.5        # [s] a scan stamped this far past the newest odometry takes its pose (farther: dropped); earlier ones are interpolated
+particlecloud_size: 200    # poses drawn from the mixture (by weight) on particlecloud, for AMCL's RViz configs; 0: none
 save_pose_rate: 0.0        # [Hz] write the pose to ~initial_pose_* / ~initial_cov_* for a restart, as AMCL (amcl_drop_in.launch: 0.5); 0: never
 odom_timeout: 1.0          # [s] scans with no usable odometry for this long: the covariance grows with the gap (>= odom_tolerance) ...
 unseen_speed: 1.0          # [m/s] ... as if the robot drove this fast unseen ...

@@ -1,10 +1,12 @@
 #include "da_bsp_planner/ros/da_bsp_planner_node.h"
 
 #include <geometry_msgs/TransformStamped.h>
+
 #include <nav_msgs/OccupancyGrid.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <tf2/LinearMath/Transform.h>
+#include "da_bsp_planner/core/belief/gmm_samples.h"
 
 #include <algorithm>
 #include <chrono>
@@ -57,6 +59,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   belief_pub_ = nh_.advertise<da_bsp_planner::GmmBelief>("belief", 5);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);  // latched, as AMCL's amcl_pose
   belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);
+  particlecloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
   plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
   plan_result_pub_ = nh_.advertise<da_bsp_planner::PlanResult>("plan_result", 1, true);
   diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
@@ -450,6 +453,14 @@ void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bs
     state_pub_.publish(msg);
   }
   belief_markers_pub_.publish(beliefMarkers(gmm, world_, stamp));
+  if (options_.particlecloud_size > 0 && particlecloud_pub_.getNumSubscribers() > 0) {
+    geometry_msgs::PoseArray cloud;
+    cloud.header = belief.header;
+    cloud.header.frame_id = world_.frame;
+    for (const da_bsp::PoseSample& s : da_bsp::samplePoses(gmm, static_cast<std::size_t>(options_.particlecloud_size), updates_))
+      cloud.poses.push_back(toPoseMsg(s.pose, world_.floors[s.floor].elevation));
+    particlecloud_pub_.publish(cloud);
+  }
   // `map` follows the floor holding the most weight, with a margin so that a tie does not flip it.
   std::vector<double> on_floor(world_.floors.size(), 0.0);
   for (const da_bsp::Component& c : gmm.components) on_floor[c.floor] += c.weight;

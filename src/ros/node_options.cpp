@@ -164,6 +164,7 @@ DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) 
   DA_BSP_LOAD(o, odom_tolerance);
   DA_BSP_LOAD(o, odom_timeout);
   DA_BSP_LOAD(o, save_pose_rate);
+  DA_BSP_LOAD(o, particlecloud_size);
   DA_BSP_LOAD(o, max_odom_jump);
   DA_BSP_LOAD(o, max_odom_speed);
   DA_BSP_LOAD(o, initialpose_floor);
@@ -193,6 +194,8 @@ void DaBspPlannerOptions::validate() const {
   requirePositive("odom_tolerance", odom_tolerance);
   requireAtMost("odom_tolerance", odom_tolerance, 10.0,
                 "the odometry kept: a scan takes the pose of at most this long before it");
+  requireAtLeast("particlecloud_size", particlecloud_size, 0);
+  requireAtMost("particlecloud_size", particlecloud_size, 100000, "poses per message");
   requireNonNegative("save_pose_rate", save_pose_rate);
   requireAtMost("save_pose_rate", save_pose_rate, 100.0, "a parameter-server write per scan at most");
   requireAtLeast("odom_timeout", odom_timeout, odom_tolerance);  // below it a scan still takes the newest pose

@@ -14,7 +14,7 @@ import rospy
 import rostest
 import rosservice
 from da_bsp_planner.msg import GroundTruth
-from geometry_msgs.msg import PoseWithCovarianceStamped
+from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 from tf2_msgs.msg import TFMessage
 from diagnostic_msgs.msg import DiagnosticArray
 from std_srvs.srv import Empty
@@ -25,7 +25,8 @@ PKG = "da_bsp_planner"
 class TestAmclDropIn(unittest.TestCase):
     def test_amcl_names_and_pose(self):
         rospy.init_node("test_amcl_drop_in")
-        poses, truths, map_odom = [], [], []
+        poses, truths, map_odom, clouds = [], [], [], []
+        rospy.Subscriber("particlecloud", PoseArray, clouds.append)
         rospy.Subscriber("amcl_pose", PoseWithCovarianceStamped, poses.append)
         rospy.Subscriber("/tf", TFMessage, lambda m: map_odom.extend(t for t in m.transforms if t.child_frame_id == "odom"))
         rospy.Subscriber("ground_truth", GroundTruth, truths.append)
@@ -74,6 +75,13 @@ class TestAmclDropIn(unittest.TestCase):
         err = math.hypot(p.pose.pose.position.x - truth.pose.position.x, p.pose.pose.position.y - truth.pose.position.y)
         print("[amcl drop-in] amcl_pose %.2f m from the truth" % err)
         self.assertLess(err, 0.3)
+        # particlecloud: poses drawn from the mixture, most of them near amcl_pose once localized.
+        self.assertTrue(clouds and clouds[-1].poses, "no particlecloud")
+        cloud = clouds[-1]
+        near = sum(math.hypot(q.position.x - p.pose.pose.position.x, q.position.y - p.pose.pose.position.y) < 1.0 for q in cloud.poses)
+        print("[amcl drop-in] particlecloud: %d poses, %d within 1 m of amcl_pose" % (len(cloud.poses), near))
+        self.assertEqual(cloud.header.frame_id, "map")
+        self.assertGreater(near, len(cloud.poses) // 2)
         # save_pose_rate (0.5 Hz, AMCL's): ~initial_pose_* follow the pose, so a restart resumes there.
         name = "/amcl/initial_pose_x"
         deadline = time.time() + 5.0

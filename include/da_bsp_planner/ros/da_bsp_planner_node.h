@@ -21,6 +21,7 @@
 #pragma once
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <message_filters/subscriber.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -137,6 +138,7 @@ class DaBspPlannerNode {
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
   ros::Subscriber odom_sub_, initialpose_sub_;
   ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, plan_result_pub_, diagnostics_pub_, fit_pub_;
+  ros::Publisher particlecloud_pub_;  // poses drawn from the mixture (AMCL's particlecloud)
   std::vector<ros::Publisher> map_pubs_;
   std::vector<ros::Publisher> aliasing_pubs_;    // aliasing_map/<floor>, latched
   std::vector<da_bsp::AliasingLayer> aliasing_;  // the aliasing map; plan_action's paths prefer less aliased viewpoints

@@ -34,6 +34,7 @@ struct DaBspPlannerOptions {
   double transform_tolerance = 0.1;       // [s] map->odom is stamped this far ahead (as AMCL)
   double max_stamp_offset = 10.0;         // [s] scans and odometry stamped farther from now are dropped
   double odom_tolerance = 0.5;            // [s] a scan this far past the newest odometry takes its pose; farther: dropped
+  int particlecloud_size = 200;           // poses drawn from the mixture on particlecloud per belief; 0: none
   double save_pose_rate = 0.0;            // [Hz] writes ~initial_pose_* / ~initial_cov_* (AMCL's: 0.5); 0: never
   double odom_timeout = 1.0;              // [s] no usable odometry this long while scans come: the covariance grows
   double max_odom_jump = 0.5;             // [m] odometry moving more than this + max_odom_speed * dt between

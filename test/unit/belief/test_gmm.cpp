@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "da_bsp_planner/core/belief/gmm.h"
+#include "da_bsp_planner/core/belief/gmm_samples.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "test_helpers.h"
 
@@ -129,6 +130,35 @@ TEST(Gmm, CheckRejectsBadComponentsByName) {
   EXPECT_THROW(checkGmm(g, 2), std::invalid_argument);
   EXPECT_THROW(checkGmm(threeComponents(), 3), std::invalid_argument);
   EXPECT_THROW(checkGmm(Gmm(), 2), std::invalid_argument);
+}
+
+// The particle cloud of a mixture: shared by weight (0.75 / 0.25 of 200: 150 and 50), each drawn
+// about its own component on its floor, and the same cloud for the same seed.
+TEST(GmmSamples, PosesAreSharedByWeightAndDrawnFromEachComponent) {
+  Gmm g;
+  g.components = {makeComponent(0.75, Eigen::Vector3d(1.0, 2.0, 0.5), Eigen::Vector3d(0.01, 0.04, 0.0025).asDiagonal(), 0),
+                  makeComponent(0.25, Eigen::Vector3d(-5.0, 0.0, -3.0), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal(), 2)};
+  const std::vector<PoseSample> cloud = samplePoses(g, 200, 7);
+  ASSERT_EQ(cloud.size(), 200u);
+  int first = 0;
+  double sx = 0.0, sy = 0.0;
+  for (const PoseSample& s : cloud) {
+    const bool near_first = std::hypot(s.pose.x - 1.0, s.pose.y - 2.0) < 1.0;
+    EXPECT_EQ(s.floor, near_first ? 0 : 2);
+    if (near_first) {
+      ++first;
+      sx += (s.pose.x - 1.0) * (s.pose.x - 1.0);
+      sy += (s.pose.y - 2.0) * (s.pose.y - 2.0);
+    } else {
+      EXPECT_LT(std::hypot(s.pose.x + 5.0, s.pose.y), 1.0);
+    }
+  }
+  EXPECT_EQ(first, 150);
+  EXPECT_NEAR(std::sqrt(sx / first), 0.1, 0.03);  // its own spread: 0.1 m in x, 0.2 m in y
+  EXPECT_NEAR(std::sqrt(sy / first), 0.2, 0.05);
+  const std::vector<PoseSample> again = samplePoses(g, 200, 7);
+  EXPECT_EQ(again.front().pose.x, cloud.front().pose.x);
+  EXPECT_TRUE(samplePoses(Gmm(), 10, 1).empty());
 }
 
 }  // namespace
