@@ -353,13 +353,14 @@ class TestBadInput(unittest.TestCase):
         self.assertGreater(abs(top.mean.x - 9.0), 1.0, "the pose at z 6 m was taken on floor 0")
 
     def run_node(self, name, params, remaps=(), timeout=60):
-        """A second planner node `name` with `params`; returns (return code or None if it ran past
-        `timeout`, its output)."""
+        """A second planner node `name` with `params`, in the namespace /isolated (its topics and
+        services there: one that exits must not take the global services of the node under test with
+        it); returns (return code or None if it ran past `timeout`, its output)."""
         for k in ("world", "primitives"):
-            rospy.set_param("/%s/%s" % (name, k), rospy.get_param("/da_bsp_planner/%s" % k))
+            rospy.set_param("/isolated/%s/%s" % (name, k), rospy.get_param("/da_bsp_planner/%s" % k))
         for k, v in params.items():
-            rospy.set_param("/%s/%s" % (name, k), v)
-        proc = subprocess.Popen(["rosrun", PKG, "da_bsp_planner", "__name:=%s" % name] + list(remaps),
+            rospy.set_param("/isolated/%s/%s" % (name, k), v)
+        proc = subprocess.Popen(["rosrun", PKG, "da_bsp_planner", "__ns:=/isolated", "__name:=%s" % name] + list(remaps),
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         try:
             out, _ = proc.communicate(timeout=timeout)
@@ -420,6 +421,7 @@ class TestBadInput(unittest.TestCase):
         self.assertTrue(wait_for(lambda: self.states[-1] == "localized", 20.0),
                         "not localized again after odometry came back: %s" % self.states[-3:])
         self.assertBeliefOnTheMap("odometry back after a gap")
+
 
 if __name__ == "__main__":
     rostest.rosrun(PKG, "test_bad_input", TestBadInput, sys.argv)
