@@ -110,12 +110,12 @@ set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # ---- da_bsp_ros: the ROS layer (conversions, params, node classes) ----
 add_library(da_bsp_ros
   src/ros/aliased_world_sim_node.cpp
+  src/ros/amcl_params.cpp
   src/ros/da_bsp_planner_node.cpp
   src/ros/markers.cpp
   src/ros/msg_conversion.cpp
   src/ros/node_options.cpp
-  src/ros/params.cpp
-  src/ros/amcl_params.cpp)
+  src/ros/params.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)
 target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES} yaml-cpp)
 target_compile_options(da_bsp_ros PRIVATE ${DA_BSP_WARNINGS})
