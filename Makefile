@@ -78,7 +78,7 @@ calibration: build
 # Olin bags and five CARMEN buildings (map from the first half) tracked from a global localization as the node tracks them, every belief message scored
 # against a reference; build/realdata/realdata.json (read by make bench), docs/realdata_<log>.png.
 # The absolute pose error also by evo_ape (evo from PyPI, in the venv build/evo); then the simulator in
-# a world that is not its map (scripts/dev/run_sim_mismatch.sh). About 8 minutes.
+# a world that is not its map (scripts/dev/run_sim_mismatch.sh). About 12 minutes.
 realdata: build evo
 	bash scripts/dev/run_realdata.sh $(WS)
 	bash scripts/dev/run_sim_mismatch.sh $(WS)
