@@ -33,11 +33,12 @@ fi
 rm -rf "$OUT/seeds"
 /usr/bin/python3 "$ROOT/scripts/dev/fuzz_seeds.py" "$ROOT" "$OUT/seeds" || exit 1
 
-status=0
-for t in "${TARGETS[@]}"; do
+# One target: its run, its line and its JUnit case; exits non-zero on a finding.
+fuzz_one() {
+  local t=$1
   mkdir -p "$OUT/corpus/$t" "$OUT/findings" "$ROOT/test/fuzz_corpus/$t"
+  local rc=0 log execs crashes
   log="$OUT/fuzz_$t.log"
-  rc=0
   # Leaks are not findings here: Ceres and yaml-cpp keep static allocations. The alarm is for hangs:
   # a global search under the sanitizers takes up to ~40 s (0.4 s without: build/fuzz-release).
   ASAN_OPTIONS=detect_leaks=0 "$OUT/fuzz_$t" -max_total_time="$SECONDS_EACH" -timeout=120 -rss_limit_mb=2560 \
@@ -47,11 +48,24 @@ for t in "${TARGETS[@]}"; do
   crashes=$([ $rc -eq 0 ] && echo 0 || echo 1)
   printf "fuzz_%-16s %4s s  %9s executions  %s crashes\n" "$t" "$SECONDS_EACH" "${execs:-0}" "$crashes"
   if [ $rc -ne 0 ]; then
-    status=1
     grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -5 || true
   fi
   if [ -n "$JUNIT" ]; then
     /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$JUNIT/fuzz_$t.xml" "fuzz_smoke_$t" "$rc" "$(tail -20 "$log")"
   fi
+  return $rc
+}
+
+# JOBS targets at a time (2: the smoke is mostly each target's run over its seeds).
+status=0
+pids=()
+for t in "${TARGETS[@]}"; do
+  fuzz_one "$t" &
+  pids+=($!)
+  if [ ${#pids[@]} -ge "${JOBS:-2}" ]; then
+    wait "${pids[0]}" || status=1
+    pids=("${pids[@]:1}")
+  fi
 done
+for p in "${pids[@]}"; do wait "$p" || status=1; done
 exit $status
