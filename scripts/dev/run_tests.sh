@@ -26,10 +26,6 @@ phase "build the tests"
 mkdir -p "$ROOT/build"
 nice -n 19 bash "$ROOT/scripts/dev/run_fuzz.sh" --build-only > "$ROOT/build/fuzz.smoke_build.log" 2>&1 &
 fuzz_build=$!
-# The whole runs on the real logs (scripts/dev/check_realdata.sh: Wean Hall, Olin, freiburg-101 and
-# their controls, about 3 CPU minutes) beside them too, niced alike; its case is written after run_tests.
-nice -n 19 bash "$ROOT/scripts/dev/check_realdata.sh" "$WS" > "$ROOT/build/check_realdata.log" 2>&1 &
-realdata_job=$!
 # Test failures show in the results below; run_tests' own exit code is not relied on.
 (cd "$WS" && catkin_make "${CATKIN_ARGS[@]}" -j"${JOBS:-2}" run_tests) || true
 phase "run_tests (gtest, rostest)"
@@ -74,14 +70,14 @@ panel_out=$(bash "$ROOT/scripts/dev/check_rviz_panel.sh" "$WS" 2>&1) || panel_rc
 [ "$panel_rc" -eq 0 ] || { echo "$panel_out" | tail -20; status=1; }
 phase "rviz panel"
 
-# The whole runs on the real logs started beside the tests, one case.
+# Whole runs on the real logs (scripts/dev/check_realdata.sh), one case. After the tests, not beside
+# them: niced beside them it still cost the node on the Wean bag at 2x 21 of 713 scans.
 realdata_rc=0
-wait "$realdata_job" || realdata_rc=$?
-realdata_out=$(cat "$ROOT/build/check_realdata.log")
+realdata_out=$(bash "$ROOT/scripts/dev/check_realdata.sh" "$WS" 2>&1) || realdata_rc=$?
 echo "$realdata_out" | tail -4
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_realdata.xml" check_realdata "$realdata_rc" "$realdata_out"
 [ "$realdata_rc" -eq 0 ] || status=1
-phase "check_realdata (the rest of it, after the tests)"
+phase "check_realdata"
 
 # A short smoke of every fuzz target (its own clang build; the full runs are make fuzz), one case each.
 fuzz_build_rc=0

@@ -76,8 +76,9 @@ class TestAmclDropIn(unittest.TestCase):
         print("[amcl drop-in] amcl_pose %.2f m from the truth" % err)
         self.assertLess(err, 0.3)
         # particlecloud: poses drawn from the mixture, most of them near amcl_pose once localized.
-        self.assertTrue(clouds and clouds[-1].poses, "no particlecloud")
-        cloud = clouds[-1]
+        same = [c for c in clouds if c.header.stamp == p.header.stamp]  # drawn from the belief of that pose
+        self.assertTrue(same and same[0].poses, "no particlecloud with amcl_pose's stamp")
+        cloud = same[0]
         near = sum(math.hypot(q.position.x - p.pose.pose.position.x, q.position.y - p.pose.pose.position.y) < 1.0 for q in cloud.poses)
         print("[amcl drop-in] particlecloud: %d poses, %d within 1 m of amcl_pose" % (len(cloud.poses), near))
         self.assertEqual(cloud.header.frame_id, "map")
