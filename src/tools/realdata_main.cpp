@@ -13,6 +13,7 @@
 // corrected poses, its first half the map, its second half the run (paper/whole_run.h, splitCarmenLog).
 // --sim: the package's simulator driving in the world with --mismatch objects added and removed per
 // 100 m² of free space (core/sim/map_mismatch.h), tracked on the world's own map (simulateRun).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -53,6 +54,32 @@ void writeTum(const std::string& path, const WholeRun& run, bool reference) {
     const Pose2& p = reference ? r.truth : r.reported;
     out << r.t << ' ' << p.x << ' ' << p.y << " 0 0 0 " << std::sin(p.yaw / 2) << ' ' << std::cos(p.yaw / 2) << '\n';
   }
+}
+
+// The tracker's options a sweep sets, each a flag named after the node's parameter (view_cell:
+// --view-cell); the rest of BeliefTrackerOptions keeps the node's defaults.
+const std::pair<const char*, double BeliefTrackerOptions::*> kTrackerNumbers[] = {
+    {"--confirm-weight", &BeliefTrackerOptions::confirm_weight},
+    {"--view-cell", &BeliefTrackerOptions::view_cell},
+    {"--look-alike-margin", &BeliefTrackerOptions::look_alike_margin},
+    {"--look-alike-floor", &BeliefTrackerOptions::look_alike_floor},
+};
+const std::pair<const char*, int BeliefTrackerOptions::*> kTrackerCounts[] = {
+    {"--view-memory", &BeliefTrackerOptions::view_memory},
+    {"--look-alike-window", &BeliefTrackerOptions::look_alike_window},
+};
+
+// `v`, all of it, as a finite number (integer: whole and within 1e9); throws naming `flag` otherwise.
+double flagValue(const std::string& flag, const std::string& v, bool integer) {
+  std::size_t used = 0;
+  double x = std::nan("");
+  try {
+    x = std::stod(v, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != v.size() || !std::isfinite(x) || (integer && (x != std::floor(x) || std::abs(x) > 1e9)))
+    throw std::invalid_argument(flag + " takes " + (integer ? "an integer" : "a number") + " (got '" + v + "')");
+  return x;
 }
 
 }  // namespace
@@ -114,18 +141,14 @@ int main(int argc, char** argv) {
         wo.global_every = std::stod(v);
       else if (a == "--effective-beams")
         effective_beams = std::stod(v);
-      else if (a == "--confirm-weight")
-        tracker_options.confirm_weight = std::stod(v);
-      else if (a == "--view-cell")
-        tracker_options.view_cell = std::stod(v);
-      else if (a == "--view-memory")
-        tracker_options.view_memory = std::stoi(v);
-      else if (a == "--look-alike-window")
-        tracker_options.look_alike_window = std::stoi(v);
-      else if (a == "--look-alike-margin")
-        tracker_options.look_alike_margin = std::stod(v);
-      else if (a == "--look-alike-floor")
-        tracker_options.look_alike_floor = std::stod(v);
+      else if (const auto d = std::find_if(std::begin(kTrackerNumbers), std::end(kTrackerNumbers),
+                                           [&a](const auto& f) { return a == f.first; });
+               d != std::end(kTrackerNumbers))
+        tracker_options.*(d->second) = flagValue(a, v, false);
+      else if (const auto i = std::find_if(std::begin(kTrackerCounts), std::end(kTrackerCounts),
+                                           [&a](const auto& f) { return a == f.first; });
+               i != std::end(kTrackerCounts))
+        tracker_options.*(i->second) = static_cast<int>(flagValue(a, v, true));
       else
         throw std::invalid_argument("unknown option " + a);
     }
