@@ -35,7 +35,7 @@ target_include_directories(core_fuzz SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_options(core_fuzz PUBLIC ${SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(core_fuzz PUBLIC Eigen3::Eigen Ceres::ceres ${OCTOMAP_LIBRARIES} yaml-cpp ZLIB::ZLIB)
 
-foreach(target scan odometry initialpose plan_request world_file map_file primitives_file belief_file)
+foreach(target scan odometry stamps initialpose plan_request world_file map_file primitives_file belief_file)
   add_executable(fuzz_${target} targets/fuzz_${target}.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE DA_BSP_SOURCE_DIR="${ROOT}")
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

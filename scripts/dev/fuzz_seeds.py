@@ -41,6 +41,15 @@ def main(root, out):
                 dt = (b.header.stamp - a.header.stamp).to_sec()
                 data += struct.pack("<13d", b.pose.pose.position.x, b.pose.pose.position.y, yaw, *cov, dt)
             write(out, "odometry", "%s_%d" % (stem, k), data)
+        # The bag's own stamps in the order they came (a clock tick before each), raw fields.
+        with rosbag.Bag(path) as bag:
+            kinds = {"/odom": 1, "odom": 1, "/scan": 2, "scan": 2}
+            events = [(kinds[topic], m.header.stamp) for topic, m, _ in bag.read_messages(topics=list(kinds))][:12]
+        data = struct.pack("<B", 0)
+        for kind, stamp in events:
+            for k, t in ((0, stamp), (kind, stamp)):
+                data += struct.pack("<BBIBI", k, 255, t.secs, 255, t.nsecs)
+        write(out, "stamps", stem, data)
     for path in sorted(glob.glob(os.path.join(root, "config", "*start*.yaml"))):
         stem = os.path.splitext(os.path.basename(path))[0]
         with open(path) as f:
@@ -56,6 +65,12 @@ def main(root, out):
     for path in sorted(glob.glob(os.path.join(root, "config", "worlds", "maps", "*.yaml")))[:3]:
         with open(path, "rb") as f:
             write(out, "map_file", "yaml_" + os.path.basename(path), b"\x01" + f.read())
+    # The numbers at the ends of what a map YAML may say (refused naming the field, or taken).
+    for k, (origin, resolution) in enumerate([("[1e300, 0, 0]", "0.05"), ("[-1e6, 1e6, 0]", "0.05"), ("[0, 0, .nan]", "0.05"),
+                                              ("[0, 0, 0]", "1e-12"), ("[0, 0, 0]", "0.001"), ("[0, 0, 0]", "1e300"),
+                                              ("[0, 0, 0]", "-0.05")]):
+        text = "image: maps/two_rooms.pgm\nresolution: %s\norigin: %s\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"
+        write(out, "map_file", "yaml_extreme_%d" % k, b"\x01" + (text % (resolution, origin)).encode())
     with open(os.path.join(root, "config", "worlds", "maps", "two_rooms.pgm"), "rb") as f:
         write(out, "map_file", "pgm_two_rooms", b"\x00" + f.read())
     for path in sorted(glob.glob(os.path.join(root, "config", "*primitives*.yaml"))):

@@ -5,7 +5,7 @@
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
 //   calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log F] [--trials N]
-//   [--effective-beams 0,8,...] [--global-effective-beams N]
+//   [--effective-beams 0,8,...] [--global-effective-beams N] [--max-search-nodes N]
 //             [--see-through-tolerance M] [--root REPO] [--shared DIR]
 //             [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
 // Data sets: sim, the shipped worlds (four_floors, two_rooms, two_corridors, willow) with ray-cast
@@ -89,6 +89,18 @@ void applyTolerance(LaserModelOptions& o) {
   if (!std::isnan(g_global_effective_beams)) o.global_effective_beams = g_global_effective_beams;
 }
 
+long g_max_search_nodes = 0;  // --max-search-nodes N (0: the configured)
+
+// One data set's trials: seeded, with its progress line, the search budget as asked.
+TrialOptions trialOptions(std::uint64_t seed, const std::string& label) {
+  TrialOptions to;
+  to.seed = seed;
+  to.list_confident_wrong = g_list;
+  to.progress = progressOf(label);
+  if (g_max_search_nodes > 0) to.global.max_search_nodes = g_max_search_nodes;
+  return to;
+}
+
 LaserScan crop(const LaserScan& s) {
   return g_fov > 0.0 ? cropScan(s, g_fov, g_range) : s;
 }
@@ -105,10 +117,7 @@ Result runSim(const std::string& root, int trials, double effective_beams, std::
     const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, kSick, configured);
     const SceneEvents events(world);
     const int n = trials / static_cast<int>(worlds.size()) + (static_cast<int>(w) < trials % static_cast<int>(worlds.size()));
-    TrialOptions to;
-    to.seed = seed + w;
-    to.list_confident_wrong = g_list;
-    to.progress = progressOf("sim " + worlds[w]);
+    const TrialOptions to = trialOptions(seed + w, "sim " + worlds[w]);
     runTrials(model, events, simulatedCases(model, n, 0.01, 0.3, seed + 100 + w), to, rec);
   }
   finish(r, rec);
@@ -146,10 +155,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
     lo.beams.laser_range_max = g_fov > 0.0 ? g_range : 50.0;  // the log's laser
     const LaserModel model(world, Pose2{}, crop(log.front().scan), lo);
     const SceneEvents events(world);
-    TrialOptions to;
-    to.seed = seed + half;
-    to.list_confident_wrong = g_list;
-    to.progress = progressOf("intel half " + std::to_string(half + 1));
+    const TrialOptions to = trialOptions(seed + half, "intel half " + std::to_string(half + 1));
     runTrials(model, events, cases, to, rec);
   }
   finish(r, rec);
@@ -177,10 +183,7 @@ Result runBuilding(const std::string& shared, const std::string& name, int trial
   std::fprintf(stderr, "%s: %zu of %zu scans of the second half held by the map of the first\n", name.c_str(), held.size(),
                b.run.size());
   TrialRecorders rec;
-  TrialOptions to;
-  to.seed = seed;
-  to.list_confident_wrong = g_list;
-  to.progress = progressOf(name);
+  const TrialOptions to = trialOptions(seed, name);
   runTrials(model, events, cases, to, rec);
   finish(r, rec);
   return r;
@@ -239,10 +242,7 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   for (int k = 0; k < trials && !tracked.empty(); ++k)
     cases.push_back(tracked[static_cast<std::size_t>(k) * tracked.size() / trials]);
   TrialRecorders rec;
-  TrialOptions to;
-  to.seed = seed;
-  to.list_confident_wrong = g_list;
-  to.progress = progressOf("olin");
+  const TrialOptions to = trialOptions(seed, "olin");
   runTrials(trial_model, events, cases, to, rec);
   finish(r, rec);
   return r;
@@ -275,7 +275,7 @@ int main(int argc, char** argv) {
     if (k == "--help" || k == "-h" || a + 1 >= argc) {
       std::cerr << "usage: calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log FILE] "
                    "[--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
-                   "                 [--global-effective-beams N] [--see-through-tolerance M]\n"
+                   "                 [--global-effective-beams N] [--see-through-tolerance M] [--max-search-nodes N]\n"
                    "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S]\n"
                    "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
       return k == "--help" || k == "-h" ? 0 : 2;
@@ -305,6 +305,8 @@ int main(int argc, char** argv) {
       g_see_through_tolerance = std::stod(v);
     else if (k == "--global-effective-beams")
       g_global_effective_beams = std::stod(v);
+    else if (k == "--max-search-nodes")
+      g_max_search_nodes = std::stol(v);
     else if (k == "--crop") {
       const auto parts = split(v);
       if (parts.size() != 2) {
