@@ -131,6 +131,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   plan_srv_ = nh_.advertiseService(plan_options);
   plan_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &plan_queue_);
   plan_spinner_->start();
+  tf_keeper_ = std::thread([this] { keepTf(); });
   const std::string source = options_.map_topic.empty() ? options_.world : "the map on " + options_.map_topic;
   ROS_INFO("da_bsp_planner: %s (%zu floors, %zu scenes), %zu primitives, policy %s, %zu initial components", source.c_str(),
            world_.floors.size(), world_.scenes.size(), primitives_.size(), da_bsp::toString(options_.tracker.update.policy),
@@ -138,7 +139,32 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
 }
 
 DaBspPlannerNode::~DaBspPlannerNode() {
+  stopping_ = true;
+  if (tf_keeper_.joinable()) tf_keeper_.join();
   if (plan_spinner_) plan_spinner_->stop();
+}
+
+void DaBspPlannerNode::keepTf() {
+  using Clock = std::chrono::steady_clock;
+  const auto ns = [] { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count(); };
+  constexpr std::int64_t kBusy = 100000000;  // [ns] a scan applied for longer than this is a long one
+  std::int64_t last_sent = 0;
+  while (!stopping_) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const std::int64_t since = busy_since_.load(), now = ns();
+    if (since == 0 || now - since < kBusy || now - last_sent < kBusy) continue;
+    std::optional<geometry_msgs::TransformStamped> t;
+    {
+      std::lock_guard<std::mutex> lock(tf_mutex_);
+      t = last_map_odom_;
+    }
+    // In double seconds first: a clock near the end of ROS time plus the tolerance is no ros::Time.
+    const double stamp = ros::Time::now().toSec() + options_.transform_tolerance;
+    if (!t || !(stamp < da_bsp::kRosTimeEnd - 1.0)) continue;
+    t->header.stamp = ros::Time(stamp);
+    tf_broadcaster_.sendTransform(*t);
+    last_sent = now;
+  }
 }
 
 void DaBspPlannerNode::callbackFailed(const std::string& what) {
@@ -362,6 +388,11 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
 
 void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   const auto start = std::chrono::steady_clock::now();
+  busy_since_ = std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
+  struct Idle {  // however this scan ends
+    std::atomic<std::int64_t>& busy;
+    ~Idle() { busy = 0; }
+  } idle{busy_since_};
   std::string why;
   const std::optional<da_bsp::Pose2> odom = odom_buffer_.at(pending.stamp.toSec(), options_.odom_tolerance, &why);
   if (!odom) {
@@ -380,6 +411,10 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   const da_bsp::LaserScan& scan = pending.scan;
   const ros::Time& stamp = pending.stamp;
   const da_bsp::TrackStep step = tracker_.onScan(*pending.laser, scan, *odom);
+  if (step.global || step.recovered || step.researched || step.confirmed) {
+    ++global_searches_;
+    last_search_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   if (step.rejected) {
     ++rejected_updates_;
     return drop(step.message);
@@ -476,6 +511,8 @@ void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bs
     t.child_frame_id = options_.odom_frame;
     t.transform = toTransformMsg(*tracked.map_to_odom, elevation);
     tf_broadcaster_.sendTransform(t);
+    std::lock_guard<std::mutex> lock(tf_mutex_);
+    last_map_odom_ = t;
   }
 }
 
@@ -584,6 +621,8 @@ void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
     s.values.push_back(p);
   };
   kv("scans", std::to_string(scans_));
+  kv("global searches", std::to_string(global_searches_));
+  kv("last global search [s]", std::to_string(last_search_s_));
   kv("updates", std::to_string(updates_));
   kv("dropped", std::to_string(dropped_));
   kv("last dropped", last_drop_);

@@ -36,10 +36,13 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "da_bsp_planner/PlanAction.h"
@@ -152,6 +155,16 @@ class DaBspPlannerNode {
   ros::WallTimer diagnostics_timer_;
   ros::WallTimer save_pose_timer_;                              // save_pose_rate: ~initial_pose_* for a restart, as AMCL's
   std::optional<geometry_msgs::PoseWithCovariance> last_pose_;  // the last published `pose`
+  // tf map->odom while a scan holds the callback thread (a global search: a second or so on a real
+  // building): the last one again, stamped now, every 0.1 s (keepTf, on a thread of its own).
+  void keepTf();
+  std::mutex tf_mutex_;  // guards last_map_odom_
+  std::optional<geometry_msgs::TransformStamped> last_map_odom_;
+  std::atomic<std::int64_t> busy_since_{0};  // [ns, steady clock] when the scan being applied began; 0: none
+  std::atomic<bool> stopping_{false};
+  std::thread tf_keeper_;
+  std::size_t global_searches_ = 0;  // scans whose step ran the global search (requested, lost, re-search)
+  double last_search_s_ = 0.0;       // [s] of wall time the last of them took
   // Planning runs on its own queue and thread.
   ros::CallbackQueue plan_queue_;
   ros::ServiceServer plan_srv_;
