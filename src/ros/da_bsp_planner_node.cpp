@@ -150,7 +150,7 @@ void DaBspPlannerNode::keepTf() {
   constexpr std::int64_t kBusy = 100000000;  // [ns] a scan applied for longer than this is a long one
   std::int64_t last_sent = 0;
   while (!stopping_) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // 20 wakeups a second: ~0.1 ms of CPU
     const std::int64_t since = busy_since_.load(), now = ns();
     if (since == 0 || now - since < kBusy || now - last_sent < kBusy) continue;
     std::optional<geometry_msgs::TransformStamped> t;
