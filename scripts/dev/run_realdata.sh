@@ -29,6 +29,12 @@ run() {
   /usr/bin/python3 "$ROOT/scripts/bag_to_carmen" "$DATA/recordings/$bag" "$OUT/$name.log" > /dev/null
   "$TOOL" --log "$OUT/$name.log" --world "$ROOT/config/worlds/$world.yaml" --name "$name" "$@" "${EXTRA[@]}" \
     --json "$OUT/$name.json" --samples-csv "$OUT/$name.csv" --tum-est "$OUT/${name}_est.tum" --tum-ref "$OUT/${name}_ref.tum"
+  finish "$name"
+}
+
+# evo_ape on a log's TUM files and its weight plot.
+finish() {
+  local name=$1
   if [ -n "${EVO_SKIP:-}" ]; then
     :  # make test's check: realdata's own APE only
   elif [ -x "$EVO/evo_ape" ]; then
@@ -46,8 +52,8 @@ run() {
 carmen() {
   local name=$1
   "$TOOL" --carmen "$DATA/recordings/$name-corrected.log.gz" --name "$name" "${EXTRA[@]}" --json "$OUT/$name.json" \
-    --samples-csv "$OUT/$name.csv"
-  [ -n "${EVO_SKIP:-}" ] || /usr/bin/python3 "$ROOT/scripts/plot_realdata" "$OUT/$name.csv" "$ROOT/docs/realdata_$name.png" "$name"
+    --samples-csv "$OUT/$name.csv" --tum-est "$OUT/${name}_est.tum" --tum-ref "$OUT/${name}_ref.tum"
+  finish "$name"
 }
 
 LOGS=${REALDATA_LOGS:-wean1 olin intel csail freiburg-101 orebro seattle}
@@ -80,7 +86,35 @@ for name in sys.argv[2:]:
     flat["realdata_global_confident_wrong_%s" % name] = r["global_confident_wrong"]
     flat["realdata_global_ambiguous_%s" % name] = r["global_ambiguous"]
     flat["realdata_recoveries_%s" % name] = r["recoveries"]
+    flat["realdata_cpu_ms_per_scan_%s" % name] = round(1e3 * r["tracking_cpu_s"] / max(1, r["scans"]), 3)
+    flat["realdata_step_p50_ms_%s" % name] = round(r["step_p50_ms"], 3)
+    flat["realdata_step_p99_ms_%s" % name] = round(r["step_p99_ms"], 3)
+    flat["realdata_peak_rss_%s_mb" % name] = round(r["peak_rss_mb"], 1)
 with open(os.path.join(out, "realdata.json"), "w") as f:
     json.dump(flat, f, indent=2, sort_keys=True)
 print("wrote %s" % os.path.join(out, "realdata.json"))
+
+# The table a user compares with other localisers' benchmarks (docs/benchmarks.md): per log, the pose
+# error against the reference (evo_ape where it ran, else realdata's own), CPU per scan, a scan's step
+# latency, peak memory, and the mixture's components where a particle filter gives its particles.
+import csv
+rows = ["| log | scans | components (mean, max) | APE rmse [m] | CPU per scan [ms] | step p50 / p99 [ms] | peak RSS [MB] |",
+        "|---|---|---|---|---|---|---|"]
+for name in sys.argv[2:]:
+    with open(os.path.join(out, name + ".json")) as f:
+        r = json.load(f)
+    with open(os.path.join(out, name + ".csv")) as f:
+        comps = [int(row["components"]) for row in csv.DictReader(f)]
+    ape, by = r["ape_rmse_m"], "realdata"
+    txt = os.path.join(out, name + "_ape.txt")
+    if os.path.exists(txt):
+        for line in open(txt):
+            if line.split() and line.split()[0] == "rmse":
+                ape, by = float(line.split()[1]), "evo"
+    rows.append("| %s | %d | %.1f, %d | %.3f (%s) | %.2f | %.3f / %.1f | %.0f |" % (
+        name, r["scans"], sum(comps) / max(1, len(comps)), max(comps or [0]), ape, by,
+        1e3 * r["tracking_cpu_s"] / max(1, r["scans"]), r["step_p50_ms"], r["step_p99_ms"], r["peak_rss_mb"]))
+with open(os.path.join(out, "benchmarks.md"), "w") as f:
+    f.write("\n".join(rows) + "\n")
+print("\n".join(rows))
 PY

@@ -1,6 +1,7 @@
 #include "da_bsp_planner/paper/whole_run.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -209,8 +210,12 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
   std::optional<bool> last_localized_right;  // whether the last `localized` report held the truth
   std::optional<double> first_belief;
   const std::clock_t cpu_start = std::clock();
+  std::vector<double> step_ms;
+  step_ms.reserve(log.size());
   for (const CarmenScan& scan : log) {
+    const auto step_start = std::chrono::steady_clock::now();
     const TrackStep step = tracker.onScan(model, scan.scan, scan.odometry);
+    step_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - step_start).count());
     if (step.global) reporter.reset();
     if (!tracker.hasBelief() || !tracker.odomAtUpdate()) continue;
     const TrackReport report = reporter.report(tracker);
@@ -266,6 +271,13 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
     run.samples.push_back(r);
   }
   s.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  s.scans = step_ms.size();
+  if (!step_ms.empty()) {
+    std::sort(step_ms.begin(), step_ms.end());
+    s.step_p50_ms = step_ms[step_ms.size() / 2];
+    s.step_p99_ms = step_ms[std::min(step_ms.size() - 1, step_ms.size() * 99 / 100)];
+    s.step_max_ms = step_ms.back();
+  }
 
   // Time in each state: each message's state until the next one.
   std::vector<double> errors, localized_sq;

@@ -13,6 +13,8 @@
 // corrected poses, its first half the map, its second half the run (paper/whole_run.h, splitCarmenLog).
 // --sim: the package's simulator driving in the world with --mismatch objects added and removed per
 // 100 m² of free space (core/sim/map_mismatch.h), tracked on the world's own map (simulateRun).
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +30,13 @@
 #include "da_bsp_planner/paper/whole_run.h"
 
 namespace {
+
+// The process's peak resident memory so far [MB] (the map, the grids, the log, the tracker).
+double peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // kB on Linux
+}
 
 using namespace da_bsp;
 
@@ -235,11 +244,11 @@ int main(int argc, char** argv) {
         "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), hijacks %zu, recoveries %zu; "
         "localized %.1f s, ambiguous %.1f s, lost %.1f s; APE rmse %.3f m (localized %.3f m), median %.3f, max %.3f; "
         "global every %.0f s: right %zu, confidently wrong %zu, ambiguous %zu; off the map %zu messages (%zu above 0.9), %zu "
-        "global; tracking CPU %.2f s\n",
+        "global; tracking CPU %.2f s, a scan's step p50 %.2f ms, p99 %.2f ms\n",
         name.c_str(), s.messages, s.confident_wrong, s.confident_wrong_after_settle, s.messages_after_settle, wo.settle,
         s.hijacks, s.recoveries, s.seconds_localized, s.seconds_ambiguous, s.seconds_lost, s.ape_rmse, s.ape_rmse_localized,
         s.ape_median, s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong, s.global_ambiguous, s.off_map,
-        s.confident_wrong_off_map, s.global_off_map, s.cpu_s);
+        s.confident_wrong_off_map, s.global_off_map, s.cpu_s, s.step_p50_ms, s.step_p99_ms);
     if (!samples_path.empty()) {
       std::ofstream out(samples_path);
       out.precision(12);
@@ -268,7 +277,8 @@ int main(int argc, char** argv) {
           << ", \"global_confident_wrong\": " << s.global_confident_wrong << ", \"global_ambiguous\": " << s.global_ambiguous
           << ", \"tracking_cpu_s\": " << s.cpu_s << ", \"off_map\": " << s.off_map
           << ", \"confident_wrong_off_map\": " << s.confident_wrong_off_map << ", \"global_off_map\": " << s.global_off_map
-          << "}\n";
+          << ", \"scans\": " << s.scans << ", \"step_p50_ms\": " << s.step_p50_ms << ", \"step_p99_ms\": " << s.step_p99_ms
+          << ", \"step_max_ms\": " << s.step_max_ms << ", \"peak_rss_mb\": " << peakRssMb() << "}\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "realdata: " << e.what() << "\n";

@@ -130,7 +130,9 @@ struct WholeRunSummary {
   std::size_t global_right = 0, global_confident_wrong = 0, global_ambiguous = 0;
   std::size_t off_map = 0, confident_wrong_off_map = 0;  // messages off the map (min_truth_fit), above 0.9 there
   std::size_t global_off_map = 0;
-  double cpu_s = 0.0;  // of the tracked run
+  double cpu_s = 0.0;  // of the tracked run (the process's, the search threads too)
+  std::size_t scans = 0;
+  double step_p50_ms = 0.0, step_p99_ms = 0.0, step_max_ms = 0.0;  // wall time of a scan's step (onScan)
 };
 
 struct WholeRun {
