@@ -41,3 +41,12 @@ foreach(target scan odometry stamps initialpose plan_request world_file map_file
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${target} PRIVATE core_fuzz -fsanitize=fuzzer ${SANITIZERS})
 endforeach()
+
+# The parameter target reads parameters through the node's own loaders (src/ros/params.cpp,
+# node_options.cpp), so it links roscpp's XmlRpc and logging (Debian's build, not instrumented).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ROSCPP REQUIRED IMPORTED_TARGET roscpp)
+add_executable(fuzz_parameters targets/fuzz_parameters.cpp "${ROOT}/src/ros/params.cpp" "${ROOT}/src/ros/node_options.cpp")
+target_compile_definitions(fuzz_parameters PRIVATE DA_BSP_SOURCE_DIR="${ROOT}")
+target_compile_options(fuzz_parameters PRIVATE -fsanitize=fuzzer)
+target_link_libraries(fuzz_parameters PRIVATE core_fuzz PkgConfig::ROSCPP -fsanitize=fuzzer ${SANITIZERS})

@@ -76,6 +76,11 @@ def main(root, out):
     for path in sorted(glob.glob(os.path.join(root, "config", "*primitives*.yaml"))):
         with open(path, "rb") as f:
             write(out, "primitives_file", os.path.basename(path), f.read())
+    # Parameters: a byte (odd: with a start belief), then (name index, kind, pick, 8 raw bytes) per
+    # parameter set (fuzz_parameters.cpp); the empty input is the shipped defaults.
+    for k in range(8):
+        write(out, "parameters", "kind_%d" % k, b"\x01" + b"".join(struct.pack("<BBBd", 7 * n + k, k, n, 1e300 if n % 2 else -1.0)
+                                                         for n in range(6)))
     for k, text in enumerate(["", "samples 4\n", "p fwd_2\np turn_left\nsamples 2\n", "goal 3.0 1.8 map\np fwd_1\n",
                               "goal 12.0 6.0\nsamples 8\np fwd_2\np fwd_2\n"]):
         write(out, "plan_request", "request_%d" % k, text.encode())

@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     *) TARGETS+=("$1"); shift ;;
   esac
 done
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(scan odometry stamps initialpose plan_request world_file map_file primitives_file belief_file)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(scan odometry stamps initialpose plan_request parameters world_file map_file primitives_file belief_file)
 
 if [ "$BUILD" -eq 1 ]; then
   cmake -S "$ROOT/fuzz" -B "$OUT" -DCMAKE_CXX_COMPILER=clang++-14 > "$OUT.configure.log" 2>&1 || { cat "$OUT.configure.log"; exit 1; }

@@ -15,7 +15,7 @@ namespace da_bsp_ros {
 // what the user set).
 #define DA_BSP_LOAD(object, field) load(pnh, #field, (object).field)
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeamModelOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::BeamModelOptions& o) {
   DA_BSP_LOAD(o, sigma_hit);
   DA_BSP_LOAD(o, z_hit);
   DA_BSP_LOAD(o, z_rand);
@@ -27,7 +27,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeamModelOptions& o) {
   DA_BSP_LOAD(o, effective_beams);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::LaserModelOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::LaserModelOptions& o) {
   loadFromParams(pnh, o.beams);
   DA_BSP_LOAD(o, global_effective_beams);
   DA_BSP_LOAD(o, match_basin);
@@ -38,7 +38,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::LaserModelOptions& o) {
   DA_BSP_LOAD(o.matcher, degenerate_sigma);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::UpdateOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::UpdateOptions& o) {
   std::string policy = da_bsp::toString(o.policy);
   load(pnh, "policy", policy);
   o.policy = da_bsp::parsePolicy(policy);
@@ -48,12 +48,12 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::UpdateOptions& o) {
   DA_BSP_LOAD(o, max_components);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::GlobalSearchOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::GlobalSearchOptions& o) {
   DA_BSP_LOAD(o, global_hypotheses);
   DA_BSP_LOAD(o, global_evidence_ratio);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::BeliefTrackerOptions& o) {
   DA_BSP_LOAD(o, update_min_d);
   DA_BSP_LOAD(o, update_min_a);
   DA_BSP_LOAD(o, fit_distance);
@@ -77,7 +77,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefTrackerOptions& o)
   loadFromParams(pnh, o.global);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::CostOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::CostOptions& o) {
   DA_BSP_LOAD(o, control_weight);
   DA_BSP_LOAD(o, goal_weight);
   DA_BSP_LOAD(o, uncertainty_weight);
@@ -91,7 +91,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::CostOptions& o) {
   o.ambiguity_cost = da_bsp::parseAmbiguityCost(ambiguity);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::PlannerOptions& o) {
   DA_BSP_LOAD(o, samples);
   DA_BSP_LOAD(o, seed);
   DA_BSP_LOAD(o, threads);
@@ -103,7 +103,7 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlannerOptions& o) {
   loadFromParams(pnh, o.cost);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::ViewpointOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::ViewpointOptions& o) {
   DA_BSP_LOAD(o, viewpoints);
   DA_BSP_LOAD(o, viewpoint_max_length);
   DA_BSP_LOAD(o, viewpoint_min_length);
@@ -111,52 +111,58 @@ void loadFromParams(const ros::NodeHandle& pnh, da_bsp::ViewpointOptions& o) {
   DA_BSP_LOAD(o, viewpoint_clearance);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::Se2MotionOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::Se2MotionOptions& o) {
   DA_BSP_LOAD(o, odom_alpha_rot_rot);
   DA_BSP_LOAD(o, odom_alpha_rot_trans);
   DA_BSP_LOAD(o, odom_alpha_trans_trans);
   DA_BSP_LOAD(o, odom_alpha_trans_rot);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::SceneEventsOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::SceneEventsOptions& o) {
   DA_BSP_LOAD(o, unknown_prior);
   DA_BSP_LOAD(o, occupied_prior);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PoseReportOptions& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::PoseReportOptions& o) {
   DA_BSP_LOAD(o, mode_switch_margin);
   DA_BSP_LOAD(o, localized_weight);
   DA_BSP_LOAD(o, localized_sigma_xy);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::PlanRequestLimits& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::PlanRequestLimits& o) {
   DA_BSP_LOAD(o, max_samples);
   DA_BSP_LOAD(o, max_plan_primitives);
   DA_BSP_LOAD(o, max_plan_updates);
 }
 
-void loadFromParams(const ros::NodeHandle& pnh, da_bsp::BeliefDefaults& o) {
+void loadFromParams(const ParamSource& pnh, da_bsp::BeliefDefaults& o) {
   DA_BSP_LOAD(o, initial_sigma_xy);
   DA_BSP_LOAD(o, initial_sigma_yaw);
 }
 
 DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) {
+  return fromParams(NodeHandleParams(pnh));
+}
+
+DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ParamSource& pnh) {
   DaBspPlannerOptions o;
   DA_BSP_LOAD(o, scenario);
   DA_BSP_LOAD(o, map_topic);
   DA_BSP_LOAD(o, aliasing_map);
-  const bool has_world = pnh.getParam("world", o.world) && !o.world.empty();
+  DA_BSP_LOAD(o, world);
+  const bool has_world = !o.world.empty();
   if (!o.map_topic.empty()) {
     if (has_world || !o.scenario.empty()) throw std::invalid_argument("set map_topic or world / scenario, not both");
   } else if (!o.scenario.empty()) {
     if (has_world) throw std::invalid_argument("set scenario or world, not both (the scenario names its world)");
-    if (pnh.hasParam("initial_components"))
+    if (pnh.has("initial_components"))
       throw std::invalid_argument("set scenario or initial_components, not both (the scenario holds the start belief)");
     o.world = da_bsp::loadScenario(o.scenario).world;
   } else if (!has_world) {
     throw std::invalid_argument("world (the world YAML), scenario or map_topic is required");
   }
-  if (!pnh.getParam("primitives", o.primitives)) throw std::invalid_argument("primitives (the primitives YAML) is required");
+  DA_BSP_LOAD(o, primitives);
+  if (o.primitives.empty()) throw std::invalid_argument("primitives (the primitives YAML) is required");
   DA_BSP_LOAD(o, odom_frame);
   DA_BSP_LOAD(o, base_frame);
   DA_BSP_LOAD(o, transform_tolerance);
@@ -223,10 +229,14 @@ void DaBspPlannerOptions::validate() const {
 }
 
 da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, const DaBspPlannerOptions& options, int num_floors) {
+  return loadInitialBelief(NodeHandleParams(pnh), options, num_floors);
+}
+
+da_bsp::Gmm loadInitialBelief(const ParamSource& pnh, const DaBspPlannerOptions& options, int num_floors) {
   if (!options.scenario.empty()) return da_bsp::loadBelief(options.scenario, num_floors, options.initial);
-  const bool amcl = pnh.hasParam("initial_pose_x") || pnh.hasParam("initial_pose_y") || pnh.hasParam("initial_pose_a");
+  const bool amcl = pnh.has("initial_pose_x") || pnh.has("initial_pose_y") || pnh.has("initial_pose_a");
   XmlRpc::XmlRpcValue list;
-  if (pnh.getParam("initial_components", list)) {
+  if (pnh.get("initial_components", list)) {
     if (amcl) throw std::invalid_argument("set initial_components or AMCL's initial_pose_x/y/a, not both");
     return da_bsp::parseBelief(toYaml(list), num_floors, "initial_components", options.initial);
   }
@@ -242,11 +252,10 @@ da_bsp::Gmm loadInitialBelief(const ros::NodeHandle& pnh, const DaBspPlannerOpti
   load(pnh, "initial_cov_aa", aa);
   for (const auto& [name, v] :
        {std::pair<const char*, double>{"initial_pose_x", x}, {"initial_pose_y", y}, {"initial_pose_a", a}})
-    if (!(std::abs(v) <= da_bsp::kMaxCoordinate))
-      throw std::invalid_argument(paramName(pnh, name) + " must be finite, within 1e6");
+    if (!(std::abs(v) <= da_bsp::kMaxCoordinate)) throw std::invalid_argument(pnh.fullName(name) + " must be finite, within 1e6");
   for (const auto& [name, v] :
        {std::pair<const char*, double>{"initial_cov_xx", xx}, {"initial_cov_yy", yy}, {"initial_cov_aa", aa}})
-    if (!(v > 0.0 && v < 1e12)) throw std::invalid_argument(paramName(pnh, name) + " must be a variance above 0");
+    if (!(v > 0.0 && v < 1e12)) throw std::invalid_argument(pnh.fullName(name) + " must be a variance above 0");
   da_bsp::Component c;
   c.weight = 1.0;
   c.mean = Eigen::Vector3d(x, y, da_bsp::wrapAngle(a));

@@ -31,12 +31,13 @@ const char* typeName(const XmlRpc::XmlRpcValue& v) {
   throw std::invalid_argument(name + " must be " + expected + ", got " + got);
 }
 
-// The parameter's value, or false when it is not set.
-bool fetch(const ros::NodeHandle& nh, const std::string& name, XmlRpc::XmlRpcValue& v) {
-  return nh.getParam(name, v);
-}
-
 }  // namespace
+
+bool MapParams::get(const std::string& name, XmlRpc::XmlRpcValue& value) const {
+  if (map_.getType() != XmlRpc::XmlRpcValue::TypeStruct || !map_.hasMember(name)) return false;
+  value = map_[name];
+  return true;
+}
 
 double toNumber(XmlRpc::XmlRpcValue& v, const std::string& name) {
   if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
@@ -49,38 +50,38 @@ int toInteger(XmlRpc::XmlRpcValue& v, const std::string& name) {
   wrongType(v, name, "an integer");
 }
 
-void load(const ros::NodeHandle& nh, const std::string& name, double& value) {
+void load(const ParamSource& params, const std::string& name, double& value) {
   XmlRpc::XmlRpcValue v;
-  if (fetch(nh, name, v)) value = toNumber(v, name);
+  if (params.get(name, v)) value = toNumber(v, name);
 }
 
-void load(const ros::NodeHandle& nh, const std::string& name, int& value) {
+void load(const ParamSource& params, const std::string& name, int& value) {
   XmlRpc::XmlRpcValue v;
-  if (fetch(nh, name, v)) value = toInteger(v, name);
+  if (params.get(name, v)) value = toInteger(v, name);
 }
 
-void load(const ros::NodeHandle& nh, const std::string& name, long& value) {
+void load(const ParamSource& params, const std::string& name, long& value) {
   XmlRpc::XmlRpcValue v;
-  if (fetch(nh, name, v)) value = toInteger(v, name);
+  if (params.get(name, v)) value = toInteger(v, name);
 }
 
-void load(const ros::NodeHandle& nh, const std::string& name, bool& value) {
+void load(const ParamSource& params, const std::string& name, bool& value) {
   XmlRpc::XmlRpcValue v;
-  if (!fetch(nh, name, v)) return;
+  if (!params.get(name, v)) return;
   if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean) wrongType(v, name, "true or false");
   value = static_cast<bool>(v);
 }
 
-void load(const ros::NodeHandle& nh, const std::string& name, std::string& value) {
+void load(const ParamSource& params, const std::string& name, std::string& value) {
   XmlRpc::XmlRpcValue v;
-  if (!fetch(nh, name, v)) return;
+  if (!params.get(name, v)) return;
   if (v.getType() != XmlRpc::XmlRpcValue::TypeString) wrongType(v, name, "a string");
   value = static_cast<std::string>(v);
 }
 
-void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value) {
+void load(const ParamSource& params, const std::string& name, std::uint64_t& value) {
   XmlRpc::XmlRpcValue v;
-  if (!fetch(nh, name, v)) return;
+  if (!params.get(name, v)) return;
   const int n = toInteger(v, name);
   if (n < 0) throw std::invalid_argument(name + " must be non-negative (got " + std::to_string(n) + ")");
   value = static_cast<std::uint64_t>(n);

@@ -9,17 +9,60 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace da_bsp_ros {
 
+// Where the loaders read parameters: a node's namespace on the parameter server, or a map of them
+// (the parameter fuzz target, tests): the same loaders and checks for both.
+class ParamSource {
+ public:
+  virtual ~ParamSource() = default;
+  // The parameter `name`, or false when it is not set.
+  virtual bool get(const std::string& name, XmlRpc::XmlRpcValue& value) const = 0;
+  // Its full name, for messages.
+  virtual std::string fullName(const std::string& name) const = 0;
+  bool has(const std::string& name) const {
+    XmlRpc::XmlRpcValue v;
+    return get(name, v);
+  }
+};
+
+class NodeHandleParams final : public ParamSource {
+ public:
+  explicit NodeHandleParams(ros::NodeHandle nh) : nh_(std::move(nh)) {}
+  bool get(const std::string& name, XmlRpc::XmlRpcValue& value) const override { return nh_.getParam(name, value); }
+  std::string fullName(const std::string& name) const override { return nh_.resolveName(name); }
+
+ private:
+  ros::NodeHandle nh_;
+};
+
+// The members of an XmlRpc map (a struct) as parameters of the namespace `ns`.
+class MapParams final : public ParamSource {
+ public:
+  explicit MapParams(XmlRpc::XmlRpcValue map, std::string ns = "~") : map_(std::move(map)), ns_(std::move(ns)) {}
+  bool get(const std::string& name, XmlRpc::XmlRpcValue& value) const override;
+  std::string fullName(const std::string& name) const override { return ns_ + name; }
+
+ private:
+  mutable XmlRpc::XmlRpcValue map_;  // XmlRpcValue has no const lookup
+  std::string ns_;
+};
+
 // value = the parameter `name` if set, else value unchanged; throws std::invalid_argument naming the
 // parameter when it is set with the wrong type. An integer is a number; a number is not an integer.
-void load(const ros::NodeHandle& nh, const std::string& name, double& value);
-void load(const ros::NodeHandle& nh, const std::string& name, int& value);
-void load(const ros::NodeHandle& nh, const std::string& name, long& value);
-void load(const ros::NodeHandle& nh, const std::string& name, bool& value);
-void load(const ros::NodeHandle& nh, const std::string& name, std::string& value);
-void load(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value);  // seeds, counts (size_t)
+void load(const ParamSource& params, const std::string& name, double& value);
+void load(const ParamSource& params, const std::string& name, int& value);
+void load(const ParamSource& params, const std::string& name, long& value);
+void load(const ParamSource& params, const std::string& name, bool& value);
+void load(const ParamSource& params, const std::string& name, std::string& value);
+void load(const ParamSource& params, const std::string& name, std::uint64_t& value);  // seeds, counts (size_t)
+// The same from a node's namespace.
+template <typename T>
+void load(const ros::NodeHandle& nh, const std::string& name, T& value) {
+  load(NodeHandleParams(nh), name, value);
+}
 
 // An XmlRpc value as a number / an integer; throws std::invalid_argument naming `name` otherwise.
 double toNumber(XmlRpc::XmlRpcValue& v, const std::string& name);

@@ -6,6 +6,7 @@
 
 #include "da_bsp_planner/core/belief/belief_io.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
+#include "da_bsp_planner/ros/node_options.h"
 #include "da_bsp_planner/ros/params.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
@@ -169,6 +170,31 @@ TEST(Params, AParameterListParsesAsTheStartFileWouldAndRefusesTheSame) {
   list[0]["floor"] = 0;
   list[0]["weight"] = 0.0;
   EXPECT_THROW(da_bsp::parseBelief(toYaml(list), 1, "initial_components"), std::invalid_argument);
+}
+
+TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
+  // MapParams: the parameter fuzz target's source, read by the same loaders as the node's.
+  XmlRpc::XmlRpcValue map;
+  map["world"] = std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/two_rooms.yaml";
+  map["primitives"] = std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml";
+  map["sigma_hit"] = 0.3;
+  map["max_beams"] = 30;
+  const DaBspPlannerOptions o = DaBspPlannerOptions::fromParams(MapParams(map));
+  EXPECT_DOUBLE_EQ(o.laser.beams.sigma_hit, 0.3);
+  EXPECT_EQ(o.laser.beams.max_beams, 30);
+  EXPECT_DOUBLE_EQ(o.transform_tolerance, DaBspPlannerOptions().transform_tolerance);  // not set: the default
+  for (const auto& [name, value] : {std::pair<const char*, XmlRpc::XmlRpcValue>{"sigma_hit", XmlRpc::XmlRpcValue("abc")},
+                                    {"max_beams", XmlRpc::XmlRpcValue(2.5)},
+                                    {"world", XmlRpc::XmlRpcValue(5)}}) {
+    XmlRpc::XmlRpcValue bad = map;
+    bad[name] = value;
+    try {
+      DaBspPlannerOptions::fromParams(MapParams(bad));
+      ADD_FAILURE() << name << " taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
