@@ -34,7 +34,7 @@ PKGS=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # fuzzing (make fuzz; a smoke of each target in make test)
-  clang-14 libfuzzer-14-dev libclang-rt-14-dev llvm-14 clang-format-14
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev llvm-14 clang-format-14 pkg-config
   # plots, headless RViz screenshots
   python3-numpy python3-yaml python3-matplotlib xvfb xauth x11-apps imagemagick
 )
