@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/validation.h"
 
 namespace da_bsp {
@@ -37,8 +38,7 @@ PoseReporter::PoseReporter(PoseReportOptions options) : options_(options) {
 namespace {
 
 bool near(const Component& c, const Eigen::Vector3d& m, int floor, const PoseReportOptions& o) {
-  return c.floor == floor && (c.mean.head<2>() - m.head<2>()).norm() <= o.same_mode_xy &&
-         std::abs(wrapAngle(c.mean[2] - m[2])) <= o.same_mode_yaw;
+  return c.floor == floor && samePlace(c.mean, m, {o.same_mode_xy, o.same_mode_yaw});
 }
 
 }  // namespace

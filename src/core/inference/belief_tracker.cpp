@@ -7,6 +7,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
 
@@ -134,8 +135,7 @@ double BeliefTracker::explainedScale(const LaserModel& laser, double per_return)
 int BeliefTracker::holdLookAlikes(const LaserModel& laser, const Pose2& odom, const Gmm& before) {
   const GlobalSearchOptions& g = options_.global;
   const auto same = [&g](const Component& a, const Component& b) {
-    return a.floor == b.floor && std::hypot(a.mean[0] - b.mean[0], a.mean[1] - b.mean[1]) < g.min_separation &&
-           std::abs(wrapAngle(a.mean[2] - b.mean[2])) < g.min_separation_yaw;
+    return a.floor == b.floor && samePlace(a.mean, b.mean, {g.min_separation, g.min_separation_yaw});
   };
   std::vector<Component>& held = state_.belief.components;
   // The places of the belief, heaviest first: a place is its heaviest component and those near it.
@@ -254,9 +254,7 @@ double placeWeight(const Gmm& belief, const GlobalSearchOptions& g) {
   const Component& h = heaviest(belief);
   double w = 0.0;
   for (const Component& c : belief.components)
-    if (c.floor == h.floor && std::hypot(c.mean[0] - h.mean[0], c.mean[1] - h.mean[1]) < g.min_separation &&
-        std::abs(wrapAngle(c.mean[2] - h.mean[2])) < g.min_separation_yaw)
-      w += c.weight;
+    if (c.floor == h.floor && samePlace(c.mean, h.mean, {g.min_separation, g.min_separation_yaw})) w += c.weight;
   return w;
 }
 
@@ -520,8 +518,8 @@ void BeliefTracker::researchUnrepresented(const GlobalHypotheses& found) {
     Component* same = nullptr;
     for (std::size_t k = 0; k < n_held; ++k) {
       Component& h = state_.belief.components[k];
-      if (h.floor == c.floor && std::hypot(h.mean[0] - c.mean[0], h.mean[1] - c.mean[1]) < g.min_separation &&
-          std::abs(wrapAngle(h.mean[2] - c.mean[2])) < g.min_separation_yaw && (!same || h.weight > same->weight))
+      if (h.floor == c.floor && samePlace(h.mean, c.mean, {g.min_separation, g.min_separation_yaw}) &&
+          (!same || h.weight > same->weight))
         same = &h;
     }
     if (same) {

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/laser/loose_direction.h"
 
@@ -397,9 +398,7 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   std::sort(leaves.begin(), leaves.end(), better);
   auto apart = [&](int floor, const Eigen::Vector3d& m, const std::vector<Leaf>& kept) {
     for (const Leaf& k : kept)
-      if (k.floor == floor && std::hypot(k.pose.x - m.x(), k.pose.y - m.y()) < kBucket &&
-          std::abs(wrapAngle(k.pose.yaw - m.z())) < kBucketYaw)
-        return false;
+      if (k.floor == floor && samePlace(k.pose.vector(), m, {kBucket, kBucketYaw})) return false;
     return true;
   };
   std::vector<Leaf> distinct_leaves;
@@ -419,8 +418,7 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   // The optimum already found within min_separation of m, if any.
   auto near = [&](int floor, const Eigen::VectorXd& m) -> int {
     for (std::size_t k = 0; k < found.size(); ++k)
-      if (found[k].floor == floor && (found[k].mean.head<2>() - m.head<2>()).norm() < o.min_separation &&
-          std::abs(wrapAngle(found[k].mean[2] - m[2])) < o.min_separation_yaw)
+      if (found[k].floor == floor && samePlace(found[k].mean, m, {o.min_separation, o.min_separation_yaw}))
         return static_cast<int>(k);
     return -1;
   };
@@ -508,8 +506,7 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
     const Leaf& l = distinct_leaves[index];
     // A start beside an optimum already found converges to it: not worth a refine.
     const bool known = std::any_of(found.begin(), found.end(), [&](const Component& c) {
-      return c.floor == l.floor && std::hypot(c.mean[0] - l.pose.x, c.mean[1] - l.pose.y) < kBucket &&
-             std::abs(wrapAngle(c.mean[2] - l.pose.yaw)) < kBucketYaw;
+      return c.floor == l.floor && samePlace(c.mean, l.pose.vector(), {kBucket, kBucketYaw});
     });
     if (known) continue;
     if (refined >= budget && budget < 4 * o.max_refine && unrefinedShare(index) > 0.01) budget += kBatch;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/state_space.h"
 #include "da_bsp_planner/core/common/validation.h"
@@ -153,9 +154,7 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
   for (std::size_t i = 0; i < scored.size() && static_cast<int>(out.size()) < count; ++i) {
     if (i == head) std::sort(scored.begin() + static_cast<std::ptrdiff_t>(head), scored.end(), higher);
     const Scored& c = scored[i];
-    const bool near = std::any_of(out.begin(), out.end(), [&](const Pose2& q) {
-      return std::hypot(q.x - c.pose.x, q.y - c.pose.y) < 1.0 && std::abs(wrapAngle(q.yaw - c.pose.yaw)) < 0.5;
-    });
+    const bool near = std::any_of(out.begin(), out.end(), [&](const Pose2& q) { return samePlace(q, c.pose, {1.0, 0.5}); });
     if (!near) out.push_back(c.pose);
   }
   return out;
@@ -175,9 +174,7 @@ LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, cons
   for (const Solved& done : solved_) {
     if (done.floor != s.floor || done.prior.mean != prior.mean || done.prior.cov != prior.cov) continue;
     const Eigen::VectorXd& m = done.local.posterior.mean;
-    if (std::hypot(m[0] - start.x, m[1] - start.y) <= o.search_step &&
-        std::abs(wrapAngle(m[2] - start.yaw)) <= 2.0 * o.search_yaw_step)
-      return done.local;
+    if (samePlace(m, start.vector(), {o.search_step, 2.0 * o.search_yaw_step})) return done.local;
   }
   const ScanMatch m = model_.matcher().match(beams_, *floor.field, prior, start);
   out.status = m.status;
@@ -206,8 +203,8 @@ std::vector<LocalPosterior> LaserLikelihood::solveAll(const Gaussian& prior, int
     if (!local.usable()) continue;
     // Two starts that converge to one optimum are one hypothesis.
     const bool seen = std::any_of(out.begin(), out.end(), [&](const LocalPosterior& o) {
-      return (o.posterior.mean.head<2>() - local.posterior.mean.head<2>()).norm() < model_.options().search_step &&
-             std::abs(wrapAngle(o.posterior.mean[2] - local.posterior.mean[2])) < 2.0 * model_.options().search_yaw_step;
+      return samePlace(o.posterior.mean, local.posterior.mean,
+                       {model_.options().search_step, 2.0 * model_.options().search_yaw_step});
     });
     if (!seen) out.push_back(std::move(local));
   }

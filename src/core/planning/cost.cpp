@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "da_bsp_planner/core/belief/pose_report.h"
+#include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/validation.h"
 
@@ -46,8 +47,9 @@ namespace {
 // report groups them (same floor, within same_mode_xy, and same_mode_yaw where there is a heading).
 bool oneMode(const Component& c, const Component& at) {
   const PoseReportOptions o;
-  if (c.floor != at.floor || c.mean.size() < 2 || (c.mean.head(2) - at.mean.head(2)).norm() > o.same_mode_xy) return false;
-  return c.mean.size() < 3 || std::abs(wrapAngle(c.mean[2] - at.mean[2])) <= o.same_mode_yaw;
+  if (c.floor != at.floor || c.mean.size() < 2) return false;
+  if (c.mean.size() < 3) return (c.mean.head(2) - at.mean.head(2)).norm() < o.same_mode_xy;  // no heading
+  return samePlace(c.mean, at.mean, {o.same_mode_xy, o.same_mode_yaw});
 }
 
 double modeEntropy(const Gmm& gmm) {

@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/se2.h"
 
 namespace da_bsp {
@@ -54,6 +55,16 @@ TEST(Se2, ComposeCovarianceMatchesMonteCarlo) {
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (const auto& x : xs) cov += (x - mean) * (x - mean).transpose() / (N - 1);
   EXPECT_LT((cov - predicted).cwiseAbs().maxCoeff(), 0.1 * predicted.cwiseAbs().maxCoeff());
+}
+
+TEST(SamePlace, PositionAndWrappedYawUnderTheirBounds) {
+  const PlaceBounds b{1.0, 0.5};
+  EXPECT_TRUE(samePlace(Pose2{0.0, 0.0, 3.1}, Pose2{0.6, 0.6, -3.1}, b));  // 0.85 m, 0.08 rad across +-pi
+  EXPECT_FALSE(samePlace(Pose2{0.0, 0.0, 0.0}, Pose2{0.8, 0.8, 0.0}, b));  // 1.13 m
+  EXPECT_FALSE(samePlace(Pose2{0.0, 0.0, 0.0}, Pose2{0.0, 0.0, 0.6}, b));
+  EXPECT_FALSE(samePlace(Pose2{0.0, 0.0, 0.0}, Pose2{1.0, 0.0, 0.0}, b));  // the bounds are open
+  const Eigen::VectorXd mean = Eigen::Vector3d(2.0, 1.0, -3.0);
+  EXPECT_TRUE(samePlace(mean, Pose2{2.3, 1.0, 3.0}.vector(), b));
 }
 
 }  // namespace
