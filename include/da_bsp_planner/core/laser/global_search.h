@@ -7,12 +7,15 @@
 // prior of the pose's cell) max-pooled over 2^h x 2^h blocks bound the score of every pose in a
 // block, so whole blocks are discarded at once; at the finest level the bound covers every pose within
 // half a cell and half a yaw step of the lattice pose. Nodes are expanded best first; the bar is the
-// best score reached exactly at a visited pose; a bound's sum stops once the returns left cannot lift
-// it to the bar. The threads share the top nodes out by yaw and keep one bar. Guarantee: every pose (not just lattice pose) whose
-// score is within log(global_evidence_ratio) (+ a margin for the Laplace term) of the best is in a visited
-// leaf, unless the node budget runs out first (`complete` says which); then the best ones were. Visited poses are kept per place
-// (1 m x 0.5 rad buckets), refined by the Ceres scan matcher and weighted by their Laplace evidence under the tempered beam model
-// and the presence prior. Every distinct optimum within global_evidence_ratio of the best becomes a component, up to
+// best score reached from below at a visited pose (each return anywhere in its cell); a bound's sum
+// stops once the returns left cannot lift it to the bar. The threads share the top nodes out by yaw,
+// each with its own bar and an even share of the node budget, so that a scan gives the same
+// hypotheses at every run. Guarantee: every pose (not just lattice pose) whose score is within
+// log(global_evidence_ratio) (+ a margin for the Laplace term) of the best is in a visited leaf, unless
+// the node budget runs out first (`complete` says which); then the best ones were. Visited poses are
+// kept per bucket of about the scan matcher's basin (0.35 m x 0.15 rad), ranked by the full model,
+// refined by the Ceres scan matcher best first (a budget of max_refine) and weighted by their Laplace
+// evidence under the tempered beam model and the presence prior. Every distinct optimum within global_evidence_ratio of the best becomes a component, up to
 // global_hypotheses; the mass beyond the cap is reported.
 #pragma once
 
