@@ -9,9 +9,12 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "da_bsp_planner");
   ros::NodeHandle nh, pnh("~");
   std::unique_ptr<da_bsp_ros::DaBspPlannerNode> node;
+  da_bsp_ros::AmclNamesRead amcl;
+  da_bsp_ros::DaBspPlannerOptions options;
   try {
-    const da_bsp_ros::AmclNamesRead amcl = da_bsp_ros::readAmclNames(pnh);  // a launch file written for AMCL
-    node = std::make_unique<da_bsp_ros::DaBspPlannerNode>(nh, pnh, da_bsp_ros::DaBspPlannerOptions::fromParams(pnh));
+    amcl = da_bsp_ros::readAmclNames(pnh);  // a launch file written for AMCL
+    options = da_bsp_ros::DaBspPlannerOptions::fromParams(pnh);
+    node = std::make_unique<da_bsp_ros::DaBspPlannerNode>(nh, pnh, options);
     node->setAmclNamesRead(amcl);
   } catch (const std::exception& e) {
     ROS_FATAL("da_bsp_planner: %s", e.what());
@@ -24,6 +27,19 @@ int main(int argc, char** argv) {
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.1));
     } catch (const std::exception& e) {
       node->callbackFailed(e.what());
+    }
+    // set_map: the node starts again on the new map, between callbacks (never under its own).
+    if (std::optional<da_bsp_ros::MapSwitch> next = node->takeMapSwitch()) {
+      node.reset();
+      try {
+        da_bsp_ros::DaBspPlannerOptions on_one_floor = options;
+        on_one_floor.initialpose_floor = 0;  // set_map's world has one floor
+        node = std::make_unique<da_bsp_ros::DaBspPlannerNode>(nh, pnh, on_one_floor, std::move(next));
+        node->setAmclNamesRead(amcl);
+      } catch (const std::exception& e) {
+        ROS_FATAL("da_bsp_planner: set_map: %s", e.what());
+        return 1;
+      }
     }
   }
   return 0;

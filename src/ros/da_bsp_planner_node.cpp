@@ -36,11 +36,14 @@ da_bsp::World waitForMap(ros::NodeHandle& nh, const std::string& topic) {
 }
 }  // namespace
 
-DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options)
+DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options,
+                                   std::optional<MapSwitch> switched)
     : nh_(nh),
       pnh_(pnh),
       options_(std::move(options)),
-      world_(options_.map_topic.empty() ? da_bsp::loadWorld(options_.world) : waitForMap(nh, options_.map_topic)),
+      world_(switched                     ? std::move(switched->world)
+             : options_.map_topic.empty() ? da_bsp::loadWorld(options_.world)
+                                          : waitForMap(nh, options_.map_topic)),
       events_(world_, options_.events),
       motion_(options_.motion),
       primitives_(da_bsp::loadPrimitives(options_.primitives)),
@@ -52,7 +55,13 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " +
                                 options_.world);
-  if (const da_bsp::Gmm start = loadInitialBelief(pnh_, options_, static_cast<int>(world_.floors.size())); !start.empty()) {
+  if (switched) {
+    options_.world.clear();  // the world is set_map's: no world file, no aliasing map of one
+    options_.aliasing_map.clear();
+    tracker_.setInitialPose(switched->start);
+    start_belief_ = tracker_.belief();
+  } else if (const da_bsp::Gmm start = loadInitialBelief(pnh_, options_, static_cast<int>(world_.floors.size()));
+             !start.empty()) {
     tracker_.setBelief(start);
     start_belief_ = tracker_.belief();
   }
@@ -117,6 +126,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   initialpose_sub_ = nh_.subscribe("initialpose", 2, &DaBspPlannerNode::onInitialPose, this);
   global_srv_ = nh_.advertiseService("global_localization", &DaBspPlannerNode::onGlobalLocalization, this);
   nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &DaBspPlannerNode::onNoMotionUpdate, this);
+  set_map_srv_ = nh_.advertiseService("set_map", &DaBspPlannerNode::onSetMap, this);
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &DaBspPlannerNode::publishDiagnostics, this);
   if (options_.save_pose_rate > 0.0) {
     if (pnh_.hasParam("initial_components"))
@@ -307,6 +317,55 @@ bool DaBspPlannerNode::onGlobalLocalization(std_srvs::Empty::Request&, std_srvs:
   tracker_.requestGlobalLocalization();
   ROS_INFO("da_bsp_planner: global localization at the next scan");
   return true;
+}
+
+bool DaBspPlannerNode::onSetMap(nav_msgs::SetMap::Request& req, nav_msgs::SetMap::Response& res) {
+  // SetMap's answer is a bool: the reason for a refusal goes to the log, as a bad message's does.
+  res.success = false;
+  MapSwitch next;
+  try {
+    next.world = toWorld(req.map);
+  } catch (const std::exception& e) {
+    ROS_WARN("da_bsp_planner: set_map refused: the map: %s", e.what());
+    return true;
+  }
+  const geometry_msgs::PoseWithCovarianceStamped& msg = req.initial_pose;
+  const auto& p = msg.pose.pose;
+  double yaw;
+  std::string why;
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != next.world.frame)
+    why = "the pose is in frame '" + msg.header.frame_id + "', not the map's " + next.world.frame;
+  else if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
+    why = "the pose has a non-unit quaternion";
+  Eigen::Matrix3d cov = planarCovariance(msg.pose.covariance);
+  if (why.empty()) {
+    const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(next.world, 0, {p.position.x, p.position.y, yaw}, cov);
+    why = check.error;
+    if (check.no_covariance) {
+      const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
+      cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+    }
+  }
+  if (!why.empty()) {
+    ROS_WARN("da_bsp_planner: set_map refused: %s", why.c_str());
+    return true;
+  }
+  next.start.mean = Eigen::Vector3d(p.position.x, p.position.y, yaw);
+  next.start.cov = cov;
+  next.start.floor = 0;
+  ROS_INFO("da_bsp_planner: set_map: a %u x %u map at %.3f m, the pose (%.2f, %.2f, %.2f): starting again on them",
+           req.map.info.width, req.map.info.height, req.map.info.resolution, p.position.x, p.position.y, yaw);
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  map_switch_ = std::move(next);
+  res.success = true;
+  return true;
+}
+
+std::optional<MapSwitch> DaBspPlannerNode::takeMapSwitch() {
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  std::optional<MapSwitch> out = std::move(map_switch_);
+  map_switch_.reset();
+  return out;
 }
 
 bool DaBspPlannerNode::onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {

@@ -2,7 +2,7 @@
 """rostest (amcl_drop_in.test): the node where AMCL ran. An initialpose as RViz sends it, at the bag's
 start, gives amcl_pose in the map frame within 0.3 m of the truth; before it, as AMCL, the node starts
 from initial_pose_x/y/a (0, 0, 0), publishes map->odom from the first scan and latches amcl_pose; global_localization and
-request_nomotion_update answer; the node's own grid is on da_bsp_planner/map, not on map. With
+request_nomotion_update answer; set_map starts it again on a map and a pose; the node's own grid is on da_bsp_planner/map, not on map. With
 ~map_topic (amcl_map_topic.test) the map comes from map_server's stand-in and the node publishes none."""
 import math
 import sys
@@ -15,6 +15,8 @@ import rostest
 import rosservice
 from da_bsp_planner.msg import GroundTruth
 from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
+from nav_msgs.msg import OccupancyGrid
+from nav_msgs.srv import SetMap
 from tf2_msgs.msg import TFMessage
 from diagnostic_msgs.msg import DiagnosticArray
 from std_srvs.srv import Empty
@@ -99,6 +101,30 @@ class TestAmclDropIn(unittest.TestCase):
             self.assertIn("/da_bsp_planner/map", topics)
             self.assertNotIn("/map", topics, "the node publishes map, which is map_server's")
         self.assertIn("/request_nomotion_update", rosservice.get_service_list())
+        # set_map (AMCL's): a map and a pose on it. A pose off the map is refused; one at the robot is
+        # taken, and amcl_pose comes from it on the new map.
+        grid = rospy.wait_for_message("/map" if rospy.get_param("~map_topic", False) else "/da_bsp_planner/map",
+                                      OccupancyGrid, timeout=10.0)
+        set_map = rospy.ServiceProxy("set_map", SetMap)
+        off = PoseWithCovarianceStamped()
+        off.header.frame_id = "map"
+        off.pose.pose.position.x = 1e6
+        off.pose.pose.orientation.w = 1.0
+        self.assertFalse(set_map(grid, off).success, "set_map took a pose 1000 km off the map")
+        here = PoseWithCovarianceStamped()
+        here.header.frame_id = "map"
+        here.pose = poses[-1].pose
+        sent = rospy.Time.now()
+        self.assertTrue(set_map(grid, here).success)
+        deadline = time.time() + 20.0
+        while time.time() < deadline and not any(q.header.stamp > sent for q in poses):
+            time.sleep(0.05)
+        after = [q for q in poses if q.header.stamp > sent]
+        self.assertTrue(after, "no amcl_pose after set_map")
+        moved = math.hypot(after[0].pose.pose.position.x - here.pose.pose.position.x,
+                           after[0].pose.pose.position.y - here.pose.pose.position.y)
+        print("[amcl drop-in] set_map: the first amcl_pose on the new map %.2f m from the pose sent" % moved)
+        self.assertLess(moved, 0.5)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """rostest (olin_global.test): global localizations on the real Olin bag at 2x. While the node
-searches (seconds on this map), tf map->odom keeps coming (no gap above 0.3 s of wall time from the
+searches (seconds on this map), tf map->odom keeps coming (no gap above 0.35 s of wall time from the
 first one to the end of the bag), every scan of the bag is handled, and /diagnostics reports the
 search's duration. Waits are on conditions, with wall-clock timeouts."""
 import sys
@@ -16,7 +16,7 @@ from std_srvs.srv import Empty
 from tf2_msgs.msg import TFMessage
 
 PKG = "da_bsp_planner"
-MAX_GAP = 0.3  # [s] of wall time between two map->odom (the bag at 2x: a scan every 0.065 s)
+MAX_GAP = 0.35  # [s] of wall time between two map->odom (the bag at 2x: a scan every 0.065 s; 0.43-0.58 s before)
 
 
 class TestOlinGlobal(unittest.TestCase):

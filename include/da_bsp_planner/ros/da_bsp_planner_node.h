@@ -17,7 +17,9 @@
 //   loop is the core's BeliefTracker.
 // Services: plan_action (da_bsp_planner/PlanAction), on its own queue and thread so scans keep
 //   flowing during a plan; global_localization (std_srvs/Empty): global hypotheses from the next scan;
-//   request_nomotion_update (std_srvs/Empty): the next scan updates the belief without motion (as AMCL).
+//   request_nomotion_update (std_srvs/Empty): the next scan updates the belief without motion (as AMCL);
+//   set_map (nav_msgs/SetMap, as AMCL): a new one-floor map and a pose on it; the node starts again on
+//   them (takeMapSwitch: main builds the node anew).
 #pragma once
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -26,6 +28,7 @@
 #include <message_filters/subscriber.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/SetMap.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
@@ -64,14 +67,24 @@
 
 namespace da_bsp_ros {
 
+// A set_map request that passed its checks: the world from its grid and the start on it.
+struct MapSwitch {
+  da_bsp::World world;
+  da_bsp::Component start;
+};
+
 class DaBspPlannerNode {
  public:
-  DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options);
+  // With `switched`, its world and start instead of the options' world and start belief.
+  DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options,
+                   std::optional<MapSwitch> switched = std::nullopt);
   ~DaBspPlannerNode();
   // A callback threw `what` (main's spin loop caught it): counted, in the diagnostics, logged.
   // What readAmclNames did with a launch file's AMCL names, shown in /diagnostics.
   void setAmclNamesRead(const AmclNamesRead& read);
   void callbackFailed(const std::string& what);
+  // The map set_map accepted, once (the node cannot replace its world under its own callbacks).
+  std::optional<MapSwitch> takeMapSwitch();
 
  private:
   // A checked scan with the laser model of its frame, mount and layout.
@@ -87,6 +100,7 @@ class DaBspPlannerNode {
   bool onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res);
   bool onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onSetMap(nav_msgs::SetMap::Request& req, nav_msgs::SetMap::Response& res);
   // With belief_mutex_ held. `odom`: odom->base at `stamp`, so that `pose` between updates is the
   // last update's mode carried by the odometry to it (never an old pose under a new stamp).
   void publish(const ros::Time& stamp, const std::optional<da_bsp::Pose2>& odom = std::nullopt);
@@ -151,7 +165,8 @@ class DaBspPlannerNode {
   da_bsp::TrackReporter reporter_;  // pose, state and map->odom, as the whole-run evaluation says them
   da_bsp::LocalizationState state_ = da_bsp::LocalizationState::kUninitialized;
   ros::Publisher state_pub_;  // localization_state (latched)
-  ros::ServiceServer global_srv_, nomotion_srv_;
+  ros::ServiceServer global_srv_, nomotion_srv_, set_map_srv_;
+  std::optional<MapSwitch> map_switch_;  // guarded by belief_mutex_
   ros::WallTimer diagnostics_timer_;
   ros::WallTimer save_pose_timer_;                              // save_pose_rate: ~initial_pose_* for a restart, as AMCL's
   std::optional<geometry_msgs::PoseWithCovariance> last_pose_;  // the last published `pose`
