@@ -39,7 +39,7 @@ CalibrationRecorder::CalibrationRecorder(TruthBounds bounds, int bins) : bounds_
   if (bins < 1) throw std::invalid_argument("calibration bins must be >= 1");
 }
 
-void CalibrationRecorder::add(const Gmm& belief, const Pose2& truth, int truth_floor) {
+void CalibrationRecorder::add(const Gmm& belief, const Pose2& truth, int truth_floor, double unrepresented) {
   if (belief.empty()) {
     confidence_.push_back(0.0);
     right_.push_back(false);
@@ -49,11 +49,13 @@ void CalibrationRecorder::add(const Gmm& belief, const Pose2& truth, int truth_f
   }
   // The claim the node makes: its pose report's mode (pose_report.h: the components within 1 m and
   // 0.5 rad of the one whose neighbourhood weighs most), at that mode's weight; right when one of the
-  // mode's components holds the truth.
+  // mode's components holds the truth. The weight of the places the mixture does not hold (a global
+  // search's cap) is in none of them, as the node's pose report says (track_report.h).
   const Component& h = heaviestMode(belief);
-  confidence_.push_back(modeWeight(belief, h));
+  const double held = 1.0 - unrepresented;
+  confidence_.push_back(held * modeWeight(belief, h));
   right_.push_back(modeHoldsTruth(belief, h, truth, truth_floor, bounds_));
-  const double on_truth = weightOnTruth(belief, truth, truth_floor, bounds_);
+  const double on_truth = held * weightOnTruth(belief, truth, truth_floor, bounds_);
   on_truth_.push_back(on_truth);
   if (!(on_truth > 0.0)) ++truth_missing_;
 }

@@ -1,11 +1,14 @@
 #include "da_bsp_planner/paper/calibration_trials.h"
 
+#include "da_bsp_planner/paper/whole_run.h"
+
 #include <chrono>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/belief/pose_report.h"
+#include "da_bsp_planner/paper/whole_run.h"
 
 namespace da_bsp {
 
@@ -51,7 +54,15 @@ void runTrials(const LaserModel& model, const SceneEvents& events, const std::ve
       out.global_incomplete += !g.complete;
       const Gmm& found = g.belief;
       if (o.list_confident_wrong) listIfConfidentWrong("global", model.world(), found, c);
-      out.global.add(found, c.truth, c.floor);
+      if (o.global_dump && !found.empty()) {
+        const Component& mode = heaviestMode(found);
+        const double fit = scanFit(model, c.scan, compose(Pose2::fromVector(mode.mean), model.baseToLaser()));
+        for (const Component& comp : found.components)
+          *o.global_dump << done << ',' << comp.weight << ',' << comp.mean[0] << ',' << comp.mean[1] << ',' << comp.mean[2] << ','
+                         << comp.floor << ',' << holdsTruth(comp, c.truth, c.floor, TruthBounds()) << ',' << fit << ','
+                         << g.complete << ',' << g.dropped_mass << '\n';
+      }
+      out.global.add(found, c.truth, c.floor, g.dropped_mass);  // the tracker keeps it unrepresented
     }
     if (!o.da_update) continue;
     Gmm prior;

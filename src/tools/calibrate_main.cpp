@@ -5,7 +5,7 @@
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
 //   calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log F] [--trials N]
-//   [--effective-beams 0,8,...] [--global-effective-beams N] [--max-search-nodes N]
+//   [--effective-beams 0,8,...] [--global-effective-beams N] [--max-search-nodes N] [--global-dump PREFIX]
 //             [--see-through-tolerance M] [--root REPO] [--shared DIR]
 //             [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
 // Data sets: sim, the shipped worlds (four_floors, two_rooms, two_corridors, willow) with ray-cast
@@ -15,6 +15,7 @@
 // tracks it from the global localization of its first scan, kept where the scan fits the map; the
 // buildings (intel-split, csail, freiburg-101, orebro, seattle), each CARMEN log's later half in a map
 // of its first half (runBuilding).
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -90,6 +92,9 @@ void applyTolerance(LaserModelOptions& o) {
 }
 
 long g_max_search_nodes = 0;  // --max-search-nodes N (0: the configured)
+std::string g_dump_prefix;    // --global-dump PREFIX
+std::mutex g_dumps_mutex;
+std::vector<std::unique_ptr<std::ofstream>> g_dumps;
 
 // One data set's trials: seeded, with its progress line, the search budget as asked.
 TrialOptions trialOptions(std::uint64_t seed, const std::string& label) {
@@ -98,6 +103,15 @@ TrialOptions trialOptions(std::uint64_t seed, const std::string& label) {
   to.list_confident_wrong = g_list;
   to.progress = progressOf(label);
   if (g_max_search_nodes > 0) to.global.max_search_nodes = g_max_search_nodes;
+  if (!g_dump_prefix.empty()) {  // --global-dump PREFIX: PREFIX_<label>.csv
+    std::string name = label;
+    for (char& ch : name)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-') ch = '_';
+    std::lock_guard<std::mutex> lock(g_dumps_mutex);
+    g_dumps.push_back(std::make_unique<std::ofstream>(g_dump_prefix + "_" + name + ".csv"));
+    *g_dumps.back() << "trial,weight,x,y,yaw,floor,holds_truth,fit,complete,dropped_mass\n";
+    to.global_dump = g_dumps.back().get();
+  }
   return to;
 }
 
@@ -275,7 +289,8 @@ int main(int argc, char** argv) {
     if (k == "--help" || k == "-h" || a + 1 >= argc) {
       std::cerr << "usage: calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log FILE] "
                    "[--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
-                   "                 [--global-effective-beams N] [--see-through-tolerance M] [--max-search-nodes N]\n"
+                   "                 [--global-effective-beams N] [--see-through-tolerance M] [--max-search-nodes N] "
+                   "[--global-dump PREFIX]\n"
                    "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S]\n"
                    "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
       return k == "--help" || k == "-h" ? 0 : 2;
@@ -307,6 +322,8 @@ int main(int argc, char** argv) {
       g_global_effective_beams = std::stod(v);
     else if (k == "--max-search-nodes")
       g_max_search_nodes = std::stol(v);
+    else if (k == "--global-dump")
+      g_dump_prefix = v;
     else if (k == "--crop") {
       const auto parts = split(v);
       if (parts.size() != 2) {

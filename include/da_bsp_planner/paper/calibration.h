@@ -55,7 +55,8 @@ class CalibrationRecorder {
  public:
   explicit CalibrationRecorder(TruthBounds bounds = TruthBounds(), int bins = 10);
   // One trial's belief against the truth; an empty belief counts as a wrong prediction of confidence 0.
-  void add(const Gmm& belief, const Pose2& truth, int truth_floor);
+  // `unrepresented`: the weight of the places `belief` does not hold (its weights are shares of the rest).
+  void add(const Gmm& belief, const Pose2& truth, int truth_floor, double unrepresented = 0.0);
   void merge(const CalibrationRecorder& other);
   CalibrationSummary summary() const;
   std::size_t trials() const { return confidence_.size(); }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <ostream>
 #include <random>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct TrialOptions {
   bool da_update = true;
   bool list_confident_wrong = false;                       // print each confident-wrong trial (truth, claim) to stderr
   std::function<void(std::size_t, std::size_t)> progress;  // (cases done, total) before each case and at the end
+  // Each global localization's components as CSV rows (trial, weight, x, y, yaw, floor, holds the
+  // truth, the scan's fit at the heaviest mode, complete, the mass the cap dropped), for analyses of the weights offline.
+  std::ostream* global_dump = nullptr;
 };
 
 struct TrialRecorders {

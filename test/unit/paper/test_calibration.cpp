@@ -32,6 +32,19 @@ TEST(Calibration, ScoresThePoseReportsModeAtItsWeight) {
   EXPECT_NEAR(s.ece, 0.2, 1e-9);
 }
 
+// A global search whose cap dropped 0.3 of the mass: the node reports the mode at 0.7 of its share
+// (track_report.h), and that is the claim scored.
+TEST(Calibration, TheMassAGlobalSearchDroppedIsInNoClaim) {
+  Gmm g;
+  g.components = {at(1.0, 0.0, 0.0)};
+  CalibrationRecorder r;
+  r.add(g, Pose2{0.1, 0.0, 0.0}, 0, 0.3);
+  const CalibrationSummary s = r.summary();
+  EXPECT_EQ(s.right, 1u);
+  EXPECT_NEAR(s.ece, 0.3, 1e-9);
+  EXPECT_NEAR(s.mean_weight_on_truth, 0.7, 1e-9);
+}
+
 // A hypothesis spread along a corridor holds a truth 2 m from its mean; a tight one does not.
 TEST(Calibration, AHypothesisSpreadAlongACorridorHoldsTheTruthWithinItsSpread) {
   Component corridor = at(1.0, 0.0, 0.0);
