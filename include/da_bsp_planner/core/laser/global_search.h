@@ -15,8 +15,9 @@
 // the node budget runs out first (`complete` says which); then the best ones were. Visited poses are
 // kept per bucket of about the scan matcher's basin (0.35 m x 0.15 rad), ranked by the full model,
 // refined by the Ceres scan matcher best first (a budget of max_refine) and weighted by their Laplace
-// evidence under the tempered beam model and the presence prior. Every distinct optimum within global_evidence_ratio of the best becomes a component, up to
-// global_hypotheses; the mass beyond the cap is reported.
+// evidence under the tempered beam model and the presence prior. Every distinct optimum within
+// global_evidence_ratio of the best becomes a component, up to global_hypotheses; the mass beyond the
+// cap is reported.
 #pragma once
 
 #include <cstddef>
