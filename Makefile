@@ -20,7 +20,7 @@ deps:
 sync:
 	mkdir -p $(PKG)
 	[ ! -L $(PKG)/config ] || rm $(PKG)/config  # a link in earlier workspaces
-	rsync -a --checksum --delete --exclude /build --exclude /.git ./ $(PKG)/
+	rsync -a --no-times --checksum --delete --exclude /build --exclude /.git ./ $(PKG)/  # a changed file gets a new mtime, so make rebuilds it
 
 build: deps sync
 	start=$$(date +%s) && cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) && \

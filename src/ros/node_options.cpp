@@ -214,8 +214,7 @@ void DaBspPlannerOptions::validate() const {
   if (!(planner.plan_timeout > 0.0))
     throw std::invalid_argument("plan_timeout must be positive (got " + std::to_string(planner.plan_timeout) + ")");
   requireAtLeast("initialpose_floor", initialpose_floor, 0);
-  requirePositive("initial_sigma_xy", initial.initial_sigma_xy);
-  requirePositive("initial_sigma_yaw", initial.initial_sigma_yaw);
+  initial.validate();
   laser.validate();
   tracker.validate();
   planner.validate();
@@ -255,7 +254,8 @@ da_bsp::Gmm loadInitialBelief(const ParamSource& pnh, const DaBspPlannerOptions&
     if (!(std::abs(v) <= da_bsp::kMaxCoordinate)) throw std::invalid_argument(pnh.fullName(name) + " must be finite, within 1e6");
   for (const auto& [name, v] :
        {std::pair<const char*, double>{"initial_cov_xx", xx}, {"initial_cov_yy", yy}, {"initial_cov_aa", aa}})
-    if (!(v > 0.0 && v < 1e12)) throw std::invalid_argument(pnh.fullName(name) + " must be a variance above 0");
+    if (!(v >= da_bsp::kMinSigma * da_bsp::kMinSigma && v <= da_bsp::kMaxSigma * da_bsp::kMaxSigma))
+      throw std::invalid_argument(pnh.fullName(name) + " must be a variance in [1e-12, 1e12]");
   da_bsp::Component c;
   c.weight = 1.0;
   c.mean = Eigen::Vector3d(x, y, da_bsp::wrapAngle(a));

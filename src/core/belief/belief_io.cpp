@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace da_bsp {
 namespace {
@@ -23,7 +25,23 @@ double positive(const YAML::Node& n, const std::string& key, const std::string& 
   return v;
 }
 
+double sigma(const YAML::Node& n, const std::string& key, const std::string& where, double fallback) {
+  const double v = field<double>(n, key, where, fallback);
+  if (!(v >= kMinSigma && v <= kMaxSigma))
+    throw std::invalid_argument(where + "." + key + " must be a standard deviation in [1e-6, 1e6] (got " + std::to_string(v) +
+                                ")");
+  return v;
+}
+
 }  // namespace
+
+void BeliefDefaults::validate() const {
+  for (const auto& [name, v] :
+       {std::pair<const char*, double>{"initial_sigma_xy", initial_sigma_xy}, {"initial_sigma_yaw", initial_sigma_yaw}})
+    if (!(v >= kMinSigma && v <= kMaxSigma))
+      throw std::invalid_argument(std::string(name) + " must be a standard deviation in [1e-6, 1e6] (got " + std::to_string(v) +
+                                  ")");
+}
 
 Gmm parseBelief(const YAML::Node& list, int num_floors, const std::string& where, const BeliefDefaults& d) {
   if (!list || !list.IsSequence()) throw std::invalid_argument(where + " must be a list");
@@ -33,10 +51,10 @@ Gmm parseBelief(const YAML::Node& list, int num_floors, const std::string& where
     const YAML::Node n = list[k];
     if (!n.IsMap()) throw std::invalid_argument(name + " must be a map");
     if (!n["x"] || !n["y"]) throw std::invalid_argument(name + " needs x and y");
-    const double sxy = positive(n, "sigma_xy", name, d.initial_sigma_xy);
-    const double syaw = positive(n, "sigma_yaw", name, d.initial_sigma_yaw);
-    const double sx = positive(n, "sigma_x", name, sxy);  // along-x drift, e.g. after a corridor
-    const double sy = positive(n, "sigma_y", name, sxy);
+    const double sxy = sigma(n, "sigma_xy", name, d.initial_sigma_xy);
+    const double syaw = sigma(n, "sigma_yaw", name, d.initial_sigma_yaw);
+    const double sx = sigma(n, "sigma_x", name, sxy);  // along-x drift, e.g. after a corridor
+    const double sy = sigma(n, "sigma_y", name, sxy);
     Component c;
     c.mean =
         Eigen::Vector3d(field<double>(n, "x", name, NAN), field<double>(n, "y", name, NAN), field<double>(n, "yaw", name, 0.0));

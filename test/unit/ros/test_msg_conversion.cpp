@@ -185,7 +185,9 @@ TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
   EXPECT_DOUBLE_EQ(o.transform_tolerance, DaBspPlannerOptions().transform_tolerance);  // not set: the default
   for (const auto& [name, value] : {std::pair<const char*, XmlRpc::XmlRpcValue>{"sigma_hit", XmlRpc::XmlRpcValue("abc")},
                                     {"max_beams", XmlRpc::XmlRpcValue(2.5)},
-                                    {"world", XmlRpc::XmlRpcValue(5)}}) {
+                                    {"world", XmlRpc::XmlRpcValue(5)},
+                                    // fuzz_parameters' finding: a sigma whose variance underflows to 0
+                                    {"initial_sigma_yaw", XmlRpc::XmlRpcValue(1e-300)}}) {
     XmlRpc::XmlRpcValue bad = map;
     bad[name] = value;
     try {

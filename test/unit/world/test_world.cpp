@@ -125,6 +125,8 @@ TEST(World, BadWorldFilesNameTheFileAndField) {
       "floors:\n  - {name: f1, map: " + map + "}\nscenes:\n  - {name: s, floor: f1, polygon: [[0,0],[2,2],[2,0],[0,2]]}\n",
       "self-intersecting");
   expectWorldError("floors:\n  - {name: f1, map: " + map + "}\nscene_size: 0\n", "scene_size");
+  // A string where a number goes is refused, not read as the default (issue "Nothing crashes, round 2", item 11).
+  expectWorldError("laser_height: abc\nfloors:\n  - {name: f1, map: " + map + "}\n", "laser_height");
   const std::string dir = tempDir();
   std::ofstream(dir + "/zero.yaml") << "image: " << sourcePath("config/worlds/maps/two_rooms.pgm")
                                     << "\nresolution: 0\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n";
@@ -165,6 +167,7 @@ TEST(BeliefIo, ShippedStartBeliefsLoadAndBadOnesNameTheField) {
   expectError("initial_components:\n  - {x: 0, y: 0, floor: 1.7}\n", "initial_components[0].floor must be an integer");
   expectError("initial_components:\n  - {x: 0, y: 0, floor: 5}\n", ".floor 5");
   expectError("initial_components:\n  - {x: 0, y: 0, sigma_xy: -1}\n", "sigma_xy");
+  expectError("initial_components:\n  - {x: 0, y: 0, sigma_yaw: 1e-300}\n", "sigma_yaw");  // its variance is 0
   expectError("initial_components:\n  - {x: 0, y: 0, weight: 0}\n", "weight");
   expectError("initial_components:\n  - {x: 0, y: 0, sigma_x: 0}\n", "sigma_x");
   expectError("initial_components: 3\n", "must be a list");

@@ -14,15 +14,23 @@
 
 namespace da_bsp {
 
+// The standard deviations a start belief may have [m, rad]: a variance below 1e-12 is no covariance
+// the belief takes (setBelief), and above 1e12 it holds no place.
+constexpr double kMinSigma = 1e-6;
+constexpr double kMaxSigma = 1e6;
+
 // What a component leaves out.
 struct BeliefDefaults {
-  double initial_sigma_xy = 0.3;   // [m]
+  double initial_sigma_xy = 0.3;   // [m] in [kMinSigma, kMaxSigma]
   double initial_sigma_yaw = 0.1;  // [rad]
+
+  void validate() const;
 };
 
 // The components of a YAML list; throws std::invalid_argument naming `where`[k] and the field (a
-// missing x, a value of the wrong type, a floor that is not an integer in [0, num_floors),
-// non-positive or non-finite sigmas or weights). An empty list gives an empty belief.
+// missing x, a value of the wrong type, a floor that is not an integer in [0, num_floors), sigmas
+// outside [kMinSigma, kMaxSigma], non-positive or non-finite weights). An empty list gives an empty
+// belief.
 Gmm parseBelief(const YAML::Node& components, int num_floors, const std::string& where, const BeliefDefaults& defaults = {});
 
 // The file's initial_components; throws std::runtime_error naming the file and the field.
