@@ -113,7 +113,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const SceneEvents events(m.world, o.events);
   const Se2MotionModel motion(o.motion);
   const LaserModel laser(m.world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0), o.laser);
-  BeliefTracker tracker(events, motion, o.tracker);
+  // A tenth of the node budget for the global search, as the scan target: under the sanitizers a
+  // full one takes a minute, and beside other work past the 120 s alarm.
+  BeliefTrackerOptions tracker_options = o.tracker;
+  tracker_options.global.max_search_nodes /= 10;
+  BeliefTracker tracker(events, motion, tracker_options);
   if (start.empty())
     tracker.requestGlobalLocalization();
   else
