@@ -204,7 +204,9 @@ void DaBspPlannerOptions::validate() const {
   requireAtMost("particlecloud_size", particlecloud_size, 100000, "poses per message");
   requireNonNegative("save_pose_rate", save_pose_rate);
   requireAtMost("save_pose_rate", save_pose_rate, 100.0, "a parameter-server write per scan at most");
-  requireAtLeast("odom_timeout", odom_timeout, odom_tolerance);  // below it a scan still takes the newest pose
+  if (!(odom_timeout >= odom_tolerance))  // below it a scan still takes the newest pose
+    throw std::invalid_argument("odom_timeout must be at least odom_tolerance (" + std::to_string(odom_tolerance) + " s), got " +
+                                std::to_string(odom_timeout));
   requireAtMost("odom_timeout", odom_timeout, kMaxTimeParameter, "a day");
   requirePositive("max_odom_jump", max_odom_jump);
   requirePositive("max_odom_speed", max_odom_speed);

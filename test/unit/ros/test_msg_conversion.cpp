@@ -187,7 +187,10 @@ TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
                                     {"max_beams", XmlRpc::XmlRpcValue(2.5)},
                                     {"world", XmlRpc::XmlRpcValue(5)},
                                     // fuzz_parameters' finding: a sigma whose variance underflows to 0
-                                    {"initial_sigma_yaw", XmlRpc::XmlRpcValue(1e-300)}}) {
+                                    {"initial_sigma_yaw", XmlRpc::XmlRpcValue(1e-300)},
+                                    // below odom_tolerance (0.5 s); -1e300 was UB in a conversion to long
+                                    {"odom_timeout", XmlRpc::XmlRpcValue(0.3)},
+                                    {"odom_timeout", XmlRpc::XmlRpcValue(-1e300)}}) {
     XmlRpc::XmlRpcValue bad = map;
     bad[name] = value;
     try {
