@@ -11,6 +11,11 @@
 
 namespace da_bsp_ros {
 
+namespace {
+
+// Each Options struct from the private parameters named as its fields (as fuse's loadFromROS); a
+// parameter not set keeps the field's default, one of the wrong type throws naming it.
+
 // The parameter of each field is named as the field (one name, so that validate()'s message names
 // what the user set).
 #define DA_BSP_LOAD(object, field) load(pnh, #field, (object).field)
@@ -139,6 +144,8 @@ void loadFromParams(const ParamSource& pnh, da_bsp::BeliefDefaults& o) {
   DA_BSP_LOAD(o, initial_sigma_xy);
   DA_BSP_LOAD(o, initial_sigma_yaw);
 }
+
+}  // namespace
 
 DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) {
   return fromParams(NodeHandleParams(pnh));

@@ -60,22 +60,6 @@ struct DaBspPlannerOptions {
   void validate() const;
 };
 
-// Each Options struct from the private parameters named as its fields (as fuse's loadFromROS); a
-// parameter not set keeps the field's default, one of the wrong type throws naming it.
-void loadFromParams(const ParamSource& pnh, da_bsp::BeamModelOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::LaserModelOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::UpdateOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::GlobalSearchOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::BeliefTrackerOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::CostOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::PlannerOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::ViewpointOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::Se2MotionOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::SceneEventsOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::PoseReportOptions& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::PlanRequestLimits& o);
-void loadFromParams(const ParamSource& pnh, da_bsp::BeliefDefaults& o);
-
 // The start belief: the scenario's initial_components when options.scenario is set, else the
 // parameter initial_components (the same format, core/belief/belief_io.h, one parser for both); empty
 // when neither is set or the list is empty. Throws naming the component and field.
