@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_msgs geometry_msgs message_filters message_generation nav_msgs pluginlib roscpp rosgraph_msgs rospy rviz sensor_msgs
+  diagnostic_msgs diagnostic_updater geometry_msgs message_filters message_generation nav_msgs pluginlib roscpp rosgraph_msgs rospy rviz sensor_msgs
   std_msgs std_srvs tf2 tf2_ros visualization_msgs)
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -30,7 +30,7 @@ catkin_add_env_hooks(50.${PROJECT_NAME} SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOUR
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES da_bsp_core da_bsp_paper da_bsp_ros
-  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_filters message_runtime nav_msgs pluginlib roscpp rosgraph_msgs rospy rviz
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater geometry_msgs message_filters message_runtime nav_msgs pluginlib roscpp rosgraph_msgs rospy rviz
                  sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 OCTOMAP YAML_CPP ZLIB)
 
@@ -112,10 +112,13 @@ add_library(da_bsp_ros
   src/ros/aliased_world_sim_node.cpp
   src/ros/amcl_params.cpp
   src/ros/da_bsp_planner_node.cpp
+  src/ros/map_publisher.cpp
   src/ros/markers.cpp
   src/ros/msg_conversion.cpp
+  src/ros/node_diagnostics.cpp
   src/ros/node_options.cpp
-  src/ros/params.cpp)
+  src/ros/params.cpp
+  src/ros/tf_bridge.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)
 target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES} yaml-cpp)
 target_compile_options(da_bsp_ros PRIVATE ${DA_BSP_WARNINGS})

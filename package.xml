@@ -27,6 +27,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>eigen</depend>

@@ -48,9 +48,8 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
       motion_(options_.motion),
       primitives_(da_bsp::loadPrimitives(options_.primitives)),
       tracker_(events_, motion_, options_.tracker),
-      // Its callbacks on the node's queue (not a thread of its own): main's spin loop catches what
-      // tf2 throws on a clock beyond a ros::Duration, and timeJumped() replaces it.
-      tf_listener_(std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_, false)),
+      tf_(nh_, options_.base_frame, options_.odom_frame, world_.frame, options_.transform_tolerance),
+      diagnostics_(nh_, pnh_),
       reporter_(options_.report) {
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " +
@@ -65,56 +64,24 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     tracker_.setBelief(start);
     start_belief_ = tracker_.belief();
   }
+  for (const da_bsp::Floor& f : world_.floors) elevations_.push_back(f.elevation);
   belief_pub_ = nh_.advertise<da_bsp_planner::GmmBelief>("belief", 5);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);  // latched, as AMCL's amcl_pose
   belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);
   particlecloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
   plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
   plan_result_pub_ = nh_.advertise<da_bsp_planner::PlanResult>("plan_result", 1, true);
-  diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
   fit_pub_ = nh_.advertise<std_msgs::Float64>("scan_fit", 5);
   state_pub_ = nh_.advertise<std_msgs::String>("localization_state", 1, true);
   std_msgs::String state;
   state.data = da_bsp::toString(state_);
   state_pub_.publish(state);
-  for (const da_bsp::Floor& f : world_.floors) {
-    map_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("map/" + f.name, 1, true));
-    nav_msgs::OccupancyGrid grid = toOccupancyGridMsg(f, world_.frame);
-    grid.header.stamp = ros::Time::now();
-    map_pubs_.back().publish(grid);
-    floor_grids_.push_back(std::move(grid));
-  }
-  if (options_.map_topic.empty()) map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-  // The aliasing map: the layers named by the parameter (required then), or else those the
-  // aliasing_map tool cached next to the world file, unless the world changed after them.
-  if (!options_.aliasing_map.empty() || !options_.world.empty()) {
-    const bool named = !options_.aliasing_map.empty();
-    const std::string prefix = named ? options_.aliasing_map : da_bsp::defaultAliasingPrefix(options_.world);
-    std::vector<std::string> floor_names, stale;
-    for (const da_bsp::Floor& f : world_.floors) floor_names.push_back(f.name);
-    const std::vector<da_bsp::FoundLayer> layers =
-        da_bsp::findAliasingLayers(prefix, floor_names, named ? "" : options_.world, &stale);
-    for (const std::string& p : stale)
-      ROS_WARN("da_bsp_planner: aliasing map %s is older than the world file %s: not used (rerun aliasing_map)", p.c_str(),
-               options_.world.c_str());
-    for (const da_bsp::FoundLayer& found : layers) {
-      aliasing_.push_back(found.layer);
-      const da_bsp::Floor& f = world_.floors[found.layer.floor];
-      nav_msgs::OccupancyGrid grid = toOccupancyGridMsg(found.layer, world_.frame, f.elevation);
-      grid.header.stamp = ros::Time::now();
-      aliasing_pubs_.push_back(nh_.advertise<nav_msgs::OccupancyGrid>("aliasing_map/" + f.name, 1, true));
-      aliasing_pubs_.back().publish(grid);
-      ROS_INFO("da_bsp_planner: aliasing map %s on aliasing_map/%s", found.path.c_str(), f.name.c_str());
-    }
-    if (named && aliasing_.empty())
-      throw std::invalid_argument("aliasing_map: no layer " + options_.aliasing_map +
-                                  "_<floor>.yaml for any floor (run aliasing_map)");
-  }
+  maps_ = std::make_unique<MapPublisher>(nh_, world_, options_.world, options_.aliasing_map, options_.map_topic.empty());
   // Queues deep enough for a global search's second or two inside the scan callback (AMCL's scan
   // queue is 100): one spinner thread runs the callbacks in arrival order, so every queued scan is
   // applied after the odometry that came before it, and a search drops none of them.
   scan_sub_.subscribe(nh_, "scan", kScanQueue);
-  scan_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_buffer_, options_.base_frame,
+  scan_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(scan_sub_, tf_.buffer(), options_.base_frame,
                                                                                   kScanQueue, nh_);
   scan_filter_->registerCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(m); });
   scan_filter_->registerFailureCallback(
@@ -127,7 +94,17 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   global_srv_ = nh_.advertiseService("global_localization", &DaBspPlannerNode::onGlobalLocalization, this);
   nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &DaBspPlannerNode::onNoMotionUpdate, this);
   set_map_srv_ = nh_.advertiseService("set_map", &DaBspPlannerNode::onSetMap, this);
-  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &DaBspPlannerNode::publishDiagnostics, this);
+  if (const double period = diagnostics_.getPeriod(); !(period > 0.0 && period <= 3600.0))
+    throw std::invalid_argument("diagnostic_period " + std::to_string(period) + " s: must be in (0, 3600]");
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("inference", [this](diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(belief_mutex_);
+    fillInferenceStatus(counters_, tracker_, state_, s);
+  });
+  // On the wall clock: /diagnostics goes on while a bag's /clock stands still (the Updater's own
+  // period is on ROS time).
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(diagnostics_.getPeriod()),
+                                           [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   if (options_.save_pose_rate > 0.0) {
     if (pnh_.hasParam("initial_components"))
       throw std::invalid_argument("save_pose_rate writes ~initial_pose_*, and initial_components is set: set one");
@@ -141,7 +118,6 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   plan_srv_ = nh_.advertiseService(plan_options);
   plan_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &plan_queue_);
   plan_spinner_->start();
-  tf_keeper_ = std::thread([this] { keepTf(); });
   const std::string source = options_.map_topic.empty() ? options_.world : "the map on " + options_.map_topic;
   ROS_INFO("da_bsp_planner: %s (%zu floors, %zu scenes), %zu primitives, policy %s, %zu initial components", source.c_str(),
            world_.floors.size(), world_.scenes.size(), primitives_.size(), da_bsp::toString(options_.tracker.update.policy),
@@ -149,44 +125,19 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
 }
 
 DaBspPlannerNode::~DaBspPlannerNode() {
-  stopping_ = true;
-  if (tf_keeper_.joinable()) tf_keeper_.join();
   if (plan_spinner_) plan_spinner_->stop();
-}
-
-void DaBspPlannerNode::keepTf() {
-  using Clock = std::chrono::steady_clock;
-  const auto ns = [] { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count(); };
-  constexpr std::int64_t kBusy = 100000000;  // [ns] a scan applied for longer than this is a long one
-  std::int64_t last_sent = 0;
-  while (!stopping_) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // 20 wakeups a second: ~0.1 ms of CPU
-    const std::int64_t since = busy_since_.load(), now = ns();
-    if (since == 0 || now - since < kBusy || now - last_sent < kBusy) continue;
-    std::optional<geometry_msgs::TransformStamped> t;
-    {
-      std::lock_guard<std::mutex> lock(tf_mutex_);
-      t = last_map_odom_;
-    }
-    // In double seconds first: a clock near the end of ROS time plus the tolerance is no ros::Time.
-    const double stamp = ros::Time::now().toSec() + options_.transform_tolerance;
-    if (!t || !(stamp < da_bsp::kRosTimeEnd - 1.0)) continue;
-    t->header.stamp = ros::Time(stamp);
-    tf_broadcaster_.sendTransform(*t);
-    last_sent = now;
-  }
 }
 
 void DaBspPlannerNode::callbackFailed(const std::string& what) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  ++callback_errors_;
-  last_drop_ = "a callback threw: " + what;
+  ++counters_.callback_errors;
+  counters_.last_drop = "a callback threw: " + what;
   ROS_ERROR_THROTTLE(2.0, "da_bsp_planner: a callback threw (its message is lost): %s", what.c_str());
 }
 
 void DaBspPlannerNode::drop(const std::string& why) {
-  ++dropped_;
-  last_drop_ = why;
+  ++counters_.dropped;
+  counters_.last_drop = why;
   ROS_WARN_THROTTLE(2.0, "da_bsp_planner: dropped: %s", why.c_str());
 }
 
@@ -200,17 +151,13 @@ bool DaBspPlannerNode::timeJumped() {
   const double by = now - last_now_;
   last_now_ = now;
   if (jump == da_bsp::ClockJump::kNone) return false;
-  ++time_jumps_;
+  ++counters_.time_jumps;
   odom_.reset();
   odom_buffer_.clear();
   pending_.reset();
   last_odom_stamp_ = last_scan_stamp_ = 0.0;
   reporter_.reset();
-  // tf2's listener measures its own jump as a ros::Duration, which a jump beyond 68 years overflows
-  // (it throws at every message after it): a new listener, and a buffer with nothing from before.
-  tf_listener_.reset();
-  tf_buffer_.clear();
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_, false);
+  tf_.reset();
   const char* how = jump == da_bsp::ClockJump::kBack ? "back" : "forward";
   if (!start_belief_.empty()) {
     tracker_.setBelief(start_belief_);
@@ -249,9 +196,9 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
       // The odometry frame moved under the robot (a driver reset, a fault) or the robot was carried:
       // either way the motion since the last update is unknown. Anchor on the new pose and treat it
       // as a kidnap (global hypotheses join the belief at the next scan).
-      ++odom_jumps_;
+      ++counters_.odom_jumps;
       ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s: treated as a kidnap", why.c_str());
-      last_drop_ = why;
+      counters_.last_drop = why;
       tracker_.reportKidnap();
       odom_buffer_.clear();  // no scan is weighed at a pose between the two sides of the jump
     }
@@ -259,9 +206,9 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   odom_ = pose;
   last_odom_stamp_ = msg->header.stamp.toSec();
   odom_buffer_.add(last_odom_stamp_, pose);
-  if (odom_gap_ > 0.0) {  // the next scan updates (missedMotion asked for it) and tightens the belief again
-    ROS_INFO("da_bsp_planner: odometry usable again after %.1f s", odom_gap_);
-    odom_gap_ = 0.0;
+  if (counters_.odom_gap > 0.0) {  // the next scan updates (missedMotion asked for it) and tightens the belief again
+    ROS_INFO("da_bsp_planner: odometry usable again after %.1f s", counters_.odom_gap);
+    counters_.odom_gap = 0.0;
   }
   if (pending_ && pending_->stamp.toSec() <= last_odom_stamp_) {
     PendingScan scan = std::move(*pending_);
@@ -380,24 +327,7 @@ std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_
   // the robot has now, not the first scan's.
   da_bsp::Pose2 mount;
   bool upside_down = false;
-  if (msg.header.frame_id == options_.base_frame) {
-    ROS_WARN_ONCE("da_bsp_planner: scans are in base_frame %s: the laser is taken to sit at the base's origin",
-                  options_.base_frame.c_str());
-  } else {
-    geometry_msgs::TransformStamped t;
-    try {
-      t = tf_buffer_.lookupTransform(options_.base_frame, msg.header.frame_id, msg.header.stamp);
-    } catch (const tf2::TransformException& e) {
-      return "no transform " + options_.base_frame + " -> " + msg.header.frame_id + ": " + e.what();
-    }
-    const auto& q = t.transform.rotation;
-    if (!planarMount(q.x, q.y, q.z, q.w, &mount.yaw, &upside_down))
-      return "the laser mount " + options_.base_frame + " -> " + msg.header.frame_id + " is not level (or not a unit quaternion)";
-    mount.x = t.transform.translation.x;
-    mount.y = t.transform.translation.y;
-    if (!std::isfinite(mount.x) || !std::isfinite(mount.y) || std::hypot(mount.x, mount.y) > 10.0)
-      return "the laser mount is not on the robot (more than 10 m from the base)";
-  }
+  if (const std::string why = tf_.mount(msg.header.frame_id, msg.header.stamp, &mount, &upside_down); !why.empty()) return why;
   if (scan.angle_increment < 0.0)
     ROS_WARN_ONCE("da_bsp_planner: the scans' angle_increment is negative (readings taken clockwise)");
   if (upside_down) scan = mirrored(std::move(scan));  // as an upright laser would have taken it
@@ -410,7 +340,7 @@ std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_
                     laser_->layout().range_min == layout.range_min && laser_->layout().range_max == layout.range_max;
   if (same) return {};
   if (laser_) {
-    ++laser_changes_;
+    ++counters_.laser_changes;
     ROS_WARN("da_bsp_planner: the laser changed (frame %s, mount (%.3f, %.3f, %.3f)%s, %zu readings): its model is rebuilt",
              msg.header.frame_id.c_str(), mount.x, mount.y, mount.yaw, upside_down ? ", upside down" : "", layout.ranges.size());
   }
@@ -424,7 +354,7 @@ std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_
 
 void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  ++scans_;
+  ++counters_.scans;
   timeJumped();
   da_bsp::LaserScan scan = fromMsg(*msg);
   if (const std::string why = da_bsp::checkScan(scan); !why.empty()) return drop(why);
@@ -447,11 +377,7 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
 
 void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   const auto start = std::chrono::steady_clock::now();
-  busy_since_ = std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
-  struct Idle {  // however this scan ends
-    std::atomic<std::int64_t>& busy;
-    ~Idle() { busy = 0; }
-  } idle{busy_since_};
+  const TfBridge::Busy busy = tf_.busy();  // however this scan ends
   std::string why;
   const std::optional<da_bsp::Pose2> odom = odom_buffer_.at(pending.stamp.toSec(), options_.odom_tolerance, &why);
   if (!odom) {
@@ -459,10 +385,10 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
     // odom_timeout the belief's covariance grows with the gap, so its state stops saying `localized`.
     const double gap = odom_buffer_.empty() ? 0.0 : pending.stamp.toSec() - odom_buffer_.newest();
     if (gap > options_.odom_timeout && tracker_.hasBelief()) {
-      tracker_.missedMotion(odom_gap_, gap);
-      odom_gap_ = gap;
+      tracker_.missedMotion(counters_.odom_gap, gap);
+      counters_.odom_gap = gap;
       ROS_WARN_THROTTLE(2.0, "da_bsp_planner: no usable odometry for %.1f s (last dropped: %s): the belief's covariance grows",
-                        gap, last_drop_.c_str());
+                        gap, counters_.last_drop.c_str());
       publish(pending.stamp);
     }
     return drop(why);
@@ -471,14 +397,14 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   const ros::Time& stamp = pending.stamp;
   const da_bsp::TrackStep step = tracker_.onScan(*pending.laser, scan, *odom);
   if (step.global || step.recovered || step.researched || step.confirmed) {
-    ++global_searches_;
-    last_search_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++counters_.global_searches;
+    counters_.last_search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   if (step.rejected) {
-    ++rejected_updates_;
+    ++counters_.rejected_updates;
     return drop(step.message);
   }
-  global_dropped_mass_ = step.global ? step.global_dropped_mass : global_dropped_mass_;
+  if (step.global) counters_.global_dropped_mass = step.global_dropped_mass;
   if (step.global) {
     reporter_.reset();  // a new belief: no incumbent mode
     ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(),
@@ -490,7 +416,7 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
     ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass",
              options_.tracker.global.global_hypotheses, step.global_dropped_mass);
   if (step.recovered) {
-    ++recoveries_;
+    ++counters_.recoveries;
     ROS_WARN("da_bsp_planner: %s", step.message.c_str());
   }
   if (!step.updated) {
@@ -498,13 +424,11 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
     return;
   }
   if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
-  pruned_mass_ = step.pruned_mass;
-  explained_ = step.explained;
-  repeated_share_ = step.repeated_share;
-  ++updates_;
-  last_update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (update_ms_.size() >= 2000) update_ms_.erase(update_ms_.begin(), update_ms_.begin() + 1000);
-  update_ms_.push_back(last_update_ms_);
+  counters_.pruned_mass = step.pruned_mass;
+  counters_.explained = step.explained;
+  counters_.repeated_share = step.repeated_share;
+  ++counters_.updates;
+  counters_.addUpdate(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   std_msgs::Float64 fit;
   fit.data = step.scan_fit;
   fit_pub_.publish(fit);
@@ -527,14 +451,7 @@ void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bs
       odom && tracked.map_to_odom ? da_bsp::compose(*tracked.map_to_odom, *odom) : da_bsp::Pose2::fromVector(report.mean);
   pose.pose.pose = toPoseMsg(mode, elevation);
   setPlanarCovariance(report.cov, pose.pose.covariance);
-  // z: the spread of the floors the mixture is on, about the reported one (a belief shared by
-  // identical floors has a tight x, y and a wide z).
-  double z_var = 0.0;
-  for (const da_bsp::Component& c : gmm.components) {
-    const double dz = world_.floors[c.floor].elevation - elevation;
-    z_var += c.weight * dz * dz;
-  }
-  pose.pose.covariance[2 * 6 + 2] = z_var;
+  pose.pose.covariance[2 * 6 + 2] = da_bsp::floorVariance(gmm, elevations_, report.floor);
   pose_pub_.publish(pose);
   last_pose_ = pose.pose;
   const da_bsp::LocalizationState state = tracked.state;
@@ -551,28 +468,13 @@ void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bs
     geometry_msgs::PoseArray cloud;
     cloud.header = belief.header;
     cloud.header.frame_id = world_.frame;
-    for (const da_bsp::PoseSample& s : da_bsp::samplePoses(gmm, static_cast<std::size_t>(options_.particlecloud_size), updates_))
+    for (const da_bsp::PoseSample& s :
+         da_bsp::samplePoses(gmm, static_cast<std::size_t>(options_.particlecloud_size), counters_.updates))
       cloud.poses.push_back(toPoseMsg(s.pose, world_.floors[s.floor].elevation));
     particlecloud_pub_.publish(cloud);
   }
-  // `map` follows the floor holding the most weight, with a margin so that a tie does not flip it.
-  std::vector<double> on_floor(world_.floors.size(), 0.0);
-  for (const da_bsp::Component& c : gmm.components) on_floor[c.floor] += c.weight;
-  const int best = static_cast<int>(std::max_element(on_floor.begin(), on_floor.end()) - on_floor.begin());
-  if (options_.map_topic.empty() && (map_floor_ < 0 || on_floor[best] > on_floor[map_floor_] + 0.1)) {
-    map_floor_ = best;
-    map_pub_.publish(floor_grids_[best]);
-  }
-  if (tracked.map_to_odom) {  // map->odom = map->base (the reported mode) * (odom->base)^-1, per REP-105
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = stamp + ros::Duration(options_.transform_tolerance);
-    t.header.frame_id = world_.frame;
-    t.child_frame_id = options_.odom_frame;
-    t.transform = toTransformMsg(*tracked.map_to_odom, elevation);
-    tf_broadcaster_.sendTransform(t);
-    std::lock_guard<std::mutex> lock(tf_mutex_);
-    last_map_odom_ = t;
-  }
+  maps_->follow(gmm);
+  if (tracked.map_to_odom) tf_.sendMapToOdom(*tracked.map_to_odom, elevation, stamp);
 }
 
 bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {
@@ -599,7 +501,7 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   }
   // The configured primitives and the paths from the map that this belief's heaviest mode can drive.
   std::vector<da_bsp::Primitive> available = primitives_;
-  for (da_bsp::Primitive& p : da_bsp::viewpointPaths(belief, world_, options_.viewpoints, aliasing_))
+  for (da_bsp::Primitive& p : da_bsp::viewpointPaths(belief, world_, options_.viewpoints, maps_->aliasing()))
     available.push_back(std::move(p));
   std::vector<da_bsp::Primitive> candidates;
   res.message = da_bsp::checkPlanRequest(request, available, options_.planner.samples, world_, options_.plan_limits, &candidates,
@@ -640,8 +542,8 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
 
 void DaBspPlannerNode::setAmclNamesRead(const AmclNamesRead& read) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  amcl_ignored_.clear();
-  for (const std::string& s : read.ignored) amcl_ignored_ += (amcl_ignored_.empty() ? "" : "; ") + s;
+  counters_.amcl_ignored.clear();
+  for (const std::string& s : read.ignored) counters_.amcl_ignored += (counters_.amcl_ignored.empty() ? "" : "; ") + s;
 }
 
 void DaBspPlannerNode::savePose(const ros::WallTimerEvent&) {
@@ -657,60 +559,6 @@ void DaBspPlannerNode::savePose(const ros::WallTimerEvent&) {
   pnh_.setParam("initial_cov_xx", last_pose_->covariance[0]);
   pnh_.setParam("initial_cov_yy", last_pose_->covariance[7]);
   pnh_.setParam("initial_cov_aa", last_pose_->covariance[35]);
-}
-
-void DaBspPlannerNode::publishDiagnostics(const ros::WallTimerEvent&) {
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus s;
-  s.name = "da_bsp_planner: inference";
-  s.hardware_id = "da_bsp_planner";
-  std::lock_guard<std::mutex> lock(belief_mutex_);
-  const da_bsp::Gmm& gmm = tracker_.belief();
-  s.level = gmm.empty() ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
-  s.message = gmm.empty() ? "no belief yet" : (dropped_ ? "running; some input dropped" : "running");
-  if (odom_gap_ > 0.0) {
-    s.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    s.message = "no usable odometry for " + std::to_string(odom_gap_) + " s: the covariance grows";
-  }
-  auto kv = [&](const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue p;
-    p.key = k;
-    p.value = v;
-    s.values.push_back(p);
-  };
-  kv("scans", std::to_string(scans_));
-  kv("global searches", std::to_string(global_searches_));
-  kv("last global search [s]", std::to_string(last_search_s_));
-  kv("updates", std::to_string(updates_));
-  kv("dropped", std::to_string(dropped_));
-  kv("last dropped", last_drop_);
-  kv("components", std::to_string(gmm.size()));
-  kv("localization state", da_bsp::toString(state_));
-  kv("pruned mass (last update)", std::to_string(pruned_mass_));
-  kv("explained (last scan)", std::to_string(explained_));
-  kv("explained (fast average)", std::to_string(tracker_.smoothedExplained()));
-  kv("returns seen before (last update)", std::to_string(repeated_share_));
-  kv("explained (slow average)", std::to_string(tracker_.usualExplained()));
-  kv("recoveries", std::to_string(recoveries_));
-  kv("odometry jumps", std::to_string(odom_jumps_));
-  kv("odometry gap [s]", std::to_string(odom_gap_));
-  if (!amcl_ignored_.empty()) kv("AMCL parameters ignored", amcl_ignored_);
-  kv("time jumps", std::to_string(time_jumps_));
-  kv("callback errors", std::to_string(callback_errors_));
-  kv("rejected updates", std::to_string(rejected_updates_));
-  kv("laser changes", std::to_string(laser_changes_));
-  kv("global localization dropped mass", std::to_string(global_dropped_mass_));
-  kv("unrepresented mass", std::to_string(tracker_.unrepresented()));
-  kv("last update [ms]", std::to_string(last_update_ms_));
-  if (!update_ms_.empty()) {
-    std::vector<double> sorted = update_ms_;
-    std::sort(sorted.begin(), sorted.end());
-    kv("update p50 [ms]", std::to_string(sorted[sorted.size() / 2]));
-    kv("update p99 [ms]", std::to_string(sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]));
-  }
-  array.status.push_back(s);
-  diagnostics_pub_.publish(array);
 }
 
 }  // namespace da_bsp_ros

@@ -13,8 +13,8 @@
 //   latched: every successful plan_action's scores, for viewers),
 //   map/<floor> (nav_msgs/OccupancyGrid, latched), scan_fit (std_msgs/Float64: the fraction of the
 //   last scan's returns within fit_distance of the map's obstacles at the heaviest component),
-//   /diagnostics; tf map->odom for pose's mode (REP-105). Looks up base->laser on tf. The inference
-//   loop is the core's BeliefTracker.
+//   /diagnostics (node_diagnostics.h); tf map->odom for pose's mode (tf_bridge.h). Looks up base->laser
+//   on tf. The inference loop is the core's BeliefTracker.
 // Services: plan_action (da_bsp_planner/PlanAction), on its own queue and thread so scans keep
 //   flowing during a plan; global_localization (std_srvs/Empty): global hypotheses from the next scan;
 //   request_nomotion_update (std_srvs/Empty): the next scan updates the belief without motion (as AMCL);
@@ -22,7 +22,7 @@
 //   them (takeMapSwitch: main builds the node anew).
 #pragma once
 
-#include <diagnostic_msgs/DiagnosticArray.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <message_filters/subscriber.h>
@@ -34,18 +34,12 @@
 #include <ros/topic.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Empty.h>
-#include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
-#include <tf2_ros/transform_broadcaster.h>
-#include <tf2_ros/transform_listener.h>
 
-#include <atomic>
-#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "da_bsp_planner/PlanAction.h"
@@ -63,7 +57,10 @@
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/ros/amcl_params.h"
+#include "da_bsp_planner/ros/map_publisher.h"
+#include "da_bsp_planner/ros/node_diagnostics.h"
 #include "da_bsp_planner/ros/node_options.h"
+#include "da_bsp_planner/ros/tf_bridge.h"
 
 namespace da_bsp_ros {
 
@@ -104,9 +101,7 @@ class DaBspPlannerNode {
   // With belief_mutex_ held. `odom`: odom->base at `stamp`, so that `pose` between updates is the
   // last update's mode carried by the odometry to it (never an old pose under a new stamp).
   void publish(const ros::Time& stamp, const std::optional<da_bsp::Pose2>& odom = std::nullopt);
-  void publishDiagnostics(const ros::WallTimerEvent&);
   void savePose(const ros::WallTimerEvent&);
-  std::string amcl_ignored_;  // AMCL's parameters set and ignored (readAmclNames), for /diagnostics
   void drop(const std::string& why);
   bool timeJumped();  // with belief_mutex_ held; resets the belief when the clock jumped back or far ahead
   std::string checkStamp(const ros::Time& stamp, double last, const char* what) const;
@@ -135,34 +130,19 @@ class DaBspPlannerNode {
   std::optional<PendingScan> pending_;                    // a scan newer than every odometry message, waiting for the next
   double last_scan_stamp_ = 0.0, last_odom_stamp_ = 0.0;  // [s] 0: none yet
   double last_now_ = 0.0;                                 // [s] the clock at the last message, to see it jump
-  std::size_t odom_jumps_ = 0, time_jumps_ = 0, rejected_updates_ = 0, laser_changes_ = 0;
-  std::size_t scans_ = 0, updates_ = 0, dropped_ = 0;
-  std::size_t recoveries_ = 0, callback_errors_ = 0;
-  double pruned_mass_ = 0.0;          // weight the last update pruned, before renormalising
-  double explained_ = 0.0;            // the last scan's (BeliefTracker)
-  double repeated_share_ = 0.0;       // of the last update's returns, seen before: not in the weights
-  double global_dropped_mass_ = 0.0;  // weight the last global localization's cap dropped
-  std::string last_drop_;
-  double odom_gap_ = 0.0;  // [s] of no usable odometry while scans came, its covariance growth applied (0: none)
-  double last_update_ms_ = 0.0;
-  std::vector<double> update_ms_;  // the last updates' durations, for the diagnostics' percentiles
+  NodeCounters counters_;                                 // for /diagnostics
 
-  tf2_ros::Buffer tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  TfBridge tf_;  // the laser mount, map->odom
+  diagnostic_updater::Updater diagnostics_;
   // Scans wait in a tf2 MessageFilter until base->laser is known at their stamp.
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
   ros::Subscriber odom_sub_, initialpose_sub_;
-  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, plan_result_pub_, diagnostics_pub_, fit_pub_;
-  ros::Publisher particlecloud_pub_;  // poses drawn from the mixture (AMCL's particlecloud)
-  std::vector<ros::Publisher> map_pubs_;
-  std::vector<ros::Publisher> aliasing_pubs_;    // aliasing_map/<floor>, latched
-  std::vector<da_bsp::AliasingLayer> aliasing_;  // the aliasing map; plan_action's paths prefer less aliased viewpoints
-  std::vector<nav_msgs::OccupancyGrid> floor_grids_;
-  ros::Publisher map_pub_;  // `map`: the floor the belief is most on, for RViz and map users
-  int map_floor_ = -1;
-  da_bsp::TrackReporter reporter_;  // pose, state and map->odom, as the whole-run evaluation says them
+  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, plan_result_pub_, fit_pub_;
+  ros::Publisher particlecloud_pub_;    // poses drawn from the mixture (AMCL's particlecloud)
+  std::unique_ptr<MapPublisher> maps_;  // map/<floor>, aliasing_map/<floor>, `map`
+  std::vector<double> elevations_;      // [m] of each floor
+  da_bsp::TrackReporter reporter_;      // pose, state and map->odom, as the whole-run evaluation says them
   da_bsp::LocalizationState state_ = da_bsp::LocalizationState::kUninitialized;
   ros::Publisher state_pub_;  // localization_state (latched)
   ros::ServiceServer global_srv_, nomotion_srv_, set_map_srv_;
@@ -170,16 +150,6 @@ class DaBspPlannerNode {
   ros::WallTimer diagnostics_timer_;
   ros::WallTimer save_pose_timer_;                              // save_pose_rate: ~initial_pose_* for a restart, as AMCL's
   std::optional<geometry_msgs::PoseWithCovariance> last_pose_;  // the last published `pose`
-  // tf map->odom while a scan holds the callback thread (a global search: a second or so on a real
-  // building): the last one again, stamped now, every 0.1 s (keepTf, on a thread of its own).
-  void keepTf();
-  std::mutex tf_mutex_;  // guards last_map_odom_
-  std::optional<geometry_msgs::TransformStamped> last_map_odom_;
-  std::atomic<std::int64_t> busy_since_{0};  // [ns, steady clock] when the scan being applied began; 0: none
-  std::atomic<bool> stopping_{false};
-  std::thread tf_keeper_;
-  std::size_t global_searches_ = 0;  // scans whose step ran the global search (requested, lost, re-search)
-  double last_search_s_ = 0.0;       // [s] of wall time the last of them took
   // Planning runs on its own queue and thread.
   ros::CallbackQueue plan_queue_;
   ros::ServiceServer plan_srv_;

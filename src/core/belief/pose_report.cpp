@@ -1,6 +1,7 @@
 #include "da_bsp_planner/core/belief/pose_report.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -52,6 +53,23 @@ double modeWeight(const Gmm& g, const Component& at, const PoseReportOptions& o)
   for (const Component& c : g.components)
     if (near(c, at.mean, at.floor, o)) w += c.weight;
   return w;
+}
+
+double floorVariance(const Gmm& belief, const std::vector<double>& elevations, int floor) {
+  double var = 0.0;
+  for (const Component& c : belief.components) {
+    const double dz = elevations.at(c.floor) - elevations.at(floor);
+    var += c.weight * dz * dz;
+  }
+  return var;
+}
+
+int shownFloor(const Gmm& belief, int floors, int shown, double margin) {
+  if (belief.empty() || floors <= 0) return shown;
+  std::vector<double> on_floor(floors, 0.0);
+  for (const Component& c : belief.components) on_floor.at(c.floor) += c.weight;
+  const int best = static_cast<int>(std::max_element(on_floor.begin(), on_floor.end()) - on_floor.begin());
+  return shown < 0 || shown >= floors || on_floor[best] > on_floor[shown] + margin ? best : shown;
 }
 
 const Component& heaviestMode(const Gmm& belief, const PoseReportOptions& o) {

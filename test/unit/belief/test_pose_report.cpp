@@ -42,5 +42,26 @@ TEST(PoseReport, ANearTieDoesNotFlipTheReportedMode) {
   EXPECT_NEAR(reporter.report(twoOffices(0.35), previous, 0).mean.x(), 10.0, 1e-9);
 }
 
+TEST(PoseReport, ABeliefSharedByTwoFloorsHasAWideZ) {
+  Gmm g = twoOffices(0.25);
+  g.components[1].floor = 2;
+  const std::vector<double> elevations{0.0, 3.0, 6.0};
+  EXPECT_NEAR(floorVariance(g, elevations, 0), 0.75 * 36.0, 1e-9);  // 0.75 of it 6 m above floor 0
+  EXPECT_NEAR(floorVariance(g, elevations, 2), 0.25 * 36.0, 1e-9);
+  g.components[1].floor = 0;
+  EXPECT_EQ(floorVariance(g, elevations, 0), 0.0);
+}
+
+TEST(PoseReport, TheShownFloorMovesOnlyOnAClearLead) {
+  Gmm g = twoOffices(0.45);
+  g.components[1].floor = 1;           // floor 1 leads, 0.55 / 0.45
+  EXPECT_EQ(shownFloor(g, 2, -1), 1);  // none shown yet: the heaviest
+  EXPECT_EQ(shownFloor(g, 2, 0), 0);   // a lead of 0.1 or less keeps floor 0
+  g = twoOffices(0.3);
+  g.components[1].floor = 1;
+  EXPECT_EQ(shownFloor(g, 2, 0), 1);  // 0.7 / 0.3
+  EXPECT_EQ(shownFloor(Gmm(), 2, 0), 0);
+}
+
 }  // namespace
 }  // namespace da_bsp

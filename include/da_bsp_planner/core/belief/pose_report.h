@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/se2.h"
@@ -42,6 +43,14 @@ bool sameMode(const Component& c, const Component& at, const PoseReportOptions& 
 double modeWeight(const Gmm& belief, const Component& at, const PoseReportOptions& options = PoseReportOptions());
 // The component whose mode weighs most (the report's mode when there is no previous report).
 const Component& heaviestMode(const Gmm& belief, const PoseReportOptions& options = PoseReportOptions());
+
+// The variance of the floors' elevations under the mixture, about the elevation of `floor`: a belief
+// shared by identical floors has a tight x, y and a wide z. `elevations`: each floor's [m].
+double floorVariance(const Gmm& belief, const std::vector<double>& elevations, int floor);
+
+// The floor a one-floor viewer (`map`) shows: the one holding the most weight, switched from `shown`
+// only when it holds `margin` more than `shown` does (so that a tie does not flip it); -1 for none yet.
+int shownFloor(const Gmm& belief, int floors, int shown, double margin = 0.1);
 
 class PoseReporter {
  public:

@@ -1,0 +1,63 @@
+#include "da_bsp_planner/ros/node_diagnostics.h"
+
+#include <diagnostic_msgs/DiagnosticStatus.h>
+
+#include <algorithm>
+
+namespace da_bsp_ros {
+
+void NodeCounters::addUpdate(double ms) {
+  last_update_ms = ms;
+  if (update_ms_.size() >= 2000) update_ms_.erase(update_ms_.begin(), update_ms_.begin() + 1000);
+  update_ms_.push_back(ms);
+}
+
+double NodeCounters::updatePercentile(double p) const {
+  if (update_ms_.empty()) return 0.0;
+  std::vector<double> sorted = update_ms_;
+  const std::size_t k = std::min(sorted.size() - 1, static_cast<std::size_t>(p / 100.0 * static_cast<double>(sorted.size())));
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+  return sorted[k];
+}
+
+void fillInferenceStatus(const NodeCounters& c, const da_bsp::BeliefTracker& tracker, da_bsp::LocalizationState state,
+                         diagnostic_updater::DiagnosticStatusWrapper& s) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const da_bsp::Gmm& gmm = tracker.belief();
+  if (c.odom_gap > 0.0)
+    s.summaryf(DiagnosticStatus::WARN, "no usable odometry for %.1f s: the covariance grows", c.odom_gap);
+  else if (gmm.empty())
+    s.summary(DiagnosticStatus::WARN, "no belief yet");
+  else
+    s.summary(DiagnosticStatus::OK, c.dropped ? "running; some input dropped" : "running");
+  s.add("scans", c.scans);
+  s.add("global searches", c.global_searches);
+  s.add("last global search [s]", c.last_search_s);
+  s.add("updates", c.updates);
+  s.add("dropped", c.dropped);
+  s.add("last dropped", c.last_drop);
+  s.add("components", gmm.size());
+  s.add("localization state", da_bsp::toString(state));
+  s.add("pruned mass (last update)", c.pruned_mass);
+  s.add("explained (last scan)", c.explained);
+  s.add("explained (fast average)", tracker.smoothedExplained());
+  s.add("returns seen before (last update)", c.repeated_share);
+  s.add("explained (slow average)", tracker.usualExplained());
+  s.add("recoveries", c.recoveries);
+  s.add("odometry jumps", c.odom_jumps);
+  s.add("odometry gap [s]", c.odom_gap);
+  if (!c.amcl_ignored.empty()) s.add("AMCL parameters ignored", c.amcl_ignored);
+  s.add("time jumps", c.time_jumps);
+  s.add("callback errors", c.callback_errors);
+  s.add("rejected updates", c.rejected_updates);
+  s.add("laser changes", c.laser_changes);
+  s.add("global localization dropped mass", c.global_dropped_mass);
+  s.add("unrepresented mass", tracker.unrepresented());
+  s.add("last update [ms]", c.last_update_ms);
+  if (c.updates > 0) {
+    s.add("update p50 [ms]", c.updatePercentile(50.0));
+    s.add("update p99 [ms]", c.updatePercentile(99.0));
+  }
+}
+
+}  // namespace da_bsp_ros
