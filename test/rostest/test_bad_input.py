@@ -390,7 +390,7 @@ class TestBadInput(unittest.TestCase):
 
     def test_20_r2_4_5_11_absurd_time_parameters_and_frames_stop_startup_naming_them(self):
         for name, value in (("max_stamp_offset", 1e10), ("transform_tolerance", 3e9), ("transform_tolerance", 1e6),
-                            ("odom_frame", "base_link")):
+                            ("odom_frame", "base_link"), ("diagnostic_period", 0.0)):
             rc, out = self.run_node("bad_%s" % name, {name: value}, timeout=15)
             self.assertIsNotNone(rc, "%s %s was accepted (the node ran)" % (name, value))
             self.assertNotEqual(rc, 0, name)
