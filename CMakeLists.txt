@@ -71,6 +71,7 @@ add_library(da_bsp_core
   src/core/models/primitive.cpp
   src/core/models/se2_motion_model.cpp
   src/core/planning/cost.cpp
+  src/core/planning/plan_request.cpp
   src/core/planning/planner.cpp
   src/core/planning/viewpoints.cpp
   src/core/sim/diff_drive_sim.cpp
@@ -208,7 +209,8 @@ if(CATKIN_ENABLE_TESTING)
   test/unit/inference/test_odometry_buffer.cpp)
   da_bsp_gtest(test_laser test/unit/laser/test_aliasing_map.cpp test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp)
   da_bsp_gtest(test_world test/unit/world/test_world.cpp test/unit/world/test_map_io.cpp test/unit/world/test_raycaster.cpp)
-  da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp test/unit/planning/test_viewpoints.cpp)
+  da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp test/unit/planning/test_plan_request.cpp
+               test/unit/planning/test_viewpoints.cpp)
   da_bsp_gtest(test_sim test/unit/sim/test_diff_drive_sim.cpp test/unit/sim/test_scenario.cpp test/unit/sim/test_map_mismatch.cpp)
   da_bsp_gtest(test_paper test/unit/paper/test_abstract_example.cpp test/unit/paper/test_calibration.cpp test/unit/paper/test_evaluation.cpp test/unit/paper/test_intel_log.cpp test/unit/paper/test_paper_worlds.cpp test/unit/paper/test_whole_run.cpp)
   da_bsp_gtest(test_config test/unit/config/test_config_defaults.cpp test/unit/config/test_options.cpp)

@@ -11,6 +11,7 @@
 #include "fuzz_common.h"
 
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/planning/plan_request.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/ros/node_options.h"

@@ -1,12 +1,11 @@
-// A plan request as text ("samples N", "goal X Y [FRAME]", "p NAME" lines), through
-// checkPlanRequest and, when accepted, a plan under a time budget: it answers with a finite best J
-// or fails with a reason.
+// A plan request as text ("samples N", "goal X Y [FRAME]", "p NAME" lines), through planRequest
+// as the node runs it (checks, viewpoint paths, a plan under a time budget): refused with a reason,
+// or a finite best J, or out of time; never another failure.
 #include "fuzz_common.h"
 
 #include <sstream>
 
-#include "da_bsp_planner/core/inference/input_checks.h"
-#include "da_bsp_planner/core/planning/planner.h"
+#include "da_bsp_planner/core/planning/plan_request.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace da_bsp;
@@ -33,18 +32,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   PlanRequestLimits limits;
   limits.max_samples = 8;  // small, so that an accepted request plans in milliseconds
   limits.max_plan_updates = 40;
-  std::vector<Primitive> candidates;
-  if (!checkPlanRequest(request, primitives, 4, m.world, limits, &candidates).empty()) return 0;
+  ViewpointOptions viewpoints;
+  viewpoints.viewpoints = 1;
   PlannerOptions o;
-  o.samples = request.samples > 0 ? request.samples : 4;
+  o.samples = 4;
   o.plan_timeout = 2.0;
-  const Planner planner(m.motion, m.laser, m.events, StateSpace::se2(), o);
-  std::optional<Eigen::VectorXd> goal;
-  if (request.has_goal) goal = Eigen::VectorXd(request.goal);
-  try {
-    const PlanResult r = planner.plan(da_bsp_fuzz::startBelief(), candidates, goal);
-    if (r.best < 0 || !std::isfinite(r.scores[r.best].J)) std::abort();
-  } catch (const PlanTimeout&) {
-  }
+  static const std::vector<AliasingLayer> no_aliasing;
+  const PlanContext context{m.world, m.motion, m.laser, m.events, primitives, no_aliasing, viewpoints, o, limits};
+  const PlanAnswer a = planRequest(request, da_bsp_fuzz::startBelief(), context);
+  using Outcome = PlanAnswer::Outcome;
+  if (a.outcome == Outcome::kFailed) std::abort();
+  if (a.outcome == Outcome::kPlanned && (a.result.best < 0 || !std::isfinite(a.result.scores[a.result.best].J))) std::abort();
+  if (a.outcome != Outcome::kPlanned && a.error.empty()) std::abort();
   return 0;
 }

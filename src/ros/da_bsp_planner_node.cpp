@@ -16,6 +16,7 @@
 
 #include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/planning/plan_request.h"
 #include "da_bsp_planner/ros/markers.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
@@ -480,13 +481,7 @@ void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bs
 bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {
   const auto start = std::chrono::steady_clock::now();
   res.success = false;
-  da_bsp::PlanRequest request;
-  request.primitives = req.primitives;
-  request.samples = req.samples;
-  request.horizon = req.horizon;
-  request.has_goal = req.has_goal;
-  request.goal = Eigen::Vector2d(req.goal.x, req.goal.y);
-  request.goal_frame = req.goal_frame;
+  const da_bsp::PlanRequest request = fromMsg(req);
   da_bsp::Gmm belief;
   std::shared_ptr<const da_bsp::LaserModel> laser;
   {
@@ -499,33 +494,26 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
     belief = tracker_.belief();
     laser = laser_;  // kept alive for this plan even if a new laser replaces it meanwhile
   }
-  // The configured primitives and the paths from the map that this belief's heaviest mode can drive.
-  std::vector<da_bsp::Primitive> available = primitives_;
-  for (da_bsp::Primitive& p : da_bsp::viewpointPaths(belief, world_, options_.viewpoints, maps_->aliasing()))
-    available.push_back(std::move(p));
-  std::vector<da_bsp::Primitive> candidates;
-  res.message = da_bsp::checkPlanRequest(request, available, options_.planner.samples, world_, options_.plan_limits, &candidates,
-                                         options_.planner.horizon);
-  if (!res.message.empty()) return true;
-  std::optional<Eigen::VectorXd> goal;
-  if (req.has_goal) goal = Eigen::VectorXd(request.goal);
-  da_bsp::PlannerOptions po = options_.planner;
-  if (req.samples > 0) po.samples = req.samples;
-  if (req.horizon > 0) po.horizon = req.horizon;
-  res.horizon = po.horizon;
-  try {
-    const da_bsp::Planner planner(motion_, *laser, events_, da_bsp::StateSpace::se2(), po);
-    const da_bsp::PlanResult r = planner.plan(belief, candidates, goal);
-    for (const auto& e : r.scores) res.scores.push_back(toScoreMsg(e, belief));
-    res.best = r.scores[r.best].primitive.name;
-    res.success = true;
-    res.message = "planned over " + std::to_string(candidates.size()) + " primitives";
-  } catch (const std::exception& e) {
-    res.scores.clear();
-    res.message = std::string("planning failed: ") + e.what();
-    ROS_WARN("da_bsp_planner: plan_action: %s", res.message.c_str());
+  const da_bsp::PlanContext context{world_,
+                                    motion_,
+                                    *laser,
+                                    events_,
+                                    primitives_,
+                                    maps_->aliasing(),
+                                    options_.viewpoints,
+                                    options_.planner,
+                                    options_.plan_limits};
+  const da_bsp::PlanAnswer answer = da_bsp::planRequest(request, belief, context);
+  res.horizon = answer.horizon;
+  if (answer.outcome != da_bsp::PlanAnswer::Outcome::kPlanned) {
+    res.message = answer.error;
+    if (answer.outcome != da_bsp::PlanAnswer::Outcome::kRefused) ROS_WARN("da_bsp_planner: plan_action: %s", res.message.c_str());
     return true;
   }
+  for (const auto& e : answer.result.scores) res.scores.push_back(toScoreMsg(e, belief));
+  res.best = answer.result.scores[answer.result.best].primitive.name;
+  res.success = true;
+  res.message = "planned over " + std::to_string(answer.candidates.size()) + " primitives";
   res.belief = toBeliefMsg(belief, world_);
   res.belief.header.stamp = ros::Time::now();
   res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

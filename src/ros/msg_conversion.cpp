@@ -15,6 +15,17 @@ da_bsp::LaserScan fromMsg(const sensor_msgs::LaserScan& msg) {
   return s;
 }
 
+da_bsp::PlanRequest fromMsg(const da_bsp_planner::PlanAction::Request& req) {
+  da_bsp::PlanRequest r;
+  r.primitives = req.primitives;
+  r.samples = req.samples;
+  r.horizon = req.horizon;
+  r.has_goal = req.has_goal;
+  r.goal = Eigen::Vector2d(req.goal.x, req.goal.y);
+  r.goal_frame = req.goal_frame;
+  return r;
+}
+
 sensor_msgs::LaserScan toMsg(const da_bsp::LaserScan& scan) {
   sensor_msgs::LaserScan msg;
   msg.angle_min = static_cast<float>(scan.angle_min);

@@ -10,17 +10,20 @@
 #include <boost/array.hpp>
 
 #include "da_bsp_planner/GmmBelief.h"
+#include "da_bsp_planner/PlanAction.h"
 #include "da_bsp_planner/PrimitiveScore.h"
 #include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/laser/aliasing_map.h"
+#include "da_bsp_planner/core/planning/plan_request.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
 
 da_bsp::LaserScan fromMsg(const sensor_msgs::LaserScan& msg);
+da_bsp::PlanRequest fromMsg(const da_bsp_planner::PlanAction::Request& req);
 sensor_msgs::LaserScan toMsg(const da_bsp::LaserScan& scan);
 
 geometry_msgs::Pose toPoseMsg(const da_bsp::Pose2& pose, double z = 0.0);

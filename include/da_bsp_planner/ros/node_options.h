@@ -13,6 +13,7 @@
 #include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/planning/plan_request.h"
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/core/world/scene_events.h"

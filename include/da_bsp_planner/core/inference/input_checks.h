@@ -1,4 +1,5 @@
-// Checks of what comes from outside at run time: stamps, odometry, initial poses and plan requests.
+// Checks of what comes from outside at run time: stamps, odometry and initial poses (plan requests:
+// planning/plan_request.h).
 // Each returns an empty string when the input is usable, otherwise why not, in words for a log line
 // and a service response; the node drops the input (or refuses the request) with that reason. They
 // are ROS-free so that unit tests and the fuzz targets run them without a node. (Scans: checkScan in
@@ -57,25 +58,5 @@ InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& po
 // RViz's "2D Pose Estimate" sends) or that floor's elevation; otherwise the floor whose elevation is
 // within 0.5 m of z. -1 and `why` when none is.
 int initialPoseFloor(const World& world, int configured, double z, std::string* why);
-
-struct PlanRequestLimits {
-  int max_samples = 500;          // per primitive
-  int max_plan_primitives = 64;   // names in one request
-  long max_plan_updates = 20000;  // simulated updates in one request: samples x (C + C^2 + ... + C^horizon)
-  int max_horizon = 4;
-};
-struct PlanRequest {
-  std::vector<std::string> primitives;  // empty: every configured one
-  int samples = 0;                      // 0: the configured number
-  int horizon = 0;                      // 0: the configured one
-  bool has_goal = false;
-  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // [m]
-  std::string goal_frame;                          // empty: the world's frame
-};
-// A plan request against the configured primitives and the world; `configured_samples` is what
-// samples = 0 means. On success `candidates` holds the primitives to plan over.
-std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primitive>& primitives, int configured_samples,
-                             const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates,
-                             int configured_horizon = 1);
 
 }  // namespace da_bsp
