@@ -119,6 +119,7 @@ add_library(da_bsp_ros
   src/ros/node_diagnostics.cpp
   src/ros/node_options.cpp
   src/ros/params.cpp
+  src/ros/sensor_bridge.cpp
   src/ros/tf_bridge.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)
 target_link_libraries(da_bsp_ros PUBLIC da_bsp_core ${catkin_LIBRARIES} yaml-cpp)

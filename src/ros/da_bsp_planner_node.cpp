@@ -49,6 +49,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
       motion_(options_.motion),
       primitives_(da_bsp::loadPrimitives(options_.primitives)),
       tracker_(events_, motion_, options_.tracker),
+      sensors_(options_.base_frame, options_.max_stamp_offset, options_.max_odom_jump, options_.max_odom_speed),
       tf_(nh_, options_.base_frame, options_.odom_frame, world_.frame, options_.transform_tolerance),
       diagnostics_(nh_, pnh_),
       reporter_(options_.report) {
@@ -146,17 +147,14 @@ bool DaBspPlannerNode::timeJumped() {
   // The clock went back (a bag looped with --clock, a simulator restarted) or leapt ahead by more
   // than a day: every stamp and the odometry chain before it belong to another run. Start again from
   // the start belief, as robot_localization resets on a jump; with no start belief, from a global
-  // localization. In double seconds: the difference of two ROS times may not fit a ros::Duration.
-  const double now = ros::Time::now().toSec();
-  const da_bsp::ClockJump jump = da_bsp::clockJump(last_now_, now, da_bsp::kMaxTimeParameter);
-  const double by = now - last_now_;
-  last_now_ = now;
+  // localization.
+  double by = 0.0;
+  const da_bsp::ClockJump jump = sensors_.clockJumped(&by);
   if (jump == da_bsp::ClockJump::kNone) return false;
   ++counters_.time_jumps;
-  odom_.reset();
+  sensors_.reset();
   odom_buffer_.clear();
   pending_.reset();
-  last_odom_stamp_ = last_scan_stamp_ = 0.0;
   reporter_.reset();
   tf_.reset();
   const char* how = jump == da_bsp::ClockJump::kBack ? "back" : "forward";
@@ -172,46 +170,27 @@ bool DaBspPlannerNode::timeJumped() {
   return true;
 }
 
-std::string DaBspPlannerNode::checkStamp(const ros::Time& stamp, double last, const char* what) const {
-  // Before the first /clock message (use_sim_time) now is zero: only the stamp itself is checked.
-  const std::string why = da_bsp::checkStamp(stamp.toSec(), ros::Time::now().toSec(), options_.max_stamp_offset, last);
-  return why.empty() ? why : std::string(what) + " " + why;
-}
-
 void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
-  const auto& p = msg->pose.pose;
-  double yaw;
   std::lock_guard<std::mutex> lock(belief_mutex_);
   timeJumped();
-  if (!msg->child_frame_id.empty() && msg->child_frame_id != options_.base_frame)
-    return drop("odometry of child frame '" + msg->child_frame_id + "', not base_frame " + options_.base_frame);
-  if (const std::string why = checkStamp(msg->header.stamp, last_odom_stamp_, "odometry"); !why.empty()) return drop(why);
-  if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
-    return drop("odometry with a non-unit quaternion");
-  const da_bsp::Pose2 pose{p.position.x, p.position.y, yaw};
-  if (const std::string why = da_bsp::checkOdometry(pose, planarCovariance(msg->pose.covariance)); !why.empty()) return drop(why);
-  if (odom_ && last_odom_stamp_ > 0.0) {
-    const double dt = msg->header.stamp.toSec() - last_odom_stamp_;
-    const std::string why = da_bsp::checkOdometryStep(*odom_, pose, dt, options_.max_odom_jump, options_.max_odom_speed);
-    if (!why.empty()) {
-      // The odometry frame moved under the robot (a driver reset, a fault) or the robot was carried:
-      // either way the motion since the last update is unknown. Anchor on the new pose and treat it
-      // as a kidnap (global hypotheses join the belief at the next scan).
-      ++counters_.odom_jumps;
-      ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s: treated as a kidnap", why.c_str());
-      counters_.last_drop = why;
-      tracker_.reportKidnap();
-      odom_buffer_.clear();  // no scan is weighed at a pose between the two sides of the jump
-    }
+  OdometryInput odom;
+  if (const std::string why = sensors_.odometry(*msg, &odom); !why.empty()) return drop(why);
+  if (!odom.jump.empty()) {
+    // The odometry frame moved under the robot (a driver reset, a fault) or the robot was carried:
+    // either way the motion since the last update is unknown. Anchor on the new pose and treat it
+    // as a kidnap (global hypotheses join the belief at the next scan).
+    ++counters_.odom_jumps;
+    ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s: treated as a kidnap", odom.jump.c_str());
+    counters_.last_drop = odom.jump;
+    tracker_.reportKidnap();
+    odom_buffer_.clear();  // no scan is weighed at a pose between the two sides of the jump
   }
-  odom_ = pose;
-  last_odom_stamp_ = msg->header.stamp.toSec();
-  odom_buffer_.add(last_odom_stamp_, pose);
+  odom_buffer_.add(odom.stamp, odom.pose);
   if (counters_.odom_gap > 0.0) {  // the next scan updates (missedMotion asked for it) and tightens the belief again
     ROS_INFO("da_bsp_planner: odometry usable again after %.1f s", counters_.odom_gap);
     counters_.odom_gap = 0.0;
   }
-  if (pending_ && pending_->stamp.toSec() <= last_odom_stamp_) {
+  if (pending_ && pending_->stamp.toSec() <= odom.stamp) {
     PendingScan scan = std::move(*pending_);
     pending_.reset();
     applyScan(scan);
@@ -357,15 +336,13 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
   ++counters_.scans;
   timeJumped();
-  da_bsp::LaserScan scan = fromMsg(*msg);
-  if (const std::string why = da_bsp::checkScan(scan); !why.empty()) return drop(why);
-  if (const std::string why = checkStamp(msg->header.stamp, last_scan_stamp_, "scan"); !why.empty()) return drop(why);
+  da_bsp::LaserScan scan;
+  if (const std::string why = sensors_.scan(*msg, &scan); !why.empty()) return drop(why);
   if (const std::string why = updateLaser(*msg, scan); !why.empty()) return drop(why);
-  last_scan_stamp_ = msg->header.stamp.toSec();
   if (odom_buffer_.empty()) return drop("no odometry yet");
   if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update
   PendingScan next{msg->header.stamp, std::move(scan), laser_};
-  if (last_scan_stamp_ <= odom_buffer_.newest()) return applyScan(next);
+  if (msg->header.stamp.toSec() <= odom_buffer_.newest()) return applyScan(next);
   // The odometry of the scan's stamp has not come yet: the scan waits for the next message. A scan
   // arriving first sends the waiting one on with the newest odometry (within odom_tolerance).
   if (pending_) {

@@ -60,6 +60,7 @@
 #include "da_bsp_planner/ros/map_publisher.h"
 #include "da_bsp_planner/ros/node_diagnostics.h"
 #include "da_bsp_planner/ros/node_options.h"
+#include "da_bsp_planner/ros/sensor_bridge.h"
 #include "da_bsp_planner/ros/tf_bridge.h"
 
 namespace da_bsp_ros {
@@ -104,7 +105,6 @@ class DaBspPlannerNode {
   void savePose(const ros::WallTimerEvent&);
   void drop(const std::string& why);
   bool timeJumped();  // with belief_mutex_ held; resets the belief when the clock jumped back or far ahead
-  std::string checkStamp(const ros::Time& stamp, double last, const char* what) const;
   // Sets up laser_ for this scan's frame, mount and layout, and mirrors `scan` when the laser is upside
   // down; empty, or why the scan cannot be used.
   std::string updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan);
@@ -124,13 +124,11 @@ class DaBspPlannerNode {
   bool laser_upside_down_ = false;
   da_bsp::Gmm start_belief_;  // initial_components, restored when time jumps back
 
-  std::mutex belief_mutex_;                               // guards everything below
-  std::optional<da_bsp::Pose2> odom_;                     // the latest odometry pose
-  da_bsp::OdometryBuffer odom_buffer_;                    // the last 10 s of it, for the pose at each scan's stamp
-  std::optional<PendingScan> pending_;                    // a scan newer than every odometry message, waiting for the next
-  double last_scan_stamp_ = 0.0, last_odom_stamp_ = 0.0;  // [s] 0: none yet
-  double last_now_ = 0.0;                                 // [s] the clock at the last message, to see it jump
-  NodeCounters counters_;                                 // for /diagnostics
+  std::mutex belief_mutex_;             // guards everything below
+  SensorBridge sensors_;                // messages to core inputs or a drop reason; the clock's jumps
+  da_bsp::OdometryBuffer odom_buffer_;  // the last 10 s of odometry, for the pose at each scan's stamp
+  std::optional<PendingScan> pending_;  // a scan newer than every odometry message, waiting for the next
+  NodeCounters counters_;               // for /diagnostics
 
   TfBridge tf_;  // the laser mount, map->odom
   diagnostic_updater::Updater diagnostics_;

@@ -1,0 +1,63 @@
+#include "da_bsp_planner/ros/sensor_bridge.h"
+
+#include <ros/time.h>
+
+#include "da_bsp_planner/ros/msg_conversion.h"
+
+namespace da_bsp_ros {
+
+SensorBridge::SensorBridge(std::string base_frame, double max_stamp_offset, double max_odom_jump, double max_odom_speed)
+    : base_frame_(std::move(base_frame)),
+      max_stamp_offset_(max_stamp_offset),
+      max_odom_jump_(max_odom_jump),
+      max_odom_speed_(max_odom_speed) {}
+
+da_bsp::ClockJump SensorBridge::clockJumped(double* by) {
+  // In double seconds: the difference of two ROS times may not fit a ros::Duration.
+  const double now = ros::Time::now().toSec();
+  const da_bsp::ClockJump jump = da_bsp::clockJump(last_now_, now, da_bsp::kMaxTimeParameter);
+  *by = now - last_now_;
+  last_now_ = now;
+  return jump;
+}
+
+void SensorBridge::reset() {
+  last_scan_stamp_ = last_odom_stamp_ = 0.0;
+  odom_.reset();
+}
+
+std::string SensorBridge::checkStamp(const ros::Time& stamp, double last, const char* what) const {
+  // Before the first /clock message (use_sim_time) now is zero: only the stamp itself is checked.
+  const std::string why = da_bsp::checkStamp(stamp.toSec(), ros::Time::now().toSec(), max_stamp_offset_, last);
+  return why.empty() ? why : std::string(what) + " " + why;
+}
+
+std::string SensorBridge::odometry(const nav_msgs::Odometry& msg, OdometryInput* out) {
+  if (!msg.child_frame_id.empty() && msg.child_frame_id != base_frame_)
+    return "odometry of child frame '" + msg.child_frame_id + "', not base_frame " + base_frame_;
+  if (std::string why = checkStamp(msg.header.stamp, last_odom_stamp_, "odometry"); !why.empty()) return why;
+  const auto& p = msg.pose.pose;
+  double yaw;
+  if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
+    return "odometry with a non-unit quaternion";
+  const da_bsp::Pose2 pose{p.position.x, p.position.y, yaw};
+  if (std::string why = da_bsp::checkOdometry(pose, planarCovariance(msg.pose.covariance)); !why.empty()) return why;
+  out->stamp = msg.header.stamp.toSec();
+  out->pose = pose;
+  out->jump = odom_ && last_odom_stamp_ > 0.0
+                  ? da_bsp::checkOdometryStep(*odom_, pose, out->stamp - last_odom_stamp_, max_odom_jump_, max_odom_speed_)
+                  : std::string();
+  odom_ = pose;
+  last_odom_stamp_ = out->stamp;
+  return {};
+}
+
+std::string SensorBridge::scan(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan* out) {
+  *out = fromMsg(msg);
+  if (std::string why = da_bsp::checkScan(*out); !why.empty()) return why;
+  if (std::string why = checkStamp(msg.header.stamp, last_scan_stamp_, "scan"); !why.empty()) return why;
+  last_scan_stamp_ = msg.header.stamp.toSec();
+  return {};
+}
+
+}  // namespace da_bsp_ros
