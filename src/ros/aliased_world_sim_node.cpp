@@ -17,14 +17,19 @@
 namespace da_bsp_ros {
 
 AliasedWorldSimOptions AliasedWorldSimOptions::fromParams(const ros::NodeHandle& pnh) {
+  return fromParams(NodeHandleParams(pnh));
+}
+
+AliasedWorldSimOptions AliasedWorldSimOptions::fromParams(const ParamSource& pnh) {
   AliasedWorldSimOptions o;
-  load(pnh, "scenario", o.scenario);
-  load(pnh, "true_start", o.true_start);
-  const bool has_world = pnh.getParam("world", o.world);
-  load(pnh, "start_x", o.start_x);
-  load(pnh, "start_y", o.start_y);
-  load(pnh, "start_yaw", o.start_yaw);
-  load(pnh, "start_floor", o.start_floor);
+  DA_BSP_LOAD(pnh, o, scenario);
+  DA_BSP_LOAD(pnh, o, true_start);
+  const bool has_world = pnh.has("world");
+  DA_BSP_LOAD(pnh, o, world);
+  DA_BSP_LOAD(pnh, o, start_x);
+  DA_BSP_LOAD(pnh, o, start_y);
+  DA_BSP_LOAD(pnh, o, start_yaw);
+  DA_BSP_LOAD(pnh, o, start_floor);
   if (!o.scenario.empty()) {
     if (has_world) throw std::invalid_argument("set scenario or world, not both (the scenario names its world)");
     const da_bsp::Scenario scenario = da_bsp::loadScenario(o.scenario);
@@ -39,41 +44,41 @@ AliasedWorldSimOptions AliasedWorldSimOptions::fromParams(const ros::NodeHandle&
   } else if (!has_world) {
     throw std::invalid_argument("world (the world YAML) or scenario is required");
   }
-  load(pnh, "odom_rate", o.odom_rate);
-  load(pnh, "scan_rate", o.scan_rate);
-  load(pnh, "sim_step", o.sim_step);
-  load(pnh, "publish_clock", o.publish_clock);
-  load(pnh, "real_time_factor", o.real_time_factor);
-  load(pnh, "odom_frame", o.odom_frame);
-  load(pnh, "base_frame", o.base_frame);
-  load(pnh, "laser_frame", o.laser_frame);
-  load(pnh, "laser_x", o.laser_x);
-  load(pnh, "laser_y", o.laser_y);
-  load(pnh, "laser_yaw", o.laser_yaw);
-  load(pnh, "laser_beams", o.laser_beams);
-  load(pnh, "laser_angle_min", o.laser_angle_min);
-  load(pnh, "laser_angle_max", o.laser_angle_max);
-  load(pnh, "laser_range_min", o.laser_range_min);
-  load(pnh, "laser_range_max", o.laser_range_max);
+  DA_BSP_LOAD(pnh, o, odom_rate);
+  DA_BSP_LOAD(pnh, o, scan_rate);
+  DA_BSP_LOAD(pnh, o, sim_step);
+  DA_BSP_LOAD(pnh, o, publish_clock);
+  DA_BSP_LOAD(pnh, o, real_time_factor);
+  DA_BSP_LOAD(pnh, o, odom_frame);
+  DA_BSP_LOAD(pnh, o, base_frame);
+  DA_BSP_LOAD(pnh, o, laser_frame);
+  DA_BSP_LOAD(pnh, o, laser_x);
+  DA_BSP_LOAD(pnh, o, laser_y);
+  DA_BSP_LOAD(pnh, o, laser_yaw);
+  DA_BSP_LOAD(pnh, o, laser_beams);
+  DA_BSP_LOAD(pnh, o, laser_angle_min);
+  DA_BSP_LOAD(pnh, o, laser_angle_max);
+  DA_BSP_LOAD(pnh, o, laser_range_min);
+  DA_BSP_LOAD(pnh, o, laser_range_max);
   da_bsp::DiffDriveSimOptions& r = o.robot;
-  load(pnh, "max_linear_speed", r.max_linear_speed);
-  load(pnh, "max_angular_speed", r.max_angular_speed);
-  load(pnh, "max_linear_accel", r.max_linear_accel);
-  load(pnh, "max_angular_accel", r.max_angular_accel);
-  load(pnh, "robot_radius", r.robot_radius);
-  load(pnh, "command_timeout", r.command_timeout);
-  load(pnh, "odom_alpha_rot_rot", r.odom_alpha_rot_rot);
-  load(pnh, "odom_alpha_rot_trans", r.odom_alpha_rot_trans);
-  load(pnh, "odom_alpha_trans_trans", r.odom_alpha_trans_trans);
-  load(pnh, "odom_alpha_trans_rot", r.odom_alpha_trans_rot);
-  load(pnh, "odom_scale_error", r.odom_scale_error);
-  load(pnh, "odom_yaw_bias", r.odom_yaw_bias);
-  load(pnh, "range_noise", r.range_noise);
-  load(pnh, "seed", r.seed);
-  load(pnh, "mismatch_added_per_100m2", o.mismatch.added_per_100m2);
-  load(pnh, "mismatch_removed_per_100m2", o.mismatch.removed_per_100m2);
-  load(pnh, "mismatch_object_size", o.mismatch.object_size);
-  load(pnh, "mismatch_seed", o.mismatch.seed);
+  DA_BSP_LOAD(pnh, r, max_linear_speed);
+  DA_BSP_LOAD(pnh, r, max_angular_speed);
+  DA_BSP_LOAD(pnh, r, max_linear_accel);
+  DA_BSP_LOAD(pnh, r, max_angular_accel);
+  DA_BSP_LOAD(pnh, r, robot_radius);
+  DA_BSP_LOAD(pnh, r, command_timeout);
+  DA_BSP_LOAD(pnh, r, odom_alpha_rot_rot);
+  DA_BSP_LOAD(pnh, r, odom_alpha_rot_trans);
+  DA_BSP_LOAD(pnh, r, odom_alpha_trans_trans);
+  DA_BSP_LOAD(pnh, r, odom_alpha_trans_rot);
+  DA_BSP_LOAD(pnh, r, odom_scale_error);
+  DA_BSP_LOAD(pnh, r, odom_yaw_bias);
+  DA_BSP_LOAD(pnh, r, range_noise);
+  DA_BSP_LOAD(pnh, r, seed);
+  DA_BSP_LOAD_AS(pnh, "mismatch_", o.mismatch, added_per_100m2);
+  DA_BSP_LOAD_AS(pnh, "mismatch_", o.mismatch, removed_per_100m2);
+  DA_BSP_LOAD_AS(pnh, "mismatch_", o.mismatch, object_size);
+  DA_BSP_LOAD_AS(pnh, "mismatch_", o.mismatch, seed);
   o.validate();
   return o;
 }

@@ -16,78 +16,74 @@ namespace {
 // Each Options struct from the private parameters named as its fields (as fuse's loadFromROS); a
 // parameter not set keeps the field's default, one of the wrong type throws naming it.
 
-// The parameter of each field is named as the field (one name, so that validate()'s message names
-// what the user set).
-#define DA_BSP_LOAD(object, field) load(pnh, #field, (object).field)
-
 void loadFromParams(const ParamSource& pnh, da_bsp::BeamModelOptions& o) {
-  DA_BSP_LOAD(o, sigma_hit);
-  DA_BSP_LOAD(o, z_hit);
-  DA_BSP_LOAD(o, z_rand);
-  DA_BSP_LOAD(o, z_max);
-  DA_BSP_LOAD(o, laser_range_max);
-  DA_BSP_LOAD(o, max_beams);
-  DA_BSP_LOAD(o, see_through_margin);
-  DA_BSP_LOAD(o, see_through_tolerance);
-  DA_BSP_LOAD(o, effective_beams);
+  DA_BSP_LOAD(pnh, o, sigma_hit);
+  DA_BSP_LOAD(pnh, o, z_hit);
+  DA_BSP_LOAD(pnh, o, z_rand);
+  DA_BSP_LOAD(pnh, o, z_max);
+  DA_BSP_LOAD(pnh, o, laser_range_max);
+  DA_BSP_LOAD(pnh, o, max_beams);
+  DA_BSP_LOAD(pnh, o, see_through_margin);
+  DA_BSP_LOAD(pnh, o, see_through_tolerance);
+  DA_BSP_LOAD(pnh, o, effective_beams);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::LaserModelOptions& o) {
   loadFromParams(pnh, o.beams);
-  DA_BSP_LOAD(o, global_effective_beams);
-  DA_BSP_LOAD(o, match_basin);
-  DA_BSP_LOAD(o, search_step);
-  DA_BSP_LOAD(o, min_clearance);
-  DA_BSP_LOAD(o.matcher, robust_scale);
-  DA_BSP_LOAD(o.matcher, max_iterations);
-  DA_BSP_LOAD(o.matcher, degenerate_sigma);
+  DA_BSP_LOAD(pnh, o, global_effective_beams);
+  DA_BSP_LOAD(pnh, o, match_basin);
+  DA_BSP_LOAD(pnh, o, search_step);
+  DA_BSP_LOAD(pnh, o, min_clearance);
+  DA_BSP_LOAD(pnh, o.matcher, robust_scale);
+  DA_BSP_LOAD(pnh, o.matcher, max_iterations);
+  DA_BSP_LOAD(pnh, o.matcher, degenerate_sigma);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::UpdateOptions& o) {
   std::string policy = da_bsp::toString(o.policy);
   load(pnh, "policy", policy);
   o.policy = da_bsp::parsePolicy(policy);
-  DA_BSP_LOAD(o, candidate_sigma);
-  DA_BSP_LOAD(o, prune_relative);
-  DA_BSP_LOAD(o, merge_gate_squared);
-  DA_BSP_LOAD(o, max_components);
+  DA_BSP_LOAD(pnh, o, candidate_sigma);
+  DA_BSP_LOAD(pnh, o, prune_relative);
+  DA_BSP_LOAD(pnh, o, merge_gate_squared);
+  DA_BSP_LOAD(pnh, o, max_components);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::GlobalSearchOptions& o) {
-  DA_BSP_LOAD(o, global_hypotheses);
-  DA_BSP_LOAD(o, global_evidence_ratio);
+  DA_BSP_LOAD(pnh, o, global_hypotheses);
+  DA_BSP_LOAD(pnh, o, global_evidence_ratio);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::BeliefTrackerOptions& o) {
-  DA_BSP_LOAD(o, update_min_d);
-  DA_BSP_LOAD(o, update_min_a);
-  DA_BSP_LOAD(o, fit_distance);
-  DA_BSP_LOAD(o, explained_smoothing);
-  DA_BSP_LOAD(o, explained_slow_smoothing);
-  DA_BSP_LOAD(o, explained_drop);
-  DA_BSP_LOAD(o, lost_explained);
-  DA_BSP_LOAD(o, recover);
-  DA_BSP_LOAD(o, recovery_share);
-  DA_BSP_LOAD(o, confirm_weight);
-  DA_BSP_LOAD(o, max_unrepresented);
-  DA_BSP_LOAD(o, recovery_cooldown);
-  DA_BSP_LOAD(o, view_cell);
-  DA_BSP_LOAD(o, view_memory);
-  DA_BSP_LOAD(o, unseen_speed);
-  DA_BSP_LOAD(o, unseen_yaw_rate);
-  DA_BSP_LOAD(o, look_alike_window);
-  DA_BSP_LOAD(o, look_alike_margin);
-  DA_BSP_LOAD(o, look_alike_floor);
+  DA_BSP_LOAD(pnh, o, update_min_d);
+  DA_BSP_LOAD(pnh, o, update_min_a);
+  DA_BSP_LOAD(pnh, o, fit_distance);
+  DA_BSP_LOAD(pnh, o, explained_smoothing);
+  DA_BSP_LOAD(pnh, o, explained_slow_smoothing);
+  DA_BSP_LOAD(pnh, o, explained_drop);
+  DA_BSP_LOAD(pnh, o, lost_explained);
+  DA_BSP_LOAD(pnh, o, recover);
+  DA_BSP_LOAD(pnh, o, recovery_share);
+  DA_BSP_LOAD(pnh, o, confirm_weight);
+  DA_BSP_LOAD(pnh, o, max_unrepresented);
+  DA_BSP_LOAD(pnh, o, recovery_cooldown);
+  DA_BSP_LOAD(pnh, o, view_cell);
+  DA_BSP_LOAD(pnh, o, view_memory);
+  DA_BSP_LOAD(pnh, o, unseen_speed);
+  DA_BSP_LOAD(pnh, o, unseen_yaw_rate);
+  DA_BSP_LOAD(pnh, o, look_alike_window);
+  DA_BSP_LOAD(pnh, o, look_alike_margin);
+  DA_BSP_LOAD(pnh, o, look_alike_floor);
   loadFromParams(pnh, o.update);
   loadFromParams(pnh, o.global);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::CostOptions& o) {
-  DA_BSP_LOAD(o, control_weight);
-  DA_BSP_LOAD(o, goal_weight);
-  DA_BSP_LOAD(o, uncertainty_weight);
-  DA_BSP_LOAD(o, ambiguity_weight);
-  DA_BSP_LOAD(o, ambiguity_epsilon);
+  DA_BSP_LOAD(pnh, o, control_weight);
+  DA_BSP_LOAD(pnh, o, goal_weight);
+  DA_BSP_LOAD(pnh, o, uncertainty_weight);
+  DA_BSP_LOAD(pnh, o, ambiguity_weight);
+  DA_BSP_LOAD(pnh, o, ambiguity_epsilon);
   std::string covariance = da_bsp::toString(o.covariance_cost);
   load(pnh, "covariance_cost", covariance);
   o.covariance_cost = da_bsp::parseCovarianceCost(covariance);
@@ -97,52 +93,52 @@ void loadFromParams(const ParamSource& pnh, da_bsp::CostOptions& o) {
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::PlannerOptions& o) {
-  DA_BSP_LOAD(o, samples);
-  DA_BSP_LOAD(o, seed);
-  DA_BSP_LOAD(o, threads);
-  DA_BSP_LOAD(o, plan_timeout);
-  DA_BSP_LOAD(o, horizon);
-  DA_BSP_LOAD(o, hypothesis_budget);
-  DA_BSP_LOAD(o, branch_and_bound);
-  DA_BSP_LOAD(o, max_collision_risk);
+  DA_BSP_LOAD(pnh, o, samples);
+  DA_BSP_LOAD(pnh, o, seed);
+  DA_BSP_LOAD(pnh, o, threads);
+  DA_BSP_LOAD(pnh, o, plan_timeout);
+  DA_BSP_LOAD(pnh, o, horizon);
+  DA_BSP_LOAD(pnh, o, hypothesis_budget);
+  DA_BSP_LOAD(pnh, o, branch_and_bound);
+  DA_BSP_LOAD(pnh, o, max_collision_risk);
   loadFromParams(pnh, o.cost);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::ViewpointOptions& o) {
-  DA_BSP_LOAD(o, viewpoints);
-  DA_BSP_LOAD(o, viewpoint_max_length);
-  DA_BSP_LOAD(o, viewpoint_min_length);
-  DA_BSP_LOAD(o, viewpoint_lattice);
-  DA_BSP_LOAD(o, viewpoint_clearance);
+  DA_BSP_LOAD(pnh, o, viewpoints);
+  DA_BSP_LOAD(pnh, o, viewpoint_max_length);
+  DA_BSP_LOAD(pnh, o, viewpoint_min_length);
+  DA_BSP_LOAD(pnh, o, viewpoint_lattice);
+  DA_BSP_LOAD(pnh, o, viewpoint_clearance);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::Se2MotionOptions& o) {
-  DA_BSP_LOAD(o, odom_alpha_rot_rot);
-  DA_BSP_LOAD(o, odom_alpha_rot_trans);
-  DA_BSP_LOAD(o, odom_alpha_trans_trans);
-  DA_BSP_LOAD(o, odom_alpha_trans_rot);
+  DA_BSP_LOAD(pnh, o, odom_alpha_rot_rot);
+  DA_BSP_LOAD(pnh, o, odom_alpha_rot_trans);
+  DA_BSP_LOAD(pnh, o, odom_alpha_trans_trans);
+  DA_BSP_LOAD(pnh, o, odom_alpha_trans_rot);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::SceneEventsOptions& o) {
-  DA_BSP_LOAD(o, unknown_prior);
-  DA_BSP_LOAD(o, occupied_prior);
+  DA_BSP_LOAD(pnh, o, unknown_prior);
+  DA_BSP_LOAD(pnh, o, occupied_prior);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::PoseReportOptions& o) {
-  DA_BSP_LOAD(o, mode_switch_margin);
-  DA_BSP_LOAD(o, localized_weight);
-  DA_BSP_LOAD(o, localized_sigma_xy);
+  DA_BSP_LOAD(pnh, o, mode_switch_margin);
+  DA_BSP_LOAD(pnh, o, localized_weight);
+  DA_BSP_LOAD(pnh, o, localized_sigma_xy);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::PlanRequestLimits& o) {
-  DA_BSP_LOAD(o, max_samples);
-  DA_BSP_LOAD(o, max_plan_primitives);
-  DA_BSP_LOAD(o, max_plan_updates);
+  DA_BSP_LOAD(pnh, o, max_samples);
+  DA_BSP_LOAD(pnh, o, max_plan_primitives);
+  DA_BSP_LOAD(pnh, o, max_plan_updates);
 }
 
 void loadFromParams(const ParamSource& pnh, da_bsp::BeliefDefaults& o) {
-  DA_BSP_LOAD(o, initial_sigma_xy);
-  DA_BSP_LOAD(o, initial_sigma_yaw);
+  DA_BSP_LOAD(pnh, o, initial_sigma_xy);
+  DA_BSP_LOAD(pnh, o, initial_sigma_yaw);
 }
 
 }  // namespace
@@ -153,10 +149,10 @@ DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ros::NodeHandle& pnh) 
 
 DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ParamSource& pnh) {
   DaBspPlannerOptions o;
-  DA_BSP_LOAD(o, scenario);
-  DA_BSP_LOAD(o, map_topic);
-  DA_BSP_LOAD(o, aliasing_map);
-  DA_BSP_LOAD(o, world);
+  DA_BSP_LOAD(pnh, o, scenario);
+  DA_BSP_LOAD(pnh, o, map_topic);
+  DA_BSP_LOAD(pnh, o, aliasing_map);
+  DA_BSP_LOAD(pnh, o, world);
   const bool has_world = !o.world.empty();
   if (!o.map_topic.empty()) {
     if (has_world || !o.scenario.empty()) throw std::invalid_argument("set map_topic or world / scenario, not both");
@@ -168,19 +164,19 @@ DaBspPlannerOptions DaBspPlannerOptions::fromParams(const ParamSource& pnh) {
   } else if (!has_world) {
     throw std::invalid_argument("world (the world YAML), scenario or map_topic is required");
   }
-  DA_BSP_LOAD(o, primitives);
+  DA_BSP_LOAD(pnh, o, primitives);
   if (o.primitives.empty()) throw std::invalid_argument("primitives (the primitives YAML) is required");
-  DA_BSP_LOAD(o, odom_frame);
-  DA_BSP_LOAD(o, base_frame);
-  DA_BSP_LOAD(o, transform_tolerance);
-  DA_BSP_LOAD(o, max_stamp_offset);
-  DA_BSP_LOAD(o, odom_tolerance);
-  DA_BSP_LOAD(o, odom_timeout);
-  DA_BSP_LOAD(o, save_pose_rate);
-  DA_BSP_LOAD(o, particlecloud_size);
-  DA_BSP_LOAD(o, max_odom_jump);
-  DA_BSP_LOAD(o, max_odom_speed);
-  DA_BSP_LOAD(o, initialpose_floor);
+  DA_BSP_LOAD(pnh, o, odom_frame);
+  DA_BSP_LOAD(pnh, o, base_frame);
+  DA_BSP_LOAD(pnh, o, transform_tolerance);
+  DA_BSP_LOAD(pnh, o, max_stamp_offset);
+  DA_BSP_LOAD(pnh, o, odom_tolerance);
+  DA_BSP_LOAD(pnh, o, odom_timeout);
+  DA_BSP_LOAD(pnh, o, save_pose_rate);
+  DA_BSP_LOAD(pnh, o, particlecloud_size);
+  DA_BSP_LOAD(pnh, o, max_odom_jump);
+  DA_BSP_LOAD(pnh, o, max_odom_speed);
+  DA_BSP_LOAD(pnh, o, initialpose_floor);
   loadFromParams(pnh, o.initial);
   loadFromParams(pnh, o.laser);
   loadFromParams(pnh, o.tracker);

@@ -30,6 +30,7 @@
 #include "da_bsp_planner/core/sim/diff_drive_sim.h"
 #include "da_bsp_planner/core/sim/map_mismatch.h"
 #include "da_bsp_planner/core/world/world.h"
+#include "da_bsp_planner/ros/params.h"
 
 namespace da_bsp_ros {
 
@@ -52,6 +53,7 @@ struct AliasedWorldSimOptions {
   da_bsp::MapMismatchOptions mismatch;  // the true world's changes from the map (none by default)
 
   static AliasedWorldSimOptions fromParams(const ros::NodeHandle& pnh);  // throws naming the parameter
+  static AliasedWorldSimOptions fromParams(const ParamSource& pnh);
   void validate() const;
 };
 

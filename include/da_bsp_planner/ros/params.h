@@ -64,6 +64,11 @@ void load(const ros::NodeHandle& nh, const std::string& name, T& value) {
   load(NodeHandleParams(nh), name, value);
 }
 
+// Loads the parameter named as the field (one name, so that validate()'s message names what the user
+// set); DA_BSP_LOAD_AS prefixes it ("mismatch_" + seed).
+#define DA_BSP_LOAD(params, object, field) ::da_bsp_ros::load(params, #field, (object).field)
+#define DA_BSP_LOAD_AS(params, prefix, object, field) ::da_bsp_ros::load(params, prefix #field, (object).field)
+
 // An XmlRpc value as a number / an integer; throws std::invalid_argument naming `name` otherwise.
 double toNumber(XmlRpc::XmlRpcValue& v, const std::string& name);
 int toInteger(XmlRpc::XmlRpcValue& v, const std::string& name);

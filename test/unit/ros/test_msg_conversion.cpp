@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "da_bsp_planner/core/belief/belief_io.h"
+#include "da_bsp_planner/ros/aliased_world_sim_node.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/node_options.h"
 #include "da_bsp_planner/ros/params.h"
@@ -203,4 +204,27 @@ TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
 }
 
 }  // namespace
+TEST(Params, TheSimulatorsOptionsLoadAsThePlannersDo) {
+  XmlRpc::XmlRpcValue map;
+  map["world"] = std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/two_rooms.yaml";
+  map["scan_rate"] = 5.0;
+  map["mismatch_seed"] = 3;
+  const AliasedWorldSimOptions o = AliasedWorldSimOptions::fromParams(MapParams(map));
+  EXPECT_DOUBLE_EQ(o.scan_rate, 5.0);
+  EXPECT_EQ(o.mismatch.seed, 3u);
+  // A world that is no string is named as such (it read as "world ... is required" before).
+  for (const auto& [name, value] : {std::pair<const char*, XmlRpc::XmlRpcValue>{"world", XmlRpc::XmlRpcValue(5)},
+                                    {"laser_beams", XmlRpc::XmlRpcValue("abc")},
+                                    {"mismatch_seed", XmlRpc::XmlRpcValue(0.5)}}) {
+    XmlRpc::XmlRpcValue bad = map;
+    bad[name] = value;
+    try {
+      AliasedWorldSimOptions::fromParams(MapParams(bad));
+      ADD_FAILURE() << name << " taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(name) + " must be"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace da_bsp_ros
