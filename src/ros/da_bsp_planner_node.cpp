@@ -198,30 +198,18 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 }
 
 void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
-  const auto& p = msg->pose.pose;
-  double yaw;
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  if (msg->header.frame_id != world_.frame)
-    return drop("initialpose in frame '" + msg->header.frame_id + "', not " + world_.frame);
-  if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
-    return drop("initialpose with a non-unit quaternion");
-  const da_bsp::Pose2 pose{p.position.x, p.position.y, yaw};
-  Eigen::Matrix3d cov = planarCovariance(msg->pose.covariance);
   std::string why;
-  const int floor = da_bsp::initialPoseFloor(world_, options_.initialpose_floor, p.position.z, &why);
+  const int floor = da_bsp::initialPoseFloor(world_, options_.initialpose_floor, msg->pose.pose.position.z, &why);
   if (floor < 0) return drop(why);
-  const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(world_, floor, pose, cov);
-  if (!check.error.empty()) return drop(check.error);
-  if (check.no_covariance) {
-    const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
-    cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+  da_bsp::Component c;
+  bool defaulted = false;
+  const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
+  if (const std::string bad = startComponent(*msg, world_, floor, false, sxy, syaw, &c, &defaulted); !bad.empty())
+    return drop("initialpose: " + bad);
+  if (defaulted)
     ROS_WARN("da_bsp_planner: initialpose without covariance: sigma %.2f m, %.2f rad (initial_sigma_xy, initial_sigma_yaw)", sxy,
              syaw);
-  }
-  da_bsp::Component c;
-  c.mean = pose.vector();
-  c.cov = cov;
-  c.floor = floor;
   reporter_.reset();
   bool split = false;
   try {
@@ -256,32 +244,16 @@ bool DaBspPlannerNode::onSetMap(nav_msgs::SetMap::Request& req, nav_msgs::SetMap
     ROS_WARN("da_bsp_planner: set_map refused: the map: %s", e.what());
     return true;
   }
-  const geometry_msgs::PoseWithCovarianceStamped& msg = req.initial_pose;
-  const auto& p = msg.pose.pose;
-  double yaw;
-  std::string why;
-  if (!msg.header.frame_id.empty() && msg.header.frame_id != next.world.frame)
-    why = "the pose is in frame '" + msg.header.frame_id + "', not the map's " + next.world.frame;
-  else if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
-    why = "the pose has a non-unit quaternion";
-  Eigen::Matrix3d cov = planarCovariance(msg.pose.covariance);
-  if (why.empty()) {
-    const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(next.world, 0, {p.position.x, p.position.y, yaw}, cov);
-    why = check.error;
-    if (check.no_covariance) {
-      const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
-      cov = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
-    }
-  }
+  bool defaulted = false;
+  const std::string why = startComponent(req.initial_pose, next.world, 0, true, options_.initial.initial_sigma_xy,
+                                         options_.initial.initial_sigma_yaw, &next.start, &defaulted);
   if (!why.empty()) {
     ROS_WARN("da_bsp_planner: set_map refused: %s", why.c_str());
     return true;
   }
-  next.start.mean = Eigen::Vector3d(p.position.x, p.position.y, yaw);
-  next.start.cov = cov;
-  next.start.floor = 0;
+  const Eigen::Vector3d& p = next.start.mean;
   ROS_INFO("da_bsp_planner: set_map: a %u x %u map at %.3f m, the pose (%.2f, %.2f, %.2f): starting again on them",
-           req.map.info.width, req.map.info.height, req.map.info.resolution, p.position.x, p.position.y, yaw);
+           req.map.info.width, req.map.info.height, req.map.info.resolution, p[0], p[1], p[2]);
   std::lock_guard<std::mutex> lock(belief_mutex_);
   map_switch_ = std::move(next);
   res.success = true;
@@ -312,13 +284,8 @@ std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_
     ROS_WARN_ONCE("da_bsp_planner: the scans' angle_increment is negative (readings taken clockwise)");
   if (upside_down) scan = mirrored(std::move(scan));  // as an upright laser would have taken it
   const da_bsp::LaserScan& layout = scan;
-  const bool same = laser_ && laser_frame_ == msg.header.frame_id && laser_upside_down_ == upside_down &&
-                    std::abs(da_bsp::wrapAngle(laser_mount_.yaw - mount.yaw)) < 1e-3 &&
-                    std::hypot(laser_mount_.x - mount.x, laser_mount_.y - mount.y) < 1e-3 &&
-                    laser_->layout().ranges.size() == layout.ranges.size() && laser_->layout().angle_min == layout.angle_min &&
-                    laser_->layout().angle_increment == layout.angle_increment &&
-                    laser_->layout().range_min == layout.range_min && laser_->layout().range_max == layout.range_max;
-  if (same) return {};
+  if (laser_ && laser_frame_ == msg.header.frame_id && laser_upside_down_ == upside_down && laser_->isFor(mount, layout))
+    return {};
   if (laser_) {
     ++counters_.laser_changes;
     ROS_WARN("da_bsp_planner: the laser changed (frame %s, mount (%.3f, %.3f, %.3f)%s, %zu readings): its model is rebuilt",
@@ -327,7 +294,6 @@ std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_
   laser_ = std::make_shared<const da_bsp::LaserModel>(world_, mount, layout, options_.laser);
   tracker_.laserChanged();
   laser_frame_ = msg.header.frame_id;
-  laser_mount_ = mount;
   laser_upside_down_ = upside_down;
   return {};
 }

@@ -60,4 +60,27 @@ std::string SensorBridge::scan(const sensor_msgs::LaserScan& msg, da_bsp::LaserS
   return {};
 }
 
+std::string startComponent(const geometry_msgs::PoseWithCovarianceStamped& msg, const da_bsp::World& world, int floor,
+                           bool empty_frame_is_world, double sigma_xy, double sigma_yaw, da_bsp::Component* out,
+                           bool* defaulted) {
+  *defaulted = false;
+  if (!(msg.header.frame_id.empty() && empty_frame_is_world) && msg.header.frame_id != world.frame)
+    return "the pose is in frame '" + msg.header.frame_id + "', not the map's " + world.frame;
+  const auto& p = msg.pose.pose;
+  double yaw;
+  if (!yawFromQuaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w, &yaw))
+    return "the pose has a non-unit quaternion";
+  Eigen::Matrix3d cov = planarCovariance(msg.pose.covariance);
+  const da_bsp::InitialPoseCheck check = da_bsp::checkInitialPose(world, floor, {p.position.x, p.position.y, yaw}, cov);
+  if (!check.error.empty()) return check.error;
+  if (check.no_covariance) {
+    cov = Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_yaw * sigma_yaw).asDiagonal();
+    *defaulted = true;
+  }
+  out->mean = Eigen::Vector3d(p.position.x, p.position.y, yaw);
+  out->cov = cov;
+  out->floor = floor;
+  return {};
+}
+
 }  // namespace da_bsp_ros

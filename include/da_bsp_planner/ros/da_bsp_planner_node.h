@@ -120,7 +120,6 @@ class DaBspPlannerNode {
   // with a plan in flight.
   std::shared_ptr<const da_bsp::LaserModel> laser_;
   std::string laser_frame_;
-  da_bsp::Pose2 laser_mount_;
   bool laser_upside_down_ = false;
   da_bsp::Gmm start_belief_;  // initial_components, restored when time jumps back
 

@@ -4,15 +4,18 @@
 // core's (input_checks.h, checkScan); this class holds what they compare with.
 #pragma once
 
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/LaserScan.h>
 
 #include <optional>
 #include <string>
 
+#include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/world/world.h"
 
 namespace da_bsp_ros {
 
@@ -21,6 +24,13 @@ struct OdometryInput {
   da_bsp::Pose2 pose;  // odom->base
   std::string jump;    // not empty: the step from the last message is no motion a robot makes (why)
 };
+
+// A pose to start from (initialpose, set_map's pose) as a component on `floor` of `world`: empty, or
+// why not (another frame than the world's, not a unit quaternion, checkInitialPose). An empty frame
+// is the world's only when `empty_frame_is_world` (set_map's pose, whose map has no frame to name). A
+// pose with no covariance gets `sigma_xy` [m] and `sigma_yaw` [rad] (*defaulted).
+std::string startComponent(const geometry_msgs::PoseWithCovarianceStamped& msg, const da_bsp::World& world, int floor,
+                           bool empty_frame_is_world, double sigma_xy, double sigma_yaw, da_bsp::Component* out, bool* defaulted);
 
 class SensorBridge {
  public:

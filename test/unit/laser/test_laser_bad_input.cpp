@@ -35,6 +35,20 @@ class LaserBadInput : public ::testing::Test {
   }
 };
 
+// The node rebuilds its model when the laser it sees is another: a moved mount or another layout.
+TEST_F(LaserBadInput, AModelIsForItsMountAndLayoutOnly) {
+  EXPECT_TRUE(model.isFor(Pose2{}, sickLayout()));
+  EXPECT_TRUE(model.isFor(Pose2{0.0005, 0.0, 2.0 * M_PI}, sickLayout()));  // within 1 mm, the same yaw
+  EXPECT_FALSE(model.isFor(Pose2{0.6, 0.0, 0.0}, sickLayout()));
+  EXPECT_FALSE(model.isFor(Pose2{0.0, 0.0, 0.01}, sickLayout()));
+  LaserScan other = sickLayout();
+  other.range_max = 30.0;
+  EXPECT_FALSE(model.isFor(Pose2{}, other));
+  other = sickLayout();
+  other.ranges.pop_back();
+  EXPECT_FALSE(model.isFor(Pose2{}, other));
+}
+
 // Issue "Nothing crashes, round 2", item 6: a scan whose limits and readings are absurd but finite
 // (range_max 3e38, every range 1e30) once crashed the node (SIGSEGV).
 TEST_F(LaserBadInput, AScanOfAbsurdlyFarReadingsIsRefusedOrHarmless) {

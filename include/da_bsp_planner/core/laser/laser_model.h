@@ -105,6 +105,10 @@ class LaserModel final : public ObservationModel {
   const Pose2& baseToLaser() const { return base_to_laser_; }
   const BeamModel& beamModel() const { return beam_model_; }
   const LaserScan& layout() const { return layout_; }
+  // Whether this model is the one for a laser at `base_to_laser` taking scans of `layout`'s count,
+  // angles and limits (mount within 1 mm and 1 mrad): else a new model, so that planning simulates the
+  // laser the robot has now.
+  bool isFor(const Pose2& base_to_laser, const LaserScan& layout) const;
   const ScanMatcher& matcher() const { return matcher_; }
   const LaserModelOptions& options() const { return options_; }
 
