@@ -134,55 +134,6 @@ Eigen::VectorXd Planner::drawTruth(const Gmm& propagated, std::mt19937_64& rng, 
   return x;
 }
 
-PrimitiveScore Planner::score(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal) const {
-  return scoreUntil(belief, primitive, goal, std::chrono::steady_clock::time_point::max());
-}
-
-PrimitiveScore Planner::scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
-                                   std::chrono::steady_clock::time_point deadline, double prior_dropped) const {
-  checkGmm(belief, space_.dim());
-  PrimitiveScore eval;
-  eval.primitive = primitive;
-  eval.propagated = propagate(belief, motion_, primitive);
-  normalize(eval.propagated);
-  const double control = primitive.controlCost();
-  const double n = options_.samples;
-  double max_cost = 0.0;
-  for (int s = 0; s < options_.samples; ++s) {
-    if (std::chrono::steady_clock::now() > deadline)
-      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" +
-                        primitive.name + ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
-    // One generator per sample index, independent of the primitive: every candidate is scored on the
-    // same random numbers (common random numbers), so J differences are not sampling noise.
-    std::seed_seq seq{static_cast<std::uint64_t>(options_.seed), static_cast<std::uint64_t>(s)};
-    std::mt19937_64 rng(seq);
-    int true_floor = 0;
-    const Eigen::VectorXd true_pose = drawTruth(eval.propagated, rng, &true_floor);
-    double pruned = 0.0;
-    SampleOutcome out = observe(eval.propagated, true_pose, true_floor, control, goal, rng, &pruned);
-    eval.pruned_mass += pruned / n;
-    // Algorithm 1 line 22 adds w_s * c per sample. Our z are drawn from P(z | H, u) itself, so the
-    // Monte Carlo estimate of eq:cost_function is the plain mean; weighting by w_s again would count
-    // p(z) twice.
-    eval.J += out.cost.total / n;
-    eval.mean_terms.control += out.cost.control / n;
-    eval.mean_terms.goal += out.cost.goal / n;
-    eval.mean_terms.uncertainty += out.cost.uncertainty / n;
-    eval.mean_terms.ambiguity += out.cost.ambiguity / n;
-    eval.mean_terms.kl_association += out.cost.kl_association / n;
-    eval.mean_terms.total += out.cost.total / n;
-    eval.kl_u += klFromUniform(out.posterior) / n;
-    eval.modes += static_cast<double>(out.modes) / n;
-    eval.eta_da += out.eta_da / n;
-    if (out.eta_da < options_.lost_eta) eval.truth_lost += 1.0 / n;
-    max_cost = std::max(max_cost, out.cost.total);
-    if (options_.keep_samples) eval.samples.push_back(std::move(out));
-  }
-  eval.pruned_mass += prior_dropped;
-  eval.pruning_bound = 2.0 * eval.pruned_mass * max_cost;
-  return eval;
-}
-
 namespace {
 
 // Where the robot ends after `p` from `x` with the motion model's noise (one draw).
@@ -213,12 +164,17 @@ struct Planner::Rollout {
   double eta_da = 0.0;    // of the last step
 };
 
+// The samples' figures, averaged (max_cost: the largest of one step).
+struct Planner::Stats {
+  CostTerms terms;
+  double kl_u = 0.0, modes = 0.0, eta_da = 0.0, truth_lost = 0.0, pruned = 0.0, max_cost = 0.0;
+};
+
 // The best sequence found below a prefix, and the least bound of those not scored to the end.
 struct Planner::Branch {
   double J = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> sequence;  // after the first primitive, indices into the candidates
-  CostTerms terms;
-  double kl_u = 0.0, modes = 0.0, eta_da = 0.0, truth_lost = 0.0, pruned = 0.0, max_cost = 0.0;
+  Stats stats;                        // of that sequence
   double least_bound = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> bound_sequence;
 };
@@ -240,6 +196,19 @@ class Planner::Incumbent {
   double J_ = std::numeric_limits<double>::infinity();
 };
 
+// One branch of the sequence search: what every step shares, the prefix being extended, the best
+// below it, and the simulated updates it ran.
+struct Planner::Descent {
+  const std::vector<Primitive>& candidates;
+  const std::vector<std::size_t>& order;  // the candidates, cheapest first step first
+  const std::optional<Eigen::VectorXd>& goal;
+  std::chrono::steady_clock::time_point deadline;
+  const Incumbent& incumbent;
+  std::vector<std::size_t> prefix;
+  Branch branch;
+  std::size_t updates = 0;
+};
+
 namespace {
 
 void add(CostTerms& a, const CostTerms& b) {
@@ -251,13 +220,68 @@ void add(CostTerms& a, const CostTerms& b) {
   a.total += b.total;
 }
 
-// Common random numbers: step h of sample s draws from the same generator in every sequence.
+// Common random numbers: step h of sample s draws from the same generator in every candidate and
+// every sequence (horizon 1 is step 0 of each), so J differences are not sampling noise.
 std::mt19937_64 stepRng(std::uint64_t seed, int s, int h) {
   std::seed_seq seq{seed, static_cast<std::uint64_t>(s), static_cast<std::uint64_t>(h)};
   return std::mt19937_64(seq);
 }
 
 }  // namespace
+
+void Planner::checkDeadline(std::chrono::steady_clock::time_point deadline, const Primitive& p, int h, std::size_t s) const {
+  if (std::chrono::steady_clock::now() <= deadline) return;
+  throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" + p.name +
+                    (h > 0 ? " at step " + std::to_string(h + 1) : std::string()) + ", sample " + std::to_string(s) + " of " +
+                    std::to_string(options_.samples) + ")");
+}
+
+Planner::Stats Planner::summarize(const std::vector<Rollout>& rollouts) const {
+  Stats st;
+  const double n = static_cast<double>(rollouts.size());
+  for (const Rollout& r : rollouts) {
+    add(st.terms, r.terms);
+    st.kl_u += klFromUniform(r.belief) / n;
+    st.modes += static_cast<double>(r.belief.size()) / n;
+    st.eta_da += r.eta_da / n;
+    if (r.eta_da < options_.lost_eta) st.truth_lost += 1.0 / n;
+    st.pruned += r.pruned / n;
+    st.max_cost = std::max(st.max_cost, r.max_cost);
+  }
+  for (double* t :
+       {&st.terms.control, &st.terms.goal, &st.terms.uncertainty, &st.terms.ambiguity, &st.terms.kl_association, &st.terms.total})
+    *t /= n;
+  return st;
+}
+
+void Planner::setStats(const Stats& st, double prior_dropped, PrimitiveScore* e) {
+  // Algorithm 1 line 22 adds w_s * c per sample. Our z are drawn from P(z | H, u) itself, so the
+  // Monte Carlo estimate of eq:cost_function is the plain mean; weighting by w_s again would count
+  // p(z) twice.
+  e->mean_terms = st.terms;
+  e->kl_u = st.kl_u;
+  e->modes = st.modes;
+  e->eta_da = st.eta_da;
+  e->truth_lost = st.truth_lost;
+  e->pruned_mass = st.pruned + prior_dropped;
+  e->pruning_bound = 2.0 * e->pruned_mass * st.max_cost;
+}
+
+PrimitiveScore Planner::score(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal) const {
+  return scoreUntil(belief, primitive, goal, std::chrono::steady_clock::time_point::max());
+}
+
+PrimitiveScore Planner::scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
+                                   std::chrono::steady_clock::time_point deadline, double prior_dropped) const {
+  checkGmm(belief, space_.dim());
+  PrimitiveScore eval;
+  eval.primitive = primitive;
+  const std::vector<Rollout> rollouts =
+      firstStep(belief, primitive, goal, deadline, &eval.propagated, options_.keep_samples ? &eval.samples : nullptr);
+  setStats(summarize(rollouts), prior_dropped, &eval);
+  eval.J = eval.mean_terms.total;
+  return eval;
+}
 
 double Planner::stepBound(const Primitive& p, std::size_t components) const {
   // The goal and uncertainty terms are >= 0. KL_A is at most the log of the association space's size,
@@ -281,14 +305,13 @@ double Planner::laterStepBound(const std::vector<Primitive>& candidates) const {
 
 std::vector<Planner::Rollout> Planner::firstStep(const Gmm& planned, const Primitive& first,
                                                  const std::optional<Eigen::VectorXd>& goal,
-                                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated) const {
+                                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated,
+                                                 std::vector<SampleOutcome>* kept) const {
   *propagated = propagate(planned, motion_, first);
   normalize(*propagated);
   std::vector<Rollout> out(options_.samples);
   for (int s = 0; s < options_.samples; ++s) {
-    if (std::chrono::steady_clock::now() > deadline)
-      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" + first.name +
-                        ", sample " + std::to_string(s) + " of " + std::to_string(options_.samples) + ")");
+    checkDeadline(deadline, first, 0, static_cast<std::size_t>(s));
     std::mt19937_64 rng = stepRng(options_.seed, s, 0);
     Rollout& r = out[s];
     r.truth = drawTruth(*propagated, rng, &r.floor);
@@ -296,14 +319,14 @@ std::vector<Planner::Rollout> Planner::firstStep(const Gmm& planned, const Primi
     r.terms = o.cost;
     r.max_cost = o.cost.total;
     r.eta_da = o.eta_da;
+    if (kept) kept->push_back(o);
     r.belief = std::move(o.posterior);
   }
   return out;
 }
 
-bool Planner::extend(const std::vector<Rollout>& prev, const Primitive& p, int h, const std::optional<Eigen::VectorXd>& goal,
-                     std::chrono::steady_clock::time_point deadline, double threshold, double rest, std::vector<Rollout>* next,
-                     double* bound, std::size_t* updates) const {
+Planner::Extension Planner::extend(const std::vector<Rollout>& prev, const Primitive& p, int h, Descent& d, double threshold,
+                                   double rest, std::vector<Rollout>* next) const {
   const double n = static_cast<double>(prev.size());
   // The bound of the sequence: the samples moved at their cost, the others at their cost so far plus
   // this step's bound, and `rest` for the steps after.
@@ -312,11 +335,8 @@ bool Planner::extend(const std::vector<Rollout>& prev, const Primitive& p, int h
   for (std::size_t s = 0; s < prev.size(); ++s) sum += pending[s] = prev[s].terms.total + stepBound(p, prev[s].belief.size());
   next->resize(prev.size());
   for (std::size_t s = 0; s < prev.size(); ++s) {
-    *bound = sum / n + rest;
-    if (*bound >= threshold) return false;
-    if (std::chrono::steady_clock::now() > deadline)
-      throw PlanTimeout("planning ran past its time budget of " + std::to_string(options_.plan_timeout) + " s (" + p.name +
-                        " at step " + std::to_string(h + 1) + ", sample " + std::to_string(s) + ")");
+    if (sum / n + rest >= threshold) return {false, sum / n + rest};
+    checkDeadline(d.deadline, p, h, s);
     std::mt19937_64 rng = stepRng(options_.seed, static_cast<int>(s), h);
     const Rollout& from = prev[s];
     Rollout& r = (*next)[s];
@@ -328,8 +348,8 @@ bool Planner::extend(const std::vector<Rollout>& prev, const Primitive& p, int h
     Gmm propagated = propagate(from.belief, motion_, p);
     normalize(propagated);
     double pruned = 0.0;
-    SampleOutcome o = observe(propagated, r.truth, r.floor, p.controlCost(), goal, rng, &pruned);
-    ++*updates;
+    SampleOutcome o = observe(propagated, r.truth, r.floor, p.controlCost(), d.goal, rng, &pruned);
+    ++d.updates;
     r.terms = from.terms;
     add(r.terms, o.cost);
     r.pruned = from.pruned + pruned;
@@ -338,47 +358,32 @@ bool Planner::extend(const std::vector<Rollout>& prev, const Primitive& p, int h
     r.belief = std::move(o.posterior);
     sum += r.terms.total - pending[s];
   }
-  *bound = sum / n + rest;
-  return true;
+  return {true, sum / n + rest};
 }
 
-void Planner::descend(const std::vector<Rollout>& prev, int h, const std::vector<Primitive>& candidates,
-                      const std::vector<std::size_t>& order, const std::optional<Eigen::VectorXd>& goal,
-                      std::chrono::steady_clock::time_point deadline, const Incumbent& incumbent,
-                      std::vector<std::size_t>& prefix, Branch* branch, std::size_t* updates) const {
+void Planner::descend(const std::vector<Rollout>& prev, int h, Descent& d) const {
   const int H = options_.horizon;
-  const double rest = (H - 1 - h) * laterStepBound(candidates);
-  const double n = static_cast<double>(prev.size());
+  const double rest = (H - 1 - h) * laterStepBound(d.candidates);
   std::vector<Rollout> next;
-  for (std::size_t a : order) {
+  Branch& b = d.branch;
+  for (std::size_t a : d.order) {
     const double threshold =
-        options_.branch_and_bound ? std::min(incumbent.get(), branch->J) : std::numeric_limits<double>::infinity();
-    double bound = 0.0;
-    prefix.push_back(a);
-    if (!extend(prev, candidates[a], h, goal, deadline, threshold, rest, &next, &bound, updates)) {
-      if (bound < branch->least_bound) {
-        branch->least_bound = bound;
-        branch->bound_sequence = prefix;
+        options_.branch_and_bound ? std::min(d.incumbent.get(), b.J) : std::numeric_limits<double>::infinity();
+    d.prefix.push_back(a);
+    const Extension step = extend(prev, d.candidates[a], h, d, threshold, rest, &next);
+    if (!step.complete) {
+      if (step.bound < b.least_bound) {
+        b.least_bound = step.bound;
+        b.bound_sequence = d.prefix;
       }
     } else if (h + 1 < H) {
-      descend(next, h + 1, candidates, order, goal, deadline, incumbent, prefix, branch, updates);
-    } else if (bound < branch->J) {
-      Branch& b = *branch;
-      b.J = bound;
-      b.sequence = prefix;
-      b.terms = CostTerms();
-      b.kl_u = b.modes = b.eta_da = b.truth_lost = b.pruned = b.max_cost = 0.0;
-      for (const Rollout& r : next) {
-        add(b.terms, r.terms);
-        b.kl_u += klFromUniform(r.belief) / n;
-        b.modes += static_cast<double>(r.belief.size()) / n;
-        b.eta_da += r.eta_da / n;
-        if (r.eta_da < options_.lost_eta) b.truth_lost += 1.0 / n;
-        b.pruned += r.pruned / n;
-        b.max_cost = std::max(b.max_cost, r.max_cost);
-      }
+      descend(next, h + 1, d);
+    } else if (step.bound < b.J) {
+      b.J = step.bound;
+      b.sequence = d.prefix;
+      b.stats = summarize(next);
     }
-    prefix.pop_back();
+    d.prefix.pop_back();
   }
 }
 
@@ -406,8 +411,10 @@ PlanResult Planner::planSequences(const Gmm& planned, const std::vector<Primitiv
   std::vector<std::size_t> updates(C, 0);
   forEach(C, [&](std::size_t k) {
     const std::size_t a = order[k];
-    std::vector<std::size_t> prefix;
-    descend(first[a], 1, candidates, order, goal, deadline, incumbent, prefix, &branches[a], &updates[a]);
+    Descent d{candidates, order, goal, deadline, incumbent, {}, Branch(), 0};
+    descend(first[a], 1, d);
+    branches[a] = std::move(d.branch);
+    updates[a] = d.updates;
     if (!blocked[a] && std::isfinite(branches[a].J)) incumbent.offer(branches[a].J);
   });
   for (std::size_t a = 0; a < C; ++a) {
@@ -419,33 +426,7 @@ PlanResult Planner::planSequences(const Gmm& planned, const std::vector<Primitiv
     e.J = std::min(b.J, b.least_bound);
     const bool scored = std::isfinite(b.J);
     // What the figures are of: the best sequence scored, or (none scored to the end) the first step.
-    CostTerms terms;
-    double max_cost = 0.0;
-    if (scored) {
-      terms = b.terms;
-      e.kl_u = b.kl_u;
-      e.modes = b.modes;
-      e.eta_da = b.eta_da;
-      e.truth_lost = b.truth_lost;
-      e.pruned_mass = b.pruned;
-      max_cost = b.max_cost;
-    } else {
-      for (const Rollout& r : first[a]) {
-        add(terms, r.terms);
-        e.kl_u += klFromUniform(r.belief) / n;
-        e.modes += static_cast<double>(r.belief.size()) / n;
-        e.eta_da += r.eta_da / n;
-        if (r.eta_da < options_.lost_eta) e.truth_lost += 1.0 / n;
-        e.pruned_mass += r.pruned / n;
-        max_cost = std::max(max_cost, r.max_cost);
-      }
-    }
-    e.mean_terms = terms;
-    for (double* t : {&e.mean_terms.control, &e.mean_terms.goal, &e.mean_terms.uncertainty, &e.mean_terms.ambiguity,
-                      &e.mean_terms.kl_association, &e.mean_terms.total})
-      *t /= n;
-    e.pruned_mass += prior_dropped;
-    e.pruning_bound = 2.0 * e.pruned_mass * max_cost;
+    setStats(scored ? b.stats : summarize(first[a]), prior_dropped, &e);
     for (std::size_t c : scored ? b.sequence : b.bound_sequence) e.continuation.push_back(candidates[c]);
   }
   return result;

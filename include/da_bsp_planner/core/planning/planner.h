@@ -120,20 +120,29 @@ class Planner {
   // with the simulated updates' pruning).
   PrimitiveScore scoreUntil(const Gmm& belief, const Primitive& primitive, const std::optional<Eigen::VectorXd>& goal,
                             std::chrono::steady_clock::time_point deadline, double prior_dropped = 0.0) const;
-  // horizon > 1: one simulated robot's state after a prefix of a sequence, and the best sequences
-  // found below a prefix (planner.cpp).
+  // One simulated robot's state after a prefix of a sequence, the samples' figures averaged, the best
+  // sequences found below a prefix, the state of one branch's search (planner.cpp).
   struct Rollout;
+  struct Stats;
   struct Branch;
+  struct Descent;
   class Incumbent;
+  struct Extension {
+    bool complete = false;  // every sample stepped; false: stopped once `bound` reached the threshold
+    double bound = 0.0;     // on the expected cost of the sequences through this step
+  };
+  // Step 0 of every sample (horizon 1 is this alone); each sample's outcome into `kept` when given.
   std::vector<Rollout> firstStep(const Gmm& planned, const Primitive& first, const std::optional<Eigen::VectorXd>& goal,
-                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated) const;
-  bool extend(const std::vector<Rollout>& prev, const Primitive& p, int h, const std::optional<Eigen::VectorXd>& goal,
-              std::chrono::steady_clock::time_point deadline, double threshold, double rest, std::vector<Rollout>* next,
-              double* bound, std::size_t* updates) const;
-  void descend(const std::vector<Rollout>& prev, int h, const std::vector<Primitive>& candidates,
-               const std::vector<std::size_t>& order, const std::optional<Eigen::VectorXd>& goal,
-               std::chrono::steady_clock::time_point deadline, const Incumbent& incumbent, std::vector<std::size_t>& prefix,
-               Branch* branch, std::size_t* updates) const;
+                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated,
+                                 std::vector<SampleOutcome>* kept = nullptr) const;
+  // Step h, primitive `p`, from every sample of `prev` into `next`, until the bound reaches `threshold`.
+  Extension extend(const std::vector<Rollout>& prev, const Primitive& p, int h, Descent& d, double threshold, double rest,
+                   std::vector<Rollout>* next) const;
+  void descend(const std::vector<Rollout>& prev, int h, Descent& d) const;
+  Stats summarize(const std::vector<Rollout>& rollouts) const;
+  static void setStats(const Stats& stats, double prior_dropped, PrimitiveScore* e);
+  // Throws PlanTimeout past `deadline`, naming the primitive, step and sample.
+  void checkDeadline(std::chrono::steady_clock::time_point deadline, const Primitive& p, int h, std::size_t s) const;
   // Lower bounds on a step's cost: from a belief of `components`, and a later step's (any belief
   // within the budget, the cheapest candidate).
   double stepBound(const Primitive& p, std::size_t components) const;
