@@ -112,6 +112,7 @@ set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(da_bsp_ros
   src/ros/aliased_world_sim_node.cpp
   src/ros/amcl_params.cpp
+  src/ros/belief_publisher.cpp
   src/ros/da_bsp_planner_node.cpp
   src/ros/map_publisher.cpp
   src/ros/markers.cpp

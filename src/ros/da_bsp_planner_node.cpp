@@ -1,20 +1,10 @@
 #include "da_bsp_planner/ros/da_bsp_planner_node.h"
 
-#include <geometry_msgs/TransformStamped.h>
-
 #include <nav_msgs/OccupancyGrid.h>
-#include <std_msgs/Float64.h>
-#include <std_msgs/String.h>
-#include <tf2/LinearMath/Transform.h>
-#include "da_bsp_planner/core/belief/gmm_samples.h"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <fstream>
 #include <stdexcept>
 
-#include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
 #include "da_bsp_planner/core/planning/plan_request.h"
 #include "da_bsp_planner/ros/markers.h"
@@ -66,18 +56,9 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     tracker_.setBelief(start);
     start_belief_ = tracker_.belief();
   }
-  for (const da_bsp::Floor& f : world_.floors) elevations_.push_back(f.elevation);
-  belief_pub_ = nh_.advertise<da_bsp_planner::GmmBelief>("belief", 5);
-  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);  // latched, as AMCL's amcl_pose
-  belief_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("belief_markers", 2);
-  particlecloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
+  beliefs_ = std::make_unique<BeliefPublisher>(nh_, world_, options_.particlecloud_size);
   plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
   plan_result_pub_ = nh_.advertise<da_bsp_planner::PlanResult>("plan_result", 1, true);
-  fit_pub_ = nh_.advertise<std_msgs::Float64>("scan_fit", 5);
-  state_pub_ = nh_.advertise<std_msgs::String>("localization_state", 1, true);
-  std_msgs::String state;
-  state.data = da_bsp::toString(state_);
-  state_pub_.publish(state);
   maps_ = std::make_unique<MapPublisher>(nh_, world_, options_.world, options_.aliasing_map, options_.map_topic.empty());
   // Queues deep enough for a global search's second or two inside the scan callback (AMCL's scan
   // queue is 100): one spinner thread runs the callbacks in arrival order, so every queued scan is
@@ -101,7 +82,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   diagnostics_.setHardwareID("none");
   diagnostics_.add("inference", [this](diagnostic_updater::DiagnosticStatusWrapper& s) {
     std::lock_guard<std::mutex> lock(belief_mutex_);
-    fillInferenceStatus(counters_, tracker_, state_, s);
+    fillInferenceStatus(counters_, tracker_, beliefs_->state(), s);
   });
   // On the wall clock: /diagnostics goes on while a bag's /clock stands still (the Updater's own
   // period is on ROS time).
@@ -373,52 +354,18 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   counters_.repeated_share = step.repeated_share;
   ++counters_.updates;
   counters_.addUpdate(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  std_msgs::Float64 fit;
-  fit.data = step.scan_fit;
-  fit_pub_.publish(fit);
+  beliefs_->publishFit(step.scan_fit);
   publish(stamp, *odom);
 }
 
 void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bsp::Pose2>& odom) {
   const da_bsp::Gmm& gmm = tracker_.belief();
   if (gmm.empty()) return;
-  da_bsp_planner::GmmBelief belief = toBeliefMsg(gmm, world_);
-  belief.header.stamp = stamp;
-  belief_pub_.publish(belief);
   // The reported mode with the mixture's spread about it, with hysteresis (track_report.h).
   const da_bsp::TrackReport tracked = reporter_.report(tracker_);
-  const da_bsp::PoseReport& report = tracked.pose;
-  const double elevation = world_.floors[report.floor].elevation;
-  geometry_msgs::PoseWithCovarianceStamped pose;
-  pose.header = belief.header;
-  const da_bsp::Pose2 mode =
-      odom && tracked.map_to_odom ? da_bsp::compose(*tracked.map_to_odom, *odom) : da_bsp::Pose2::fromVector(report.mean);
-  pose.pose.pose = toPoseMsg(mode, elevation);
-  setPlanarCovariance(report.cov, pose.pose.covariance);
-  pose.pose.covariance[2 * 6 + 2] = da_bsp::floorVariance(gmm, elevations_, report.floor);
-  pose_pub_.publish(pose);
-  last_pose_ = pose.pose;
-  const da_bsp::LocalizationState state = tracked.state;
-  if (state != state_) {
-    ROS_INFO("da_bsp_planner: localization state %s -> %s (mode weight %.3f)", da_bsp::toString(state_), da_bsp::toString(state),
-             report.weight);
-    state_ = state;
-    std_msgs::String msg;
-    msg.data = da_bsp::toString(state_);
-    state_pub_.publish(msg);
-  }
-  belief_markers_pub_.publish(beliefMarkers(gmm, world_, stamp));
-  if (options_.particlecloud_size > 0 && particlecloud_pub_.getNumSubscribers() > 0) {
-    geometry_msgs::PoseArray cloud;
-    cloud.header = belief.header;
-    cloud.header.frame_id = world_.frame;
-    for (const da_bsp::PoseSample& s :
-         da_bsp::samplePoses(gmm, static_cast<std::size_t>(options_.particlecloud_size), counters_.updates))
-      cloud.poses.push_back(toPoseMsg(s.pose, world_.floors[s.floor].elevation));
-    particlecloud_pub_.publish(cloud);
-  }
+  last_pose_ = beliefs_->publish(gmm, tracked, stamp, odom, counters_.updates);
   maps_->follow(gmm);
-  if (tracked.map_to_odom) tf_.sendMapToOdom(*tracked.map_to_odom, elevation, stamp);
+  if (tracked.map_to_odom) tf_.sendMapToOdom(*tracked.map_to_odom, world_.floors[tracked.pose.floor].elevation, stamp);
 }
 
 bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {

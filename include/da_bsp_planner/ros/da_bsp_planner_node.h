@@ -57,6 +57,7 @@
 #include "da_bsp_planner/core/planning/planner.h"
 #include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/ros/amcl_params.h"
+#include "da_bsp_planner/ros/belief_publisher.h"
 #include "da_bsp_planner/ros/map_publisher.h"
 #include "da_bsp_planner/ros/node_diagnostics.h"
 #include "da_bsp_planner/ros/node_options.h"
@@ -135,13 +136,10 @@ class DaBspPlannerNode {
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
   ros::Subscriber odom_sub_, initialpose_sub_;
-  ros::Publisher belief_pub_, pose_pub_, belief_markers_pub_, plan_markers_pub_, plan_result_pub_, fit_pub_;
-  ros::Publisher particlecloud_pub_;    // poses drawn from the mixture (AMCL's particlecloud)
+  std::unique_ptr<BeliefPublisher> beliefs_;  // belief, pose, localization_state, markers, particlecloud, scan_fit
+  ros::Publisher plan_markers_pub_, plan_result_pub_;
   std::unique_ptr<MapPublisher> maps_;  // map/<floor>, aliasing_map/<floor>, `map`
-  std::vector<double> elevations_;      // [m] of each floor
   da_bsp::TrackReporter reporter_;      // pose, state and map->odom, as the whole-run evaluation says them
-  da_bsp::LocalizationState state_ = da_bsp::LocalizationState::kUninitialized;
-  ros::Publisher state_pub_;  // localization_state (latched)
   ros::ServiceServer global_srv_, nomotion_srv_, set_map_srv_;
   std::optional<MapSwitch> map_switch_;  // guarded by belief_mutex_
   ros::WallTimer diagnostics_timer_;
