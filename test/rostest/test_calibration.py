@@ -34,6 +34,8 @@ class TestCalibration(unittest.TestCase):
         shared = os.environ.get("DA_BSP_SHARED_DATA", "")
         bag = os.path.join(shared, "recordings", "macfirst_floor_take_2.bag")
         if not shared or not os.path.exists(bag):
+            if os.environ.get("CI") == "true":
+                self.fail("CI=true and no shared data (DA_BSP_SHARED_DATA=%r): the real bag is not there" % shared)
             self.skipTest("no shared data (DA_BSP_SHARED_DATA=%r): the real bag is not there" % shared)
         tmp = tempfile.mkdtemp()
         log = os.path.join(tmp, "olin.log")

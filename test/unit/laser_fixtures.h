@@ -28,14 +28,22 @@ inline std::string sharedPath(const std::string& relative) {
 inline bool sharedDataPresent() {
   return std::ifstream(sharedPath("PROVENANCE.md")).good();
 }
+// In CI the shared data is always there: a test that needs it fails without it.
+inline bool sharedDataRequired() {
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
 
 }  // namespace da_bsp
 
-// Tests of real data (the shared maps and recordings) skip, saying why, when it is absent.
+// Tests of real data (the shared maps and recordings) skip, saying why, when it is absent; in CI
+// (CI=true), where it is always there, its absence is a failure.
 #define SKIP_WITHOUT_SHARED_DATA()                                                                                    \
   do {                                                                                                                \
-    if (!::da_bsp::sharedDataPresent())                                                                               \
+    if (!::da_bsp::sharedDataPresent()) {                                                                             \
+      if (::da_bsp::sharedDataRequired()) GTEST_FAIL() << "CI=true and no shared data at " << ::da_bsp::sharedDir();  \
       GTEST_SKIP() << "no shared data at " << ::da_bsp::sharedDir() << " (set DA_BSP_SHARED_DATA to ../shared/data)"; \
+    }                                                                                                                 \
     setenv("DA_BSP_SHARED_DATA", ::da_bsp::sharedDir().c_str(), 0);                                                   \
   } while (0)
 

@@ -28,11 +28,12 @@ struct Fixture {
   SceneEvents events{world};
   Se2MotionModel motion{Se2MotionOptions()};
   std::vector<Primitive> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
-  std::mt19937_64 rng{5};
 };
 
-Fixture& fixture() {
-  static Fixture f;
+// The models only (they are not changed by a test); each test that draws has its own generator, so
+// that none depends on which ran before it.
+const Fixture& fixture() {
+  static const Fixture f;
   return f;
 }
 
@@ -104,8 +105,9 @@ TEST(BadInput, AnOdometryJumpNoRobotMakesIsAFault) {
 
 // 3, 9: initialpose with variance 1e308, zero, negative, NaN; outside the map; in a wall.
 TEST(BadInput, InitialPosesOutsideTheMapInAWallOrWithABadCovarianceAreRefused) {
+  std::mt19937_64 rng(5);
   const World& w = fixture().world;
-  const Pose2 free = sampleFreePose(w, 0, fixture().rng, 0.5);
+  const Pose2 free = sampleFreePose(w, 0, rng, 0.5);
   EXPECT_EQ(checkInitialPose(w, 0, free, kSmall).error, "");
   EXPECT_TRUE(checkInitialPose(w, 0, free, kZero).no_covariance);
   EXPECT_NE(checkInitialPose(w, 0, free, Eigen::Matrix3d::Identity() * 1e308).error, "");
@@ -148,7 +150,7 @@ TEST(BadInput, AnInitialPoseTheBeliefWouldRefuseIsRefusedByTheCheck) {
 
 // 4, 10: 1000 copies of a primitive, samples 500; a goal at 1e300.
 TEST(BadInput, PlanRequestsBeyondTheCapsOrOffTheMapAreRefused) {
-  Fixture& f = fixture();
+  const Fixture& f = fixture();
   const PlanRequestLimits limits;
   std::vector<Primitive> out;
   PlanRequest many;
@@ -186,12 +188,13 @@ Gmm beliefAt(const Pose2& p) {
 
 // 4: every plan has a deadline.
 TEST(BadInput, APlanPastItsTimeBudgetFailsWithTheReason) {
-  Fixture& f = fixture();
+  std::mt19937_64 rng(5);
+  const Fixture& f = fixture();
   PlannerOptions o;
   o.samples = 500;
   o.plan_timeout = 0.05;
   const Planner planner(f.motion, f.model, f.events, StateSpace::se2(), o);
-  const Gmm b = beliefAt(sampleFreePose(f.world, 0, f.rng, 0.8));
+  const Gmm b = beliefAt(sampleFreePose(f.world, 0, rng, 0.8));
   const std::vector<Primitive> many(20, f.primitives[0]);
   const auto start = std::chrono::steady_clock::now();
   try {
@@ -205,11 +208,12 @@ TEST(BadInput, APlanPastItsTimeBudgetFailsWithTheReason) {
 
 // 10: a goal the request check would refuse still cannot give a "best" with a non-finite J.
 TEST(BadInput, APlanWithANonFiniteExpectedCostFails) {
-  Fixture& f = fixture();
+  std::mt19937_64 rng(5);
+  const Fixture& f = fixture();
   PlannerOptions o;
   o.samples = 3;
   const Planner planner(f.motion, f.model, f.events, StateSpace::se2(), o);
-  const Gmm b = beliefAt(sampleFreePose(f.world, 0, f.rng, 0.8));
+  const Gmm b = beliefAt(sampleFreePose(f.world, 0, rng, 0.8));
   EXPECT_THROW(planner.plan(b, f.primitives, Eigen::VectorXd(Eigen::Vector2d(1e300, 0.0))), std::runtime_error);
 }
 
@@ -269,11 +273,12 @@ TEST(BadInput, AScanOfAbsurdlyManyBeamsIsRefused) {
 
 // 2: odometry that carries the belief 1e12 m away leaves it unchanged, finite, and says why.
 TEST(BadInput, AnUpdateThatWouldLeaveANonFiniteBeliefIsRejectedAndTheBeliefKept) {
-  Fixture& f = fixture();
+  std::mt19937_64 rng(5);
+  const Fixture& f = fixture();
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
-  const Pose2 x = sampleFreePose(f.world, 0, f.rng, 0.8);
+  const Pose2 x = sampleFreePose(f.world, 0, rng, 0.8);
   tracker.setBelief(beliefAt(x));
-  const LaserScan scan = noisyScan(f.model, x, 0, 0.01, f.rng);
+  const LaserScan scan = noisyScan(f.model, x, 0, 0.01, rng);
   tracker.onScan(f.model, scan, Pose2{0, 0, 0});
   // 1e200 m: the propagation throws; 2e6 m: the update runs, and leaves a belief off any map.
   for (const double x_odom : {1e200, 2e6}) {
@@ -295,16 +300,17 @@ TEST(BadInput, AnUpdateThatWouldLeaveANonFiniteBeliefIsRejectedAndTheBeliefKept)
 
 // 5: a reported kidnap adds the scan's global hypotheses at the next scan, which hold the truth.
 TEST(BadInput, AReportedKidnapBringsTheGlobalHypothesesIn) {
-  Fixture& f = fixture();
+  std::mt19937_64 rng(5);
+  const Fixture& f = fixture();
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
-  const Pose2 believed = sampleFreePose(f.world, 0, f.rng, 0.8);
-  Pose2 truth = sampleFreePose(f.world, 0, f.rng, 0.8);
+  const Pose2 believed = sampleFreePose(f.world, 0, rng, 0.8);
+  Pose2 truth = sampleFreePose(f.world, 0, rng, 0.8);
   for (int k = 0; k < 20 && std::hypot(truth.x - believed.x, truth.y - believed.y) < 3.0; ++k)
-    truth = sampleFreePose(f.world, 0, f.rng, 0.8);
+    truth = sampleFreePose(f.world, 0, rng, 0.8);
   tracker.setBelief(beliefAt(believed));
-  tracker.onScan(f.model, noisyScan(f.model, believed, 0, 0.01, f.rng), Pose2{});
+  tracker.onScan(f.model, noisyScan(f.model, believed, 0, 0.01, rng), Pose2{});
   tracker.reportKidnap();
-  const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, f.rng), Pose2{5.0, 0.0, 0.0});
+  const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, rng), Pose2{5.0, 0.0, 0.0});
   EXPECT_TRUE(s.recovered) << s.message;
   EXPECT_NE(s.message.find("kidnapped"), std::string::npos) << s.message;
   EXPECT_GT(weightHolding(tracker.belief(), truth.vector(), 0, StateSpace::se2(), 11.34), 0.0);
@@ -312,14 +318,15 @@ TEST(BadInput, AReportedKidnapBringsTheGlobalHypothesesIn) {
 
 // 9: a wide initial pose is split by a global search inside its region, not one sliding Gaussian.
 TEST(BadInput, AWideInitialPoseBecomesTheGlobalHypothesesInsideIt) {
-  Fixture& f = fixture();
+  std::mt19937_64 rng(5);
+  const Fixture& f = fixture();
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
-  const Pose2 truth = sampleFreePose(f.world, 0, f.rng, 0.8);
+  const Pose2 truth = sampleFreePose(f.world, 0, rng, 0.8);
   Component prior =
       makeComponent(1.0, Eigen::Vector3d(truth.x + 1.5, truth.y, truth.yaw), Eigen::Vector3d(9.0, 9.0, 0.01).asDiagonal(), 0);
   EXPECT_TRUE(tracker.setInitialPose(prior));  // 3 m of sigma: wider than one place
   EXPECT_FALSE(tracker.hasBelief());
-  const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, f.rng), Pose2{});
+  const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, rng), Pose2{});
   EXPECT_TRUE(s.global) << s.message;
   EXPECT_GT(weightHolding(tracker.belief(), truth.vector(), 0, StateSpace::se2(), 11.34), 0.5) << s.message;
   for (const Component& c : tracker.belief().components) EXPECT_LT(std::abs(wrapAngle(c.mean[2] - truth.yaw)), 0.4);

@@ -23,10 +23,13 @@ double pick(std::mt19937_64& rng, std::initializer_list<double> values) {
   return *(values.begin() + d(rng));
 }
 
-Gmm randomGmm(std::mt19937_64& rng, int dim, bool allow_invalid) {
+// With allow_invalid, some components get a NaN / infinite mean or a NaN / negative variance; *invalid
+// says whether any did (the test's oracle, independent of checkGmm).
+Gmm randomGmm(std::mt19937_64& rng, int dim, bool allow_invalid, bool* invalid) {
   std::uniform_int_distribution<int> count(1, 6);
   std::uniform_real_distribution<double> u(-5.0, 5.0);
   Gmm g;
+  *invalid = false;
   const int n = count(rng);
   for (int k = 0; k < n; ++k) {
     Component c;
@@ -34,10 +37,17 @@ Gmm randomGmm(std::mt19937_64& rng, int dim, bool allow_invalid) {
     c.mean = Eigen::VectorXd(dim);
     for (int d = 0; d < dim; ++d) c.mean[d] = u(rng);
     const double scale = pick(rng, {1e-8, 1e-2, 1.0, 1e4, 1e8});
-    Eigen::MatrixXd A = Eigen::MatrixXd::Random(dim, dim);
+    Eigen::MatrixXd A(dim, dim);
+    for (int i = 0; i < A.size(); ++i) A(i) = u(rng) / 5.0;
     c.cov = scale * (A * A.transpose() + 0.1 * Eigen::MatrixXd::Identity(dim, dim));
-    if (allow_invalid && u(rng) > 4.0) c.mean[0] = pick(rng, {kNan, kInf});
-    if (allow_invalid && u(rng) > 4.5) c.cov(0, 0) = pick(rng, {kNan, -1.0});
+    if (allow_invalid && u(rng) > 4.0) {
+      c.mean[0] = pick(rng, {kNan, kInf});
+      *invalid = true;
+    }
+    if (allow_invalid && u(rng) > 4.5) {
+      c.cov(0, 0) = pick(rng, {kNan, -1.0});
+      *invalid = true;
+    }
     c.floor = k % 2;
     g.components.push_back(c);
   }
@@ -45,17 +55,11 @@ Gmm randomGmm(std::mt19937_64& rng, int dim, bool allow_invalid) {
   return g;
 }
 
-void checkOne(const Gmm& prior, const ObservationLikelihood& lik, const EventLikelihood& events, const StateSpace& space,
-              AssociationPolicy policy) {
+void checkOne(const Gmm& prior, bool invalid, const ObservationLikelihood& lik, const EventLikelihood& events,
+              const StateSpace& space, AssociationPolicy policy) {
   UpdateOptions o;
   o.policy = policy;
-  bool prior_valid = true;
-  try {
-    checkGmm(prior, space.dim());
-  } catch (const std::invalid_argument&) {
-    prior_valid = false;
-  }
-  if (!prior_valid) {
+  if (invalid) {
     EXPECT_THROW(update(prior, lik, events, space, o), std::invalid_argument);
     return;
   }
@@ -80,13 +84,14 @@ TEST(Property, LinearModelPosteriorsStayFiniteAndNormalised) {
   const UniformEvents everywhere(3);
   const StateSpace plane = StateSpace::euclidean(2);
   for (int trial = 0; trial < 400; ++trial) {
-    const Gmm prior = randomGmm(rng, 2, true);
+    bool invalid = false;
+    const Gmm prior = randomGmm(rng, 2, true, &invalid);
     Eigen::Vector2d z(u(rng), u(rng));
     if (trial % 7 == 0) z[trial % 2] = pick(rng, {kNan, kInf, -kInf, 1e300});
     const auto lik = model.bind(z);
     for (AssociationPolicy p : {AssociationPolicy::kDa, AssociationPolicy::kMl, AssociationPolicy::kPoint}) {
-      checkOne(prior, *lik, stripes, plane, p);
-      checkOne(prior, *lik, everywhere, plane, p);
+      checkOne(prior, invalid, *lik, stripes, plane, p);
+      checkOne(prior, invalid, *lik, everywhere, plane, p);
     }
   }
 }
@@ -100,12 +105,13 @@ TEST(Property, RangeBearingPosteriorsStayFiniteAndNormalised) {
   const UniformEvents everywhere(3);
   const StateSpace se2 = StateSpace::se2();
   for (int trial = 0; trial < 150; ++trial) {
-    const Gmm prior = randomGmm(rng, 3, true);
+    bool invalid = false;
+    const Gmm prior = randomGmm(rng, 3, true, &invalid);
     Eigen::Vector2d z(std::abs(u(rng)) + 0.5, u(rng));
     if (trial % 5 == 0) z[trial % 2] = pick(rng, {kNan, kInf, 1e300});
     const auto lik = model.bind(z);
     for (AssociationPolicy p : {AssociationPolicy::kDa, AssociationPolicy::kMl, AssociationPolicy::kPoint})
-      checkOne(prior, *lik, everywhere, se2, p);
+      checkOne(prior, invalid, *lik, everywhere, se2, p);
   }
 }
 

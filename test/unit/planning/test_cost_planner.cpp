@@ -245,7 +245,10 @@ TEST(PlannerCollisions, APrimitiveIntoAWallIsNotChosen) {
   for (const PrimitiveScore& s : r.scores)
     std::printf("[plan] %s: J %.2f, collision risk %.2f%s\n", s.primitive.name.c_str(), s.J, s.collision_risk,
                 s.blocked ? " (blocked)" : "");
-  for (const PrimitiveScore& s : r.scores) EXPECT_LT(left.J, s.J + 1e-12) << "left_3 should win on J alone";
+  for (const PrimitiveScore& s : r.scores) {
+    if (&s == &left) continue;
+    EXPECT_LT(left.J, s.J) << "left_3 should win on J alone, against " << s.primitive.name;
+  }
   EXPECT_NEAR(left.collision_risk, 1.0, 1e-9);
   EXPECT_TRUE(left.blocked);
   ASSERT_GE(r.best, 0);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 
 #include <ceres/jet.h>
 
@@ -53,9 +54,10 @@ TEST(DistanceField, MatchesBruteForceAndIsCapped) {
 TEST(DistanceField, InlinedBicubicIsCeresInterpolator) {
   const OccupancyMap m = boxMap();
   const DistanceField f(m, 1.0);
-  std::srand(3);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> ux(-1.0, 11.0), uy(-1.0, 7.0);
   for (int k = 0; k < 2000; ++k) {
-    const double x = -1.0 + 12.0 * std::rand() / RAND_MAX, y = -1.0 + 8.0 * std::rand() / RAND_MAX;
+    const double x = ux(rng), y = uy(rng);
     using Jet = ceres::Jet<double, 2>;
     const Jet ceres_d = f.distance(Jet(x, 0), Jet(y, 1));  // through ceres::BiCubicInterpolator
     double gx, gy;

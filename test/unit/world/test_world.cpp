@@ -28,6 +28,7 @@ TEST(World, EveryShippedWorldLoads) {
     std::ifstream text(path);
     const std::string body((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
     if (body.find("${DA_BSP_SHARED_DATA}") != std::string::npos && !sharedDataPresent()) {
+      if (sharedDataRequired()) ADD_FAILURE() << "CI=true and no shared data at " << sharedDir() << " for " << name;
       std::printf("[world] %s skipped: no shared data at %s\n", name.c_str(), sharedDir().c_str());
       continue;
     }
