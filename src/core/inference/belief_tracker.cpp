@@ -28,6 +28,9 @@ void BeliefTrackerOptions::validate() const {
   if (!(confirm_weight >= 0.0 && confirm_weight < 1.0)) throw std::invalid_argument("confirm_weight must be in [0, 1)");
   requireAtLeast("recovery_cooldown", recovery_cooldown, 0);
   requireNonNegative("view_cell", view_cell);
+  // A cell index of a building 1e6 m across must fit 32 bits (repeatedReturns).
+  if (view_cell != 0.0 && !(view_cell >= 1e-3 && view_cell <= 1e3))
+    throw std::invalid_argument("view_cell must be 0 (off) or 0.001 to 1000 m, got " + std::to_string(view_cell));
   requireAtLeast("view_memory", view_memory, 1);
   if (!(max_unrepresented >= 0.0 && max_unrepresented <= 1.0)) throw std::invalid_argument("max_unrepresented must be in [0, 1]");
   requirePositive("unseen_speed", unseen_speed);
@@ -481,9 +484,10 @@ std::vector<bool> BeliefTracker::repeatedReturns(const LaserLikelihood& z, const
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double x = odom.x + c * points[k].x() - s * points[k].y();
     const double y = odom.y + s * points[k].x() + c * points[k].y();
-    if (!(std::abs(x) < 1e6 && std::abs(y) < 1e6)) continue;  // odometry far beyond any building: not a cell
-    const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(x * inv)));
-    const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(y * inv)));
+    const double fx = std::floor(x * inv), fy = std::floor(y * inv);
+    if (!(std::abs(fx) < 2e9 && std::abs(fy) < 2e9)) continue;  // odometry far beyond any building: not a cell
+    const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(fx));
+    const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(fy));
     const auto cell = static_cast<std::int64_t>((static_cast<std::uint64_t>(ix) << 32) | iy);
     const auto it = seen_.find(cell);
     repeated[k] = it != seen_.end() && views_ - it->second < options_.view_memory;

@@ -191,7 +191,9 @@ TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
                                     {"initial_sigma_yaw", XmlRpc::XmlRpcValue(1e-300)},
                                     // below odom_tolerance (0.5 s); -1e300 was UB in a conversion to long
                                     {"odom_timeout", XmlRpc::XmlRpcValue(0.3)},
-                                    {"odom_timeout", XmlRpc::XmlRpcValue(-1e300)}}) {
+                                    {"odom_timeout", XmlRpc::XmlRpcValue(-1e300)},
+                                    // its third: a cell of 1e-12 m overflowed the cell index
+                                    {"view_cell", XmlRpc::XmlRpcValue(1e-12)}}) {
     XmlRpc::XmlRpcValue bad = map;
     bad[name] = value;
     try {
