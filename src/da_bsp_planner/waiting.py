@@ -9,3 +9,11 @@ def wait_for_newer(messages, timeout=10.0):
     while len(messages) <= seen and time.time() < deadline:
         time.sleep(0.05)
     return len(messages) > seen
+
+
+def wait_for(condition, timeout=20.0):
+    """Until condition() is true or `timeout` wall seconds pass; condition()'s last value."""
+    deadline = time.time() + timeout
+    while not condition() and time.time() < deadline:
+        time.sleep(0.05)
+    return condition()

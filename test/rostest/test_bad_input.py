@@ -26,16 +26,10 @@ from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 from da_bsp_planner.msg import GmmBelief
 from da_bsp_planner.srv import PlanAction, PlanActionRequest
+from da_bsp_planner.waiting import wait_for
 
 PKG = "da_bsp_planner"
 BAG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bags", "two_rooms_kidnap.bag")
-
-
-def wait_for(condition, timeout=20.0):
-    deadline = time.time() + timeout
-    while not condition() and time.time() < deadline:
-        time.sleep(0.05)
-    return condition()
 
 
 class Feeder(threading.Thread):

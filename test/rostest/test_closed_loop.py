@@ -21,6 +21,8 @@ class TestClosedLoop(unittest.TestCase):
         truths = []
         rospy.Subscriber("ground_truth", GroundTruth, truths.append)
         expect = rospy.get_param("~expect", "found")
+        if expect not in ("found", "confident_wrong"):  # the launch file's argument, not the node's behaviour
+            raise ValueError("~expect must be found or confident_wrong, got %r" % expect)
         max_steps = rospy.get_param("~max_steps", 2)
         deadline = time.time() + rospy.get_param("~timeout", 120.0)
         while time.time() < deadline and not rospy.has_param("/plan_and_execute/outcome"):
@@ -36,7 +38,6 @@ class TestClosedLoop(unittest.TestCase):
         t = truths[-1]
         outcome.update(grade(outcome, t.floor, t.pose.position.x, t.pose.position.y))
         rospy.loginfo("outcome: %s (%s)", outcome, describe(outcome))
-        self.assertIn(expect, ("found", "confident_wrong"))
         self.assertTrue(outcome[expect], "expected %s, got %s" % (expect, outcome))
         self.assertGreater(outcome["weight"], 0.9)
         self.assertLessEqual(outcome["steps"], max_steps)

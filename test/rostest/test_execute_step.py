@@ -11,15 +11,9 @@ import rospy
 import rostest
 from da_bsp_planner.msg import GroundTruth, PlanResult
 from std_srvs.srv import Trigger
+from da_bsp_planner.waiting import wait_for
 
 PKG = "da_bsp_planner"
-
-
-def wait_for(condition, timeout):
-    deadline = time.time() + timeout
-    while time.time() < deadline and not condition():
-        time.sleep(0.05)
-    return condition()
 
 
 class TestExecuteStep(unittest.TestCase):

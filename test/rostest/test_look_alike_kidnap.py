@@ -14,16 +14,10 @@ from geometry_msgs.msg import Twist
 from std_msgs.msg import String
 from da_bsp_planner.msg import GmmBelief, GroundTruth
 from da_bsp_planner.srv import Teleport
+from da_bsp_planner.waiting import wait_for
 
 PKG = "da_bsp_planner"
 WRONG, RIGHT = 0, 2  # floor1, floor3
-
-
-def wait_for(condition, timeout):
-    deadline = time.time() + timeout
-    while not condition() and time.time() < deadline:
-        time.sleep(0.05)
-    return condition()
 
 
 def on_floor(belief, floor):

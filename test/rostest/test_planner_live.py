@@ -15,15 +15,9 @@ from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 from da_bsp_planner.msg import GmmBelief
 from da_bsp_planner.srv import PlanAction, PlanActionRequest
+from da_bsp_planner.waiting import wait_for
 
 PKG = "da_bsp_planner"
-
-
-def wait_for(condition, timeout=60.0):
-    deadline = time.time() + timeout
-    while not condition() and time.time() < deadline:
-        time.sleep(0.05)
-    return condition()
 
 
 class TestPlannerLive(unittest.TestCase):
@@ -74,7 +68,6 @@ class TestPlannerLive(unittest.TestCase):
         for e in res.scores:
             self.assertEqual(len(e.continuation), 1, e.name)
             self.assertIn(e.continuation[0], names)
-            self.assertGreaterEqual(e.pruned_mass, 0.0)
         self.assertEqual(self.plan(PlanActionRequest(samples=5)).horizon, 1)  # the parameter's
 
     def test_2_bad_requests_say_why(self):

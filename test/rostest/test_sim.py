@@ -16,12 +16,9 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from da_bsp_planner.msg import GroundTruth
 from da_bsp_planner.srv import Teleport
+from da_bsp_planner.geometry import yaw_of
 
 PKG = "da_bsp_planner"
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 class Recorder:

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest (two_corridors_da.test, two_corridors_point.test): on the bag two_corridors_c2, from the
 counter-example prior, `da` puts more than 0.8 of the weight on corridor 2 (where the robot is) and
-`point` does not."""
+`point` puts it on corridor 1, confidently wrong."""
 import sys
 import time
 import unittest
@@ -34,7 +34,9 @@ class TestTwoCorridors(unittest.TestCase):
         if policy == "da":
             self.assertGreater(corridor2, 0.8)
         else:
-            self.assertLess(corridor2, 0.8)
+            # point commits to corridor 1 (0.000 on corridor 2 in every run here); a node that never
+            # updates would keep the prior's share and fail this.
+            self.assertLess(corridor2, 0.1)
 
 
 if __name__ == "__main__":
