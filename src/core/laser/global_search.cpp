@@ -23,8 +23,8 @@ void GlobalSearchOptions::validate() const {
   if (!(global_evidence_ratio >= 1.0)) throw std::invalid_argument("global_evidence_ratio must be at least 1");
   requireAtLeast("global_hypotheses", global_hypotheses, 1);
   requirePositive("search_resolution", search_resolution);
-  requirePositive("search_sigma", search_sigma);
-  requireAtLeast("search_beams", search_beams, 3);
+  requirePositive("global_search_sigma", global_search_sigma);
+  requireAtLeast("global_search_beams", global_search_beams, 3);
   requireAtLeast("max_levels", max_levels, 0);
   if (max_levels > 12) throw std::invalid_argument("max_levels must be at most 12");
   requireAtLeast("max_search_nodes", max_search_nodes, 1);
@@ -79,7 +79,7 @@ GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& event
       options_(options) {
   options_.validate();
   BeamModelOptions bo = model_.beamModel().options();
-  bo.sigma_hit = options_.search_sigma;
+  bo.sigma_hit = options_.global_search_sigma;
   const BeamModel scorer(bo);
   const double res = options_.search_resolution;
   reach_ = std::max(model_.beamModel().options().laser_range_max, model_.layout().range_max);
@@ -192,7 +192,8 @@ GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
   if (static_cast<int>(fine_beams.points.size()) < model_.matcher().options().min_returns) return result;
   const BeamModel& fine = model_.beamModel();
   std::vector<Eigen::Vector2d> beams;  // the search's returns, within the grids' reach
-  for (const Eigen::Vector2d& p : extractBeams(scan, model_.baseToLaser(), static_cast<std::size_t>(o.search_beams)).points)
+  for (const Eigen::Vector2d& p :
+       extractBeams(scan, model_.baseToLaser(), static_cast<std::size_t>(o.global_search_beams)).points)
     if (p.norm() < reach_) beams.push_back(p);
   if (beams.size() < 3) return result;
   // In golden-ratio order along the scan, so that the first returns of a bound already sample the

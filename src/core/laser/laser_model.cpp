@@ -24,8 +24,8 @@ void LaserModelOptions::validate() const {
   requirePositive("match_basin", match_basin);
   requirePositive("search_step", search_step);
   requirePositive("search_yaw_step", search_yaw_step);
-  requirePositive("search_sigma", search_sigma);
-  requireAtLeast("search_beams", search_beams, 1);
+  requirePositive("local_search_extent", local_search_extent);
+  requireAtLeast("local_search_beams", local_search_beams, 1);
   requireAtLeast("max_search_poses", max_search_poses, 1);
   requireAtLeast("search_starts", search_starts, 1);
   requireNonNegative("range_noise", range_noise);
@@ -44,7 +44,7 @@ LaserLikelihood::LaserLikelihood(const LaserModel& model, const LaserScan& scan)
   error_ = checkScan(scan);
   if (!error_.empty()) return;
   beams_ = extractBeams(scan, model.baseToLaser(), model.options().beams.max_beams);
-  search_beams_ = extractBeams(scan, model.baseToLaser(), static_cast<std::size_t>(model.options().search_beams));
+  search_beams_ = extractBeams(scan, model.baseToLaser(), static_cast<std::size_t>(model.options().local_search_beams));
 }
 
 double LaserLikelihood::logLikelihood(const Eigen::VectorXd& x, int scene) const {
@@ -76,12 +76,13 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
   const Scene& s = world.scenes[scene];
   const Floor& floor = world.floors[s.floor];
   const LaserModelOptions& o = model_.options();
-  const Eigen::Vector2d half(o.search_sigma * std::sqrt(prior.cov(0, 0)), o.search_sigma * std::sqrt(prior.cov(1, 1)));
+  const Eigen::Vector2d half(o.local_search_extent * std::sqrt(prior.cov(0, 0)),
+                             o.local_search_extent * std::sqrt(prior.cov(1, 1)));
   const Eigen::Vector2d lo = (prior.mean.head<2>() - half).cwiseMax(s.region.min());
   const Eigen::Vector2d hi = (prior.mean.head<2>() + half).cwiseMin(s.region.max());
   const Eigen::Vector2d start = s.region.clampToBox(prior.mean.head<2>());
   if ((hi - lo).minCoeff() < 0.0) return {Pose2{start.x(), start.y(), prior.mean[2]}};  // the gate misses the scene
-  const double yaw_half = std::min(M_PI, o.search_sigma * std::sqrt(prior.cov(2, 2)));
+  const double yaw_half = std::min(M_PI, o.local_search_extent * std::sqrt(prior.cov(2, 2)));
   const int n_yaw = 1 + 2 * static_cast<int>(yaw_half / o.search_yaw_step);
   double step = o.search_step;
   auto poses = [&](double st) { return (1.0 + (hi.x() - lo.x()) / st) * (1.0 + (hi.y() - lo.y()) / st) * n_yaw; };

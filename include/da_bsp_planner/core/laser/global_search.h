@@ -3,7 +3,7 @@
 // The search is exhaustive over a lattice of poses (positions every `search_resolution`, yaws every
 // search_resolution / the longest return, so that no return moves more than a cell between two
 // yaws), by branch and bound as in cartographer's FastCorrelativeScanMatcher2D: per floor, grids of
-// each return's score (the beam model at `search_sigma` on the likelihood field, plus the presence
+// each return's score (the beam model at `global_search_sigma` on the likelihood field, plus the presence
 // prior of the pose's cell) max-pooled over 2^h x 2^h blocks bound the score of every pose in a
 // block, so whole blocks are discarded at once; at the finest level the bound covers every pose within
 // half a cell and half a yaw step of the lattice pose. Nodes are expanded best first; the bar is the
@@ -34,8 +34,8 @@ struct GlobalSearchOptions {
   double global_evidence_ratio = 1e4;  // keep every optimum whose evidence is at least 1/ratio of the best's
   int global_hypotheses = 32;          // cap on the components; the mass beyond it is dropped and reported
   double search_resolution = 0.1;      // [m] of the lattice
-  double search_sigma = 0.15;          // [m] sigma of the beam model that scores lattice poses
-  int search_beams = 48;               // returns scored in the search
+  double global_search_sigma = 0.15;   // [m] sigma_hit of the beam model that scores lattice poses
+  int global_search_beams = 48;        // returns scored in the global search
   int max_levels = 6;                  // of the block pyramid (blocks of up to 2^6 cells)
   // Budget of scored search nodes, an even share per thread; past it the search is incomplete.
   long max_search_nodes = 2000000;

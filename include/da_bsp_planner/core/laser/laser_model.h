@@ -27,15 +27,15 @@ struct LaserModelOptions {
   // and 4 (docs/calibration.md). 0: every return independent.
   double global_effective_beams = 8.0;
   ScanMatcherOptions matcher;
-  double match_basin = 0.3;       // [m] position sigma up to which a scan match from the mean converges
-  double search_step = 0.25;      // [m] translation step of the per-scene correlative search
-  double search_yaw_step = 0.05;  // [rad]
-  double search_sigma = 3.0;      // the search covers the scene within this many sigma of the prior
-  int search_beams = 30;          // returns scored in the search
-  int max_search_poses = 20000;   // the step grows to stay under this
-  int search_starts = 3;          // distinct starts (1 m or 0.5 rad apart) the search gives a scene
-  double range_noise = 0.01;      // [m] std. dev. of simulated range noise
-  double min_clearance = 0.15;    // [m] planning's simulated poses keep the base this far from obstacles
+  double match_basin = 0.3;          // [m] position sigma up to which a scan match from the mean converges
+  double search_step = 0.25;         // [m] translation step of the per-scene correlative search
+  double search_yaw_step = 0.05;     // [rad]
+  double local_search_extent = 3.0;  // [prior sigmas] the local search covers the scene this far about the prior
+  int local_search_beams = 30;       // returns scored in the local search (the global one's: GlobalSearchOptions)
+  int max_search_poses = 20000;      // the step grows to stay under this
+  int search_starts = 3;             // distinct starts (1 m or 0.5 rad apart) the search gives a scene
+  double range_noise = 0.01;         // [m] std. dev. of simulated range noise
+  double min_clearance = 0.15;       // [m] planning's simulated poses keep the base this far from obstacles
 
   void validate() const;
 };
