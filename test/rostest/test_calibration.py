@@ -17,7 +17,7 @@ import rostest
 
 PKG = "da_bsp_planner"
 TRIALS = 30
-ECE_BOUND = 0.25  # loose on a small sample; calibrate with 500 trials gives the README's figures
+ECE_BOUND = 0.20  # 30 trials read 0.141-0.161 at five seeds (a small sample reads high; 500 give 0.055)
 
 
 def binary(name):
