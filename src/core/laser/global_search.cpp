@@ -181,385 +181,456 @@ bool better(const Leaf& a, const Leaf& b) {
 
 }  // namespace
 
-GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
-  const std::string why = checkScan(scan);
-  if (!why.empty()) throw std::invalid_argument(why);
-  const GlobalSearchOptions& o = options_;
-  GlobalHypotheses result;
-  const World& world = model_.world();
-  const auto likelihood = model_.bind(scan);
-  const BeamSet& fine_beams = likelihood->beams();
-  if (static_cast<int>(fine_beams.points.size()) < model_.matcher().options().min_returns) return result;
-  const BeamModel& fine = model_.beamModel();
-  std::vector<Eigen::Vector2d> beams;  // the search's returns, within the grids' reach
+namespace {
+
+// The best leaf per bucket, buckets about the scan matcher's basin: a coarser one would keep a
+// better-scoring neighbour from which the match does not reach the place's optimum.
+constexpr double kBucket = 0.35, kBucketYaw = 0.15;
+using Places = std::unordered_map<long long, Leaf>;
+
+// One thread's share of the branch and bound.
+struct Run {
+  Places places;
+  double best = -std::numeric_limits<double>::infinity();  // the bar: the best leaf's score so far
+  long nodes = 0;
+  bool complete = true;
+};
+
+}  // namespace
+
+// One scan's search, stage by stage: the scan on the lattice (its returns, yaws and cell offsets),
+// the branch and bound over it, the places ranked by the full model, the refine of each, and their
+// weights.
+class GlobalSearcher::Search {
+ public:
+  Search(const GlobalSearcher& searcher, const LaserScan& scan);
+  GlobalHypotheses run();
+
+ private:
+  bool onLattice(const LaserScan& scan);
+  double bound(int f, int h, int i, int j, int k, double bar) const;
+  double leafScore(const Node& n) const;
+  void record(const Node& n, Places& places, double& best) const;
+  void branchAndBound(int t, int threads, long share, Run& out) const;
+  Places searchLattice(GlobalHypotheses* result, double* best) const;
+  std::vector<Leaf> rankPlaces(const Places& places, double best) const;
+  double fullScore(int f, const Pose2& pose) const;
+  double alongPlateau(int f, double peak, Component* comp) const;
+  int near(int floor, const Eigen::VectorXd& m) const;
+  double unrefinedShare(const std::vector<Leaf>& leaves, std::size_t next) const;
+  void refine(const Leaf& l);
+  void refineAll(const std::vector<Leaf>& leaves);
+  void seedOtherFloors();
+  void weigh(GlobalHypotheses* result) const;
+
+  const GlobalSearcher& s_;
+  const GlobalSearchOptions& o_;
+  const World& world_;
+  const BeamModel& fine_;
+  std::unique_ptr<LaserLikelihood> likelihood_;
+  const double res_, log_ratio_;
+  // The margin below the best leaf within which a place may still win: the evidence ratio, and the
+  // few nats by which the Laplace term moves a weight.
+  const double margin_;
+  // The scan on the lattice.
+  std::vector<Eigen::Vector2d> beams_;  // the search's returns, within the grids' reach
+  double temper_ = 1.0;
+  int n_yaw_ = 0;
+  double yaw_step_ = 0.0;
+  std::vector<std::vector<std::vector<std::ptrdiff_t>>> linear_;  // per floor and yaw, each return's offset in the grids
+  // The refine's places.
+  Gaussian broad_;
+  std::vector<Component> found_;
+  std::vector<double> log_weights_;
+  double best_log_ = -std::numeric_limits<double>::infinity();
+  double best_leaf_refined_ = -std::numeric_limits<double>::infinity();
+  std::vector<double> unrefined_;  // lattice scores of the places the refine budget left out
+};
+
+GlobalSearcher::Search::Search(const GlobalSearcher& searcher, const LaserScan& scan)
+    : s_(searcher),
+      o_(searcher.options_),
+      world_(searcher.model_.world()),
+      fine_(searcher.model_.beamModel()),
+      likelihood_(searcher.model_.bind(scan)),
+      res_(o_.search_resolution),
+      log_ratio_(std::log(o_.global_evidence_ratio)),
+      margin_(log_ratio_ + 3.0) {
+  broad_.cov = Eigen::Vector3d(o_.prior_sigma_xy * o_.prior_sigma_xy, o_.prior_sigma_xy * o_.prior_sigma_xy,
+                               o_.prior_sigma_yaw * o_.prior_sigma_yaw)
+                   .asDiagonal();
+  onLattice(scan);
+}
+
+bool GlobalSearcher::Search::onLattice(const LaserScan& scan) {
   for (const Eigen::Vector2d& p :
-       extractBeams(scan, model_.baseToLaser(), static_cast<std::size_t>(o.global_search_beams)).points)
-    if (p.norm() < reach_) beams.push_back(p);
-  if (beams.size() < 3) return result;
+       extractBeams(scan, s_.model_.baseToLaser(), static_cast<std::size_t>(o_.global_search_beams)).points)
+    if (p.norm() < s_.reach_) beams_.push_back(p);
+  if (beams_.size() < 3) return false;
   // In golden-ratio order along the scan, so that the first returns of a bound already sample the
   // whole scan and the sum of a hopeless node stops early.
-  {
-    std::vector<std::size_t> idx(beams.size());
-    for (std::size_t b = 0; b < idx.size(); ++b) idx[b] = b;
-    const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
-      return std::fmod(static_cast<double>(a) * phi, 1.0) < std::fmod(static_cast<double>(b) * phi, 1.0);
-    });
-    std::vector<Eigen::Vector2d> spread;
-    for (std::size_t b : idx) spread.push_back(beams[b]);
-    beams.swap(spread);
-  }
-  const double temper = fine.tempering(beams.size());
-  const double res = o.search_resolution;
-
+  std::vector<std::size_t> idx(beams_.size());
+  for (std::size_t b = 0; b < idx.size(); ++b) idx[b] = b;
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    return std::fmod(static_cast<double>(a) * phi, 1.0) < std::fmod(static_cast<double>(b) * phi, 1.0);
+  });
+  std::vector<Eigen::Vector2d> spread;
+  for (std::size_t b : idx) spread.push_back(beams_[b]);
+  beams_.swap(spread);
+  temper_ = fine_.tempering(beams_.size());
   // Yaws: no return moves more than a cell between two neighbours.
-  double reach = res;
-  for (const Eigen::Vector2d& p : beams) reach = std::max(reach, p.norm());
-  const int n_yaw = std::clamp(static_cast<int>(std::ceil(2.0 * M_PI * reach / res)), 16, 4096);
-  const double yaw_step = 2.0 * M_PI / n_yaw;
-  // Per yaw, each return's cell offset from the pose's cell (the pose at its cell's centre).
-  std::vector<std::vector<Eigen::Vector2i>> offsets(n_yaw, std::vector<Eigen::Vector2i>(beams.size()));
-  for (int k = 0; k < n_yaw; ++k) {
-    const double yaw = -M_PI + k * yaw_step, c = std::cos(yaw), s = std::sin(yaw);
-    for (std::size_t b = 0; b < beams.size(); ++b) {
-      const Eigen::Vector2d& p = beams[b];
-      offsets[k][b] = Eigen::Vector2i(static_cast<int>(std::floor(0.5 + (c * p.x() - s * p.y()) / res)),
-                                      static_cast<int>(std::floor(0.5 + (s * p.x() + c * p.y()) / res)));
+  double reach = res_;
+  for (const Eigen::Vector2d& p : beams_) reach = std::max(reach, p.norm());
+  n_yaw_ = std::clamp(static_cast<int>(std::ceil(2.0 * M_PI * reach / res_)), 16, 4096);
+  yaw_step_ = 2.0 * M_PI / n_yaw_;
+  // Per yaw, each return's cell offset from the pose's cell (the pose at its cell's centre), as an
+  // index into each floor's score grids.
+  linear_.assign(s_.floors_.size(), std::vector<std::vector<std::ptrdiff_t>>(n_yaw_, std::vector<std::ptrdiff_t>(beams_.size())));
+  for (int k = 0; k < n_yaw_; ++k) {
+    const double yaw = -M_PI + k * yaw_step_, c = std::cos(yaw), s = std::sin(yaw);
+    for (std::size_t b = 0; b < beams_.size(); ++b) {
+      const Eigen::Vector2d& p = beams_[b];
+      const Eigen::Vector2i cell(static_cast<int>(std::floor(0.5 + (c * p.x() - s * p.y()) / res_)),
+                                 static_cast<int>(std::floor(0.5 + (s * p.x() + c * p.y()) / res_)));
+      for (std::size_t f = 0; f < s_.floors_.size(); ++f)
+        linear_[f][k][b] = static_cast<std::ptrdiff_t>(cell.y()) * s_.floors_[f]->stride + cell.x();
     }
   }
-  // The same offsets as indices into each floor's score grids.
-  std::vector<std::vector<std::vector<std::ptrdiff_t>>> linear(floors_.size());
-  for (std::size_t f = 0; f < floors_.size(); ++f) {
-    linear[f].assign(n_yaw, std::vector<std::ptrdiff_t>(beams.size()));
-    for (int k = 0; k < n_yaw; ++k)
-      for (std::size_t b = 0; b < beams.size(); ++b)
-        linear[f][k][b] = static_cast<std::ptrdiff_t>(offsets[k][b].y()) * floors_[f]->stride + offsets[k][b].x();
+  return true;
+}
+
+// The bound of a node, or -inf as soon as it provably falls below `bar`: no return scores above
+// peak_, so a partial sum that the returns left cannot lift to the bar ends the sum.
+double GlobalSearcher::Search::bound(int f, int h, int i, int j, int k, double bar) const {
+  const FloorGrids& g = *s_.floors_[f];
+  const float prior = g.presenceAt(h, i, j);
+  if (prior == kImpossible) return -std::numeric_limits<double>::infinity();
+  const float* base = g.score[h].data() + g.scoreIndex(i, j);
+  const std::vector<std::ptrdiff_t>& offsets = linear_[f][k];
+  const std::size_t n = offsets.size();
+  const double need = (bar - prior) / temper_ - 1e-3;  // the margin covers float rounding
+  constexpr std::size_t kChunk = 8;
+  float sum = 0.0f;
+  for (std::size_t b = 0; b < n;) {
+    for (const std::size_t end = std::min(n, b + kChunk); b < end; ++b) sum += base[offsets[b]];
+    if (b < n && sum + static_cast<float>(n - b) * s_.peak_ < need) return -std::numeric_limits<double>::infinity();
   }
-  // The bound of a node, or -inf as soon as it provably falls below `bar`: no return scores above
-  // peak_, so a partial sum that the returns left cannot lift to the bar ends the sum.
-  auto bound = [&](int f, int h, int i, int j, int k, double bar) {
-    const FloorGrids& g = *floors_[f];
-    const float prior = g.presenceAt(h, i, j);
-    if (prior == kImpossible) return -std::numeric_limits<double>::infinity();
-    const float* base = g.score[h].data() + g.scoreIndex(i, j);
-    const std::vector<std::ptrdiff_t>& offsets = linear[f][k];
-    const std::size_t n = offsets.size();
-    const double need = (bar - prior) / temper - 1e-3;  // the margin covers float rounding
-    constexpr std::size_t kChunk = 8;
-    float sum = 0.0f;
-    for (std::size_t b = 0; b < n;) {
-      for (const std::size_t end = std::min(n, b + kChunk); b < end; ++b) sum += base[offsets[b]];
-      if (b < n && sum + static_cast<float>(n - b) * peak_ < need) return -std::numeric_limits<double>::infinity();
-    }
-    return temper * sum + prior;
-  };
+  return temper_ * sum + prior;
+}
 
-  const double log_ratio = std::log(o.global_evidence_ratio);
-  constexpr int kDepthFirstLevel = 2;     // blocks of 4 x 4 cells are searched depth first
-  constexpr double kLaplaceMargin = 3.0;  // the Laplace term moves a weight by a few nats at most
-  const double margin = log_ratio + kLaplaceMargin;
-  // The best leaf per bucket, buckets about the scan matcher's basin: a coarser one would keep a
-  // better-scoring neighbour from which the match does not reach the place's optimum.
-  constexpr double kBucket = 0.35, kBucketYaw = 0.15;
-  using Places = std::unordered_map<long long, Leaf>;
-  // A leaf's score at its lattice pose, from below (each return anywhere in its cell): a score that pose
-  // surely reaches, so the bar it sets never prunes a place that beats it (its bound covers its cell).
-  auto exact = [&](const Node& n) {
-    const FloorGrids& g = *floors_[n.floor];
-    const float* base = g.low.data() + g.scoreIndex(n.i, n.j);
-    float sum = 0.0f;
-    for (const std::ptrdiff_t d : linear[n.floor][n.yaw]) sum += base[d];
-    return temper * sum + g.presenceAt(0, n.i, n.j);
-  };
-  auto record = [&](const Node& n, Places& places, double& best) {
-    const FloorGrids& g = *floors_[n.floor];
-    const Eigen::Vector2d p = g.origin + res * Eigen::Vector2d(n.i + 0.5, n.j + 0.5);
-    const double yaw = -M_PI + n.yaw * yaw_step;
-    const double score = exact(n);
-    best = std::max(best, score);
-    const long long key =
-        ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
-         static_cast<long long>(std::floor(p.y() / kBucket))) *
-            256 +
-        static_cast<long long>((yaw + M_PI) / kBucketYaw);
-    const Leaf leaf{n.floor, {p.x(), p.y(), yaw}, score};
-    auto it = places.find(key);
-    if (it == places.end() || better(leaf, it->second)) places[key] = leaf;
-  };
+// A leaf's score at its lattice pose, from below (each return anywhere in its cell): a score that pose
+// surely reaches, so the bar it sets never prunes a place that beats it (its bound covers its cell).
+double GlobalSearcher::Search::leafScore(const Node& n) const {
+  const FloorGrids& g = *s_.floors_[n.floor];
+  const float* base = g.low.data() + g.scoreIndex(n.i, n.j);
+  float sum = 0.0f;
+  for (const std::ptrdiff_t d : linear_[n.floor][n.yaw]) sum += base[d];
+  return temper_ * sum + g.presenceAt(0, n.i, n.j);
+}
 
-  // Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
-  // lattice score) come out best first, and when the budget ends the search the best places are in.
-  // With several threads, each takes every threads-th yaw of the top level into its own queue (the
-  // yaws near the truth's are shared out alike), with its own bar and its share of the node budget:
-  // nothing one thread does depends on when another does it, so a scan gives the same hypotheses
-  // every time (a shared bar and budget made them depend on the threads' timing wherever the
-  // budget ends the search, as on the real Olin bag).
-  const int threads = std::max(1, o.threads);
-  const long share = (o.max_search_nodes + threads - 1) / threads;
-  struct Run {
-    Places places;
-    double best = -std::numeric_limits<double>::infinity();  // the bar: the best leaf's score so far
-    long nodes = 0;
-    bool complete = true;
-  };
-  auto run = [&](int t, Run& out) {
-    // The children of a node that can still beat the bar, to `keep`.
-    auto expand = [&](const Node& n, auto&& keep) {
-      const FloorGrids& g = *floors_[n.floor];
-      const int s = 1 << (n.level - 1);
-      for (const Eigen::Vector2i& c :
-           {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
-        if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
-        const double bar = out.best - margin;
-        const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw, bar);
-        ++out.nodes;
-        if (b >= bar)
-          keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
-      }
-    };
-    std::priority_queue<Node, std::vector<Node>, LowerBound> open;
-    for (std::size_t f = 0; f < floors_.size(); ++f) {
-      const FloorGrids& g = *floors_[f];
-      const int top = g.levels - 1, step = 1 << top;
-      for (int j = 0; j < g.height; j += step)
-        for (int i = 0; i < g.width; i += step)
-          for (int k = t; k < n_yaw; k += threads) {
-            const double b = bound(static_cast<int>(f), top, i, j, k, -std::numeric_limits<double>::infinity());
-            ++out.nodes;
-            if (std::isfinite(b))
-              open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
-          }
+void GlobalSearcher::Search::record(const Node& n, Places& places, double& best) const {
+  const FloorGrids& g = *s_.floors_[n.floor];
+  const Eigen::Vector2d p = g.origin + res_ * Eigen::Vector2d(n.i + 0.5, n.j + 0.5);
+  const double yaw = -M_PI + n.yaw * yaw_step_;
+  const double score = leafScore(n);
+  best = std::max(best, score);
+  const long long key =
+      ((static_cast<long long>(n.floor) * 100003 + static_cast<long long>(std::floor(p.x() / kBucket))) * 100003 +
+       static_cast<long long>(std::floor(p.y() / kBucket))) *
+          256 +
+      static_cast<long long>((yaw + M_PI) / kBucketYaw);
+  const Leaf leaf{n.floor, {p.x(), p.y(), yaw}, score};
+  auto it = places.find(key);
+  if (it == places.end() || better(leaf, it->second)) places[key] = leaf;
+}
+
+// Best first: the node of the highest bound is expanded next, so leaves (whose bound is their exact
+// lattice score) come out best first, and when the budget ends the search the best places are in.
+// Thread t takes every threads-th yaw of the top level into its own queue (the yaws near the truth's
+// are shared out alike), with its own bar and its share of the node budget: nothing one thread does
+// depends on when another does it, so a scan gives the same hypotheses every time (a shared bar and
+// budget made them depend on the threads' timing wherever the budget ends the search).
+void GlobalSearcher::Search::branchAndBound(int t, int threads, long share, Run& out) const {
+  constexpr int kDepthFirstLevel = 2;  // blocks of 4 x 4 cells are searched depth first
+  // The children of a node that can still beat the bar, to `keep`.
+  auto expand = [&](const Node& n, auto&& keep) {
+    const FloorGrids& g = *s_.floors_[n.floor];
+    const int s = 1 << (n.level - 1);
+    for (const Eigen::Vector2i& c :
+         {Eigen::Vector2i(0, 0), Eigen::Vector2i(s, 0), Eigen::Vector2i(0, s), Eigen::Vector2i(s, s)}) {
+      if (n.i + c.x() >= g.width || n.j + c.y() >= g.height) continue;
+      const double bar = out.best - margin_;
+      const double b = bound(n.floor, n.level - 1, n.i + c.x(), n.j + c.y(), n.yaw, bar);
+      ++out.nodes;
+      if (b >= bar)
+        keep(Node{n.floor, static_cast<std::int16_t>(n.level - 1), n.i + c.x(), n.j + c.y(), n.yaw, static_cast<float>(b)});
     }
-    std::vector<Node> stack;
-    while (!open.empty()) {
-      const Node n = open.top();
-      if (n.bound < out.best - margin) break;  // every node left is worse
-      if (out.nodes > share) {
-        out.complete = false;
-        break;
-      }
-      open.pop();
-      if (n.level == 0) {
-        record(n, out.places, out.best);
-        continue;
-      }
-      if (n.level <= kDepthFirstLevel) {
-        // A small block: its leaves by depth first, without the queue's cost per node.
-        stack.assign(1, n);
-        while (!stack.empty()) {
-          const Node m = stack.back();
-          stack.pop_back();
-          if (m.level == 0)
-            record(m, out.places, out.best);
-          else
-            expand(m, [&](const Node& c) { stack.push_back(c); });
+  };
+  std::priority_queue<Node, std::vector<Node>, LowerBound> open;
+  for (std::size_t f = 0; f < s_.floors_.size(); ++f) {
+    const FloorGrids& g = *s_.floors_[f];
+    const int top = g.levels - 1, step = 1 << top;
+    for (int j = 0; j < g.height; j += step)
+      for (int i = 0; i < g.width; i += step)
+        for (int k = t; k < n_yaw_; k += threads) {
+          const double b = bound(static_cast<int>(f), top, i, j, k, -std::numeric_limits<double>::infinity());
+          ++out.nodes;
+          if (std::isfinite(b))
+            open.push({static_cast<std::int16_t>(f), static_cast<std::int16_t>(top), i, j, k, static_cast<float>(b)});
         }
-        continue;
-      }
-      expand(n, [&](const Node& c) { open.push(c); });
+  }
+  std::vector<Node> stack;
+  while (!open.empty()) {
+    const Node n = open.top();
+    if (n.bound < out.best - margin_) break;  // every node left is worse
+    if (out.nodes > share) {
+      out.complete = false;
+      break;
     }
-  };
+    open.pop();
+    if (n.level == 0) {
+      record(n, out.places, out.best);
+      continue;
+    }
+    if (n.level <= kDepthFirstLevel) {
+      // A small block: its leaves by depth first, without the queue's cost per node.
+      stack.assign(1, n);
+      while (!stack.empty()) {
+        const Node m = stack.back();
+        stack.pop_back();
+        if (m.level == 0)
+          record(m, out.places, out.best);
+        else
+          expand(m, [&](const Node& c) { stack.push_back(c); });
+      }
+      continue;
+    }
+    expand(n, [&](const Node& c) { open.push(c); });
+  }
+}
+
+// The branch and bound on o_.threads threads, their places merged; *best: the best leaf's score.
+Places GlobalSearcher::Search::searchLattice(GlobalHypotheses* result, double* best) const {
+  const int threads = std::max(1, o_.threads);
+  const long share = (o_.max_search_nodes + threads - 1) / threads;
   std::vector<Run> runs(threads);
   {
     std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(run, t, std::ref(runs[t]));
-    run(0, runs[0]);
+    for (int t = 1; t < threads; ++t)
+      pool.emplace_back([this, t, threads, share, &runs] { branchAndBound(t, threads, share, runs[t]); });
+    branchAndBound(0, threads, share, runs[0]);
     for (std::thread& th : pool) th.join();
   }
   Places places = std::move(runs[0].places);
-  double best = -std::numeric_limits<double>::infinity();
+  *best = -std::numeric_limits<double>::infinity();
   for (int t = 0; t < threads; ++t) {
-    best = std::max(best, runs[t].best);
-    result.nodes += runs[t].nodes;
-    result.complete = result.complete && runs[t].complete;
+    *best = std::max(*best, runs[t].best);
+    result->nodes += runs[t].nodes;
+    result->complete = result->complete && runs[t].complete;
     if (t == 0) continue;
     for (const auto& [key, leaf] : runs[t].places) {
       auto it = places.find(key);
       if (it == places.end() || better(leaf, it->second)) places[key] = leaf;
     }
   }
-  if (places.empty()) return result;
+  return places;
+}
 
-  // The places ranked by the full model at their leaf's pose (the lattice's smooth model cannot see
-  // a return that went through an obstacle, so where floors differ by what stands in the way it
-  // ranks every floor's copy alike), the best `kRanked` by the lattice; then one start per
-  // matcher's basin, best first, so that a neighbour the lattice preferred does not hide the leaf
-  // closest to the optimum.
+// The places ranked by the full model at their leaf's pose (the lattice's smooth model cannot see a
+// return that went through an obstacle, so where floors differ by what stands in the way it ranks
+// every floor's copy alike), the best `kRanked` by the lattice; then one start per matcher's basin,
+// best first, so that a neighbour the lattice preferred does not hide the leaf closest to the optimum.
+std::vector<Leaf> GlobalSearcher::Search::rankPlaces(const Places& places, double best) const {
   constexpr std::size_t kRanked = 4000;
   std::vector<Leaf> leaves;
   for (const auto& [key, leaf] : places)
-    if (leaf.score >= best - margin) leaves.push_back(leaf);
+    if (leaf.score >= best - margin_) leaves.push_back(leaf);
   std::sort(leaves.begin(), leaves.end(), better);
   if (leaves.size() > kRanked) leaves.resize(kRanked);
-  for (Leaf& l : leaves) {
-    const Floor& floor = world.floors[l.floor];
-    l.score = fine.logLikelihood(fine_beams, l.pose, *floor.field, floor.raycaster.get()) +
-              std::log(events_.presence(l.floor, Eigen::Vector2d(l.pose.x, l.pose.y)));
-  }
+  for (Leaf& l : leaves) l.score = fullScore(l.floor, l.pose);
   std::sort(leaves.begin(), leaves.end(), better);
-  auto apart = [&](int floor, const Eigen::Vector3d& m, const std::vector<Leaf>& kept) {
-    for (const Leaf& k : kept)
-      if (k.floor == floor && samePlace(k.pose.vector(), m, {kBucket, kBucketYaw})) return false;
-    return true;
-  };
-  std::vector<Leaf> distinct_leaves;
-  for (const Leaf& l : leaves)
-    if (apart(l.floor, l.pose.vector(), distinct_leaves)) distinct_leaves.push_back(l);
+  std::vector<Leaf> distinct;
+  for (const Leaf& l : leaves) {
+    const bool apart = std::none_of(distinct.begin(), distinct.end(), [&](const Leaf& k) {
+      return k.floor == l.floor && samePlace(k.pose.vector(), l.pose.vector(), {kBucket, kBucketYaw});
+    });
+    if (apart) distinct.push_back(l);
+  }
+  return distinct;
+}
 
-  // Ceres on each place, best first; its evidence weighs it.
-  Gaussian broad;
-  broad.cov = Eigen::Vector3d(o.prior_sigma_xy * o.prior_sigma_xy, o.prior_sigma_xy * o.prior_sigma_xy,
-                              o.prior_sigma_yaw * o.prior_sigma_yaw)
-                  .asDiagonal();
-  std::vector<Component> found;
-  std::vector<double> log_weights;
-  double best_log = -std::numeric_limits<double>::infinity();
-  double best_leaf_refined = -std::numeric_limits<double>::infinity();
-  std::vector<double> unrefined;  // lattice scores of the places the refine budget left out
-  // The optimum already found within min_separation of m, if any.
-  auto near = [&](int floor, const Eigen::VectorXd& m) -> int {
-    for (std::size_t k = 0; k < found.size(); ++k)
-      if (found[k].floor == floor && samePlace(found[k].mean, m, {o.min_separation, o.min_separation_yaw}))
-        return static_cast<int>(k);
-    return -1;
-  };
-  // The share of the mass that the places from `next` on would hold, at their unrefined scores (an
-  // underestimate: a refine only raises a place).
-  auto unrefinedShare = [&](std::size_t next) {
-    if (found.empty()) return 1.0;
-    double kept = 0.0, left = 0.0;
-    for (double w : log_weights)
-      if (w >= best_log - log_ratio) kept += std::exp(w - best_log);
-    for (std::size_t k = next; k < distinct_leaves.size(); ++k)
-      if (distinct_leaves[k].score - best_leaf_refined >= -log_ratio)
-        left += std::exp(distinct_leaves[k].score - best_leaf_refined);
-    return left / (kept + left);
-  };
-  // The beam model's score of a pose on a floor, the presence prior included (-inf where it is 0).
-  auto fullScore = [&](int f, const Pose2& pose) {
-    const Floor& floor = world.floors[f];
-    return fine.logLikelihood(fine_beams, pose, *floor.field, floor.raycaster.get()) +
-           std::log(events_.presence(f, Eigen::Vector2d(pose.x, pose.y)));
-  };
-  // A scan that leaves a direction loose (a corridor without an end in range) has no curvature there:
-  // Laplace would count the broad prior's 10 m as the place's extent and outweigh every well-defined
-  // look-alike (two_rooms, four_floors: 0.92-0.95 on a corridor against the truth's office). Along
-  // that direction the place's evidence and spread come from the beam model itself, summed over a
-  // line of poses until it falls 12 nats below the optimum (or off the free space): returns the
-  // correction to the Laplace evidence, and moves `comp`'s mean and variance along the line to the
-  // profile's.
-  auto alongPlateau = [&](int f, double peak, Component* comp) {
-    // Steps of half a cell, or of reach / 100 along a long line, so that a corridor of tens of metres
-    // costs at most 200 evaluations.
-    const Eigen::Matrix3d cov = comp->cov;
-    const LooseProfile p = profileAlongLoosest([&](const Eigen::Vector3d& x) { return fullScore(f, Pose2::fromVector(x)); },
-                                               comp->mean, cov, peak, cov, LooseSteps{0.5 * res, 100, 0.0});
-    comp->mean = p.mean;
-    comp->cov = p.cov;
-    return p.log_correction;
-  };
-  // Ceres from a leaf; its Laplace evidence weighs the place. The matcher's cost is a smooth surrogate
-  // of the beam model (no ray casting): where the scan leaves a direction loose (a corridor) it can
-  // slide off the model's optimum, so the place's pose is the better of the optimum and the leaf by
-  // the model itself (four_floors: a refine 7 cm along a corridor lost 19 nats).
-  auto refine = [&](const Leaf& l) {
-    broad.mean = l.pose.vector();
-    const ScanMatch m = model_.matcher().match(fine_beams, *world.floors[l.floor].field, broad, l.pose);
-    if (m.status == SolveStatus::kFailed || m.status == SolveStatus::kNoInformation) return;
-    Component comp;
-    comp.mean = m.posterior.mean;
-    comp.cov = m.posterior.cov;
-    comp.floor = l.floor;
-    double score = fullScore(l.floor, Pose2::fromVector(comp.mean));
-    const bool at_leaf = !(score >= l.score);
-    if (at_leaf) {
-      comp.mean = l.pose.vector();
-      score = l.score;
-    }
-    if (!std::isfinite(score)) return;  // no presence there
-    // Laplace evidence under a flat prior, times the presence prior.
-    double log_w = score + 0.5 * logDet2Pi(comp.cov);
-    // A leaf is a lattice pose, within half a cell and half a yaw step of the place's optimum: its
-    // spread covers that (the next scan's match would otherwise pay for the offset in its prior term).
-    if (at_leaf) comp.cov += Eigen::Vector3d(res * res, res * res, yaw_step * yaw_step).asDiagonal() * (1.0 / 12.0);
-    if (m.status == SolveStatus::kDegenerate) log_w += alongPlateau(l.floor, score, &comp);
-    comp.scene = events_.sceneAt(l.floor, comp.mean.head<2>());
-    // One place, one hypothesis: the better of two optima closer than min_separation.
-    const int k = near(l.floor, comp.mean);
-    if (k >= 0 && log_weights[k] >= log_w) return;
-    if (k >= 0) {
-      found[k] = comp;
-      log_weights[k] = log_w;
-    } else {
-      found.push_back(comp);
-      log_weights.push_back(log_w);
-    }
-    if (log_w > best_log) {
-      best_log = log_w;
-      best_leaf_refined = l.score;
-    }
-  };
-  // The refine budget: max_refine places, and more, in batches up to four times that, while the
-  // places left would hold more than 1% of the mass (a building aliased in many places).
+// The beam model's score of a pose on a floor, the presence prior included (-inf where it is 0).
+double GlobalSearcher::Search::fullScore(int f, const Pose2& pose) const {
+  const Floor& floor = world_.floors[f];
+  return fine_.logLikelihood(likelihood_->beams(), pose, *floor.field, floor.raycaster.get()) +
+         std::log(s_.events_.presence(f, Eigen::Vector2d(pose.x, pose.y)));
+}
+
+// A scan that leaves a direction loose (a corridor without an end in range) has no curvature there:
+// Laplace would count the broad prior's 10 m as the place's extent and outweigh every well-defined
+// look-alike (two_rooms, four_floors: 0.92-0.95 on a corridor against the truth's office). Along that
+// direction the place's evidence and spread come from the beam model itself, summed over a line of
+// poses until it falls 12 nats below the optimum (or off the free space): returns the correction to
+// the Laplace evidence, and moves `comp`'s mean and variance along the line to the profile's.
+double GlobalSearcher::Search::alongPlateau(int f, double peak, Component* comp) const {
+  // Steps of half a cell, or of reach / 100 along a long line, so that a corridor of tens of metres
+  // costs at most 200 evaluations.
+  const Eigen::Matrix3d cov = comp->cov;
+  const LooseProfile p = profileAlongLoosest([&](const Eigen::Vector3d& x) { return fullScore(f, Pose2::fromVector(x)); },
+                                             comp->mean, cov, peak, cov, LooseSteps{0.5 * res_, 100, 0.0});
+  comp->mean = p.mean;
+  comp->cov = p.cov;
+  return p.log_correction;
+}
+
+// The optimum already found within min_separation of m, if any.
+int GlobalSearcher::Search::near(int floor, const Eigen::VectorXd& m) const {
+  for (std::size_t k = 0; k < found_.size(); ++k)
+    if (found_[k].floor == floor && samePlace(found_[k].mean, m, {o_.min_separation, o_.min_separation_yaw}))
+      return static_cast<int>(k);
+  return -1;
+}
+
+// The share of the mass that the places from `next` on would hold, at their unrefined scores (an
+// underestimate: a refine only raises a place).
+double GlobalSearcher::Search::unrefinedShare(const std::vector<Leaf>& leaves, std::size_t next) const {
+  if (found_.empty()) return 1.0;
+  double kept = 0.0, left = 0.0;
+  for (double w : log_weights_)
+    if (w >= best_log_ - log_ratio_) kept += std::exp(w - best_log_);
+  for (std::size_t k = next; k < leaves.size(); ++k)
+    if (leaves[k].score - best_leaf_refined_ >= -log_ratio_) left += std::exp(leaves[k].score - best_leaf_refined_);
+  return left / (kept + left);
+}
+
+// Ceres from a leaf; its Laplace evidence weighs the place. The matcher's cost is a smooth surrogate
+// of the beam model (no ray casting): where the scan leaves a direction loose (a corridor) it can
+// slide off the model's optimum, so the place's pose is the better of the optimum and the leaf by the
+// model itself (four_floors: a refine 7 cm along a corridor lost 19 nats).
+void GlobalSearcher::Search::refine(const Leaf& l) {
+  broad_.mean = l.pose.vector();
+  const ScanMatch m = s_.model_.matcher().match(likelihood_->beams(), *world_.floors[l.floor].field, broad_, l.pose);
+  if (m.status == SolveStatus::kFailed || m.status == SolveStatus::kNoInformation) return;
+  Component comp;
+  comp.mean = m.posterior.mean;
+  comp.cov = m.posterior.cov;
+  comp.floor = l.floor;
+  double score = fullScore(l.floor, Pose2::fromVector(comp.mean));
+  const bool at_leaf = !(score >= l.score);
+  if (at_leaf) {
+    comp.mean = l.pose.vector();
+    score = l.score;
+  }
+  if (!std::isfinite(score)) return;  // no presence there
+  // Laplace evidence under a flat prior, times the presence prior.
+  double log_w = score + 0.5 * logDet2Pi(comp.cov);
+  // A leaf is a lattice pose, within half a cell and half a yaw step of the place's optimum: its
+  // spread covers that (the next scan's match would otherwise pay for the offset in its prior term).
+  if (at_leaf) comp.cov += Eigen::Vector3d(res_ * res_, res_ * res_, yaw_step_ * yaw_step_).asDiagonal() * (1.0 / 12.0);
+  if (m.status == SolveStatus::kDegenerate) log_w += alongPlateau(l.floor, score, &comp);
+  comp.scene = s_.events_.sceneAt(l.floor, comp.mean.head<2>());
+  // One place, one hypothesis: the better of two optima closer than min_separation.
+  const int k = near(l.floor, comp.mean);
+  if (k >= 0 && log_weights_[k] >= log_w) return;
+  if (k >= 0) {
+    found_[k] = comp;
+    log_weights_[k] = log_w;
+  } else {
+    found_.push_back(comp);
+    log_weights_.push_back(log_w);
+  }
+  if (log_w > best_log_) {
+    best_log_ = log_w;
+    best_leaf_refined_ = l.score;
+  }
+}
+
+// The refine budget: max_refine places, and more, in batches up to four times that, while the places
+// left would hold more than 1% of the mass (a building aliased in many places).
+void GlobalSearcher::Search::refineAll(const std::vector<Leaf>& leaves) {
   constexpr int kBatch = 32;
-  int refined = 0, budget = o.max_refine;
-  for (std::size_t index = 0; index < distinct_leaves.size(); ++index) {
-    const Leaf& l = distinct_leaves[index];
+  int refined = 0, budget = o_.max_refine;
+  for (std::size_t index = 0; index < leaves.size(); ++index) {
+    const Leaf& l = leaves[index];
     // A start beside an optimum already found converges to it: not worth a refine.
-    const bool known = std::any_of(found.begin(), found.end(), [&](const Component& c) {
+    const bool known = std::any_of(found_.begin(), found_.end(), [&](const Component& c) {
       return c.floor == l.floor && samePlace(c.mean, l.pose.vector(), {kBucket, kBucketYaw});
     });
     if (known) continue;
-    if (refined >= budget && budget < 4 * o.max_refine && unrefinedShare(index) > 0.01) budget += kBatch;
+    if (refined >= budget && budget < 4 * o_.max_refine && unrefinedShare(leaves, index) > 0.01) budget += kBatch;
     if (refined >= budget) {
-      unrefined.push_back(l.score);
+      unrefined_.push_back(l.score);
       continue;
     }
     ++refined;
     refine(l);
   }
-  // Identical floors are the commonest aliasing, and the lattice's best leaf on one copy can lie
-  // outside the matcher's basin where another copy's does not (four_floors: the truth's floor missing,
-  // weight 1 on its copy): each optimum within the ratio seeds the same pose on every other floor
-  // that scores it within the ratio (refine keeps the better of it and an optimum found there).
-  for (std::size_t k = 0; k < found.size() && world.floors.size() > 1; ++k) {
-    if (log_weights[k] < best_log - log_ratio) continue;
-    const Pose2 pose = Pose2::fromVector(found[k].mean);
-    const double own = fullScore(found[k].floor, pose);
-    for (int f = 0; f < static_cast<int>(world.floors.size()); ++f) {
-      if (f == found[k].floor) continue;
+}
+
+// Identical floors are the commonest aliasing, and the lattice's best leaf on one copy can lie outside
+// the matcher's basin where another copy's does not (four_floors: the truth's floor missing, weight 1
+// on its copy): each optimum within the ratio seeds the same pose on every other floor that scores it
+// within the ratio (refine keeps the better of it and an optimum found there).
+void GlobalSearcher::Search::seedOtherFloors() {
+  for (std::size_t k = 0; k < found_.size() && world_.floors.size() > 1; ++k) {
+    if (log_weights_[k] < best_log_ - log_ratio_) continue;
+    const Pose2 pose = Pose2::fromVector(found_[k].mean);
+    const double own = fullScore(found_[k].floor, pose);
+    for (int f = 0; f < static_cast<int>(world_.floors.size()); ++f) {
+      if (f == found_[k].floor) continue;
       const double score = fullScore(f, pose);
-      if (score >= own - log_ratio) refine(Leaf{f, pose, score});
+      if (score >= own - log_ratio_) refine(Leaf{f, pose, score});
     }
   }
-  if (found.empty()) return result;
+}
 
-  // Every optimum within the ratio, heaviest first; the cap drops the lightest, and says how much.
-  // A place the refine budget left out is counted at its score before the refine, offset as the best
-  // one's was.
+// Every optimum within the ratio, heaviest first; the cap drops the lightest, and says how much. A
+// place the refine budget left out is counted at its score before the refine, offset as the best
+// one's was.
+void GlobalSearcher::Search::weigh(GlobalHypotheses* result) const {
   std::vector<std::size_t> order;
-  for (std::size_t k = 0; k < found.size(); ++k)
-    if (log_weights[k] >= best_log - log_ratio) order.push_back(k);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return log_weights[a] > log_weights[b]; });
+  for (std::size_t k = 0; k < found_.size(); ++k)
+    if (log_weights_[k] >= best_log_ - log_ratio_) order.push_back(k);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return log_weights_[a] > log_weights_[b]; });
   double total = 0.0, left_out = 0.0;
-  for (std::size_t k : order) total += std::exp(log_weights[k] - best_log);
-  for (double s : unrefined)
-    if (s - best_leaf_refined >= -log_ratio) left_out += std::exp(s - best_leaf_refined);
+  for (std::size_t k : order) total += std::exp(log_weights_[k] - best_log_);
+  for (double s : unrefined_)
+    if (s - best_leaf_refined_ >= -log_ratio_) left_out += std::exp(s - best_leaf_refined_);
   total += left_out;
-  result.within_ratio = order.size();
-  result.dropped_mass = left_out / total;
+  result->within_ratio = order.size();
+  result->dropped_mass = left_out / total;
   for (std::size_t r = 0; r < order.size(); ++r) {
-    const double w = std::exp(log_weights[order[r]] - best_log) / total;
-    if (static_cast<int>(r) >= o.global_hypotheses) {
-      result.dropped_mass += w;
+    const double w = std::exp(log_weights_[order[r]] - best_log_) / total;
+    if (static_cast<int>(r) >= o_.global_hypotheses) {
+      result->dropped_mass += w;
       continue;
     }
-    Component comp = found[order[r]];
+    Component comp = found_[order[r]];
     comp.weight = w;
-    result.belief.components.push_back(std::move(comp));
+    result->belief.components.push_back(std::move(comp));
   }
-  normalize(result.belief);
+  normalize(result->belief);
+}
+
+GlobalHypotheses GlobalSearcher::Search::run() {
+  GlobalHypotheses result;
+  if (static_cast<int>(likelihood_->beams().points.size()) < s_.model_.matcher().options().min_returns) return result;
+  if (beams_.size() < 3) return result;
+  double best = 0.0;
+  const Places places = searchLattice(&result, &best);
+  if (places.empty()) return result;
+  refineAll(rankPlaces(places, best));
+  seedOtherFloors();
+  if (found_.empty()) return result;
+  weigh(&result);
   return result;
+}
+
+GlobalHypotheses GlobalSearcher::search(const LaserScan& scan) const {
+  const std::string why = checkScan(scan);
+  if (!why.empty()) throw std::invalid_argument(why);
+  return Search(*this, scan).run();
 }
 
 GlobalHypotheses globalHypotheses(const LaserModel& model, const SceneEvents& events, const LaserScan& scan,

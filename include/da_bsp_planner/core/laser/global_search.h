@@ -74,6 +74,7 @@ class GlobalSearcher {
 
  private:
   struct FloorGrids;
+  class Search;  // one scan's search, by stage (global_search.cpp)
   const LaserModel& source_;
   std::unique_ptr<LaserModel> tempered_;  // when the global search tempers differently
   const LaserModel& model_;
