@@ -379,21 +379,7 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
       std::abs(delta.yaw) < options_.update_min_a)
     return step;
   state_.update_pending = false;  // restored with the rest of the state if this update is rejected
-  Gmm propagated = state_.belief;
-  for (Component& c : propagated.components) {
-    const Gaussian g = motion_.propagate(c.gaussian(), delta.vector());
-    c.mean = g.mean;
-    c.cov = g.cov;
-  }
-  for (State::Dropped& d : state_.dropped) {  // carried as the belief is; forgotten after the window
-    const Gaussian g = motion_.propagate(d.place.gaussian(), delta.vector());
-    d.place.mean = g.mean;
-    d.place.cov = g.cov;
-    ++d.age;
-  }
-  state_.dropped.erase(std::remove_if(state_.dropped.begin(), state_.dropped.end(),
-                                      [this](const State::Dropped& d) { return d.age > options_.look_alike_window; }),
-                       state_.dropped.end());
+  const Gmm propagated = propagate(delta);
   const auto z = laser.bind(scan);
   const std::vector<bool> repeated = repeatedReturns(*z, odom);
   if (!repeated.empty()) {
@@ -415,16 +401,47 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   step.pruned_mass = r.pruned_mass;
   if (!r.informative) step.message = r.message;
   measureFit(laser, *z, step);
-  // A scan nothing explains counts as explaining nothing.
-  const double explained = r.informative ? step.explained : 0.0;
+  averageExplained(r.informative ? step.explained : 0.0);  // a scan nothing explains explains nothing
+  ++state_.since_recovery;
+  ++state_.since_search;
+  searchAfterUpdate(laser, scan, step);
+  if (options_.look_alike_window > 0 && r.informative) {
+    state_.recent.add(z->beams(), odom);
+    step.held_look_alikes = holdLookAlikes(laser, odom, propagated);
+  }
+  step.unrepresented = state_.unrepresented;
+  return step;
+}
+
+Gmm BeliefTracker::propagate(const Pose2& delta) {
+  Gmm propagated = state_.belief;
+  for (Component& c : propagated.components) {
+    const Gaussian g = motion_.propagate(c.gaussian(), delta.vector());
+    c.mean = g.mean;
+    c.cov = g.cov;
+  }
+  for (State::Dropped& d : state_.dropped) {  // carried as the belief is; forgotten after the window
+    const Gaussian g = motion_.propagate(d.place.gaussian(), delta.vector());
+    d.place.mean = g.mean;
+    d.place.cov = g.cov;
+    ++d.age;
+  }
+  state_.dropped.erase(std::remove_if(state_.dropped.begin(), state_.dropped.end(),
+                                      [this](const State::Dropped& d) { return d.age > options_.look_alike_window; }),
+                       state_.dropped.end());
+  return propagated;
+}
+
+void BeliefTracker::averageExplained(double explained) {
   // Plain averages until the exponential ones' windows fill, so that the first scans set the level.
   ++state_.explained_count;
   const double fast = std::max(1.0 / state_.explained_count, options_.explained_smoothing);
   const double slow = std::max(1.0 / state_.explained_count, options_.explained_slow_smoothing);
   state_.explained = (1.0 - fast) * state_.explained + fast * explained;
   state_.explained_slow = (1.0 - slow) * state_.explained_slow + slow * explained;
-  ++state_.since_recovery;
-  ++state_.since_search;
+}
+
+void BeliefTracker::searchAfterUpdate(const LaserModel& laser, const LaserScan& scan, TrackStep& step) {
   if (options_.recover && (state_.kidnapped || (lost() && state_.since_recovery > options_.recovery_cooldown))) {
     const bool kidnapped = state_.kidnapped;
     state_.kidnapped = false;
@@ -468,12 +485,6 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
                      std::to_string(before) + " (now " + std::to_string(state_.unrepresented) + ")";
     }
   }
-  if (options_.look_alike_window > 0 && r.informative) {
-    state_.recent.add(z->beams(), odom);
-    step.held_look_alikes = holdLookAlikes(laser, odom, propagated);
-  }
-  step.unrepresented = state_.unrepresented;
-  return step;
 }
 
 std::vector<bool> BeliefTracker::repeatedReturns(const LaserLikelihood& z, const Pose2& odom) {

@@ -190,6 +190,13 @@ class BeliefTracker {
   // The global search of `laser`, its grids built at the first use.
   GlobalHypotheses searchGlobally(const LaserModel& laser, const LaserScan& scan);
   TrackStep step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
+  // The belief moved by the odometry `delta` (and the dropped look-alikes carried alike).
+  Gmm propagate(const Pose2& delta);
+  // The fast and slow averages of `explained` with this scan's.
+  void averageExplained(double explained);
+  // After an update: the recovery search when lost or kidnapped, the confirming search before a
+  // searched belief says `localized`, or the re-search of the unrepresented places.
+  void searchAfterUpdate(const LaserModel& laser, const LaserScan& scan, TrackStep& step);
   void globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step);
   // The global hypotheses of `scan` join the belief with `share` of the weight; the weight they and the
   // components cap drop stays unrepresented (with `carried`, what was unrepresented and is not searched).
