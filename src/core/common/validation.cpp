@@ -16,6 +16,12 @@ namespace {
 
 }  // namespace
 
+std::string numberText(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
 void requireFinite(const std::string& name, double value) {
   if (!std::isfinite(value)) fail(name, "must be finite", value);
 }

@@ -3,18 +3,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "da_bsp_planner/core/common/validation.h"
 
 namespace da_bsp {
 namespace {
-
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 bool allZero(const Eigen::Matrix3d& m) {
   return (m.array() == 0.0).all();
@@ -25,28 +18,29 @@ bool allZero(const Eigen::Matrix3d& m) {
 std::string checkCovariance(const Eigen::Matrix3d& cov, bool definite) {
   if (!cov.allFinite()) return "its covariance has NaN or inf";
   if (cov.cwiseAbs().maxCoeff() > kMaxCoordinate * kMaxCoordinate)
-    return "its covariance exceeds (" + str(kMaxCoordinate) + " m)^2";
+    return "its covariance exceeds (" + numberText(kMaxCoordinate) + " m)^2";
   if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, cov.cwiseAbs().maxCoeff()))
     return "its covariance is not symmetric";
   const Eigen::Vector3d eig =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (cov + cov.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
   if (!definite) {
     if (eig.minCoeff() < -1e-9 * std::max(1.0, eig.maxCoeff()))
-      return "its covariance is not positive semi-definite (eigenvalue " + str(eig.minCoeff()) + ")";
+      return "its covariance is not positive semi-definite (eigenvalue " + numberText(eig.minCoeff()) + ")";
     return {};
   }
   // A belief's covariance: what setBelief accepts (isCovariance), and no variance below a micrometre
   // or microradian squared, which no pose estimate has and whose inverse overflows.
   if (!(eig.minCoeff() >= kMinVariance) || !isCovariance(cov))
-    return "its covariance is not positive definite with variances of at least " + str(kMinVariance) + " (smallest eigenvalue " +
-           str(eig.minCoeff()) + ")";
+    return "its covariance is not positive definite with variances of at least " + numberText(kMinVariance) +
+           " (smallest eigenvalue " + numberText(eig.minCoeff()) + ")";
   return {};
 }
 
 std::string checkPosition(const Pose2& p) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) return "its pose is not finite";
   if (std::abs(p.x) > kMaxCoordinate || std::abs(p.y) > kMaxCoordinate)
-    return "its position (" + str(p.x) + ", " + str(p.y) + ") is more than " + str(kMaxCoordinate) + " m from the origin";
+    return "its position (" + numberText(p.x) + ", " + numberText(p.y) + ") is more than " + numberText(kMaxCoordinate) +
+           " m from the origin";
   return {};
 }
 
@@ -54,14 +48,14 @@ std::string checkPosition(const Pose2& p) {
 
 std::string checkStamp(double stamp, double now, double max_offset, double last) {
   if (!std::isfinite(stamp) || stamp <= 0.0) return "stamp is zero";
-  if (stamp > kRosTimeEnd - kStampHeadroom) return "stamped at the end of ROS time (" + str(stamp) + " s)";
+  if (stamp > kRosTimeEnd - kStampHeadroom) return "stamped at the end of ROS time (" + numberText(stamp) + " s)";
   if (now > 0.0) {
     const double offset = stamp - now;
     if (std::abs(offset) > max_offset)
-      return "stamped " + str(offset) + " s from now (more than max_stamp_offset " + str(max_offset) +
+      return "stamped " + numberText(offset) + " s from now (more than max_stamp_offset " + numberText(max_offset) +
              " s; play bags with --clock)";
   }
-  if (last > 0.0 && stamp < last) return "older than the last one by " + str(last - stamp) + " s (out of order)";
+  if (last > 0.0 && stamp < last) return "older than the last one by " + numberText(last - stamp) + " s (out of order)";
   return {};
 }
 
@@ -82,8 +76,8 @@ std::string checkOdometryStep(const Pose2& a, const Pose2& b, double dt, double 
   const double d = std::hypot(b.x - a.x, b.y - a.y);
   const double bound = max_jump + max_speed * std::max(0.0, dt);
   if (!(d <= bound))
-    return "odometry jumped " + str(d) + " m in " + str(dt) +
-           " s (more than max_odom_jump + max_odom_speed * dt = " + str(bound) + " m)";
+    return "odometry jumped " + numberText(d) + " m in " + numberText(dt) +
+           " s (more than max_odom_jump + max_odom_speed * dt = " + numberText(bound) + " m)";
   return {};
 }
 
@@ -100,11 +94,13 @@ InitialPoseCheck checkInitialPose(const World& world, int floor, const Pose2& po
   const OccupancyMap& map = *world.floors[floor].map;
   const Eigen::Vector2i cell = map.cellOf(Eigen::Vector2d(pose.x, pose.y));
   if (!map.contains(cell.x(), cell.y())) {
-    c.error = "initialpose (" + str(pose.x) + ", " + str(pose.y) + ") is outside the map of " + world.floors[floor].name;
+    c.error =
+        "initialpose (" + numberText(pose.x) + ", " + numberText(pose.y) + ") is outside the map of " + world.floors[floor].name;
     return c;
   }
   if (map.at(cell.x(), cell.y()) == Cell::kOccupied) {
-    c.error = "initialpose (" + str(pose.x) + ", " + str(pose.y) + ") is in an occupied cell of " + world.floors[floor].name;
+    c.error = "initialpose (" + numberText(pose.x) + ", " + numberText(pose.y) + ") is in an occupied cell of " +
+              world.floors[floor].name;
     return c;
   }
   if (allZero(cov)) {
@@ -122,9 +118,9 @@ int initialPoseFloor(const World& world, int configured, double z, std::string* 
   std::string elevations;
   for (std::size_t f = 0; f < world.floors.size(); ++f) {
     if (std::isfinite(z) && std::abs(z - world.floors[f].elevation) <= kTolerance) return static_cast<int>(f);
-    elevations += (f ? ", " : "") + world.floors[f].name + " " + str(world.floors[f].elevation) + " m";
+    elevations += (f ? ", " : "") + world.floors[f].name + " " + numberText(world.floors[f].elevation) + " m";
   }
-  if (why) *why = "initialpose at z = " + str(z) + " m is on no floor (" + elevations + ")";
+  if (why) *why = "initialpose at z = " + numberText(z) + " m is on no floor (" + elevations + ")";
   return -1;
 }
 

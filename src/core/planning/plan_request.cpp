@@ -2,18 +2,11 @@
 
 #include <algorithm>
 #include <optional>
-#include <sstream>
+
+#include "da_bsp_planner/core/common/validation.h"
 
 namespace da_bsp {
-namespace {
-
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primitive>& primitives, int configured_samples,
                              const World& world, const PlanRequestLimits& limits, std::vector<Primitive>* candidates,
@@ -53,7 +46,7 @@ std::string checkPlanRequest(const PlanRequest& request, const std::vector<Primi
       const Eigen::Vector2d lo = f.map->minCorner(), hi = f.map->maxCorner();
       on_map = on_map || ((request.goal.array() >= lo.array()).all() && (request.goal.array() <= hi.array()).all());
     }
-    if (!on_map) return "goal (" + str(request.goal.x()) + ", " + str(request.goal.y()) + ") is outside the map";
+    if (!on_map) return "goal (" + numberText(request.goal.x()) + ", " + numberText(request.goal.y()) + ") is outside the map";
   }
   if (candidates->empty()) return "no primitives to plan over";
   return {};

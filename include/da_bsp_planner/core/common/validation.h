@@ -17,5 +17,7 @@ void requireFinite(const std::string& name, const Eigen::MatrixXd& value);
 // Symmetric, finite and positive definite (a Cholesky factorisation exists).
 void requireCovariance(const std::string& name, const Eigen::MatrixXd& cov);
 bool isCovariance(const Eigen::MatrixXd& cov);
+// A number as the messages show it (6 significant digits, as a stream prints it).
+std::string numberText(double value);
 
 }  // namespace da_bsp
