@@ -173,6 +173,23 @@ TEST(Params, AParameterListParsesAsTheStartFileWouldAndRefusesTheSame) {
   EXPECT_THROW(da_bsp::parseBelief(toYaml(list), 1, "initial_components"), std::invalid_argument);
 }
 
+using BadParams = std::vector<std::pair<const char*, XmlRpc::XmlRpcValue>>;
+
+// Each of `bad` set over `good` stops `load` with a message that holds the parameter's name and `says`.
+template <typename Load>
+void expectEachRefused(const XmlRpc::XmlRpcValue& good, const BadParams& bad, Load load, const std::string& says = "") {
+  for (const auto& [name, value] : bad) {
+    XmlRpc::XmlRpcValue params = good;
+    params[name] = value;
+    try {
+      load(MapParams(params));
+      ADD_FAILURE() << name << " taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name + says), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
   // MapParams: the parameter fuzz target's source, read by the same loaders as the node's.
   XmlRpc::XmlRpcValue map;
@@ -184,28 +201,20 @@ TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
   EXPECT_DOUBLE_EQ(o.laser.beams.sigma_hit, 0.3);
   EXPECT_EQ(o.laser.beams.max_beams, 30);
   EXPECT_DOUBLE_EQ(o.transform_tolerance, DaBspPlannerOptions().transform_tolerance);  // not set: the default
-  for (const auto& [name, value] : {std::pair<const char*, XmlRpc::XmlRpcValue>{"sigma_hit", XmlRpc::XmlRpcValue("abc")},
-                                    {"max_beams", XmlRpc::XmlRpcValue(2.5)},
-                                    {"world", XmlRpc::XmlRpcValue(5)},
-                                    // fuzz_parameters' finding: a sigma whose variance underflows to 0
-                                    {"initial_sigma_yaw", XmlRpc::XmlRpcValue(1e-300)},
-                                    // below odom_tolerance (0.5 s); -1e300 was UB in a conversion to long
-                                    {"odom_timeout", XmlRpc::XmlRpcValue(0.3)},
-                                    {"odom_timeout", XmlRpc::XmlRpcValue(-1e300)},
-                                    // its third: a cell of 1e-12 m overflowed the cell index
-                                    {"view_cell", XmlRpc::XmlRpcValue(1e-12)}}) {
-    XmlRpc::XmlRpcValue bad = map;
-    bad[name] = value;
-    try {
-      DaBspPlannerOptions::fromParams(MapParams(bad));
-      ADD_FAILURE() << name << " taken";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-    }
-  }
+  expectEachRefused(map,
+                    {{"sigma_hit", XmlRpc::XmlRpcValue("abc")},
+                     {"max_beams", XmlRpc::XmlRpcValue(2.5)},
+                     {"world", XmlRpc::XmlRpcValue(5)},
+                     // fuzz_parameters' finding: a sigma whose variance underflows to 0
+                     {"initial_sigma_yaw", XmlRpc::XmlRpcValue(1e-300)},
+                     // below odom_tolerance (0.5 s); -1e300 was UB in a conversion to long
+                     {"odom_timeout", XmlRpc::XmlRpcValue(0.3)},
+                     {"odom_timeout", XmlRpc::XmlRpcValue(-1e300)},
+                     // its third: a cell of 1e-12 m overflowed the cell index
+                     {"view_cell", XmlRpc::XmlRpcValue(1e-12)}},
+                    [](const MapParams& p) { DaBspPlannerOptions::fromParams(p); });
 }
 
-}  // namespace
 TEST(Params, TheSimulatorsOptionsLoadAsThePlannersDo) {
   XmlRpc::XmlRpcValue map;
   map["world"] = std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/two_rooms.yaml";
@@ -215,18 +224,13 @@ TEST(Params, TheSimulatorsOptionsLoadAsThePlannersDo) {
   EXPECT_DOUBLE_EQ(o.scan_rate, 5.0);
   EXPECT_EQ(o.mismatch.seed, 3u);
   // A world that is no string is named as such (it read as "world ... is required" before).
-  for (const auto& [name, value] : {std::pair<const char*, XmlRpc::XmlRpcValue>{"world", XmlRpc::XmlRpcValue(5)},
-                                    {"laser_beams", XmlRpc::XmlRpcValue("abc")},
-                                    {"mismatch_seed", XmlRpc::XmlRpcValue(0.5)}}) {
-    XmlRpc::XmlRpcValue bad = map;
-    bad[name] = value;
-    try {
-      AliasedWorldSimOptions::fromParams(MapParams(bad));
-      ADD_FAILURE() << name << " taken";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string(name) + " must be"), std::string::npos) << e.what();
-    }
-  }
+  expectEachRefused(
+      map,
+      {{"world", XmlRpc::XmlRpcValue(5)},
+       {"laser_beams", XmlRpc::XmlRpcValue("abc")},
+       {"mismatch_seed", XmlRpc::XmlRpcValue(0.5)}},
+      [](const MapParams& p) { AliasedWorldSimOptions::fromParams(p); }, " must be");
 }
 
+}  // namespace
 }  // namespace da_bsp_ros
