@@ -90,6 +90,11 @@ for name in sys.argv[2:]:
     flat["realdata_step_p50_ms_%s" % name] = round(r["step_p50_ms"], 3)
     flat["realdata_step_p99_ms_%s" % name] = round(r["step_p99_ms"], 3)
     flat["realdata_peak_rss_%s_mb" % name] = round(r["peak_rss_mb"], 1)
+    # A global localization of one real scan in the log's own building, as the node runs it (the
+    # configured threads), every 10 s of the log: its wall time and whether the truth is held.
+    flat["global_hypotheses_%s_p50_s" % name] = round(r["global_p50_s"], 3)
+    flat["global_hypotheses_%s_p90_s" % name] = round(r["global_p90_s"], 3)
+    flat["realdata_global_truth_held_%s" % name] = r["global_truth_held"]
 with open(os.path.join(out, "realdata.json"), "w") as f:
     json.dump(flat, f, indent=2, sort_keys=True)
 print("wrote %s" % os.path.join(out, "realdata.json"))
@@ -98,8 +103,9 @@ print("wrote %s" % os.path.join(out, "realdata.json"))
 # error against the reference (evo_ape where it ran, else realdata's own), CPU per scan, a scan's step
 # latency, peak memory, and the mixture's components where a particle filter gives its particles.
 import csv
-rows = ["| log | scans | components (mean, max) | APE rmse [m] | CPU per scan [ms] | step p50 / p99 [ms] | peak RSS [MB] |",
-        "|---|---|---|---|---|---|---|"]
+rows = ["| log | scans | components (mean, max) | APE rmse [m] | CPU per scan [ms] | step p50 / p99 [ms] | peak RSS [MB] "
+        "| global localization p50 / p90 [s] (of n, truth held) |",
+        "|---|---|---|---|---|---|---|---|"]
 for name in sys.argv[2:]:
     with open(os.path.join(out, name + ".json")) as f:
         r = json.load(f)
@@ -111,9 +117,11 @@ for name in sys.argv[2:]:
         for line in open(txt):
             if line.split() and line.split()[0] == "rmse":
                 ape, by = float(line.split()[1]), "evo"
-    rows.append("| %s | %d | %.1f, %d | %.3f (%s) | %.2f | %.3f / %.1f | %.0f |" % (
+    n_global = r["global_right"] + r["global_confident_wrong"] + r["global_ambiguous"]
+    rows.append("| %s | %d | %.1f, %d | %.3f (%s) | %.2f | %.3f / %.1f | %.0f | %.2f / %.2f (%d, %d) |" % (
         name, r["scans"], sum(comps) / max(1, len(comps)), max(comps or [0]), ape, by,
-        1e3 * r["tracking_cpu_s"] / max(1, r["scans"]), r["step_p50_ms"], r["step_p99_ms"], r["peak_rss_mb"]))
+        1e3 * r["tracking_cpu_s"] / max(1, r["scans"]), r["step_p50_ms"], r["step_p99_ms"], r["peak_rss_mb"],
+        r["global_p50_s"], r["global_p90_s"], n_global, r["global_truth_held"]))
 with open(os.path.join(out, "benchmarks.md"), "w") as f:
     f.write("\n".join(rows) + "\n")
 print("\n".join(rows))

@@ -320,8 +320,10 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
       }
       BeliefTracker fresh(events, motion, tracker_options);
       fresh.requestGlobalLocalization();
+      const auto start = std::chrono::steady_clock::now();
       fresh.onScan(model, scan.scan, scan.odometry);
       GlobalTrial g;
+      g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       g.t = scan.timestamp;
       if (fresh.hasBelief()) {
         TrackReporter once(report_options);
@@ -338,7 +340,15 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
       (g.outcome == GlobalTrial::kRight            ? s.global_right
        : g.outcome == GlobalTrial::kConfidentWrong ? s.global_confident_wrong
                                                    : s.global_ambiguous) += 1;
+      s.global_truth_held += g.truth_held;
       run.global.push_back(g);
+    }
+    std::vector<double> seconds;
+    for (const GlobalTrial& g : run.global) seconds.push_back(g.seconds);
+    std::sort(seconds.begin(), seconds.end());
+    if (!seconds.empty()) {
+      s.global_p50_s = seconds[seconds.size() / 2];
+      s.global_p90_s = seconds[std::min(seconds.size() - 1, seconds.size() * 9 / 10)];
     }
   }
   return run;

@@ -117,6 +117,7 @@ struct GlobalTrial {
   double weight = 0.0;      // of the reported mode
   double error = 0.0;       // [m] of the reported mode
   bool truth_held = false;  // a component within wrong_distance of the reference
+  double seconds = 0.0;     // [s] of wall time the global localization took (the scan's step)
   enum Outcome { kRight, kConfidentWrong, kAmbiguous } outcome = kAmbiguous;
 };
 
@@ -128,6 +129,8 @@ struct WholeRunSummary {
   double ape_rmse = 0.0, ape_median = 0.0, ape_max = 0.0;  // [m] of the reported pose, every message
   double ape_rmse_localized = 0.0;                         // [m] over the messages that say `localized`
   std::size_t global_right = 0, global_confident_wrong = 0, global_ambiguous = 0;
+  std::size_t global_truth_held = 0;                     // of the global localizations, the truth among the hypotheses
+  double global_p50_s = 0.0, global_p90_s = 0.0;         // [s] of wall time per global localization
   std::size_t off_map = 0, confident_wrong_off_map = 0;  // messages off the map (min_truth_fit), above 0.9 there
   std::size_t global_off_map = 0;
   double cpu_s = 0.0;  // of the tracked run (the process's, the search threads too)
