@@ -1,3 +1,4 @@
+#!/usr/bin/python3
 """The core's stages are layered: common < belief < models < world < laser < inference < planning
 (sim beside). No file of the core includes a later stage, the paper library or the ROS layer, so that
 the folder names tell where a scan goes. Exits 1 naming each include that runs backwards.

@@ -1,3 +1,4 @@
+#!/usr/bin/python3
 """Seeds for the fuzz targets (fuzz/), from the test bags and the config files: the input layouts
 the targets read (fuzz/targets/*.cpp). Usage: python3 fuzz_seeds.py REPO OUT_DIR"""
 import argparse

@@ -1,4 +1,4 @@
-#!/bin/bash
+#!/usr/bin/env bash
 # make active-localization: active_loc per world (two at a time on the 2 cores), then the report.
 #   run_active_localization.sh WS STARTS [WORLDS...]
 set -eo pipefail
