@@ -14,6 +14,7 @@ namespace da_bsp {
 void ViewpointOptions::validate() const {
   requireAtLeast("viewpoints", viewpoints, 0);
   requirePositive("viewpoint_max_length", viewpoint_max_length);
+  requireAtMost("viewpoint_max_length", viewpoint_max_length, 1000.0, "a path across a building, not beyond it");
   requireNonNegative("viewpoint_min_length", viewpoint_min_length);
   requirePositive("viewpoint_lattice", viewpoint_lattice);
   requireNonNegative("viewpoint_clearance", viewpoint_clearance);
@@ -28,7 +29,9 @@ class Lattice {
       : map_(*floor.map), field_(*floor.field), start_(start), clearance_(o.viewpoint_clearance) {
     k_ = std::max(1, static_cast<int>(std::lround(o.viewpoint_lattice / map_.resolution())));
     spacing_ = k_ * map_.resolution();
-    radius_ = static_cast<int>(std::ceil(o.viewpoint_max_length / spacing_)) + 1;
+    // No farther than the map reaches from any start on it: the lattice's memory is the map's.
+    const int reach = (std::max(map_.width(), map_.height()) + k_ - 1) / k_ + 1;
+    radius_ = std::min(reach, static_cast<int>(std::ceil(o.viewpoint_max_length / spacing_)) + 1);
     side_ = 2 * radius_ + 1;
     start_cell_ = map_.cellOf(start);
   }

@@ -2,6 +2,7 @@
 // walls in the mode they were drawn for, and that the planner scores and checks in the other modes.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -118,6 +119,26 @@ TEST(Viewpoints, NoneFromAWallOrWhenOff) {
     ADD_FAILURE() << "a lattice of 0 m was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("viewpoint_lattice"), std::string::npos) << e.what();
+  }
+}
+
+// fuzz_parameters' fourth finding: viewpoint_max_length 4e5 m made a lattice of 8000003^2 nodes (an
+// int overflow, and memory no robot has). The lattice stops at the map's edge, and a length beyond
+// any building is refused by name.
+TEST(Viewpoints, ALatticeNoLargerThanTheMap) {
+  const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  ViewpointOptions o;
+  o.viewpoint_max_length = 1000.0;  // longer than two_rooms, within the bound
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<Primitive> paths = viewpointPaths(oneMode(2.5, 5.5, -M_PI / 2), w, o);
+  EXPECT_EQ(paths.size(), 3u);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  o.viewpoint_max_length = 4e5;
+  try {
+    o.validate();
+    ADD_FAILURE() << "a path of 4e5 m was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("viewpoint_max_length"), std::string::npos) << e.what();
   }
 }
 
