@@ -9,6 +9,8 @@
 #include <string>
 
 #include "da_bsp_planner/core/laser/laser_model.h"
+#include "da_bsp_planner/core/models/se2_motion_model.h"
+#include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/core/world/world.h"
 #include "da_bsp_planner/paper/calibration_trials.h"  // sampleFreePose
 
@@ -62,6 +64,16 @@ inline LaserScan noisyScan(const LaserModel& model, const Pose2& x, int floor, d
     if (std::isfinite(r)) r = static_cast<float>(r + n(rng));
   return scan;
 }
+
+// two_rooms with the simulated SICK laser 0.1 m ahead of the base, its scenes, odometry motion and the
+// shipped primitives: the models the bad-input and plan-request tests run against.
+struct TwoRoomsModels {
+  World world = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  LaserModel laser{world, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
+  SceneEvents events{world};
+  Se2MotionModel motion{Se2MotionOptions()};
+  std::vector<Primitive> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
+};
 
 // A pose drawn uniformly over [x0, x1] x [y0, y1] and every heading, redrawn until on a free cell of floor 0.
 inline Pose2 freePoseIn(const World& world, double x0, double x1, double y0, double y1, std::mt19937_64& rng) {

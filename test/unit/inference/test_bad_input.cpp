@@ -22,13 +22,7 @@ namespace {
 const Eigen::Matrix3d kZero = Eigen::Matrix3d::Zero();
 const Eigen::Matrix3d kSmall = Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal();
 
-struct Fixture {
-  World world = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
-  LaserModel model{world, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
-  SceneEvents events{world};
-  Se2MotionModel motion{Se2MotionOptions()};
-  std::vector<Primitive> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
-};
+using Fixture = TwoRoomsModels;
 
 // The models only (they are not changed by a test); each test that draws has its own generator, so
 // that none depends on which ran before it.
@@ -193,7 +187,7 @@ TEST(BadInput, APlanPastItsTimeBudgetFailsWithTheReason) {
   PlannerOptions o;
   o.samples = 500;
   o.plan_timeout = 0.05;
-  const Planner planner(f.motion, f.model, f.events, StateSpace::se2(), o);
+  const Planner planner(f.motion, f.laser, f.events, StateSpace::se2(), o);
   const Gmm b = beliefAt(sampleFreePose(f.world, 0, rng, 0.8));
   const std::vector<Primitive> many(20, f.primitives[0]);
   const auto start = std::chrono::steady_clock::now();
@@ -212,7 +206,7 @@ TEST(BadInput, APlanWithANonFiniteExpectedCostFails) {
   const Fixture& f = fixture();
   PlannerOptions o;
   o.samples = 3;
-  const Planner planner(f.motion, f.model, f.events, StateSpace::se2(), o);
+  const Planner planner(f.motion, f.laser, f.events, StateSpace::se2(), o);
   const Gmm b = beliefAt(sampleFreePose(f.world, 0, rng, 0.8));
   EXPECT_THROW(planner.plan(b, f.primitives, Eigen::VectorXd(Eigen::Vector2d(1e300, 0.0))), std::runtime_error);
 }
@@ -278,13 +272,13 @@ TEST(BadInput, AnUpdateThatWouldLeaveANonFiniteBeliefIsRejectedAndTheBeliefKept)
   BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
   const Pose2 x = sampleFreePose(f.world, 0, rng, 0.8);
   tracker.setBelief(beliefAt(x));
-  const LaserScan scan = noisyScan(f.model, x, 0, 0.01, rng);
-  tracker.onScan(f.model, scan, Pose2{0, 0, 0});
+  const LaserScan scan = noisyScan(f.laser, x, 0, 0.01, rng);
+  tracker.onScan(f.laser, scan, Pose2{0, 0, 0});
   // 1e200 m: the propagation throws; 2e6 m: the update runs, and leaves a belief off any map.
   for (const double x_odom : {1e200, 2e6}) {
     const Gmm before = tracker.belief();
     const double fast = tracker.smoothedExplained(), slow = tracker.usualExplained();
-    const TrackStep s = tracker.onScan(f.model, scan, Pose2{x_odom, 0.0, 0.0});
+    const TrackStep s = tracker.onScan(f.laser, scan, Pose2{x_odom, 0.0, 0.0});
     EXPECT_TRUE(s.rejected) << s.message;
     EXPECT_FALSE(s.message.empty());
     ASSERT_EQ(tracker.belief().size(), before.size());
@@ -293,7 +287,7 @@ TEST(BadInput, AnUpdateThatWouldLeaveANonFiniteBeliefIsRejectedAndTheBeliefKept)
     EXPECT_DOUBLE_EQ(tracker.smoothedExplained(), fast) << x_odom;
     EXPECT_DOUBLE_EQ(tracker.usualExplained(), slow) << x_odom;
     tracker.resetOdometry();
-    tracker.onScan(f.model, scan, Pose2{0, 0, 0});  // re-anchored where the robot is
+    tracker.onScan(f.laser, scan, Pose2{0, 0, 0});  // re-anchored where the robot is
   }
   EXPECT_TRUE(isValidBelief(tracker.belief(), 3));
 }
@@ -308,9 +302,9 @@ TEST(BadInput, AReportedKidnapBringsTheGlobalHypothesesIn) {
   for (int k = 0; k < 20 && std::hypot(truth.x - believed.x, truth.y - believed.y) < 3.0; ++k)
     truth = sampleFreePose(f.world, 0, rng, 0.8);
   tracker.setBelief(beliefAt(believed));
-  tracker.onScan(f.model, noisyScan(f.model, believed, 0, 0.01, rng), Pose2{});
+  tracker.onScan(f.laser, noisyScan(f.laser, believed, 0, 0.01, rng), Pose2{});
   tracker.reportKidnap();
-  const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, rng), Pose2{5.0, 0.0, 0.0});
+  const TrackStep s = tracker.onScan(f.laser, noisyScan(f.laser, truth, 0, 0.01, rng), Pose2{5.0, 0.0, 0.0});
   EXPECT_TRUE(s.recovered) << s.message;
   EXPECT_NE(s.message.find("kidnapped"), std::string::npos) << s.message;
   EXPECT_GT(weightHolding(tracker.belief(), truth.vector(), 0, StateSpace::se2(), 11.34), 0.0);
@@ -326,7 +320,7 @@ TEST(BadInput, AWideInitialPoseBecomesTheGlobalHypothesesInsideIt) {
       makeComponent(1.0, Eigen::Vector3d(truth.x + 1.5, truth.y, truth.yaw), Eigen::Vector3d(9.0, 9.0, 0.01).asDiagonal(), 0);
   EXPECT_TRUE(tracker.setInitialPose(prior));  // 3 m of sigma: wider than one place
   EXPECT_FALSE(tracker.hasBelief());
-  const TrackStep s = tracker.onScan(f.model, noisyScan(f.model, truth, 0, 0.01, rng), Pose2{});
+  const TrackStep s = tracker.onScan(f.laser, noisyScan(f.laser, truth, 0, 0.01, rng), Pose2{});
   EXPECT_TRUE(s.global) << s.message;
   EXPECT_GT(weightHolding(tracker.belief(), truth.vector(), 0, StateSpace::se2(), 11.34), 0.5) << s.message;
   for (const Component& c : tracker.belief().components) EXPECT_LT(std::abs(wrapAngle(c.mean[2] - truth.yaw)), 0.4);

@@ -16,12 +16,7 @@
 namespace da_bsp {
 namespace {
 
-struct Fixture {
-  World world = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
-  LaserModel laser{world, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
-  SceneEvents events{world};
-  Se2MotionModel motion{Se2MotionOptions()};
-  std::vector<Primitive> primitives = loadPrimitives(sourcePath("config/primitives.yaml"));
+struct Fixture : TwoRoomsModels {
   std::vector<AliasingLayer> aliasing;
   ViewpointOptions viewpoints;
   PlannerOptions planner;
