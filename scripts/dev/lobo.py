@@ -3,23 +3,41 @@
 
 usage: lobo.py SWEEP.csv [--kind update] [--configured 4]
 SWEEP.csv is calibrate --sweep-csv's (data, kind, effective_beams, trials, right, confident_wrong, ece,
-brier), one row per building, kind and value. Per building left out: the value whose trial-weighted
-ECE over the other buildings is least, the left-out building's ECE and confident-wrong count at that
+brier, ece_floor), one row per building, kind and value. Per building left out: the value whose
+trial-weighted ECE over the other buildings is least, the left-out building's ECE (with its floor, the
+ECE exactly calibrated claims would read there: sampling noise) and confident-wrong count at that
 value, and at the configured one. Prints a Markdown table."""
 import argparse
 import collections
 import csv
 
 
+def pool(g, u):
+    """A global and an update row as one, trial-weighted, at the update's value."""
+    n = int(g["trials"]) + int(u["trials"])
+    out = dict(u, kind="pooled", trials=str(n))
+    out["confident_wrong"] = str(int(g["confident_wrong"]) + int(u["confident_wrong"]))
+    for k in ("ece", "brier", "ece_floor"):
+        if g.get(k) and u.get(k):
+            out[k] = str((float(g[k]) * int(g["trials"]) + float(u[k]) * int(u["trials"])) / n)
+    return out
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep")
-    parser.add_argument("--kind", default="update", help="the trials the value is chosen on: update or global")
+    parser.add_argument("--kind", default="update", help="the trials the value is chosen on: update, global, "
+                        "or pooled (both, trial-weighted: each update row with the global row before it)")
     parser.add_argument("--configured", type=float, default=4.0, help="the shipped value, for comparison")
     args = parser.parse_args()
     rows = collections.defaultdict(dict)  # building -> value -> row
+    last_global = {}
     with open(args.sweep) as f:
         for r in csv.DictReader(f):
+            if r["kind"] == "global":
+                last_global[r["data"]] = r
+            if args.kind == "pooled" and r["kind"] == "update":
+                r = pool(last_global[r["data"]], r)
             if r["kind"] == args.kind:
                 rows[r["data"]][float(r["effective_beams"])] = r
     buildings = sorted(rows)
@@ -31,6 +49,9 @@ def main():
         n = sum(int(rows[b][value]["trials"]) for b in names)
         return sum(float(rows[b][value]["ece"]) * int(rows[b][value]["trials"]) for b in names) / n
 
+    def ece(row):
+        return "%.3f (floor %.3f)" % (float(row["ece"]), float(row.get("ece_floor") or "nan"))
+
     print("| left out | chosen on the others (their ECE) | left out's ECE there | confident wrong there | at the shipped %g: ECE, confident wrong |"
           % args.configured)
     print("|---|---|---|---|---|")
@@ -39,9 +60,9 @@ def main():
         best = min(values, key=lambda v: pooled(others, v))
         at = rows[b][best]
         shipped = rows[b].get(args.configured)
-        print("| %s | %g (%.3f) | %.3f | %s | %s |" % (
-            b, best, pooled(others, best), float(at["ece"]), at["confident_wrong"],
-            "%.3f, %s" % (float(shipped["ece"]), shipped["confident_wrong"]) if shipped else "not swept"))
+        print("| %s | %g (%.3f) | %s | %s | %s |" % (
+            b, best, pooled(others, best), ece(at), at["confident_wrong"],
+            "%s, %s" % (ece(shipped), shipped["confident_wrong"]) if shipped else "not swept"))
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/belief/pose_report.h"
@@ -34,6 +35,26 @@ double weightOnTruth(const Gmm& belief, const Pose2& truth, int truth_floor, con
     if (holdsTruth(c, truth, truth_floor, bounds)) w += c.weight;
   return w;
 }
+
+namespace {
+
+// Top-label ECE over `bins` equal-width bins of confidence.
+double expectedCalibrationError(const std::vector<double>& confidence, const std::vector<bool>& right, int bins) {
+  std::vector<double> sum_c(bins, 0.0), sum_r(bins, 0.0);
+  std::vector<std::size_t> count(bins, 0);
+  for (std::size_t k = 0; k < confidence.size(); ++k) {
+    const int b = std::min(bins - 1, static_cast<int>(confidence[k] * bins));
+    ++count[b];
+    sum_c[b] += confidence[k];
+    sum_r[b] += right[k] ? 1.0 : 0.0;
+  }
+  double ece = 0.0;
+  for (int b = 0; b < bins; ++b)
+    if (count[b] > 0) ece += std::abs(sum_c[b] - sum_r[b]) / static_cast<double>(confidence.size());
+  return ece;
+}
+
+}  // namespace
 
 CalibrationRecorder::CalibrationRecorder(TruthBounds bounds, int bins) : bounds_(bounds), bins_(bins) {
   if (bins < 1) throw std::invalid_argument("calibration bins must be >= 1");
@@ -93,7 +114,16 @@ CalibrationSummary CalibrationRecorder::summary() const {
     if (bin.count == 0) continue;
     bin.mean_confidence /= bin.count;
     bin.frequency /= bin.count;
-    s.ece += static_cast<double>(bin.count) / s.trials * std::abs(bin.mean_confidence - bin.frequency);
+  }
+  s.ece = expectedCalibrationError(confidence_, right_, bins_);
+  // Outcomes drawn as the claims say (a fixed seed: the same trials give the same floor).
+  constexpr int kDraws = 200;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<bool> drawn(s.trials);
+  for (int d = 0; d < kDraws; ++d) {
+    for (std::size_t k = 0; k < s.trials; ++k) drawn[k] = unit(rng) < confidence_[k];
+    s.ece_floor += expectedCalibrationError(confidence_, drawn, bins_) / kDraws;
   }
   s.brier /= s.trials;
   s.mean_weight_on_truth /= s.trials;

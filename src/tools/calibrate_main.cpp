@@ -92,7 +92,10 @@ void applyTolerance(LaserModelOptions& o) {
 }
 
 long g_max_search_nodes = 0;  // --max-search-nodes N (0: the configured)
-std::string g_dump_prefix;    // --global-dump PREFIX
+// False for a sweep's later values when --global-effective-beams fixes the global search's tempering:
+// its trials would repeat the first value's (per data set, hence per thread).
+thread_local bool g_global_trials = true;
+std::string g_dump_prefix;  // --global-dump PREFIX
 std::mutex g_dumps_mutex;
 std::vector<std::unique_ptr<std::ofstream>> g_dumps;
 
@@ -102,8 +105,9 @@ TrialOptions trialOptions(std::uint64_t seed, const std::string& label) {
   to.seed = seed;
   to.list_confident_wrong = g_list;
   to.progress = progressOf(label);
+  to.global_localization = g_global_trials;
   if (g_max_search_nodes > 0) to.global.max_search_nodes = g_max_search_nodes;
-  if (!g_dump_prefix.empty()) {  // --global-dump PREFIX: PREFIX_<label>.csv
+  if (!g_dump_prefix.empty() && g_global_trials) {  // --global-dump PREFIX: PREFIX_<label>.csv
     std::string name = label;
     for (char& ch : name)
       if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-') ch = '_';
@@ -264,10 +268,10 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
 
 void print(const Result& r, const char* kind, const CalibrationSummary& s) {
   std::printf(
-      "%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f  "
+      "%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f (floor %.3f)  "
       "Brier %.3f  weight on truth %.3f",
       r.data.c_str(), kind, std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams, s.trials, s.right,
-      s.truth_missing, s.confident_wrong, s.ece, s.brier, s.mean_weight_on_truth);
+      s.truth_missing, s.confident_wrong, s.ece, s.ece_floor, s.brier, s.mean_weight_on_truth);
   if (std::string(kind) == "global") std::printf("  incomplete %zu  %.3f s/search", r.incomplete, r.search_s);
   std::printf("\n");
   std::fflush(stdout);
@@ -354,11 +358,17 @@ int main(int argc, char** argv) {
     jobs.push_back(std::async(std::launch::async, [=] {
       std::vector<Result> out;
       for (double b : beams) {
+        g_global_trials = out.empty() || std::isnan(g_global_effective_beams);
         out.push_back(building       ? runBuilding(shared, d == "intel-split" ? "intel" : d, trials, b, seed)
                       : d == "sim"   ? runSim(root, trials, b, seed)
                       : d == "intel" ? runIntel(shared, trials, b, seed)
                                      : runOlin(root, olin_log, trials, b, seed));
         if (d == "intel-split") out.back().data = d;
+        if (!g_global_trials) {
+          out.back().global = out.front().global;
+          out.back().incomplete = out.front().incomplete;
+          out.back().search_s = out.front().search_s;
+        }
         print(out.back(), "global", out.back().global);
         print(out.back(), "update", out.back().update);
       }
@@ -375,12 +385,13 @@ int main(int argc, char** argv) {
   }
   if (!sweep_path.empty()) {  // one row per data set, kind and tempering (scripts/dev/lobo.py reads it)
     std::ofstream out(sweep_path);
-    out << "data,kind,effective_beams,trials,right,confident_wrong,ece,brier\n";
+    out << "data,kind,effective_beams,trials,right,confident_wrong,ece,brier,ece_floor\n";
     for (const Result& r : results)
       for (const auto& [kind, s] :
            {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}})
         out << r.data << "," << kind << "," << (std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams)
-            << "," << s->trials << "," << s->right << "," << s->confident_wrong << "," << s->ece << "," << s->brier << "\n";
+            << "," << s->trials << "," << s->right << "," << s->confident_wrong << "," << s->ece << "," << s->brier << ","
+            << s->ece_floor << "\n";
   }
   if (!bins_path.empty()) {
     std::ofstream out(bins_path);
@@ -410,6 +421,7 @@ int main(int argc, char** argv) {
       key("calibration_ece_" + r.data, (r.global.ece * r.global.trials + r.update.ece * r.update.trials) / n);
       key("calibration_ece_gl_" + r.data, r.global.ece);
       key("calibration_ece_update_" + r.data, r.update.ece);
+      key("calibration_ece_floor_" + r.data, (r.global.ece_floor * r.global.trials + r.update.ece_floor * r.update.trials) / n);
       key("calibration_brier_" + r.data, (r.global.brier * r.global.trials + r.update.brier * r.update.trials) / n);
       key("confident_wrong_gl_" + r.data, static_cast<double>(r.global.confident_wrong));
       key("confident_wrong_update_" + r.data, static_cast<double>(r.update.confident_wrong));

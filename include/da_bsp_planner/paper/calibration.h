@@ -46,6 +46,10 @@ struct CalibrationSummary {
   std::size_t truth_missing = 0;  // no component holds the truth
   std::size_t confident_wrong = 0;
   double ece = 0.0;
+  // The ECE that claims right exactly as often as they say would read with these confidences and this
+  // many trials (the mean over 200 draws of the outcomes): the estimate's sampling noise. An ECE near
+  // it says nothing about miscalibration; 150 mid-range claims read 0.06-0.07 when exactly calibrated.
+  double ece_floor = 0.0;
   double brier = 0.0;
   double mean_weight_on_truth = 0.0;
   std::vector<ReliabilityBin> bins;

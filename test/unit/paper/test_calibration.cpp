@@ -1,6 +1,8 @@
 // The calibration's scoring: the claim it scores is the one the node's pose report makes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "da_bsp_planner/paper/calibration.h"
 
 namespace da_bsp {
@@ -43,6 +45,24 @@ TEST(Calibration, TheMassAGlobalSearchDroppedIsInNoClaim) {
   EXPECT_EQ(s.right, 1u);
   EXPECT_NEAR(s.ece, 0.3, 1e-9);
   EXPECT_NEAR(s.mean_weight_on_truth, 0.7, 1e-9);
+}
+
+// The ECE's sampling noise: n claims at 0.5 that are right exactly half the time read
+// |binomial(n, 0.5) / n - 0.5|, on average 0.5 sqrt(2 / (pi n)) (0.033 at 150 trials), a quarter of
+// that at sixteen times the trials; certain claims have no noise.
+TEST(Calibration, TheFloorIsTheECEOfExactlyCalibratedClaimsWithTheseTrials) {
+  auto floorOf = [](int n, double w) {
+    CalibrationRecorder r;
+    Gmm g;
+    g.components = {at(w, 0.0, 0.0), at(1.0 - w, 8.0, 0.0)};
+    for (int k = 0; k < n; ++k) r.add(g, Pose2{k % 2 ? 0.1 : 8.1, 0.0, 0.0}, 0);
+    return r.summary();
+  };
+  const CalibrationSummary few = floorOf(150, 0.5), many = floorOf(2400, 0.5), certain = floorOf(150, 1.0);
+  EXPECT_NEAR(few.ece, 0.0, 1e-9);  // right in exactly half
+  EXPECT_NEAR(few.ece_floor, 0.5 * std::sqrt(2.0 / (M_PI * 150)), 0.006);
+  EXPECT_NEAR(many.ece_floor, few.ece_floor / 4, 0.003);
+  EXPECT_EQ(certain.ece_floor, 0.0);
 }
 
 // A hypothesis spread along a corridor holds a truth 2 m from its mean; a tight one does not.
