@@ -86,6 +86,7 @@ for name in sys.argv[2:]:
     flat["realdata_global_confident_wrong_%s" % name] = r["global_confident_wrong"]
     flat["realdata_global_ambiguous_%s" % name] = r["global_ambiguous"]
     flat["realdata_recoveries_%s" % name] = r["recoveries"]
+    flat["realdata_mount_suspect_%s" % name] = r["mount_suspect"]
     flat["realdata_cpu_ms_per_scan_%s" % name] = round(1e3 * r["tracking_cpu_s"] / max(1, r["scans"]), 3)
     flat["realdata_step_p50_ms_%s" % name] = round(r["step_p50_ms"], 3)
     flat["realdata_step_p99_ms_%s" % name] = round(r["step_p99_ms"], 3)

@@ -147,6 +147,7 @@ KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events,
     const TrackStep s = step();
     out.lost_scans += tracker.lost();
     out.recoveries += s.recovered;
+    out.mount_suspect_scans += s.mount_suspect;
     if (holdsTruth(heaviest(tracker.belief()), truth, floor, {0.5, 0.5, 0.9, 0.0})) {
       out.scans_to_recover = k + 1;
       break;

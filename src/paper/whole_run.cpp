@@ -233,6 +233,7 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
     r.repeated_share = step.repeated_share;
     s.updates += step.updated && !step.global;
     s.recoveries += step.recovered;
+    s.mount_suspect += step.mount_suspect;
     const std::optional<Pose2> truth = reference.at(scan.timestamp);
     if (!first_belief) first_belief = scan.timestamp;
     if (truth && !onMap(model, reference, scan.scan, *truth, base_to_laser, o.min_truth_fit, &r.truth_fit)) {

@@ -3,6 +3,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/inference/input_checks.h"
@@ -274,6 +275,10 @@ std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_
   }
   laser_ = std::make_shared<const da_bsp::LaserModel>(world_, mount, layout, options_.laser);
   tracker_.laserChanged();
+  char said[160];
+  std::snprintf(said, sizeof said, "frame %s at (%.3f m, %.3f m, %.3f rad)%s", msg.header.frame_id.c_str(), mount.x, mount.y,
+                mount.yaw, upside_down ? ", upside down" : "");
+  counters_.mount = said;
   laser_frame_ = msg.header.frame_id;
   laser_upside_down_ = upside_down;
   return {};
@@ -342,7 +347,10 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
              options_.tracker.global.global_hypotheses, step.global_dropped_mass);
   if (step.recovered) {
     ++counters_.recoveries;
-    ROS_WARN("da_bsp_planner: %s", step.message.c_str());
+    if (step.mount_suspect)
+      ROS_ERROR("da_bsp_planner: %s; laser %s", step.message.c_str(), counters_.mount.c_str());
+    else
+      ROS_WARN("da_bsp_planner: %s", step.message.c_str());
   }
   if (!step.updated) {
     publish(stamp, *odom);

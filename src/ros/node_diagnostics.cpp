@@ -24,7 +24,12 @@ void fillInferenceStatus(const NodeCounters& c, const da_bsp::BeliefTracker& tra
                          diagnostic_updater::DiagnosticStatusWrapper& s) {
   using diagnostic_msgs::DiagnosticStatus;
   const da_bsp::Gmm& gmm = tracker.belief();
-  if (c.odom_gap > 0.0)
+  if (tracker.mountSuspect())
+    s.summaryf(DiagnosticStatus::ERROR,
+               "the scans fit no place for the laser's mount (%s): its tf is likely wrong, or the robot is off the map; "
+               "recoveries back off",
+               c.mount.c_str());
+  else if (c.odom_gap > 0.0)
     s.summaryf(DiagnosticStatus::WARN, "no usable odometry for %.1f s: the covariance grows", c.odom_gap);
   else if (gmm.empty())
     s.summary(DiagnosticStatus::WARN, "no belief yet");
@@ -44,6 +49,8 @@ void fillInferenceStatus(const NodeCounters& c, const da_bsp::BeliefTracker& tra
   s.add("returns seen before (last update)", c.repeated_share);
   s.add("explained (slow average)", tracker.usualExplained());
   s.add("recoveries", c.recoveries);
+  s.add("laser mount", c.mount);
+  s.add("mount suspect", tracker.mountSuspect());
   s.add("odometry jumps", c.odom_jumps);
   s.add("odometry gap [s]", c.odom_gap);
   if (!c.amcl_ignored.empty()) s.add("AMCL parameters ignored", c.amcl_ignored);

@@ -67,6 +67,8 @@ void loadFromParams(const ParamSource& pnh, da_bsp::BeliefTrackerOptions& o) {
   DA_BSP_LOAD(pnh, o, confirm_weight);
   DA_BSP_LOAD(pnh, o, max_unrepresented);
   DA_BSP_LOAD(pnh, o, recovery_cooldown);
+  DA_BSP_LOAD(pnh, o, mount_alarm_recoveries);
+  DA_BSP_LOAD(pnh, o, mount_alarm_window);
   DA_BSP_LOAD(pnh, o, view_cell);
   DA_BSP_LOAD(pnh, o, view_memory);
   DA_BSP_LOAD(pnh, o, unseen_speed);

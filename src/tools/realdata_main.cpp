@@ -241,16 +241,17 @@ int main(int argc, char** argv) {
         runWholeLog(model, events, motion, tracker_options, PoseReportOptions(), log, reference, base_to_laser, wo);
     const WholeRunSummary& s = run.summary;
     std::printf(
-        "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), hijacks %zu, recoveries %zu; "
+        "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), hijacks %zu, recoveries %zu, mount "
+        "suspect %zu; "
         "localized %.1f s, ambiguous %.1f s, lost %.1f s; APE rmse %.3f m (localized %.3f m), median %.3f, max %.3f; "
         "global every %.0f s: right %zu, confidently wrong %zu, ambiguous %zu, truth held %zu, %.2f / %.2f s p50 / p90; off the "
         "map %zu messages (%zu above 0.9), %zu "
         "global; tracking CPU %.2f s, a scan's step p50 %.2f ms, p99 %.2f ms\n",
         name.c_str(), s.messages, s.confident_wrong, s.confident_wrong_after_settle, s.messages_after_settle, wo.settle,
-        s.hijacks, s.recoveries, s.seconds_localized, s.seconds_ambiguous, s.seconds_lost, s.ape_rmse, s.ape_rmse_localized,
-        s.ape_median, s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong, s.global_ambiguous,
-        s.global_truth_held, s.global_p50_s, s.global_p90_s, s.off_map, s.confident_wrong_off_map, s.global_off_map, s.cpu_s,
-        s.step_p50_ms, s.step_p99_ms);
+        s.hijacks, s.recoveries, s.mount_suspect, s.seconds_localized, s.seconds_ambiguous, s.seconds_lost, s.ape_rmse,
+        s.ape_rmse_localized, s.ape_median, s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong,
+        s.global_ambiguous, s.global_truth_held, s.global_p50_s, s.global_p90_s, s.off_map, s.confident_wrong_off_map,
+        s.global_off_map, s.cpu_s, s.step_p50_ms, s.step_p99_ms);
     if (!samples_path.empty()) {
       std::ofstream out(samples_path);
       out.precision(12);
@@ -271,14 +272,15 @@ int main(int argc, char** argv) {
       out << "{\"log\": \"" << name << "\", \"messages\": " << s.messages << ", \"confident_wrong\": " << s.confident_wrong
           << ", \"confident_wrong_after_settle\": " << s.confident_wrong_after_settle
           << ", \"messages_after_settle\": " << s.messages_after_settle << ", \"confident_wrong_share\": " << share
-          << ", \"hijacks\": " << s.hijacks << ", \"recoveries\": " << s.recoveries << ", \"updates\": " << s.updates
-          << ", \"seconds_localized\": " << s.seconds_localized << ", \"seconds_ambiguous\": " << s.seconds_ambiguous
-          << ", \"seconds_lost\": " << s.seconds_lost << ", \"ape_rmse_m\": " << s.ape_rmse
-          << ", \"ape_rmse_localized_m\": " << s.ape_rmse_localized << ", \"ape_median_m\": " << s.ape_median
-          << ", \"ape_max_m\": " << s.ape_max << ", \"global_right\": " << s.global_right
-          << ", \"global_confident_wrong\": " << s.global_confident_wrong << ", \"global_ambiguous\": " << s.global_ambiguous
-          << ", \"global_truth_held\": " << s.global_truth_held << ", \"global_p50_s\": " << s.global_p50_s
-          << ", \"global_p90_s\": " << s.global_p90_s << ", \"tracking_cpu_s\": " << s.cpu_s << ", \"off_map\": " << s.off_map
+          << ", \"hijacks\": " << s.hijacks << ", \"recoveries\": " << s.recoveries << ", \"mount_suspect\": " << s.mount_suspect
+          << ", \"updates\": " << s.updates << ", \"seconds_localized\": " << s.seconds_localized
+          << ", \"seconds_ambiguous\": " << s.seconds_ambiguous << ", \"seconds_lost\": " << s.seconds_lost
+          << ", \"ape_rmse_m\": " << s.ape_rmse << ", \"ape_rmse_localized_m\": " << s.ape_rmse_localized
+          << ", \"ape_median_m\": " << s.ape_median << ", \"ape_max_m\": " << s.ape_max
+          << ", \"global_right\": " << s.global_right << ", \"global_confident_wrong\": " << s.global_confident_wrong
+          << ", \"global_ambiguous\": " << s.global_ambiguous << ", \"global_truth_held\": " << s.global_truth_held
+          << ", \"global_p50_s\": " << s.global_p50_s << ", \"global_p90_s\": " << s.global_p90_s
+          << ", \"tracking_cpu_s\": " << s.cpu_s << ", \"off_map\": " << s.off_map
           << ", \"confident_wrong_off_map\": " << s.confident_wrong_off_map << ", \"global_off_map\": " << s.global_off_map
           << ", \"scans\": " << s.scans << ", \"step_p50_ms\": " << s.step_p50_ms << ", \"step_p99_ms\": " << s.step_p99_ms
           << ", \"step_max_ms\": " << s.step_max_ms << ", \"peak_rss_mb\": " << peakRssMb() << "}\n";

@@ -66,8 +66,9 @@ std::vector<TrialCase> simulatedCases(const LaserModel& model, int count, double
 // the heaviest mode holds the truth within 0.5 m and 0.5 rad (-1: not within `max_scans`).
 struct KidnapOutcome {
   int scans_to_recover = -1;
-  int lost_scans = 0;  // scans on which the tracker said lost
-  int recoveries = 0;  // global hypotheses added
+  int lost_scans = 0;           // scans on which the tracker said lost
+  int recoveries = 0;           // global hypotheses added
+  int mount_suspect_scans = 0;  // scans after which the tracker suspected the laser's mount
 };
 KidnapOutcome kidnapRecovery(const LaserModel& model, const SceneEvents& events, int floor, double distance, int before,
                              int max_scans, std::uint64_t seed);

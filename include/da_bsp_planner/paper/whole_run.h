@@ -125,6 +125,7 @@ struct WholeRunSummary {
   std::size_t messages = 0, messages_after_settle = 0;
   std::size_t confident_wrong = 0, confident_wrong_after_settle = 0;
   std::size_t hijacks = 0, recoveries = 0, updates = 0;
+  std::size_t mount_suspect = 0;  // belief messages while the tracker suspected the laser's mount
   double seconds_localized = 0.0, seconds_ambiguous = 0.0, seconds_lost = 0.0;
   double ape_rmse = 0.0, ape_median = 0.0, ape_max = 0.0;  // [m] of the reported pose, every message
   double ape_rmse_localized = 0.0;                         // [m] over the messages that say `localized`

@@ -21,6 +21,7 @@ struct NodeCounters {
   std::size_t recoveries = 0, odom_jumps = 0, time_jumps = 0, laser_changes = 0;
   std::string last_drop;
   std::string amcl_ignored;          // AMCL's parameters set and ignored (readAmclNames)
+  std::string mount;                 // the laser's frame and mount the model declares
   double last_search_s = 0.0;        // [s] of wall time the last global search took
   double pruned_mass = 0.0;          // weight the last update pruned, before renormalising
   double explained = 0.0;            // the last scan's (BeliefTracker)
@@ -37,7 +38,8 @@ struct NodeCounters {
   std::vector<double> update_ms_;  // the last 1000 to 2000 updates' durations
 };
 
-// The "inference" status: OK while running, WARN with no belief or no usable odometry, every counter.
+// The "inference" status: OK while running, WARN with no belief or no usable odometry, ERROR when the
+// scans fit no place for the laser's mount (BeliefTracker::mountSuspect), every counter.
 void fillInferenceStatus(const NodeCounters& counters, const da_bsp::BeliefTracker& tracker, da_bsp::LocalizationState state,
                          diagnostic_updater::DiagnosticStatusWrapper& status);
 

@@ -27,6 +27,9 @@ void BeliefTrackerOptions::validate() const {
   requireOpenUnit("recovery_share", recovery_share);
   if (!(confirm_weight >= 0.0 && confirm_weight < 1.0)) throw std::invalid_argument("confirm_weight must be in [0, 1)");
   requireAtLeast("recovery_cooldown", recovery_cooldown, 0);
+  requireAtLeast("mount_alarm_recoveries", mount_alarm_recoveries, 0);
+  requireAtLeast("mount_alarm_window", mount_alarm_window, 1);
+  requireAtMost("mount_alarm_window", mount_alarm_window, 100000, "updates");
   requireNonNegative("view_cell", view_cell);
   // A cell index of a building 1e6 m across must fit 32 bits (repeatedReturns).
   if (view_cell != 0.0 && !(view_cell >= 1e-3 && view_cell <= 1e3))
@@ -83,6 +86,7 @@ void BeliefTracker::setBelief(Gmm belief) {
   forgetViews();
   state_.explained_count = 0;
   state_.since_recovery = options_.recovery_cooldown;
+  clearMountAlarm();
   state_.unrepresented = 0.0;
   // A belief the user sets supersedes a pending global localization or kidnap.
   state_.global_pending = state_.kidnapped = state_.confirm_pending = false;
@@ -95,7 +99,36 @@ void BeliefTracker::clear() {
   state_.unrepresented = 0.0;
   state_.odom_at_update.reset();
   state_.explained_count = 0;
+  clearMountAlarm();
   state_.kidnapped = false;
+}
+
+void BeliefTracker::clearMountAlarm() {
+  state_.recoveries.clear();
+  state_.not_lost = 0;
+  state_.mount_suspect = false;
+  state_.suspect_recoveries = 0;
+}
+
+void BeliefTracker::countRecovery(const LaserModel& laser, const LaserScan& scan, const GlobalHypotheses& found,
+                                  TrackStep& step) {
+  const int window = options_.mount_alarm_window;
+  auto& r = state_.recoveries;
+  r.erase(std::remove_if(r.begin(), r.end(), [&](int u) { return state_.updates - u >= window; }), r.end());
+  r.push_back(state_.updates);
+  if (state_.mount_suspect) {
+    ++state_.suspect_recoveries;
+    return;
+  }
+  // A robot off the map recovers as often (the second half of a CARMEN log in a map of its first):
+  // only scans that explain clearly better read the other way round tell the mount.
+  std::string why;
+  if (options_.mount_alarm_recoveries > 0 && static_cast<int>(r.size()) >= options_.mount_alarm_recoveries &&
+      readWrongWayRound(laser, scan, found, &why)) {
+    state_.mount_suspect = true;
+    step.message += "; " + std::to_string(r.size()) + " recoveries in " + std::to_string(window) +
+                    " updates found no place that holds, and " + why + ": the laser is likely upside down or its tf wrong";
+  }
 }
 
 bool BeliefTracker::lost() const {
@@ -112,17 +145,41 @@ void BeliefTracker::measureFit(const LaserModel& laser, const LaserLikelihood& z
   const Component& h = heaviest(state_.belief);
   const Floor& floor = laser.world().floors[h.floor];
   const Pose2 x = Pose2::fromVector(h.mean);
-  const BeamModel& bm = laser.beamModel();
   std::size_t near = 0;
   for (const Eigen::Vector2d& p : beams.points) {
     const Pose2 end = compose(x, Pose2{p.x(), p.y(), 0.0});
     near += floor.field->bilinear(end.x, end.y) <= options_.fit_distance;
   }
   step.scan_fit = static_cast<double>(near) / beams.points.size();
+  step.explained = explainedAt(laser, beams, h);
+}
+
+double BeliefTracker::explainedAt(const LaserModel& laser, const BeamSet& beams, const Component& c) {
+  if (beams.points.empty()) return 0.0;
+  const Floor& floor = laser.world().floors[c.floor];
+  const BeamModel& bm = laser.beamModel();
   const double n = static_cast<double>(beams.points.size());
-  const double per_return =
-      bm.logLikelihood(beams, x, *floor.field, floor.raycaster.get()) / (bm.tempering(beams.points.size()) * n);
-  step.explained = explainedScale(laser, per_return);
+  const double per_return = bm.logLikelihood(beams, Pose2::fromVector(c.mean), *floor.field, floor.raycaster.get()) /
+                            (bm.tempering(beams.points.size()) * n);
+  return explainedScale(laser, per_return);
+}
+
+bool BeliefTracker::readWrongWayRound(const LaserModel& laser, const LaserScan& scan, const GlobalHypotheses& found,
+                                      std::string* why) {
+  // The ranges reversed: the scan as a laser upside down (or turning the other way) took it. It must
+  // explain its best place clearly better than the scan as read explains its own: a mirror-image
+  // place explains a mirrored scan too, within a few tenths (willow).
+  constexpr double kMargin = 0.2;  // on the explained scale (0 noise .. 1 a right pose)
+  LaserScan reversed = scan;
+  std::reverse(reversed.ranges.begin(), reversed.ranges.end());
+  const GlobalHypotheses other = searchGlobally(laser, reversed);
+  if (other.belief.empty()) return false;
+  const double as_read = found.belief.empty() ? 0.0 : explainedAt(laser, laser.bind(scan)->beams(), heaviest(found.belief));
+  const double as_reversed = explainedAt(laser, laser.bind(reversed)->beams(), heaviest(other.belief));
+  if (why)
+    *why = "read the other way round the scan explains its best place " + numberText(as_reversed) + " against " +
+           numberText(as_read);
+  return as_reversed > as_read + kMargin;
 }
 
 double BeliefTracker::explainedScale(const LaserModel& laser, double per_return) {
@@ -301,11 +358,13 @@ TrackStep BeliefTracker::onScan(const LaserModel& laser, const LaserScan& scan, 
     result.rejected = true;
     result.message = std::string("update rejected, previous belief kept: ") + e.what();
   }
+  result.mount_suspect = mountSuspect();
   return result;
 }
 
 void BeliefTracker::globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step) {
   state_.global_pending = false;
+  clearMountAlarm();
   GlobalHypotheses found = searchGlobally(laser, scan);
   step.global_dropped_mass = found.dropped_mass;
   const bool unconstrained = !state_.global_prior;  // a user's wide initial pose bounds the search: no confirming beyond it
@@ -442,7 +501,13 @@ void BeliefTracker::averageExplained(double explained) {
 }
 
 void BeliefTracker::searchAfterUpdate(const LaserModel& laser, const LaserScan& scan, TrackStep& step) {
-  if (options_.recover && (state_.kidnapped || (lost() && state_.since_recovery > options_.recovery_cooldown))) {
+  ++state_.updates;
+  state_.not_lost = lost() ? 0 : state_.not_lost + 1;
+  if (state_.not_lost >= options_.mount_alarm_window) clearMountAlarm();
+  // Past the mount alarm each recovery doubles the wait: a laser read wrong is not fixed by searching
+  // every few seconds, and a robot off the map still finds it again.
+  const int cooldown = options_.recovery_cooldown << std::min(state_.suspect_recoveries, 5);
+  if (options_.recover && (state_.kidnapped || (lost() && state_.since_recovery > cooldown))) {
     const bool kidnapped = state_.kidnapped;
     state_.kidnapped = false;
     const GlobalHypotheses found = searchGlobally(laser, scan);
@@ -456,6 +521,7 @@ void BeliefTracker::searchAfterUpdate(const LaserModel& laser, const LaserScan& 
       state_.dropped.clear();
       step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(state_.explained) + ")") + ": " +
                      std::to_string(found.belief.size()) + " global hypotheses joined the belief";
+      if (!kidnapped) countRecovery(laser, scan, found, step);
       state_.since_recovery = 0;
       state_.confirm_pending = true;
     }

@@ -125,6 +125,8 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"recovery_share", t.recovery_share},
                   {"max_unrepresented", t.max_unrepresented},
                   {"recovery_cooldown", t.recovery_cooldown},
+                  {"mount_alarm_recoveries", t.mount_alarm_recoveries},
+                  {"mount_alarm_window", t.mount_alarm_window},
                   {"view_cell", t.view_cell},
                   {"view_memory", t.view_memory},
                   {"mode_switch_margin", r.mode_switch_margin},

@@ -2,6 +2,7 @@
 // by letting the scan's global hypotheses join the mixture.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "da_bsp_planner/core/inference/belief_tracker.h"
@@ -83,6 +84,7 @@ TEST(BeliefTracker, KidnappedToADistinctPlaceRecoversWithinTwentyScans) {
     const KidnapOutcome o = kidnapRecovery(f.model, f.events, 0, 10.0, 10, 40, 100 + k);
     EXPECT_GT(o.lost_scans, 0) << "kidnapping " << k << ": never lost";
     EXPECT_GT(o.recoveries, 0) << "kidnapping " << k;
+    EXPECT_EQ(o.mount_suspect_scans, 0) << "kidnapping " << k << ": a kidnapped robot's laser is fine";
     ASSERT_GT(o.scans_to_recover, 0) << "kidnapping " << k << ": not recovered within 40 scans";
     worst = std::max(worst, o.scans_to_recover);
     total += o.scans_to_recover;
@@ -90,6 +92,56 @@ TEST(BeliefTracker, KidnappedToADistinctPlaceRecoversWithinTwentyScans) {
   std::printf("[kidnap] willow, 10 kidnappings >= 10 m: recovered after %.1f scans on average, %d at worst\n", total / 10.0,
               worst);
   EXPECT_LE(worst, 20);
+}
+
+// An upside-down laser whose ranges nobody reversed (issue 25, item 13): every scan is the mirror
+// image of what the mount declares. The tracker goes lost; recoveries find no place that holds the
+// mirrored scans (willow's mirror-image rooms hold some for a while); after mount_alarm_recoveries of
+// them within mount_alarm_window updates, the scan read the other way round explains the map clearly
+// better, so it says the laser is likely upside down and searches less and less often, instead of
+// every recovery_cooldown updates.
+TEST(BeliefTracker, ScansThatFitNoPlaceForTheirMountRaiseTheMountAlarmAndRecoveriesBackOff) {
+  SKIP_WITHOUT_SHARED_DATA();
+  Fixture f("willow");
+  struct Run {
+    int first_alarm = -1, recoveries = 0, recoveries_after_scan_40 = 0;
+    bool suspect_at_end = false;
+    std::string said;
+  };
+  auto run = [&](int alarm_recoveries) {
+    BeliefTrackerOptions o;
+    o.mount_alarm_recoveries = alarm_recoveries;
+    BeliefTracker tracker(f.events, f.motion, o);
+    std::mt19937_64 rng{11};
+    Drive d{f.world, 0, sampleFreePose(f.world, 0, rng, 0.8), Pose2{}};
+    tracker.setBelief(tightAt(d.truth, 0));
+    Run r;
+    for (int k = 0; k < 150; ++k) {
+      d.step();
+      LaserScan mirrored = noisyScan(f.model, d.truth, 0, 0.01, rng);
+      std::reverse(mirrored.ranges.begin(), mirrored.ranges.end());
+      const TrackStep s = tracker.onScan(f.model, mirrored, d.odom);
+      EXPECT_TRUE(isValidBelief(tracker.belief(), 3));
+      r.recoveries += s.recovered;
+      r.recoveries_after_scan_40 += s.recovered && k >= 40;
+      if (s.mount_suspect && r.first_alarm < 0) {
+        r.first_alarm = k;
+        r.said = s.message;
+      }
+    }
+    r.suspect_at_end = tracker.mountSuspect();
+    return r;
+  };
+  const Run alarmed = run(BeliefTrackerOptions().mount_alarm_recoveries), unalarmed = run(0);
+  std::printf("[mount] mirrored scans: alarm after scan %d; recoveries %d (%d after scan 40), without the alarm %d (%d)\n",
+              alarmed.first_alarm, alarmed.recoveries, alarmed.recoveries_after_scan_40, unalarmed.recoveries,
+              unalarmed.recoveries_after_scan_40);
+  ASSERT_GE(alarmed.first_alarm, 0) << "never suspected the mount in 150 scans (" << alarmed.recoveries << " recoveries)";
+  EXPECT_LE(alarmed.first_alarm, 40);
+  EXPECT_NE(alarmed.said.find("the laser is likely upside down or its tf wrong"), std::string::npos) << alarmed.said;
+  EXPECT_TRUE(alarmed.suspect_at_end);
+  EXPECT_EQ(unalarmed.first_alarm, -1);
+  EXPECT_LE(2 * alarmed.recoveries_after_scan_40, unalarmed.recoveries_after_scan_40);
 }
 
 TEST(BeliefTracker, KidnappedToTheLookAlikeFloorIsNotConfidentlyWrongOnceTheFloorsDiffer) {

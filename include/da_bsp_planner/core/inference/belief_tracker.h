@@ -87,15 +87,21 @@ struct BeliefTrackerOptions {
   double recovery_share = 0.5;             // the weight they get, (0, 1)
   double max_unrepresented = 0.1;          // search again above this unrepresented weight, [0, 1]
   int recovery_cooldown = 5;               // updates to wait after a recovery before the next one
-  double confirm_weight = 0.8;             // a searched belief's place passing this: search that scan again; 0: never
-  double view_cell = 0.5;                  // [m] cell of the odometry frame a seen return marks; 0: every
-                                           // return of every scan counts, as independent evidence
-  int view_memory = 100;                   // updates a cell stays seen, >= 1
-  double unseen_speed = 1.0;               // [m/s] how fast the robot may have moved while no odometry was usable ...
-  double unseen_yaw_rate = 1.0;            // [rad/s] ... and turned (missedMotion), > 0
-  int look_alike_window = 10;              // updates whose returns score a place (see above); 0: off
-  double look_alike_margin = 0.1;          // a place this close to the best one's score (explained scale), >= 0 ...
-  double look_alike_floor = 0.15;          // ... keeps this share of the heaviest place's weight, [0, 1)
+  // mount_alarm_recoveries recoveries within mount_alarm_window updates, and the recovering scan
+  // explains clearly better with its ranges reversed: the laser is likely upside down or its tf wrong
+  // (mountSuspect), and each further recovery waits twice as long (up to 32x) until the tracker goes a
+  // window without being lost; 0: never.
+  int mount_alarm_recoveries = 4;
+  int mount_alarm_window = 50;     // [updates], >= 1
+  double confirm_weight = 0.8;     // a searched belief's place passing this: search that scan again; 0: never
+  double view_cell = 0.5;          // [m] cell of the odometry frame a seen return marks; 0: every
+                                   // return of every scan counts, as independent evidence
+  int view_memory = 100;           // updates a cell stays seen, >= 1
+  double unseen_speed = 1.0;       // [m/s] how fast the robot may have moved while no odometry was usable ...
+  double unseen_yaw_rate = 1.0;    // [rad/s] ... and turned (missedMotion), > 0
+  int look_alike_window = 10;      // updates whose returns score a place (see above); 0: off
+  double look_alike_margin = 0.1;  // a place this close to the best one's score (explained scale), >= 0 ...
+  double look_alike_floor = 0.15;  // ... keeps this share of the heaviest place's weight, [0, 1)
   UpdateOptions update;
   GlobalSearchOptions global;
 
@@ -126,6 +132,7 @@ struct TrackStep {
   double explained = 0.0;            // this scan's (see above), before smoothing; above 1 for a scan that fits
                                      // better than the sensor model expects of a right pose
   bool rejected = false;             // the update gave a non-finite or invalid belief: the previous one is kept
+  bool mount_suspect = false;        // mountSuspect() after this scan
   std::string message;               // why the scan was not informative, or what the global search found
 };
 
@@ -163,10 +170,12 @@ class BeliefTracker {
   // The robot moved in a way odometry did not follow (odometry jumped, a kidnap): forget the odometry
   // reference, and at the next scan add the global hypotheses as a lost belief does (with `recover`).
   void reportKidnap();
-  // The laser model passed to onScan is a new one: the global search's grids are rebuilt for it.
+  // The laser model passed to onScan is a new one: the global search's grids are rebuilt for it, and
+  // the mount alarm starts over (a corrected tf is its remedy).
   void laserChanged() {
     searcher_.reset();
     right_explained_.reset();
+    clearMountAlarm();
   }
 
   // One scan with the odometry pose at its time, through `laser` (the model of this scan's laser).
@@ -182,6 +191,12 @@ class BeliefTracker {
   double unrepresented() const { return state_.unrepresented; }
   double usualExplained() const { return state_.explained_slow; }
   bool lost() const;
+  // The scans cannot be right for the mount the laser model declares (an upside-down laser read the
+  // right way up): recovery after recovery finds no place that holds, and the scans read the other way
+  // round explain the map clearly better (see mount_alarm_recoveries). A robot off the map recovers as
+  // often, but its scans read reversed explain nothing better. Recoveries then back off; a window not
+  // lost, a new laser or a global localization clears it.
+  bool mountSuspect() const { return state_.mount_suspect; }
   const BeliefTrackerOptions& options() const { return options_; }
 
  private:
@@ -192,6 +207,15 @@ class BeliefTracker {
   TrackStep step(const LaserModel& laser, const LaserScan& scan, const Pose2& odom);
   // The belief moved by the odometry `delta` (and the dropped look-alikes carried alike).
   Gmm propagate(const Pose2& delta);
+  // The mount alarm's count of a recovery that found `found` for `scan` (mount_alarm_recoveries), and
+  // its reset.
+  void countRecovery(const LaserModel& laser, const LaserScan& scan, const GlobalHypotheses& found, TrackStep& step);
+  // Whether `scan` with its ranges reversed explains the place a global search finds for it clearly
+  // better than `scan` explains `found`'s best; `why` says by how much.
+  bool readWrongWayRound(const LaserModel& laser, const LaserScan& scan, const GlobalHypotheses& found, std::string* why);
+  // `explained` of `beams` at `c`'s mean.
+  double explainedAt(const LaserModel& laser, const BeamSet& beams, const Component& c);
+  void clearMountAlarm();
   // The fast and slow averages of `explained` with this scan's.
   void averageExplained(double explained);
   // After an update: the recovery search when lost or kidnapped, the confirming search before a
@@ -234,6 +258,11 @@ class BeliefTracker {
     double explained = 1.0, explained_slow = 1.0;
     int explained_count = 0;  // scans in the averages since the belief was set
     int since_recovery = 0;
+    int updates = 0;              // since the tracker was made
+    std::vector<int> recoveries;  // the updates of the recoveries within mount_alarm_window
+    int not_lost = 0;             // updates in a row not lost
+    bool mount_suspect = false;   // see mountSuspect()
+    int suspect_recoveries = 0;   // recoveries since it was raised (the back-off)
     double unrepresented = 0.0;
     int since_search = 0;          // updates since the last global search
     bool confirm_pending = false;  // the belief came from a search and no place of it passed confirm_weight yet
