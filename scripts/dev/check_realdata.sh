@@ -7,7 +7,9 @@
 # every scan independent evidence), must be confidently wrong, or the check cannot fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
 # freiburg-101 (the later half of the CARMEN log on a map of its first half): no message confidently
 # wrong after 5 s, no hijack, no confidently wrong global localization; its control, the same run
-# without look-alikes held over time (--look-alike-window 0), must hijack.
+# without look-alikes held over time (--look-alike-window 0), must hijack. The mount alarm: never on
+# these three (freiburg-101's robot leaves its half-map and recovers 10 times); its control,
+# freiburg-101 with every scan's ranges reversed (an upside-down laser read upright), must raise it.
 # Usage: check_realdata.sh WORKSPACE
 set -euo pipefail
 WS=${1:-build/ws}
@@ -23,14 +25,19 @@ use_workspace "$WS"
   --global-every 0 --view-cell 0 --confirm-weight 0 --look-alike-window 0 --json "$OUT/wean1_control.json" &
 wean_control=$!
 "$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/freiburg-101-corrected.log.gz" \
+  --name freiburg-101_reversed --global-every 0 --reverse-scans 1 --json "$OUT/freiburg-101_reversed.json" > /dev/null &
+reversed=$!
+"$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/freiburg-101-corrected.log.gz" \
   --name freiburg-101_control --global-every 0 --look-alike-window 0 --json "$OUT/freiburg-101_control.json"
 wait "$wean_control"
+wait "$reversed"
 /usr/bin/python3 - "$OUT" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 load = lambda n: json.load(open(os.path.join(out, n + ".json")))
 wean, control, olin = load("wean1"), load("wean1_control"), load("olin")
 freiburg, freiburg_control = load("freiburg-101"), load("freiburg-101_control")
+reversed_scans = load("freiburg-101_reversed")
 failures = []
 if wean["confident_wrong_after_settle"] != 0:
     failures.append("wean1: %d belief messages confidently wrong after 5 s" % wean["confident_wrong_after_settle"])
@@ -46,14 +53,20 @@ for name, r in (("freiburg-101", freiburg),):
                         % (name, r["confident_wrong_after_settle"], r["hijacks"], r["global_confident_wrong"]))
 if freiburg_control["hijacks"] == 0:
     failures.append("control (freiburg-101, --look-alike-window 0) never hijacks: the check cannot fail")
+for name, r in (("wean1", wean), ("olin", olin), ("freiburg-101", freiburg)):
+    if r["mount_suspect"]:
+        failures.append("%s: the mount alarm on a laser mounted as declared (%d steps)" % (name, r["mount_suspect"]))
+if reversed_scans["mount_suspect"] == 0:
+    failures.append("control (freiburg-101, --reverse-scans 1) never raises the mount alarm: the check cannot fail")
 if olin["messages"] < 350 or olin["ape_max_m"] > 0.3 or olin["confident_wrong"] != 0 or olin["hijacks"] != 0:
     failures.append("olin: %d messages, APE max %.3f m, %d confidently wrong, %d hijacks"
                     % (olin["messages"], olin["ape_max_m"], olin["confident_wrong"], olin["hijacks"]))
 print("check_realdata: wean1 %d/%d confidently wrong after 5 s (control %d), %d hijacks; olin APE max %.3f m; "
-      "freiburg-101 %d/%d confidently wrong after 5 s, %d hijacks (control %d, %d)"
+      "freiburg-101 %d/%d confidently wrong after 5 s, %d hijacks (control %d, %d); mount alarm %d, %d, %d (reversed scans %d)"
       % (wean["confident_wrong_after_settle"], wean["messages_after_settle"], control["confident_wrong_after_settle"],
          wean["hijacks"], olin["ape_max_m"], freiburg["confident_wrong_after_settle"], freiburg["messages_after_settle"],
-         freiburg["hijacks"], freiburg_control["confident_wrong_after_settle"], freiburg_control["hijacks"]))
+         freiburg["hijacks"], freiburg_control["confident_wrong_after_settle"], freiburg_control["hijacks"],
+         wean["mount_suspect"], olin["mount_suspect"], freiburg["mount_suspect"], reversed_scans["mount_suspect"]))
 for f in failures:
     print("check_realdata: FAILED: " + f)
 sys.exit(1 if failures else 0)

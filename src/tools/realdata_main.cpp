@@ -5,7 +5,7 @@
 //                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N] [--seed S])
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
 //            [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] [--look-alike-window N]
-//            [--look-alike-margin S] [--look-alike-floor R]
+//            [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
@@ -13,6 +13,8 @@
 // corrected poses, its first half the map, its second half the run (paper/whole_run.h, splitCarmenLog).
 // --sim: the package's simulator driving in the world with --mismatch objects added and removed per
 // 100 m² of free space (core/sim/map_mismatch.h), tracked on the world's own map (simulateRun).
+// --reverse-scans 1: every scan's ranges reversed, as an upside-down laser gives them to a node told
+// it is upright (the mount alarm's control, belief_tracker.h).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -96,6 +98,7 @@ double flagValue(const std::string& flag, const std::string& v, bool integer) {
 int main(int argc, char** argv) {
   std::string carmen_path, sim_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
   double time_offset = 0.0, effective_beams = std::nan("");
+  bool reverse_scans = false;
   WholeRunOptions wo;
   BeliefTrackerOptions tracker_options;  // the node's defaults
   SimulatedRunOptions sim_options;
@@ -108,7 +111,7 @@ int main(int argc, char** argv) {
                      "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
                      "[--tum-ref FILE] "
                      "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
-                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R]\n";
+                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -150,6 +153,8 @@ int main(int argc, char** argv) {
         wo.global_every = std::stod(v);
       else if (a == "--effective-beams")
         effective_beams = std::stod(v);
+      else if (a == "--reverse-scans")
+        reverse_scans = flagValue(a, v, true) != 0.0;
       else if (const auto d = std::find_if(std::begin(kTrackerNumbers), std::end(kTrackerNumbers),
                                            [&a](const auto& f) { return a == f.first; });
                d != std::end(kTrackerNumbers))
@@ -202,6 +207,8 @@ int main(int argc, char** argv) {
       range_max = co.range_max;
     }
     if (log.empty()) throw std::runtime_error(name + ": no scans");
+    if (reverse_scans)
+      for (CarmenScan& s : log) std::reverse(s.scan.ranges.begin(), s.scan.ranges.end());
     LaserModelOptions lo;  // the node's defaults (config/da_bsp_planner.yaml), with this laser's range
     lo.beams.laser_range_max = range_max;
     if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;
