@@ -42,7 +42,6 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
       tracker_(events_, motion_, options_.tracker),
       sensors_(options_.base_frame, options_.max_stamp_offset, options_.max_odom_jump, options_.max_odom_speed),
       tf_(nh_, options_.base_frame, options_.odom_frame, world_.frame, options_.transform_tolerance),
-      diagnostics_(nh_, pnh_),
       reporter_(options_.report) {
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
     throw std::invalid_argument("initialpose_floor " + std::to_string(options_.initialpose_floor) + " is not a floor of " +
@@ -78,17 +77,10 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
   global_srv_ = nh_.advertiseService("global_localization", &DaBspPlannerNode::onGlobalLocalization, this);
   nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &DaBspPlannerNode::onNoMotionUpdate, this);
   set_map_srv_ = nh_.advertiseService("set_map", &DaBspPlannerNode::onSetMap, this);
-  if (const double period = diagnostics_.getPeriod(); !(period > 0.0 && period <= 3600.0))
-    throw std::invalid_argument("diagnostic_period " + std::to_string(period) + " s: must be in (0, 3600]");
-  diagnostics_.setHardwareID("none");
-  diagnostics_.add("inference", [this](diagnostic_updater::DiagnosticStatusWrapper& s) {
+  diagnostics_ = std::make_unique<NodeDiagnostics>(nh_, pnh_, [this](diagnostic_updater::DiagnosticStatusWrapper& s) {
     std::lock_guard<std::mutex> lock(belief_mutex_);
     fillInferenceStatus(counters_, tracker_, beliefs_->state(), s);
   });
-  // On the wall clock: /diagnostics goes on while a bag's /clock stands still (the Updater's own
-  // period is on ROS time).
-  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(diagnostics_.getPeriod()),
-                                           [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   if (options_.save_pose_rate > 0.0) {
     if (pnh_.hasParam("initial_components"))
       throw std::invalid_argument("save_pose_rate writes ~initial_pose_*, and initial_components is set: set one");
@@ -326,15 +318,12 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   const da_bsp::LaserScan& scan = pending.scan;
   const ros::Time& stamp = pending.stamp;
   const da_bsp::TrackStep step = tracker_.onScan(*pending.laser, scan, *odom);
-  if (step.global || step.recovered || step.researched || step.confirmed) {
-    ++counters_.global_searches;
-    counters_.last_search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
   if (step.rejected) {
     ++counters_.rejected_updates;
     return drop(step.message);
   }
-  if (step.global) counters_.global_dropped_mass = step.global_dropped_mass;
+  counters_.countStep(step, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                      options_.tracker.global.global_hypotheses);
   if (step.global) {
     reporter_.reset();  // a new belief: no incumbent mode
     ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(),
@@ -342,25 +331,11 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
   } else if (tracker_.globalPending() || (!step.updated && !step.message.empty())) {
     ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s", step.message.c_str());
   }
-  if (step.global_dropped_mass > 0.0)
-    ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass",
-             options_.tracker.global.global_hypotheses, step.global_dropped_mass);
-  if (step.recovered) {
-    ++counters_.recoveries;
-    if (step.mount_suspect)
-      ROS_ERROR("da_bsp_planner: %s; laser %s", step.message.c_str(), counters_.mount.c_str());
-    else
-      ROS_WARN("da_bsp_planner: %s", step.message.c_str());
-  }
   if (!step.updated) {
     publish(stamp, *odom);
     return;
   }
   if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
-  counters_.pruned_mass = step.pruned_mass;
-  counters_.explained = step.explained;
-  counters_.repeated_share = step.repeated_share;
-  ++counters_.updates;
   counters_.addUpdate(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   beliefs_->publishFit(step.scan_fit);
   publish(stamp, *odom);

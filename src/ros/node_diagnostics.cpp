@@ -3,8 +3,43 @@
 #include <diagnostic_msgs/DiagnosticStatus.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace da_bsp_ros {
+
+NodeDiagnostics::NodeDiagnostics(ros::NodeHandle nh, ros::NodeHandle pnh,
+                                 std::function<void(diagnostic_updater::DiagnosticStatusWrapper&)> fill)
+    : updater_(nh, pnh) {
+  if (const double period = updater_.getPeriod(); !(period > 0.0 && period <= 3600.0))
+    throw std::invalid_argument("diagnostic_period " + std::to_string(period) + " s: must be in (0, 3600]");
+  updater_.setHardwareID("none");
+  updater_.add("inference", std::move(fill));
+  timer_ = nh.createWallTimer(ros::WallDuration(updater_.getPeriod()),
+                              [this](const ros::WallTimerEvent&) { updater_.force_update(); });
+}
+
+void NodeCounters::countStep(const da_bsp::TrackStep& step, double search_s, int global_hypotheses) {
+  if (step.global || step.recovered || step.researched || step.confirmed) {
+    ++global_searches;
+    last_search_s = search_s;
+  }
+  if (step.global) global_dropped_mass = step.global_dropped_mass;
+  if (step.global_dropped_mass > 0.0)
+    ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass", global_hypotheses,
+             step.global_dropped_mass);
+  if (step.recovered) {
+    ++recoveries;
+    if (step.mount_suspect)
+      ROS_ERROR("da_bsp_planner: %s; laser %s", step.message.c_str(), mount.c_str());
+    else
+      ROS_WARN("da_bsp_planner: %s", step.message.c_str());
+  }
+  if (!step.updated) return;
+  pruned_mass = step.pruned_mass;
+  explained = step.explained;
+  repeated_share = step.repeated_share;
+  ++updates;
+}
 
 void NodeCounters::addUpdate(double ms) {
   last_update_ms = ms;

@@ -22,7 +22,6 @@
 //   them (takeMapSwitch: main builds the node anew).
 #pragma once
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <message_filters/subscriber.h>
@@ -131,7 +130,6 @@ class DaBspPlannerNode {
   NodeCounters counters_;               // for /diagnostics
 
   TfBridge tf_;  // the laser mount, map->odom
-  diagnostic_updater::Updater diagnostics_;
   // Scans wait in a tf2 MessageFilter until base->laser is known at their stamp.
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
@@ -141,8 +139,8 @@ class DaBspPlannerNode {
   std::unique_ptr<MapPublisher> maps_;  // map/<floor>, aliasing_map/<floor>, `map`
   da_bsp::TrackReporter reporter_;      // pose, state and map->odom, as the whole-run evaluation says them
   ros::ServiceServer global_srv_, nomotion_srv_, set_map_srv_;
-  std::optional<MapSwitch> map_switch_;  // guarded by belief_mutex_
-  ros::WallTimer diagnostics_timer_;
+  std::optional<MapSwitch> map_switch_;                         // guarded by belief_mutex_
+  std::unique_ptr<NodeDiagnostics> diagnostics_;                // /diagnostics (after what it reads: destroyed first)
   ros::WallTimer save_pose_timer_;                              // save_pose_rate: ~initial_pose_* for a restart, as AMCL's
   std::optional<geometry_msgs::PoseWithCovariance> last_pose_;  // the last published `pose`
   // Planning runs on its own queue and thread.

@@ -5,8 +5,11 @@
 #pragma once
 
 #include <diagnostic_updater/DiagnosticStatusWrapper.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,11 +34,27 @@ struct NodeCounters {
   double last_update_ms = 0.0;
 
   void addUpdate(double ms);
+  // What a scan's step did (`search_s`: the step's wall time when it ran a global search), with its
+  // log lines; the caller holds the node's mutex.
+  void countStep(const da_bsp::TrackStep& step, double search_s, int global_hypotheses);
   // The p-th percentile (0-100) of the last updates' durations [ms]; 0 before the first.
   double updatePercentile(double p) const;
 
  private:
   std::vector<double> update_ms_;  // the last 1000 to 2000 updates' durations
+};
+
+// The node's diagnostic_updater: `~diagnostic_period` checked (outside (0, 3600] s start-up stops
+// naming it), one status "inference" filled by `fill`, sent on a wall timer so that it goes on while a
+// bag's /clock stands still (the Updater's own period is on ROS time).
+class NodeDiagnostics {
+ public:
+  NodeDiagnostics(ros::NodeHandle nh, ros::NodeHandle pnh,
+                  std::function<void(diagnostic_updater::DiagnosticStatusWrapper&)> fill);
+
+ private:
+  diagnostic_updater::Updater updater_;
+  ros::WallTimer timer_;
 };
 
 // The "inference" status: OK while running, WARN with no belief or no usable odometry, ERROR when the
