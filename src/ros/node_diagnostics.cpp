@@ -27,12 +27,12 @@ void NodeCounters::countStep(const da_bsp::TrackStep& step, double search_s, int
   if (step.global_dropped_mass > 0.0)
     ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass", global_hypotheses,
              step.global_dropped_mass);
+  if (step.mount_suspect && !mount_suspect)
+    ROS_ERROR("da_bsp_planner: the laser or its tf is likely wrong (%s): %s", mount.c_str(), step.message.c_str());
+  mount_suspect = step.mount_suspect;
   if (step.recovered) {
     ++recoveries;
-    if (step.mount_suspect)
-      ROS_ERROR("da_bsp_planner: %s; laser %s", step.message.c_str(), mount.c_str());
-    else
-      ROS_WARN("da_bsp_planner: %s", step.message.c_str());
+    ROS_WARN("da_bsp_planner: %s", step.message.c_str());
   }
   if (!step.updated) return;
   pruned_mass = step.pruned_mass;

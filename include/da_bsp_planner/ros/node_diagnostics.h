@@ -25,6 +25,7 @@ struct NodeCounters {
   std::string last_drop;
   std::string amcl_ignored;          // AMCL's parameters set and ignored (readAmclNames)
   std::string mount;                 // the laser's frame and mount the model declares
+  bool mount_suspect = false;        // after the last step (its rise is logged)
   double last_search_s = 0.0;        // [s] of wall time the last global search took
   double pruned_mass = 0.0;          // weight the last update pruned, before renormalising
   double explained = 0.0;            // the last scan's (BeliefTracker)
