@@ -9,13 +9,20 @@ namespace da_bsp_ros {
 
 NodeDiagnostics::NodeDiagnostics(ros::NodeHandle nh, ros::NodeHandle pnh,
                                  std::function<void(diagnostic_updater::DiagnosticStatusWrapper&)> fill)
-    : updater_(nh, pnh) {
+    : nh_(nh), updater_(nh, pnh) {
   if (const double period = updater_.getPeriod(); !(period > 0.0 && period <= 3600.0))
     throw std::invalid_argument("diagnostic_period " + std::to_string(period) + " s: must be in (0, 3600]");
   updater_.setHardwareID("none");
   updater_.add("inference", std::move(fill));
-  timer_ = nh.createWallTimer(ros::WallDuration(updater_.getPeriod()),
-                              [this](const ros::WallTimerEvent&) { updater_.force_update(); });
+  timer_ = nh_.createWallTimer(ros::WallDuration(updater_.getPeriod()), [this](const ros::WallTimerEvent&) {
+    // A /clock at the end of ROS time (secs 2^32 - 1) puts the Updater's next time out of range: that
+    // report is skipped, and the timer goes on to the next.
+    try {
+      updater_.force_update();
+    } catch (const std::runtime_error& e) {
+      ROS_WARN_THROTTLE(2.0, "da_bsp_planner: /diagnostics skipped at ROS time %.0f s: %s", ros::Time::now().toSec(), e.what());
+    }
+  });
 }
 
 void NodeCounters::countStep(const da_bsp::TrackStep& step, double search_s, int global_hypotheses) {

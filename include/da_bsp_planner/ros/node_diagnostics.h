@@ -54,6 +54,7 @@ class NodeDiagnostics {
                   std::function<void(diagnostic_updater::DiagnosticStatusWrapper&)> fill);
 
  private:
+  ros::NodeHandle nh_;  // the timer's (it lives as long as a handle it was made from)
   diagnostic_updater::Updater updater_;
   ros::WallTimer timer_;
 };
