@@ -1,12 +1,32 @@
 """How a closed-loop run ended against the ground truth: the one definition the tests, the demo's
 grader (scripts/grade_run) and evaluate_live use. The executive only drives and says where the
 belief ended; `localized` there is the node's localization_state (core/belief/pose_report.h), the one
-localised rule. src/paper/evaluation.cpp grades the offline runs with the same bounds (kFoundDistance,
-kWrongDistance) and the same localised rule."""
+localised rule. The bounds are config/grading.yaml's, which src/paper/evaluation.cpp's offline runs
+use too (GradingBounds, checked against the file by test_config)."""
 import math
+import os
+import subprocess
 
-FOUND_DISTANCE = 0.5  # [m] localised within this of the truth, on its floor: found
-WRONG_DISTANCE = 1.0  # [m] localised farther than this, or on another floor: confident and wrong
+import yaml
+
+
+def config_dir():
+    """The package's config folder: the source tree's, or the installed share folder's."""
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config")
+    if os.path.isfile(os.path.join(here, "grading.yaml")):
+        return here
+    return subprocess.check_output(["rospack", "find", "da_bsp_planner"], text=True).strip() + "/config"
+
+
+def load_bounds(folder=None):
+    with open(os.path.join(folder or config_dir(), "grading.yaml")) as f:
+        g = yaml.safe_load(f)
+    with open(os.path.join(folder or config_dir(), "da_bsp_planner.yaml")) as f:
+        node = yaml.safe_load(f)
+    return g["found_distance"], g["wrong_distance"], node["localized_weight"], node["localized_sigma_xy"]
+
+
+FOUND_DISTANCE, WRONG_DISTANCE, LOCALIZED_WEIGHT, LOCALIZED_SIGMA_XY = load_bounds()
 
 
 def grade(outcome, truth_floor, truth_x, truth_y):

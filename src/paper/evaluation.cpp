@@ -56,12 +56,12 @@ bool isLocalized(const Gmm& belief, double unrepresented) {
 }
 
 Ending grade(const Gmm& belief, const Pose2& truth, int true_floor, double unrepresented) {
-  constexpr double kFoundDistance = 0.5, kWrongDistance = 1.0;  // [m]
+  const GradingBounds b;
   const Component& h = heaviest(belief);
   const double off = std::hypot(h.mean[0] - truth.x, h.mean[1] - truth.y);
   const bool localized = isLocalized(belief, unrepresented);
-  return {localized && h.floor == true_floor && off < kFoundDistance,
-          localized && (h.floor != true_floor || off > kWrongDistance)};
+  return {localized && h.floor == true_floor && off < b.found_distance,
+          localized && (h.floor != true_floor || off > b.wrong_distance)};
 }
 
 std::vector<EvalRow> evaluatePolicies(const EvalScenario& sc, const std::vector<Primitive>& primitives,

@@ -46,6 +46,12 @@ bool isLocalized(const Gmm& belief, double unrepresented = 0.0);
 // How a run ended, by the bounds of src/da_bsp_planner/grading.py (which grades the live runs):
 // success, localised within 0.5 m of the truth on its floor; confident-wrong, localised on another
 // floor or more than 1 m off.
+// config/grading.yaml holds the same (test_config checks it), for the scripts' grading.
+struct GradingBounds {
+  double found_distance = 0.5;  // [m] localised within this of the truth, on its floor: found
+  double wrong_distance = 1.0;  // [m] localised farther than this, or on another floor: confidently wrong
+};
+
 struct Ending {
   bool success = false;
   bool confident_wrong = false;

@@ -24,13 +24,14 @@
 #include "da_bsp_planner/core/planning/viewpoints.h"
 #include "da_bsp_planner/core/sim/diff_drive_sim.h"
 #include "da_bsp_planner/core/sim/map_mismatch.h"
+#include "da_bsp_planner/paper/evaluation.h"
 #include "laser_fixtures.h"
 
 namespace da_bsp {
 namespace {
 
 void expectDefaults(const std::string& file, const std::map<std::string, double>& defaults,
-                    const std::set<std::string>& overrides) {
+                    const std::set<std::string>& overrides, int least_checked = 6) {
   const YAML::Node doc = YAML::LoadFile(sourcePath(file));
   int checked = 0;
   for (const auto& [name, value] : defaults) {
@@ -39,7 +40,14 @@ void expectDefaults(const std::string& file, const std::map<std::string, double>
     EXPECT_DOUBLE_EQ(doc[name].as<double>(), value) << file << ": " << name;
     ++checked;
   }
-  EXPECT_GT(checked, 5);
+  EXPECT_GE(checked, least_checked);
+}
+
+// The bounds every evaluation grades a run's end by: the C++ ones and the scripts' (grading.py) are
+// this file's.
+TEST(ConfigDefaults, GradingYamlHoldsTheEvaluationsBounds) {
+  const GradingBounds g;
+  expectDefaults("config/grading.yaml", {{"found_distance", g.found_distance}, {"wrong_distance", g.wrong_distance}}, {}, 2);
 }
 
 TEST(ConfigDefaults, SimYamlHoldsTheSimulatorDefaults) {
