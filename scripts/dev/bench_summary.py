@@ -91,7 +91,7 @@ def main(out_dir, files):
     if os.path.exists(node):
         with open(node) as f:
             results.update(json.load(f))
-        # The names: the 75 Hz run.
+        # The plain names are the 75 Hz run's.
         for k in ("p50", "p99"):
             results["node_update_%s_ms" % k] = results["node_update_75hz_%s_ms" % k]
         results["node_rss_willow005_mb"] = results["node_rss_willow005_75hz_mb"]

@@ -1,43 +1,27 @@
 #!/usr/bin/python3
 """Leave one building out: a swept constant chosen on the other buildings, reported on the one left out.
 
-usage: lobo.py SWEEP.csv [--kind update] [--configured 4]
+usage: lobo.py SWEEP.csv [--kind update|global|pooled] [--configured 4]
 SWEEP.csv is calibrate --sweep-csv's (data, kind, effective_beams, trials, right, confident_wrong, ece,
-brier, ece_floor), one row per building, kind and value. Per building left out: the value whose
-trial-weighted ECE over the other buildings is least, the left-out building's ECE (with its floor, the
-ECE exactly calibrated claims would read there: sampling noise) and confident-wrong count at that
-value, and at the configured one. Prints a Markdown table."""
+brier, ece_floor, ece_floor_p95), one row per building, kind and value. Per building left out: the
+value whose trial-weighted ECE over the other buildings is least, the left-out building's ECE (with the
+mean and 95th percentile of the ECE exactly calibrated claims would read there: sampling noise) and
+confident-wrong count at that value, and at the configured one. Prints a Markdown table."""
 import argparse
 import collections
 import csv
-
-
-def pool(g, u):
-    """A global and an update row as one, trial-weighted, at the update's value."""
-    n = int(g["trials"]) + int(u["trials"])
-    out = dict(u, kind="pooled", trials=str(n))
-    out["confident_wrong"] = str(int(g["confident_wrong"]) + int(u["confident_wrong"]))
-    for k in ("ece", "brier", "ece_floor"):
-        if g.get(k) and u.get(k):
-            out[k] = str((float(g[k]) * int(g["trials"]) + float(u[k]) * int(u["trials"])) / n)
-    return out
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep")
     parser.add_argument("--kind", default="update", help="the trials the value is chosen on: update, global, "
-                        "or pooled (both, trial-weighted: each update row with the global row before it)")
+                        "or pooled (both kinds of claim in one reliability diagram)")
     parser.add_argument("--configured", type=float, default=4.0, help="the shipped value, for comparison")
     args = parser.parse_args()
     rows = collections.defaultdict(dict)  # building -> value -> row
-    last_global = {}
     with open(args.sweep) as f:
         for r in csv.DictReader(f):
-            if r["kind"] == "global":
-                last_global[r["data"]] = r
-            if args.kind == "pooled" and r["kind"] == "update":
-                r = pool(last_global[r["data"]], r)
             if r["kind"] == args.kind:
                 rows[r["data"]][float(r["effective_beams"])] = r
     buildings = sorted(rows)
@@ -50,7 +34,8 @@ def main():
         return sum(float(rows[b][value]["ece"]) * int(rows[b][value]["trials"]) for b in names) / n
 
     def ece(row):
-        return "%.3f (floor %.3f)" % (float(row["ece"]), float(row.get("ece_floor") or "nan"))
+        return "%.3f (floor %.3f, p95 %.3f)" % (float(row["ece"]), float(row.get("ece_floor") or "nan"),
+                                                float(row.get("ece_floor_p95") or "nan"))
 
     print("| left out | chosen on the others (their ECE) | left out's ECE there | confident wrong there | at the shipped %g: ECE, confident wrong |"
           % args.configured)

@@ -121,10 +121,14 @@ CalibrationSummary CalibrationRecorder::summary() const {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<bool> drawn(s.trials);
+  std::vector<double> floors(kDraws);
   for (int d = 0; d < kDraws; ++d) {
     for (std::size_t k = 0; k < s.trials; ++k) drawn[k] = unit(rng) < confidence_[k];
-    s.ece_floor += expectedCalibrationError(confidence_, drawn, bins_) / kDraws;
+    floors[d] = expectedCalibrationError(confidence_, drawn, bins_);
+    s.ece_floor += floors[d] / kDraws;
   }
+  std::sort(floors.begin(), floors.end());
+  s.ece_floor_p95 = floors[kDraws * 95 / 100];
   s.brier /= s.trials;
   s.mean_weight_on_truth /= s.trials;
   return s;

@@ -38,6 +38,14 @@ Pose2 sampleFreePose(const World& world, int floor, std::mt19937_64& rng, double
   throw std::runtime_error("no free pose found on floor " + f.name);
 }
 
+std::vector<TrialCase> evenlyAtMost(const std::vector<TrialCase>& cases, std::size_t n) {
+  if (cases.size() <= n) return cases;
+  std::vector<TrialCase> out;
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) out.push_back(cases[k * cases.size() / n]);
+  return out;
+}
+
 void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases, const TrialOptions& o,
                TrialRecorders& out) {
   std::mt19937_64 rng(o.seed);

@@ -29,6 +29,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "da_bsp_planner/core/inference/belief_tracker.h"
@@ -53,10 +54,14 @@ std::vector<std::string> split(const std::string& s) {
 const LaserScan kSick = makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0);
 
 struct Result {
+  Result(std::string d, double eb, double geb) : data(std::move(d)), effective_beams(eb), global_effective_beams(geb) {}
   std::string data;
   double effective_beams;         // the DA update's
   double global_effective_beams;  // the global search's
-  CalibrationSummary global, update;
+  CalibrationRecorder global_claims, update_claims;
+  // The pooled summary is one reliability diagram over both kinds of claim: the weights a user is
+  // shown either way, with its floor drawn over all of them together.
+  CalibrationSummary global, update, pooled;
   std::size_t incomplete = 0;
   double search_s = 0.0;  // mean time of a global search
 };
@@ -74,9 +79,18 @@ std::function<void(std::size_t, std::size_t)> progressOf(const std::string& labe
   };
 }
 
+void summarize(Result& r) {
+  r.global = r.global_claims.summary();
+  r.update = r.update_claims.summary();
+  CalibrationRecorder both = r.global_claims;
+  both.merge(r.update_claims);
+  r.pooled = both.summary();
+}
+
 void finish(Result& r, const TrialRecorders& rec) {
-  r.global = rec.global.summary();
-  r.update = rec.update.summary();
+  r.global_claims = rec.global;
+  r.update_claims = rec.update;
+  summarize(r);
   r.incomplete = rec.global_incomplete;
   r.search_s = r.global.trials ? rec.global_seconds / r.global.trials : 0.0;
 }
@@ -127,7 +141,7 @@ Result runSim(const std::string& root, int trials, double effective_beams, std::
   LaserModelOptions configured = simulatedLaserOptions();
   if (!std::isnan(effective_beams)) configured.beams.effective_beams = configured.global_effective_beams = effective_beams;
   applyTolerance(configured);
-  Result r{"sim", configured.beams.effective_beams, configured.global_effective_beams, {}, {}};
+  Result r("sim", configured.beams.effective_beams, configured.global_effective_beams);
   TrialRecorders rec;
   const std::vector<std::string> worlds = {"four_floors", "two_rooms", "two_corridors", "willow"};
   for (std::size_t w = 0; w < worlds.size(); ++w) {
@@ -147,7 +161,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
   LaserModelOptions lo;
   if (!std::isnan(effective_beams)) lo.beams.effective_beams = lo.global_effective_beams = effective_beams;
   applyTolerance(lo);
-  Result r{"intel", lo.beams.effective_beams, lo.global_effective_beams, {}, {}};
+  Result r("intel", lo.beams.effective_beams, lo.global_effective_beams);
   const std::vector<CarmenScan> log = readCarmenLog(shared + "/recordings/intel-corrected.log.gz");
   TrialRecorders rec;
   for (int half = 0; half < 2; ++half) {
@@ -159,12 +173,7 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
       else
         cases.push_back({log[k].pose, 0, crop(log[k].scan)});
     }
-    const int n = trials / 2 + (half < trials % 2);
-    if (static_cast<int>(cases.size()) > n) {
-      std::vector<TrialCase> every;  // evenly over the log
-      for (int k = 0; k < n; ++k) every.push_back(cases[static_cast<std::size_t>(k) * cases.size() / n]);
-      cases = every;
-    }
+    cases = evenlyAtMost(cases, static_cast<std::size_t>(trials / 2 + (half < trials % 2)));
     World world;
     ScanMapOptions mo;
     mo.max_range = 20.0;
@@ -187,7 +196,7 @@ Result runBuilding(const std::string& shared, const std::string& name, int trial
   LaserModelOptions lo;
   if (!std::isnan(effective_beams)) lo.beams.effective_beams = lo.global_effective_beams = effective_beams;
   applyTolerance(lo);
-  Result r{name, lo.beams.effective_beams, lo.global_effective_beams, {}, {}};
+  Result r(name, lo.beams.effective_beams, lo.global_effective_beams);
   const CarmenBuilding b = splitCarmenLog(readCarmenLog(shared + "/recordings/" + name + "-corrected.log.gz"), name, 0.5,
                                           g_fov > 0.0 ? g_fov : M_PI, g_fov > 0.0 ? g_range : 8.0);
   lo.beams.laser_range_max = g_fov > 0.0 ? g_range : 8.0;
@@ -196,10 +205,9 @@ Result runBuilding(const std::string& shared, const std::string& name, int trial
   std::vector<TrialCase> held;
   for (const CarmenScan& s : b.run)
     if (scanFit(model, s.scan, s.pose) >= 0.5) held.push_back({s.pose, 0, s.scan});
-  std::vector<TrialCase> cases;
-  for (int k = 0; k < trials && !held.empty(); ++k) cases.push_back(held[static_cast<std::size_t>(k) * held.size() / trials]);
-  std::fprintf(stderr, "%s: %zu of %zu scans of the second half held by the map of the first\n", name.c_str(), held.size(),
-               b.run.size());
+  const std::vector<TrialCase> cases = evenlyAtMost(held, static_cast<std::size_t>(trials));
+  std::fprintf(stderr, "%s: %zu of %zu scans of the second half held by the map of the first; %zu trials\n", name.c_str(),
+               held.size(), b.run.size(), cases.size());
   TrialRecorders rec;
   const TrialOptions to = trialOptions(seed, name);
   runTrials(model, events, cases, to, rec);
@@ -209,7 +217,7 @@ Result runBuilding(const std::string& shared, const std::string& name, int trial
 
 // The Olin bag's scans, at the poses the tracker gives them.
 Result runOlin(const std::string& root, const std::string& log_path, int trials, double effective_beams, std::uint64_t seed) {
-  Result r{"olin", 0.0, 0.0, {}, {}};
+  Result r("olin", 0.0, 0.0);
   std::ifstream head(log_path);
   std::string hash, key;
   CarmenOptions co;
@@ -256,9 +264,7 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
                "olin: %d updates, scan_fit mean %.3f; %zu of %zu scans kept as truth (their update's scan_fit >= 0.7); "
                "lost on %d scans, %d recoveries\n",
                updates, fit, tracked.size(), log.size(), lost, recoveries);
-  std::vector<TrialCase> cases;
-  for (int k = 0; k < trials && !tracked.empty(); ++k)
-    cases.push_back(tracked[static_cast<std::size_t>(k) * tracked.size() / trials]);
+  const std::vector<TrialCase> cases = evenlyAtMost(tracked, static_cast<std::size_t>(trials));
   TrialRecorders rec;
   const TrialOptions to = trialOptions(seed, "olin");
   runTrials(trial_model, events, cases, to, rec);
@@ -268,10 +274,10 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
 
 void print(const Result& r, const char* kind, const CalibrationSummary& s) {
   std::printf(
-      "%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f (floor %.3f)  "
-      "Brier %.3f  weight on truth %.3f",
+      "%-6s %-7s n_eff %5.1f  trials %4zu  right %4zu  truth missing %4zu  confident wrong %3zu  ECE %.3f (floor %.3f, "
+      "p95 %.3f)  Brier %.3f  weight on truth %.3f",
       r.data.c_str(), kind, std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams, s.trials, s.right,
-      s.truth_missing, s.confident_wrong, s.ece, s.ece_floor, s.brier, s.mean_weight_on_truth);
+      s.truth_missing, s.confident_wrong, s.ece, s.ece_floor, s.ece_floor_p95, s.brier, s.mean_weight_on_truth);
   if (std::string(kind) == "global") std::printf("  incomplete %zu  %.3f s/search", r.incomplete, r.search_s);
   std::printf("\n");
   std::fflush(stdout);
@@ -365,12 +371,14 @@ int main(int argc, char** argv) {
                                      : runOlin(root, olin_log, trials, b, seed));
         if (d == "intel-split") out.back().data = d;
         if (!g_global_trials) {
-          out.back().global = out.front().global;
+          out.back().global_claims = out.front().global_claims;
+          summarize(out.back());
           out.back().incomplete = out.front().incomplete;
           out.back().search_s = out.front().search_s;
         }
         print(out.back(), "global", out.back().global);
         print(out.back(), "update", out.back().update);
+        print(out.back(), "pooled", out.back().pooled);
       }
       return out;
     }));
@@ -385,13 +393,13 @@ int main(int argc, char** argv) {
   }
   if (!sweep_path.empty()) {  // one row per data set, kind and tempering (scripts/dev/lobo.py reads it)
     std::ofstream out(sweep_path);
-    out << "data,kind,effective_beams,trials,right,confident_wrong,ece,brier,ece_floor\n";
+    out << "data,kind,effective_beams,trials,right,confident_wrong,ece,brier,ece_floor,ece_floor_p95\n";
     for (const Result& r : results)
       for (const auto& [kind, s] :
-           {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}})
+           {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}, {"pooled", &r.pooled}})
         out << r.data << "," << kind << "," << (std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams)
             << "," << s->trials << "," << s->right << "," << s->confident_wrong << "," << s->ece << "," << s->brier << ","
-            << s->ece_floor << "\n";
+            << s->ece_floor << "," << s->ece_floor_p95 << "\n";
   }
   if (!bins_path.empty()) {
     std::ofstream out(bins_path);
@@ -416,13 +424,12 @@ int main(int argc, char** argv) {
         out << (first ? "" : ",") << "\n  \"" << k << "\": " << v;
         first = false;
       };
-      // ECE over both kinds of trial together: the weights a user is shown either way.
-      const double n = static_cast<double>(r.global.trials + r.update.trials);
-      key("calibration_ece_" + r.data, (r.global.ece * r.global.trials + r.update.ece * r.update.trials) / n);
+      key("calibration_ece_" + r.data, r.pooled.ece);
       key("calibration_ece_gl_" + r.data, r.global.ece);
       key("calibration_ece_update_" + r.data, r.update.ece);
-      key("calibration_ece_floor_" + r.data, (r.global.ece_floor * r.global.trials + r.update.ece_floor * r.update.trials) / n);
-      key("calibration_brier_" + r.data, (r.global.brier * r.global.trials + r.update.brier * r.update.trials) / n);
+      key("calibration_ece_floor_" + r.data, r.pooled.ece_floor);
+      key("calibration_ece_floor_p95_" + r.data, r.pooled.ece_floor_p95);
+      key("calibration_brier_" + r.data, r.pooled.brier);
       key("confident_wrong_gl_" + r.data, static_cast<double>(r.global.confident_wrong));
       key("confident_wrong_update_" + r.data, static_cast<double>(r.update.confident_wrong));
       key("calibration_trials_gl_" + r.data, static_cast<double>(r.global.trials));

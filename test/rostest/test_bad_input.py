@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest (bad_input.test): da_bsp_planner fed by this test alone (a robot standing in the two_rooms
 corridor: its clock, odometry, laser mount and a real scan from two_rooms_kidnap.bag), then each bad
-input of the issue "Nothing crashes" on the wire. The node must drop it with a reason (the
+input of docs/bad_input.md on the wire. The node must drop it with a reason (the
 diagnostics' counters rise), keep a finite belief on the map, never stamp map->odom from a bogus
 stamp, and stay up. Waits are on conditions, with wall-clock timeouts."""
 import copy
@@ -175,7 +175,7 @@ class TestBadInput(unittest.TestCase):
         p.pose.covariance = cov
         return p
 
-    # --- the cases, in the issue's numbering ---
+    # --- the cases, one per row of docs/bad_input.md ---
     def test_01_07_scans_stamped_near_the_end_of_ros_time_or_far_ahead_are_dropped(self):
         def send():
             for secs in (4294967290, 4294967295, 4000000000, int(self.feeder.now().to_sec() + 1e6)):
@@ -311,7 +311,7 @@ class TestBadInput(unittest.TestCase):
             out = proc.stdout + proc.stderr
             self.assertIn(name, out, "the start-up error does not name %s: %s" % (name, out[-300:]))
 
-    # --- round 2 (issue "Nothing crashes, round 2"), in its numbering ---
+    # --- the clock at its ends, absurd files and parameters, a look-alike kidnap ---
     def test_17_r2_1_one_clock_at_the_end_of_ros_time_then_the_normal_clock(self):
         def end_of_time():  # 0.3 s of /clock at secs 4294967295 (odometry and scans go on at the normal clock)
             with self.feeder.lock:

@@ -1,4 +1,4 @@
-// Active global localization, closed loop in the simulator (issue 13's evaluation): the robot wakes up
+// Active global localization, closed loop in the simulator: the robot wakes up
 // at a random free pose with no belief, localizes globally from its first scan, then, until the
 // belief is localised (isLocalized) or a budget of steps: a policy picks the next primitive, the robot
 // drives it (a scan every scan_spacing of travel, odometry with noise, stopped by walls) and the

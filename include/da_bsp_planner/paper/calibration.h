@@ -50,6 +50,8 @@ struct CalibrationSummary {
   // many trials (the mean over 200 draws of the outcomes): the estimate's sampling noise. An ECE near
   // it says nothing about miscalibration; 150 mid-range claims read 0.06-0.07 when exactly calibrated.
   double ece_floor = 0.0;
+  // The 95th percentile of those draws: an ECE above it is miscalibration, not noise (p < 0.05).
+  double ece_floor_p95 = 0.0;
   double brier = 0.0;
   double mean_weight_on_truth = 0.0;
   std::vector<ReliabilityBin> bins;

@@ -47,6 +47,11 @@ struct TrialRecorders {
   double global_seconds = 0.0;        // time in the global searches
 };
 
+// At most `n` of `cases`, spread evenly over them, each once: a global localization of one scan is
+// deterministic, so a repeated case adds a trial and no information, and its ECE's floor would
+// count it as new evidence.
+std::vector<TrialCase> evenlyAtMost(const std::vector<TrialCase>& cases, std::size_t n);
+
 // Runs every case; adds to the recorders.
 void runTrials(const LaserModel& model, const SceneEvents& events, const std::vector<TrialCase>& cases,
                const TrialOptions& options, TrialRecorders& out);

@@ -1,4 +1,4 @@
-// Issue "Nothing crashes": each bad input the node once aborted on or silently took, through the
+// docs/bad_input.md: each bad input the node once aborted on or silently took, through the
 // ROS-free checks and the core it reaches. (The node's side, on the wire: test/rostest/bad_input.test.)
 #include <gtest/gtest.h>
 

@@ -94,7 +94,7 @@ TEST(BeliefTracker, KidnappedToADistinctPlaceRecoversWithinTwentyScans) {
   EXPECT_LE(worst, 20);
 }
 
-// An upside-down laser whose ranges nobody reversed (issue 25, item 13): every scan is the mirror
+// An upside-down laser whose ranges nobody reversed: every scan is the mirror
 // image of what the mount declares. The tracker goes lost; recoveries find no place that holds the
 // mirrored scans (willow's mirror-image rooms hold some for a while); after mount_alarm_recoveries of
 // them within mount_alarm_window updates, the scan read the other way round explains the map clearly

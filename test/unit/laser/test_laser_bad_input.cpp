@@ -49,7 +49,7 @@ TEST_F(LaserBadInput, AModelIsForItsMountAndLayoutOnly) {
   EXPECT_FALSE(model.isFor(Pose2{}, other));
 }
 
-// Issue "Nothing crashes, round 2", item 6: a scan whose limits and readings are absurd but finite
+// docs/bad_input.md: a scan whose limits and readings are absurd but finite
 // (range_max 3e38, every range 1e30) once crashed the node (SIGSEGV).
 TEST_F(LaserBadInput, AScanOfAbsurdlyFarReadingsIsRefusedOrHarmless) {
   LaserScan scan = good;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "da_bsp_planner/paper/calibration.h"
+#include "da_bsp_planner/paper/calibration_trials.h"
 
 namespace da_bsp {
 namespace {
@@ -63,6 +64,9 @@ TEST(Calibration, TheFloorIsTheECEOfExactlyCalibratedClaimsWithTheseTrials) {
   EXPECT_NEAR(few.ece_floor, 0.5 * std::sqrt(2.0 / (M_PI * 150)), 0.006);
   EXPECT_NEAR(many.ece_floor, few.ece_floor / 4, 0.003);
   EXPECT_EQ(certain.ece_floor, 0.0);
+  // |N(0, 0.25 / n)| has its 95th percentile at 1.96 sigmas, 2.46 times its mean.
+  EXPECT_NEAR(few.ece_floor_p95, 1.96 * 0.5 / std::sqrt(150.0), 0.012);
+  EXPECT_EQ(certain.ece_floor_p95, 0.0);
 }
 
 // A hypothesis spread along a corridor holds a truth 2 m from its mean; a tight one does not.
@@ -73,6 +77,19 @@ TEST(Calibration, AHypothesisSpreadAlongACorridorHoldsTheTruthWithinItsSpread) {
   EXPECT_FALSE(holdsTruth(corridor, Pose2{0.0, 1.5, 0.0}, 0));
   EXPECT_FALSE(holdsTruth(at(1.0, 0.0, 0.0), Pose2{2.0, 0.0, 0.0}, 0));
   EXPECT_FALSE(holdsTruth(corridor, Pose2{2.0, 0.0, 0.0}, 0, {1.0, 0.5, 0.9, 0.0}));
+}
+
+// A building's test scans are fewer than the trials asked: each is used once (its global
+// localization would give the same claim again), spread over the run when there are more.
+TEST(Calibration, TrialsUseEachScanOnceSpreadOverTheRun) {
+  std::vector<TrialCase> scans;
+  for (int k = 0; k < 69; ++k) scans.push_back({Pose2{static_cast<double>(k), 0.0, 0.0}, 0, LaserScan()});
+  EXPECT_EQ(evenlyAtMost(scans, 400).size(), 69u);
+  const std::vector<TrialCase> some = evenlyAtMost(scans, 10);
+  ASSERT_EQ(some.size(), 10u);
+  EXPECT_EQ(some.front().truth.x, 0.0);
+  EXPECT_GE(some.back().truth.x, 60.0);
+  for (std::size_t k = 1; k < some.size(); ++k) EXPECT_GT(some[k].truth.x, some[k - 1].truth.x);
 }
 
 }  // namespace

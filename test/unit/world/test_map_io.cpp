@@ -72,7 +72,7 @@ TEST(MapIo, BadFilesNameTheFileAndField) {
     }
   };
   expectError(mapYaml("", 0.0), "resolution");
-  // Issue "Nothing crashes, round 2", item 7 (a SIGSEGV at start-up) and item 11.
+  // docs/bad_input.md: map YAML numbers that once crashed start-up (a SIGSEGV) or were taken silently.
   expectError(mapYaml("").replace(mapYaml("").find("[1.0, 2.0, 0.0]"), 15, "[1e300, 0, 0]"), "origin");
   expectError(mapYaml("", 1e-12), "resolution");
   expectError(mapYaml("", -0.1), "resolution");

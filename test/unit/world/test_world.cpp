@@ -126,7 +126,7 @@ TEST(World, BadWorldFilesNameTheFileAndField) {
       "floors:\n  - {name: f1, map: " + map + "}\nscenes:\n  - {name: s, floor: f1, polygon: [[0,0],[2,2],[2,0],[0,2]]}\n",
       "self-intersecting");
   expectWorldError("floors:\n  - {name: f1, map: " + map + "}\nscene_size: 0\n", "scene_size");
-  // A string where a number goes is refused, not read as the default (issue "Nothing crashes, round 2", item 11).
+  // A string where a number goes is refused, not read as the default.
   expectWorldError("laser_height: abc\nfloors:\n  - {name: f1, map: " + map + "}\n", "laser_height");
   const std::string dir = tempDir();
   std::ofstream(dir + "/zero.yaml") << "image: " << sourcePath("config/worlds/maps/two_rooms.pgm")
