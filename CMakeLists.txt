@@ -114,6 +114,7 @@ add_library(da_bsp_ros
   src/ros/amcl_params.cpp
   src/ros/belief_publisher.cpp
   src/ros/da_bsp_planner_node.cpp
+  src/ros/laser_source.cpp
   src/ros/map_publisher.cpp
   src/ros/markers.cpp
   src/ros/msg_conversion.cpp

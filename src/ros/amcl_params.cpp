@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
 
 namespace da_bsp_ros {
@@ -99,6 +100,19 @@ AmclNamesRead readAmclNames(ros::NodeHandle& pnh) {
     ROS_WARN("da_bsp_planner: AMCL's parameter %s has no meaning here and is ignored (%s)", paramName(pnh, name).c_str(), why);
   }
   return read;
+}
+
+bool saveInitialPose(ros::NodeHandle& pnh, const geometry_msgs::PoseWithCovariance& pose) {
+  const geometry_msgs::Quaternion& q = pose.pose.orientation;
+  double yaw = 0.0;
+  if (!yawFromQuaternion(q.x, q.y, q.z, q.w, &yaw)) return false;
+  pnh.setParam("initial_pose_x", pose.pose.position.x);
+  pnh.setParam("initial_pose_y", pose.pose.position.y);
+  pnh.setParam("initial_pose_a", yaw);
+  pnh.setParam("initial_cov_xx", pose.covariance[0]);
+  pnh.setParam("initial_cov_yy", pose.covariance[7]);
+  pnh.setParam("initial_cov_aa", pose.covariance[35]);
+  return true;
 }
 
 }  // namespace da_bsp_ros

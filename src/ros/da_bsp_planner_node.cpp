@@ -40,6 +40,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
       motion_(options_.motion),
       primitives_(da_bsp::loadPrimitives(options_.primitives)),
       tracker_(events_, motion_, options_.tracker),
+      laser_(world_, options_.laser),
       sensors_(options_.base_frame, options_.max_stamp_offset, options_.max_odom_jump, options_.max_odom_speed),
       tf_(nh_, options_.base_frame, options_.odom_frame, world_.frame, options_.transform_tolerance),
       reporter_(options_.report) {
@@ -173,14 +174,11 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 
 void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  std::string why;
-  const int floor = da_bsp::initialPoseFloor(world_, options_.initialpose_floor, msg->pose.pose.position.z, &why);
-  if (floor < 0) return drop(why);
   da_bsp::Component c;
   bool defaulted = false;
   const double sxy = options_.initial.initial_sigma_xy, syaw = options_.initial.initial_sigma_yaw;
-  if (const std::string bad = startComponent(*msg, world_, floor, false, sxy, syaw, &c, &defaulted); !bad.empty())
-    return drop("initialpose: " + bad);
+  if (const std::string why = initialPose(*msg, world_, options_.initialpose_floor, sxy, syaw, &c, &defaulted); !why.empty())
+    return drop(why);
   if (defaulted)
     ROS_WARN("da_bsp_planner: initialpose without covariance: sigma %.2f m, %.2f rad (initial_sigma_xy, initial_sigma_yaw)", sxy,
              syaw);
@@ -212,15 +210,9 @@ bool DaBspPlannerNode::onSetMap(nav_msgs::SetMap::Request& req, nav_msgs::SetMap
   // SetMap's answer is a bool: the reason for a refusal goes to the log, as a bad message's does.
   res.success = false;
   MapSwitch next;
-  try {
-    next.world = toWorld(req.map);
-  } catch (const std::exception& e) {
-    ROS_WARN("da_bsp_planner: set_map refused: the map: %s", e.what());
-    return true;
-  }
   bool defaulted = false;
-  const std::string why = startComponent(req.initial_pose, next.world, 0, true, options_.initial.initial_sigma_xy,
-                                         options_.initial.initial_sigma_yaw, &next.start, &defaulted);
+  const std::string why =
+      mapSwitch(req, options_.initial.initial_sigma_xy, options_.initial.initial_sigma_yaw, &next, &defaulted);
   if (!why.empty()) {
     ROS_WARN("da_bsp_planner: set_map refused: %s", why.c_str());
     return true;
@@ -247,45 +239,22 @@ bool DaBspPlannerNode::onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Emp
   return true;
 }
 
-std::string DaBspPlannerNode::updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan) {
-  // The mount is looked up at every scan (a re-calibrated static transform, a new frame take effect),
-  // and the model rebuilt when the mount or the scan's layout changed: planning simulates the laser
-  // the robot has now, not the first scan's.
-  da_bsp::Pose2 mount;
-  bool upside_down = false;
-  if (const std::string why = tf_.mount(msg.header.frame_id, msg.header.stamp, &mount, &upside_down); !why.empty()) return why;
-  if (scan.angle_increment < 0.0)
-    ROS_WARN_ONCE("da_bsp_planner: the scans' angle_increment is negative (readings taken clockwise)");
-  if (upside_down) scan = mirrored(std::move(scan));  // as an upright laser would have taken it
-  const da_bsp::LaserScan& layout = scan;
-  if (laser_ && laser_frame_ == msg.header.frame_id && laser_upside_down_ == upside_down && laser_->isFor(mount, layout))
-    return {};
-  if (laser_) {
-    ++counters_.laser_changes;
-    ROS_WARN("da_bsp_planner: the laser changed (frame %s, mount (%.3f, %.3f, %.3f)%s, %zu readings): its model is rebuilt",
-             msg.header.frame_id.c_str(), mount.x, mount.y, mount.yaw, upside_down ? ", upside down" : "", layout.ranges.size());
-  }
-  laser_ = std::make_shared<const da_bsp::LaserModel>(world_, mount, layout, options_.laser);
-  tracker_.laserChanged();
-  char said[160];
-  std::snprintf(said, sizeof said, "frame %s at (%.3f m, %.3f m, %.3f rad)%s", msg.header.frame_id.c_str(), mount.x, mount.y,
-                mount.yaw, upside_down ? ", upside down" : "");
-  counters_.mount = said;
-  laser_frame_ = msg.header.frame_id;
-  laser_upside_down_ = upside_down;
-  return {};
-}
-
 void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
   ++counters_.scans;
   timeJumped();
   da_bsp::LaserScan scan;
   if (const std::string why = sensors_.scan(*msg, &scan); !why.empty()) return drop(why);
-  if (const std::string why = updateLaser(*msg, scan); !why.empty()) return drop(why);
+  bool rebuilt = false;
+  if (const std::string why = laser_.update(tf_, *msg, scan, &rebuilt); !why.empty()) return drop(why);
+  if (rebuilt) {
+    tracker_.laserChanged();
+    counters_.mount = laser_.mount();
+    counters_.laser_changes = laser_.changes();
+  }
   if (odom_buffer_.empty()) return drop("no odometry yet");
   if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update
-  PendingScan next{msg->header.stamp, std::move(scan), laser_};
+  PendingScan next{msg->header.stamp, std::move(scan), laser_.model()};
   if (msg->header.stamp.toSec() <= odom_buffer_.newest()) return applyScan(next);
   // The odometry of the scan's stamp has not come yet: the scan waits for the next message. A scan
   // arriving first sends the waiting one on with the newest odometry (within odom_tolerance).
@@ -359,13 +328,13 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
   std::shared_ptr<const da_bsp::LaserModel> laser;
   {
     std::lock_guard<std::mutex> lock(belief_mutex_);
-    if (!tracker_.hasBelief() || !laser_) {
+    laser = laser_.model();  // kept alive for this plan even if a new laser replaces it meanwhile
+    if (!tracker_.hasBelief() || !laser) {
       res.message = !tracker_.hasBelief() ? "no belief yet (set initial_components, send initialpose or call global_localization)"
                                           : "no scan yet: the laser model is not set up";
       return true;
     }
     belief = tracker_.belief();
-    laser = laser_;  // kept alive for this plan even if a new laser replaces it meanwhile
   }
   const da_bsp::PlanContext context{world_,
                                     motion_,
@@ -383,20 +352,10 @@ bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_p
     if (answer.outcome != da_bsp::PlanAnswer::Outcome::kRefused) ROS_WARN("da_bsp_planner: plan_action: %s", res.message.c_str());
     return true;
   }
-  for (const auto& e : answer.result.scores) res.scores.push_back(toScoreMsg(e, belief));
-  res.best = answer.result.scores[answer.result.best].primitive.name;
-  res.success = true;
-  res.message = "planned over " + std::to_string(answer.candidates.size()) + " primitives";
-  res.belief = toBeliefMsg(belief, world_);
-  res.belief.header.stamp = ros::Time::now();
+  toPlanResponse(answer, belief, world_, res);
   res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   plan_markers_pub_.publish(planMarkers(res.scores, res.best, belief, world_, ros::Time::now()));
-  da_bsp_planner::PlanResult result;
-  result.header = res.belief.header;
-  result.best = res.best;
-  result.scores = res.scores;
-  result.planning_time = res.planning_time;
-  plan_result_pub_.publish(result);
+  plan_result_pub_.publish(toPlanResultMsg(res));
   ROS_INFO("da_bsp_planner: plan_action -> %s (%.0f ms)", res.best.c_str(), 1e3 * res.planning_time);
   return true;
 }
@@ -409,17 +368,7 @@ void DaBspPlannerNode::setAmclNamesRead(const AmclNamesRead& read) {
 
 void DaBspPlannerNode::savePose(const ros::WallTimerEvent&) {
   std::lock_guard<std::mutex> lock(belief_mutex_);
-  if (!last_pose_) return;
-  const geometry_msgs::Pose& p = last_pose_->pose;
-  const auto& q = p.orientation;
-  double yaw = 0.0;
-  if (!yawFromQuaternion(q.x, q.y, q.z, q.w, &yaw)) return;
-  pnh_.setParam("initial_pose_x", p.position.x);
-  pnh_.setParam("initial_pose_y", p.position.y);
-  pnh_.setParam("initial_pose_a", yaw);
-  pnh_.setParam("initial_cov_xx", last_pose_->covariance[0]);
-  pnh_.setParam("initial_cov_yy", last_pose_->covariance[7]);
-  pnh_.setParam("initial_cov_aa", last_pose_->covariance[35]);
+  if (last_pose_) saveInitialPose(pnh_, *last_pose_);
 }
 
 }  // namespace da_bsp_ros

@@ -1,6 +1,9 @@
 #include "da_bsp_planner/ros/msg_conversion.h"
 
+#include <ros/time.h>
+
 #include <cmath>
+#include <string>
 
 namespace da_bsp_ros {
 
@@ -213,6 +216,25 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::AliasingLayer& layer, c
     grid.data[k] = static_cast<std::int8_t>(n <= 0 ? -1 : std::min(100, 100 * (n - 1) / 7));
   }
   return grid;
+}
+
+void toPlanResponse(const da_bsp::PlanAnswer& answer, const da_bsp::Gmm& belief, const da_bsp::World& world,
+                    da_bsp_planner::PlanAction::Response& res) {
+  for (const auto& e : answer.result.scores) res.scores.push_back(toScoreMsg(e, belief));
+  res.best = answer.result.scores[answer.result.best].primitive.name;
+  res.success = true;
+  res.message = "planned over " + std::to_string(answer.candidates.size()) + " primitives";
+  res.belief = toBeliefMsg(belief, world);
+  res.belief.header.stamp = ros::Time::now();
+}
+
+da_bsp_planner::PlanResult toPlanResultMsg(const da_bsp_planner::PlanAction::Response& res) {
+  da_bsp_planner::PlanResult result;
+  result.header = res.belief.header;
+  result.best = res.best;
+  result.scores = res.scores;
+  result.planning_time = res.planning_time;
+  return result;
 }
 
 }  // namespace da_bsp_ros

@@ -2,6 +2,9 @@
 
 #include <ros/time.h>
 
+#include <exception>
+#include <string>
+
 #include "da_bsp_planner/ros/msg_conversion.h"
 
 namespace da_bsp_ros {
@@ -81,6 +84,24 @@ std::string startComponent(const geometry_msgs::PoseWithCovarianceStamped& msg, 
   out->cov = cov;
   out->floor = floor;
   return {};
+}
+
+std::string initialPose(const geometry_msgs::PoseWithCovarianceStamped& msg, const da_bsp::World& world, int configured_floor,
+                        double sigma_xy, double sigma_yaw, da_bsp::Component* out, bool* defaulted) {
+  std::string why;
+  const int floor = da_bsp::initialPoseFloor(world, configured_floor, msg.pose.pose.position.z, &why);
+  if (floor < 0) return why;
+  why = startComponent(msg, world, floor, false, sigma_xy, sigma_yaw, out, defaulted);
+  return why.empty() ? why : "initialpose: " + why;
+}
+
+std::string mapSwitch(const nav_msgs::SetMap::Request& req, double sigma_xy, double sigma_yaw, MapSwitch* out, bool* defaulted) {
+  try {
+    out->world = toWorld(req.map);
+  } catch (const std::exception& e) {
+    return std::string("the map: ") + e.what();
+  }
+  return startComponent(req.initial_pose, out->world, 0, true, sigma_xy, sigma_yaw, &out->start, defaulted);
 }
 
 }  // namespace da_bsp_ros

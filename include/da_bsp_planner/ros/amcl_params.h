@@ -5,6 +5,7 @@
 // from AMCL", has the table.
 #pragma once
 
+#include <geometry_msgs/PoseWithCovariance.h>
 #include <ros/node_handle.h>
 
 #include <string>
@@ -20,5 +21,10 @@ struct AmclNamesRead {
 // Reads pnh's AMCL names into ours (setParam on pnh) and logs each; throws std::invalid_argument
 // naming a mapped parameter of the wrong type.
 AmclNamesRead readAmclNames(ros::NodeHandle& pnh);
+
+// `pose` as AMCL's ~initial_pose_x, _y, _a and ~initial_cov_xx, _yy, _aa (save_pose_rate), so that a
+// node restarted in the same parameter server starts where this one was; false when its orientation
+// is not a unit quaternion (nothing written).
+bool saveInitialPose(ros::NodeHandle& pnh, const geometry_msgs::PoseWithCovariance& pose);
 
 }  // namespace da_bsp_ros

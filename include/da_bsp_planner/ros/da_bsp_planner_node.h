@@ -57,6 +57,7 @@
 #include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/ros/amcl_params.h"
 #include "da_bsp_planner/ros/belief_publisher.h"
+#include "da_bsp_planner/ros/laser_source.h"
 #include "da_bsp_planner/ros/map_publisher.h"
 #include "da_bsp_planner/ros/node_diagnostics.h"
 #include "da_bsp_planner/ros/node_options.h"
@@ -64,12 +65,6 @@
 #include "da_bsp_planner/ros/tf_bridge.h"
 
 namespace da_bsp_ros {
-
-// A set_map request that passed its checks: the world from its grid and the start on it.
-struct MapSwitch {
-  da_bsp::World world;
-  da_bsp::Component start;
-};
 
 class DaBspPlannerNode {
  public:
@@ -105,9 +100,6 @@ class DaBspPlannerNode {
   void savePose(const ros::WallTimerEvent&);
   void drop(const std::string& why);
   bool timeJumped();  // with belief_mutex_ held; resets the belief when the clock jumped back or far ahead
-  // Sets up laser_ for this scan's frame, mount and layout, and mirrors `scan` when the laser is upside
-  // down; empty, or why the scan cannot be used.
-  std::string updateLaser(const sensor_msgs::LaserScan& msg, da_bsp::LaserScan& scan);
 
   ros::NodeHandle nh_, pnh_;
   DaBspPlannerOptions options_;
@@ -116,12 +108,8 @@ class DaBspPlannerNode {
   da_bsp::Se2MotionModel motion_;
   std::vector<da_bsp::Primitive> primitives_;
   da_bsp::BeliefTracker tracker_;  // the belief and the inference loop; guarded by belief_mutex_
-  // The model of the laser of the last scan: rebuilt when its frame, mount or layout change; shared
-  // with a plan in flight.
-  std::shared_ptr<const da_bsp::LaserModel> laser_;
-  std::string laser_frame_;
-  bool laser_upside_down_ = false;
-  da_bsp::Gmm start_belief_;  // initial_components, restored when time jumps back
+  LaserSource laser_;              // the model of the scans' laser, for its frame, mount and layout
+  da_bsp::Gmm start_belief_;       // initial_components, restored when time jumps back
 
   std::mutex belief_mutex_;             // guards everything below
   SensorBridge sensors_;                // messages to core inputs or a drop reason; the clock's jumps

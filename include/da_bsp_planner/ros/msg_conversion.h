@@ -11,6 +11,7 @@
 
 #include "da_bsp_planner/GmmBelief.h"
 #include "da_bsp_planner/PlanAction.h"
+#include "da_bsp_planner/PlanResult.h"
 #include "da_bsp_planner/PrimitiveScore.h"
 #include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/laser_scan.h"
@@ -44,6 +45,13 @@ da_bsp::LaserScan mirrored(da_bsp::LaserScan scan);
 da_bsp_planner::GmmBelief toBeliefMsg(const da_bsp::Gmm& belief, const da_bsp::World& world);
 // The evaluation, with the predicted path of the belief's heaviest component through the steps.
 da_bsp_planner::PrimitiveScore toScoreMsg(const da_bsp::PrimitiveScore& e, const da_bsp::Gmm& belief);
+
+// A planned answer as plan_action's response (scores, best, the belief planned from, stamped now),
+// success = true; planning_time is the caller's.
+void toPlanResponse(const da_bsp::PlanAnswer& answer, const da_bsp::Gmm& belief, const da_bsp::World& world,
+                    da_bsp_planner::PlanAction::Response& res);
+// A successful response as plan_result, for viewers.
+da_bsp_planner::PlanResult toPlanResultMsg(const da_bsp_planner::PlanAction::Response& res);
 
 // A floor's map as an OccupancyGrid in `frame` at the floor's elevation (100 occupied, 0 free, -1 unknown).
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const da_bsp::Floor& floor, const std::string& frame);

@@ -6,6 +6,7 @@
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/SetMap.h>
 #include <sensor_msgs/LaserScan.h>
 
 #include <optional>
@@ -31,6 +32,19 @@ struct OdometryInput {
 // pose with no covariance gets `sigma_xy` [m] and `sigma_yaw` [rad] (*defaulted).
 std::string startComponent(const geometry_msgs::PoseWithCovarianceStamped& msg, const da_bsp::World& world, int floor,
                            bool empty_frame_is_world, double sigma_xy, double sigma_yaw, da_bsp::Component* out, bool* defaulted);
+
+// An initialpose message as a component on the floor its z names (initialPoseFloor; z 0 is
+// `configured_floor`): empty, or why it is dropped. As startComponent otherwise.
+std::string initialPose(const geometry_msgs::PoseWithCovarianceStamped& msg, const da_bsp::World& world, int configured_floor,
+                        double sigma_xy, double sigma_yaw, da_bsp::Component* out, bool* defaulted);
+
+// A set_map request that passed its checks: the world from its grid and the start on it.
+struct MapSwitch {
+  da_bsp::World world;
+  da_bsp::Component start;
+};
+// Empty and *out set, or why the request is refused (a malformed grid, a pose off it).
+std::string mapSwitch(const nav_msgs::SetMap::Request& req, double sigma_xy, double sigma_yaw, MapSwitch* out, bool* defaulted);
 
 class SensorBridge {
  public:
