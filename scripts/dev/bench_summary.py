@@ -22,6 +22,7 @@ FIGURES = {
     "BM_GlobalHypothesesWillow005": ("global_hypotheses_willow005_s", "s"),
     "BM_GlobalHypothesesWillow005OneThread": ("global_hypotheses_willow005_1thread_s", "s"),
     "BM_GlobalSearchGridsWillow005": ("global_search_grids_willow005_ms", "ms"),
+    "BM_PlanMyopicMac32c": ("plan_myopic_mac_32c_ms", "ms"),
 }
 SCALE = {"s": 1e-3}  # benchmarks report ms; figures in s are divided
 

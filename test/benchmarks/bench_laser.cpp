@@ -9,6 +9,7 @@
 
 #include "da_bsp_planner/core/belief/belief_io.h"
 #include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/models/se2_motion_model.h"
 #include "da_bsp_planner/core/planning/planner.h"
@@ -238,6 +239,38 @@ void BM_PlanH2Map8c(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(candidates.size());
 }
 BENCHMARK(BM_PlanH2Map8c)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The myopic plan (horizon 1, the configured primitives, 10 observations each, one thread) right
+// after a global localization on the real Olin map (mac_1st_floor), from the belief
+// `make active-localization` planned its slowest step from: 32 hypotheses at (24.93, -26.81, 1.01)
+// (plan_myopic_mac_32c_ms). Needs ../shared/data (DA_BSP_SHARED_DATA).
+void BM_PlanMyopicMac32c(benchmark::State& state) {
+  static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/mac_1st_floor.yaml");
+  static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
+                                simulatedLaserOptions());
+  static const SceneEvents events(world);
+  static const Gmm belief =
+      globalHypotheses(model, events, model.expectedScan(Pose2{24.925, -26.807, 1.011}, 0), simulatedTrackerOptions().global)
+          .belief;
+  const std::vector<Primitive> candidates = loadPrimitives(std::string(DA_BSP_SOURCE_DIR) + "/config/primitives.yaml");
+  PlannerOptions o;
+  o.samples = 10;
+  o.cost.ambiguity_weight = 10.0;
+  o.update = simulatedTrackerOptions().update;
+  const Se2MotionModel motion{Se2MotionOptions()};
+  const Planner planner(motion, model, events, StateSpace::se2(), o);
+  std::string best;
+  std::size_t updates = 0;
+  for (auto _ : state) {
+    const PlanResult r = planner.plan(belief, candidates);
+    best = r.scores[r.best].primitive.name;
+    updates = r.updates;
+  }
+  state.counters["components"] = static_cast<double>(belief.size());
+  state.counters["updates"] = static_cast<double>(updates);
+  state.SetLabel("best " + best);
+}
+BENCHMARK(BM_PlanMyopicMac32c)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/da_bsp_planner.yaml: 2).
 void BM_Plan3x50x4c(benchmark::State& state) {
