@@ -4,6 +4,7 @@
 usage: bench_summary.py OUT_DIR BENCH.json [BENCH.json ...]
 The medians of the repetitions are reported."""
 import argparse
+import glob
 import json
 import os
 import platform
@@ -108,6 +109,9 @@ def main(out_dir, files):
     if os.path.exists(realdata):
         with open(realdata) as f:
             results.update(json.load(f))
+    for path in sorted(glob.glob(os.path.join(out_dir, "global_*.json"))):  # from scripts/dev/bench_global.sh
+        with open(path) as f:
+            results.update({k: round(v, 3) if isinstance(v, float) else v for k, v in json.load(f).items()})
     cpu = platform.processor() or platform.machine()
     try:
         with open("/proc/cpuinfo") as f:

@@ -15,6 +15,7 @@ for b in bench_core bench_laser; do
     --benchmark_out="$OUT/$b.json" --benchmark_out_format=json
 done
 bash "$ROOT/scripts/dev/bench_node.sh" "$WS"
+bash "$ROOT/scripts/dev/bench_global.sh" "$WS" 20  # global localization on the real logs (about 5 minutes)
 # The calibration keys (calibration_ece_*, confident_wrong_gl_*): from `make calibration` when it ran,
 # else a run of it here (about 10 minutes).
 [ -f "$ROOT/build/calib/calibration.json" ] || bash "$ROOT/scripts/dev/run_calibration.sh" "$WS" 500

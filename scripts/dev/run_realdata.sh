@@ -93,8 +93,8 @@ for name in sys.argv[2:]:
     flat["realdata_peak_rss_%s_mb" % name] = round(r["peak_rss_mb"], 1)
     # A global localization of one real scan in the log's own building, as the node runs it (the
     # configured threads), every 10 s of the log: its wall time and whether the truth is held.
-    flat["global_hypotheses_%s_p50_s" % name] = round(r["global_p50_s"], 3)
-    flat["global_hypotheses_%s_p90_s" % name] = round(r["global_p90_s"], 3)
+    flat["realdata_global_p50_s_%s" % name] = round(r["global_p50_s"], 3)  # beside another log's run
+    flat["realdata_global_p90_s_%s" % name] = round(r["global_p90_s"], 3)
     flat["realdata_global_truth_held_%s" % name] = r["global_truth_held"]
 with open(os.path.join(out, "realdata.json"), "w") as f:
     json.dump(flat, f, indent=2, sort_keys=True)

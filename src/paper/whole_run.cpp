@@ -355,4 +355,43 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
   return run;
 }
 
+GlobalBench benchGlobalLocalization(const LaserModel& model, const SceneEvents& events, const GlobalSearchOptions& options,
+                                    const std::vector<CarmenScan>& log, const ReferenceTrack& reference,
+                                    const Pose2& base_to_laser, std::size_t count, const std::vector<int>& threads,
+                                    const WholeRunOptions& o) {
+  std::vector<std::pair<const CarmenScan*, Pose2>> held;  // the scans the map holds, with their truth
+  for (const CarmenScan& scan : log) {
+    const std::optional<Pose2> truth = reference.at(scan.timestamp);
+    double fit = 0.0;
+    if (truth && onMap(model, reference, scan.scan, *truth, base_to_laser, o.min_truth_fit, &fit))
+      held.push_back({&scan, *truth});
+  }
+  GlobalBench out;
+  out.threads = threads;
+  out.seconds.resize(threads.size());
+  const std::size_t n = std::min(count, held.size());
+  for (std::size_t t = 0; t < threads.size(); ++t) {
+    GlobalSearchOptions go = options;
+    go.threads = threads[t];
+    const GlobalSearcher searcher(model, events, go);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& [scan, truth] = held[k * held.size() / n];
+      const auto start = std::chrono::steady_clock::now();
+      const GlobalHypotheses g = searcher.search(scan->scan);
+      out.seconds[t].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      if (t != 0) continue;
+      ++out.scans;
+      out.incomplete += !g.complete;
+      out.lattice_seconds += g.lattice_seconds;
+      out.refine_seconds += g.refine_seconds;
+      for (float r : scan->scan.ranges) out.returns += std::isfinite(r) && r > scan->scan.range_min && r < scan->scan.range_max;
+      bool held_truth = false;
+      for (const Component& c : g.belief.components)
+        held_truth = held_truth || distance(baseOf(Pose2::fromVector(c.mean), base_to_laser), truth) <= o.wrong_distance;
+      out.truth_held += held_truth;
+    }
+  }
+  return out;
+}
+
 }  // namespace da_bsp

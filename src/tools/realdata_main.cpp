@@ -13,6 +13,8 @@
 // corrected poses, its first half the map, its second half the run (paper/whole_run.h, splitCarmenLog).
 // --sim: the package's simulator driving in the world with --mismatch objects added and removed per
 // 100 m² of free space (core/sim/map_mismatch.h), tracked on the world's own map (simulateRun).
+// --global-bench N: N scans of the run (where the map holds the reference) globally localised at 1 and 2
+// threads, timed (make bench's global_hypotheses_<name>_* keys), instead of the run.
 // --reverse-scans 1: every scan's ranges reversed, as an upside-down laser gives them to a node told
 // it is upright (the mount alarm's control, belief_tracker.h).
 #include <sys/resource.h>
@@ -93,12 +95,46 @@ double flagValue(const std::string& flag, const std::string& v, bool integer) {
   return x;
 }
 
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
+// --global-bench: make bench's keys, global_hypotheses_<name>_{p50,p90}_s at 2 threads (the node's)
+// and _1thread_{p50,p90}_s, with what was searched.
+void reportGlobalBench(const std::string& name, const GlobalBench& b, const std::string& json_path) {
+  const std::string key = "global_hypotheses_" + name;
+  std::ostringstream json;
+  json << "{";
+  const char* sep = "";
+  for (std::size_t t = 0; t < b.threads.size(); ++t) {
+    const std::string k = key + (b.threads[t] == 2 ? std::string() : "_" + std::to_string(b.threads[t]) + "thread");
+    const double p50 = percentile(b.seconds[t], 0.5), p90 = percentile(b.seconds[t], 0.9);
+    std::printf("realdata %s: global localization on %d thread(s), %zu scans: p50 %.3f s, p90 %.3f s\n", name.c_str(),
+                b.threads[t], b.seconds[t].size(), p50, p90);
+    json << sep << "\n  \"" << k << "_p50_s\": " << p50 << ",\n  \"" << k << "_p90_s\": " << p90;
+    sep = ",";
+  }
+  const double searched = b.lattice_seconds + b.refine_seconds;
+  const double lattice_share = searched > 0.0 ? b.lattice_seconds / searched : 0.0;
+  const double returns = b.scans ? static_cast<double>(b.returns) / b.scans : 0.0;
+  std::printf(
+      "realdata %s: truth among the hypotheses in %zu of %zu, %zu out of their node budget, %.0f%% of the time in the "
+      "lattice's branch and bound (the rest refining and weighing), %.0f returns per scan\n",
+      name.c_str(), b.truth_held, b.scans, b.incomplete, 100.0 * lattice_share, returns);
+  json << sep << "\n  \"" << key << "_scans\": " << b.scans << ",\n  \"" << key << "_truth_held\": " << b.truth_held << ",\n  \""
+       << key << "_incomplete\": " << b.incomplete << ",\n  \"" << key << "_lattice_share\": " << lattice_share << ",\n  \""
+       << key << "_returns\": " << returns << "\n}\n";
+  if (!json_path.empty()) std::ofstream(json_path) << json.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string carmen_path, sim_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
   double time_offset = 0.0, effective_beams = std::nan("");
   bool reverse_scans = false;
+  std::size_t global_bench = 0;  // --global-bench N: time N scans' global localizations instead of the run
   WholeRunOptions wo;
   BeliefTrackerOptions tracker_options;  // the node's defaults
   SimulatedRunOptions sim_options;
@@ -106,12 +142,13 @@ int main(int argc, char** argv) {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
       if (a == "--help" || a == "-h") {
-        std::cout << "usage: realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | "
-                     "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
-                     "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
-                     "[--tum-ref FILE] "
-                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
-                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1]\n";
+        std::cout
+            << "usage: realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | "
+               "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
+               "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
+               "[--tum-ref FILE] "
+               "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
+               "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench N]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -153,6 +190,8 @@ int main(int argc, char** argv) {
         wo.global_every = std::stod(v);
       else if (a == "--effective-beams")
         effective_beams = std::stod(v);
+      else if (a == "--global-bench")
+        global_bench = static_cast<std::size_t>(flagValue(a, v, true));
       else if (a == "--reverse-scans")
         reverse_scans = flagValue(a, v, true) != 0.0;
       else if (const auto d = std::find_if(std::begin(kTrackerNumbers), std::end(kTrackerNumbers),
@@ -243,6 +282,13 @@ int main(int argc, char** argv) {
       }
       reference = matchedTrack(model, log, from);
       base_to_laser = Pose2{};  // the matched track is the laser's
+    }
+    if (global_bench > 0) {
+      reportGlobalBench(
+          name,
+          benchGlobalLocalization(model, events, tracker_options.global, log, reference, base_to_laser, global_bench, {1, 2}, wo),
+          json_path);
+      return 0;
     }
     const WholeRun run =
         runWholeLog(model, events, motion, tracker_options, PoseReportOptions(), log, reference, base_to_laser, wo);

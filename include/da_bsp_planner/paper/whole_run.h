@@ -152,4 +152,21 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
                      const ReferenceTrack& reference, const Pose2& base_to_laser,
                      const WholeRunOptions& options = WholeRunOptions());
 
+// The global search as users run it, timed: `count` scans spread evenly over the log where the map
+// holds the reference (WholeRunOptions::min_truth_fit), each localised by the search the tracker runs
+// (GlobalSearcher with `options`) once per thread count in `threads`.
+struct GlobalBench {
+  std::vector<int> threads;
+  std::vector<std::vector<double>> seconds;  // per thread count, per scan [s] of wall time
+  std::size_t scans = 0;
+  std::size_t truth_held = 0;                          // scans whose hypotheses hold the reference (wrong_distance)
+  std::size_t incomplete = 0;                          // searches out of their node budget (the first thread count's)
+  double lattice_seconds = 0.0, refine_seconds = 0.0;  // summed over the first thread count's searches
+  std::size_t returns = 0;                             // summed returns of the scans within the laser's range
+};
+GlobalBench benchGlobalLocalization(const LaserModel& model, const SceneEvents& events, const GlobalSearchOptions& options,
+                                    const std::vector<CarmenScan>& log, const ReferenceTrack& reference,
+                                    const Pose2& base_to_laser, std::size_t count, const std::vector<int>& threads,
+                                    const WholeRunOptions& run_options = WholeRunOptions());
+
 }  // namespace da_bsp

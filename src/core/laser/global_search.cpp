@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -617,13 +618,17 @@ GlobalHypotheses GlobalSearcher::Search::run() {
   GlobalHypotheses result;
   if (static_cast<int>(likelihood_->beams().points.size()) < s_.model_.matcher().options().min_returns) return result;
   if (beams_.size() < 3) return result;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
   double best = 0.0;
   const Places places = searchLattice(&result, &best);
+  const Clock::time_point searched = Clock::now();
+  result.lattice_seconds = std::chrono::duration<double>(searched - start).count();
   if (places.empty()) return result;
   refineAll(rankPlaces(places, best));
   seedOtherFloors();
-  if (found_.empty()) return result;
-  weigh(&result);
+  if (!found_.empty()) weigh(&result);
+  result.refine_seconds = std::chrono::duration<double>(Clock::now() - searched).count();
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "da_bsp_planner/core/world/scene_events.h"
 #include "da_bsp_planner/paper/whole_run.h"
 
 namespace da_bsp {
@@ -61,6 +62,27 @@ TEST(CarmenBuilding, ALogTooShortToSplitIsRefused) {
   std::vector<CarmenScan> log(12);
   EXPECT_THROW(splitCarmenLog(log, "tiny"), std::invalid_argument);
   EXPECT_THROW(splitCarmenLog(log, "tiny", 1.0), std::invalid_argument);
+}
+
+// make bench's global localizations on real logs: every scan it says it timed is localised at each
+// thread count, and the truth among the hypotheses is counted (in the simulator, whose world is its
+// map, every search holds it; two_rooms' look-alike room too).
+TEST(GlobalBench, LocalisesEachScanAtEveryThreadCountAndCountsTheTruth) {
+  const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/two_rooms.yaml");
+  SimulatedRunOptions so;
+  so.scans = 40;
+  so.mismatch.added_per_100m2 = so.mismatch.removed_per_100m2 = 0.0;
+  const SimulatedRun run = simulateRun(world, so);
+  const LaserModel model(world, run.base_to_laser, run.layout, LaserModelOptions());
+  const SceneEvents events(world);
+  const GlobalBench b = benchGlobalLocalization(model, events, GlobalSearchOptions(), run.log, run.reference, Pose2{}, 5, {1, 2});
+  ASSERT_EQ(b.seconds.size(), 2u);
+  EXPECT_EQ(b.seconds[0].size(), 5u);
+  EXPECT_EQ(b.seconds[1].size(), 5u);
+  EXPECT_EQ(b.scans, 5u);
+  EXPECT_EQ(b.truth_held, 5u);
+  EXPECT_GT(b.lattice_seconds, 0.0);
+  EXPECT_GT(b.returns, 5u * 50u);
 }
 
 }  // namespace

@@ -57,6 +57,9 @@ struct GlobalHypotheses {
   double dropped_mass = 0.0;     // weight of those beyond global_hypotheses or max_refine, before renormalising
   bool complete = true;          // false: the node budget ran out before the search ended
   long nodes = 0;                // search nodes scored
+  // [s] of wall time in the branch and bound over the lattice, and in ranking, refining (scan
+  // matches) and weighing the places it found: where a search's time goes.
+  double lattice_seconds = 0.0, refine_seconds = 0.0;
 };
 
 // The per-floor grids of the search, built once per world and model (a few ms per floor).
