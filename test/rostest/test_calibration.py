@@ -17,7 +17,10 @@ import rostest
 
 PKG = "da_bsp_planner"
 TRIALS = 30
-ECE_BOUND = 0.20  # 30 trials read 0.141-0.161 at five seeds (a small sample reads high; 500 give 0.055)
+# The pooled ECE of 30 scans (both kinds of claim, one diagram) read 0.097-0.144 at seeds 1-5, where
+# exactly calibrated claims read up to 0.144-0.161 (their 95th percentile): a small sample reads high.
+# The untempered control reads 0.34.
+ECE_BOUND = 0.16
 
 
 def binary(name):
@@ -53,6 +56,7 @@ class TestCalibration(unittest.TestCase):
         self.assertLessEqual(configured["calibration_ece_olin"], ECE_BOUND)
         # The check has teeth: the untempered model is confidently wrong on the same scans.
         self.assertGreater(independent["confident_wrong_gl_olin"] + independent["confident_wrong_update_olin"], 0)
+        self.assertGreater(independent["calibration_ece_olin"], ECE_BOUND)
 
 
 if __name__ == "__main__":
