@@ -5,7 +5,7 @@
 //                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N] [--seed S])
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
 //            [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] [--look-alike-window N]
-//            [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1]
+//            [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench N] [--max-search-nodes N]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
                "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
                "[--tum-ref FILE] "
                "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
-               "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench N]\n";
+               "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench N] [--max-search-nodes N]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -190,6 +190,8 @@ int main(int argc, char** argv) {
         wo.global_every = std::stod(v);
       else if (a == "--effective-beams")
         effective_beams = std::stod(v);
+      else if (a == "--max-search-nodes")  // the global search's node budget (GlobalSearchOptions)
+        tracker_options.global.max_search_nodes = static_cast<long>(flagValue(a, v, true));
       else if (a == "--global-bench")
         global_bench = static_cast<std::size_t>(flagValue(a, v, true));
       else if (a == "--reverse-scans")
