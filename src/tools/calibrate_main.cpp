@@ -239,8 +239,9 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   const LaserModel trial_model(world, Pose2{}, crop(log.front().scan), trial);
   const SceneEvents events(world);
   const Se2MotionModel motion{Se2MotionOptions()};
-  // The tracker updates every 0.2 m or 0.2 rad, as the node does; between updates each scan's truth is
-  // the last update's pose carried by the odometry since.
+  // The tracker updates every 0.2 m or 0.2 rad, as the node does. A case is a scan it updated on (its
+  // truth the update's pose): between updates the robot stands or creeps and its scans are near-copies
+  // of the last (354 scans, 47 updates), which as cases would count one view many times.
   BeliefTracker tracker(events, motion, BeliefTrackerOptions());
   tracker.requestGlobalLocalization();
   std::vector<TrialCase> tracked;
@@ -255,13 +256,13 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
       fit += step.scan_fit;
       last_fit = step.scan_fit;
     }
-    if (!tracker.hasBelief() || !tracker.odomAtUpdate() || last_fit < 0.7) continue;
+    if (!step.updated || !tracker.hasBelief() || !tracker.odomAtUpdate() || last_fit < 0.7) continue;
     const Pose2 at_update = Pose2::fromVector(heaviest(tracker.belief()).mean);
     tracked.push_back({compose(at_update, between(*tracker.odomAtUpdate(), s.odometry)), 0, crop(s.scan)});
   }
   fit /= std::max(1, updates);
   std::fprintf(stderr,
-               "olin: %d updates, scan_fit mean %.3f; %zu of %zu scans kept as truth (their update's scan_fit >= 0.7); "
+               "olin: %d updates, scan_fit mean %.3f; %zu of %zu scans kept as cases (updates with scan_fit >= 0.7); "
                "lost on %d scans, %d recoveries\n",
                updates, fit, tracked.size(), log.size(), lost, recoveries);
   const std::vector<TrialCase> cases = evenlyAtMost(tracked, static_cast<std::size_t>(trials));

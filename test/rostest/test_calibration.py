@@ -17,9 +17,9 @@ import rostest
 
 PKG = "da_bsp_planner"
 TRIALS = 30
-# The pooled ECE of 30 scans (both kinds of claim, one diagram) read 0.097-0.144 at seeds 1-5, where
-# exactly calibrated claims read up to 0.144-0.161 (their 95th percentile): a small sample reads high.
-# The untempered control reads 0.34.
+# The pooled ECE of 30 of Olin's updates (both kinds of claim, one diagram) read 0.065-0.124 at seeds
+# 1-5, where exactly calibrated claims read up to 0.142-0.154 (their 95th percentile): a small sample
+# reads high. The untempered control reads 0.42.
 ECE_BOUND = 0.16
 
 
