@@ -120,9 +120,7 @@ void DaBspPlannerNode::drop(const std::string& why) {
 
 bool DaBspPlannerNode::timeJumped() {
   // The clock went back (a bag looped with --clock, a simulator restarted) or leapt ahead by more
-  // than a day: every stamp and the odometry chain before it belong to another run. Start again from
-  // the start belief, as robot_localization resets on a jump; with no start belief, from a global
-  // localization.
+  // than a day: every stamp and the odometry chain before it belong to another run.
   double by = 0.0;
   const da_bsp::ClockJump jump = sensors_.clockJumped(&by);
   if (jump == da_bsp::ClockJump::kNone) return false;
@@ -133,15 +131,11 @@ bool DaBspPlannerNode::timeJumped() {
   reporter_.reset();
   tf_.reset();
   const char* how = jump == da_bsp::ClockJump::kBack ? "back" : "forward";
-  if (!start_belief_.empty()) {
-    tracker_.setBelief(start_belief_);
+  if (tracker_.restart(start_belief_))
     ROS_WARN("da_bsp_planner: time jumped %s by %.1f s; the belief is reset to the start belief (%zu components)", how, by,
              start_belief_.size());
-  } else {
-    tracker_.clear();
-    tracker_.requestGlobalLocalization();
+  else
     ROS_WARN("da_bsp_planner: time jumped %s by %.1f s; the belief is reset by a global localization at the next scan", how, by);
-  }
   return true;
 }
 

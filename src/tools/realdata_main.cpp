@@ -142,13 +142,13 @@ int main(int argc, char** argv) {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
       if (a == "--help" || a == "-h") {
-        std::cout
-            << "usage: realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | "
-               "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
-               "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
-               "[--tum-ref FILE] "
-               "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
-               "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench N] [--max-search-nodes N]\n";
+        std::cout << "usage: realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | "
+                     "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
+                     "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
+                     "[--tum-ref FILE] "
+                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
+                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench "
+                     "N] [--max-search-nodes N]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");

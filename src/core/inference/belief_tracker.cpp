@@ -103,6 +103,16 @@ void BeliefTracker::clear() {
   state_.kidnapped = false;
 }
 
+bool BeliefTracker::restart(const Gmm& start) {
+  if (!start.empty()) {
+    setBelief(start);
+    return true;
+  }
+  clear();
+  requestGlobalLocalization();
+  return false;
+}
+
 void BeliefTracker::clearMountAlarm() {
   state_.recoveries.clear();
   state_.not_lost = 0;

@@ -183,6 +183,23 @@ TEST(BeliefTracker, ARequestedUpdateRunsOnTheNextScanWithoutMotionOnce) {
   EXPECT_FALSE(tracker.onScan(f.model, f.scan(truth, 0), Pose2{}).updated);  // once
 }
 
+// After a clock jump the tracker starts again: from the start belief when there is one (the belief
+// it had since is gone, the odometry chain forgotten), else from a global localization at the next scan.
+TEST(BeliefTracker, ARestartReturnsToTheStartBeliefOrToAGlobalLocalization) {
+  Fixture f("two_rooms");
+  BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+  const Pose2 start{3.0, 5.5, 1.2}, later{6.0, 5.5, 0.0};
+  tracker.setBelief(tightAt(later, 0));
+  tracker.onScan(f.model, f.scan(later, 0), Pose2{});
+  EXPECT_TRUE(tracker.restart(tightAt(start, 0)));
+  ASSERT_TRUE(tracker.hasBelief());
+  EXPECT_NEAR(heaviest(tracker.belief()).mean[0], start.x, 1e-9);
+  EXPECT_FALSE(tracker.odomAtUpdate());
+  EXPECT_FALSE(tracker.restart(Gmm()));
+  EXPECT_FALSE(tracker.hasBelief());
+  EXPECT_TRUE(tracker.globalPending());
+}
+
 // Evidence per newly seen part of the scene (belief_tracker.h): the same scan again from the same
 // odometry pose sees nothing new, so none of its returns counts in the weights; a new belief forgets.
 TEST(BeliefTracker, AScanSeenAgainCountsOnlyItsNewReturns) {

@@ -145,6 +145,10 @@ class BeliefTracker {
   // pending global localization or kidnap.
   void setBelief(Gmm belief);
   void clear();
+  // Starts again, as after a clock jump (every stamp and odometry pose before it belong to another run):
+  // from `start` when it has components (as robot_localization resets to its initial state), else from a
+  // global localization at the next scan. True: from `start`.
+  bool restart(const Gmm& start);
   // Global hypotheses from the next scan replace the belief. With a `prior` (a wide initial pose),
   // they are weighted by its density and those beyond its 99.9% region left out; when none is left
   // the prior itself is the belief.
