@@ -159,7 +159,7 @@ struct GlobalBench {
   std::vector<int> threads;
   std::vector<std::vector<double>> seconds;  // per thread count, per scan [s] of wall time
   std::size_t scans = 0;
-  std::size_t truth_held = 0;                          // scans whose hypotheses hold the reference (wrong_distance)
+  std::size_t truth_held = 0;                          // scans whose hypotheses hold the reference (the first thread count's)
   std::size_t incomplete = 0;                          // searches out of their node budget (the first thread count's)
   double lattice_seconds = 0.0, refine_seconds = 0.0;  // summed over the first thread count's searches
   std::size_t returns = 0;                             // summed returns of the scans within the laser's range
