@@ -78,7 +78,10 @@ class TestAmclDropIn(unittest.TestCase):
         print("[amcl drop-in] amcl_pose %.2f m from the truth" % err)
         self.assertLess(err, 0.3)
         # particlecloud: poses drawn from the mixture, most of them near amcl_pose once localized.
-        same = [c for c in clouds if c.header.stamp == p.header.stamp]  # drawn from the belief of that pose
+        # drawn from the belief of that pose; on its own topic, so it may come a moment after amcl_pose
+        while time.time() < deadline and not any(c.header.stamp == p.header.stamp for c in clouds):
+            time.sleep(0.05)
+        same = [c for c in clouds if c.header.stamp == p.header.stamp]
         self.assertTrue(same and same[0].poses, "no particlecloud with amcl_pose's stamp")
         cloud = same[0]
         near = sum(math.hypot(q.position.x - p.pose.pose.position.x, q.position.y - p.pose.pose.position.y) < 1.0 for q in cloud.poses)

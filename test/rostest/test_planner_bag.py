@@ -33,7 +33,7 @@ class TestPlannerBag(unittest.TestCase):
         rospy.Subscriber("localization_state", String, lambda m: states.append(m.data))
         # Wall-clock waits: the bag's /clock stops when it ends, and simulated time with it.
         deadline = time.time() + 60.0
-        while not (beliefs and truths) and time.time() < deadline:
+        while not (beliefs and truths and poses) and time.time() < deadline:  # pose: its own topic
             time.sleep(0.05)
         self.assertTrue(beliefs, "no belief published")
         first = beliefs[0]
