@@ -42,6 +42,7 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
       tracker_(events_, motion_, options_.tracker),
       laser_(world_, options_.laser),
       sensors_(options_.base_frame, options_.max_stamp_offset, options_.max_odom_jump, options_.max_odom_speed),
+      pairing_(options_.odom_tolerance, options_.odom_timeout),
       tf_(nh_, options_.base_frame, options_.odom_frame, world_.frame, options_.transform_tolerance),
       reporter_(options_.report) {
   if (options_.initialpose_floor >= static_cast<int>(world_.floors.size()))
@@ -126,8 +127,7 @@ bool DaBspPlannerNode::timeJumped() {
   if (jump == da_bsp::ClockJump::kNone) return false;
   ++counters_.time_jumps;
   sensors_.reset();
-  odom_buffer_.clear();
-  pending_.reset();
+  pairing_.reset();
   reporter_.reset();
   tf_.reset();
   const char* how = jump == da_bsp::ClockJump::kBack ? "back" : "forward";
@@ -152,18 +152,12 @@ void DaBspPlannerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s: treated as a kidnap", odom.jump.c_str());
     counters_.last_drop = odom.jump;
     tracker_.reportKidnap();
-    odom_buffer_.clear();  // no scan is weighed at a pose between the two sides of the jump
   }
-  odom_buffer_.add(odom.stamp, odom.pose);
-  if (counters_.odom_gap > 0.0) {  // the next scan updates (missedMotion asked for it) and tightens the belief again
-    ROS_INFO("da_bsp_planner: odometry usable again after %.1f s", counters_.odom_gap);
-    counters_.odom_gap = 0.0;
-  }
-  if (pending_ && pending_->stamp.toSec() <= odom.stamp) {
-    PendingScan scan = std::move(*pending_);
-    pending_.reset();
-    applyScan(scan);
-  }
+  const double gap = pairing_.gap();
+  std::optional<da_bsp::PairedScan> ready = pairing_.addOdometry(odom.stamp, odom.pose, !odom.jump.empty());
+  if (gap > 0.0) ROS_INFO("da_bsp_planner: odometry usable again after %.1f s", gap);  // the next scan tightens the belief
+  counters_.odom_gap = 0.0;
+  if (ready) applyScan(*ready);
 }
 
 void DaBspPlannerNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
@@ -246,41 +240,32 @@ void DaBspPlannerNode::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     counters_.mount = laser_.mount();
     counters_.laser_changes = laser_.changes();
   }
-  if (odom_buffer_.empty()) return drop("no odometry yet");
+  if (!pairing_.hasOdometry()) return drop("no odometry yet");
   if (!tracker_.hasBelief() && !tracker_.globalPending()) return;  // not initialised: nothing to update
-  PendingScan next{msg->header.stamp, std::move(scan), laser_.model()};
-  if (msg->header.stamp.toSec() <= odom_buffer_.newest()) return applyScan(next);
-  // The odometry of the scan's stamp has not come yet: the scan waits for the next message. A scan
-  // arriving first sends the waiting one on with the newest odometry (within odom_tolerance).
-  if (pending_) {
-    PendingScan waited = std::move(*pending_);
-    pending_.reset();
-    applyScan(waited);
-  }
-  pending_ = std::move(next);
+  for (const da_bsp::PairedScan& paired :
+       pairing_.addScan({static_cast<std::int64_t>(msg->header.stamp.toNSec()), std::move(scan), laser_.model()}))
+    applyScan(paired);
 }
 
-void DaBspPlannerNode::applyScan(const PendingScan& pending) {
+void DaBspPlannerNode::applyScan(const da_bsp::PairedScan& paired) {
   const auto start = std::chrono::steady_clock::now();
   const TfBridge::Busy busy = tf_.busy();  // however this scan ends
-  std::string why;
-  const std::optional<da_bsp::Pose2> odom = odom_buffer_.at(pending.stamp.toSec(), options_.odom_tolerance, &why);
-  if (!odom) {
+  ros::Time stamp;
+  stamp.fromNSec(static_cast<std::uint64_t>(paired.scan.stamp_ns));
+  if (!paired.odom) {
     // Scans come and odometry does not (dropped, silent): the robot may be moving unseen. Past
     // odom_timeout the belief's covariance grows with the gap, so its state stops saying `localized`.
-    const double gap = odom_buffer_.empty() ? 0.0 : pending.stamp.toSec() - odom_buffer_.newest();
-    if (gap > options_.odom_timeout && tracker_.hasBelief()) {
-      tracker_.missedMotion(counters_.odom_gap, gap);
-      counters_.odom_gap = gap;
+    if (paired.gap > 0.0 && tracker_.hasBelief()) {
+      tracker_.missedMotion(paired.last_gap, paired.gap);
+      counters_.odom_gap = paired.gap;
       ROS_WARN_THROTTLE(2.0, "da_bsp_planner: no usable odometry for %.1f s (last dropped: %s): the belief's covariance grows",
-                        gap, counters_.last_drop.c_str());
-      publish(pending.stamp);
+                        paired.gap, counters_.last_drop.c_str());
+      publish(stamp);
     }
-    return drop(why);
+    return drop(paired.why);
   }
-  const da_bsp::LaserScan& scan = pending.scan;
-  const ros::Time& stamp = pending.stamp;
-  const da_bsp::TrackStep step = tracker_.onScan(*pending.laser, scan, *odom);
+  const da_bsp::Pose2& odom = *paired.odom;
+  const da_bsp::TrackStep step = tracker_.onScan(*paired.scan.laser, paired.scan.scan, odom);
   if (step.rejected) {
     ++counters_.rejected_updates;
     return drop(step.message);
@@ -295,13 +280,13 @@ void DaBspPlannerNode::applyScan(const PendingScan& pending) {
     ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s", step.message.c_str());
   }
   if (!step.updated) {
-    publish(stamp, *odom);
+    publish(stamp, odom);
     return;
   }
   if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
   counters_.addUpdate(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   beliefs_->publishFit(step.scan_fit);
-  publish(stamp, *odom);
+  publish(stamp, odom);
 }
 
 void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bsp::Pose2>& odom) {

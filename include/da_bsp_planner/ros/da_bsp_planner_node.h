@@ -47,7 +47,7 @@
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
-#include "da_bsp_planner/core/inference/odometry_buffer.h"
+#include "da_bsp_planner/core/inference/scan_pairing.h"
 #include "da_bsp_planner/core/inference/track_report.h"
 #include "da_bsp_planner/core/laser/aliasing_map.h"
 #include "da_bsp_planner/core/laser/global_search.h"
@@ -80,14 +80,8 @@ class DaBspPlannerNode {
   std::optional<MapSwitch> takeMapSwitch();
 
  private:
-  // A checked scan with the laser model of its frame, mount and layout.
-  struct PendingScan {
-    ros::Time stamp;
-    da_bsp::LaserScan scan;
-    std::shared_ptr<const da_bsp::LaserModel> laser;
-  };
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
-  void applyScan(const PendingScan& scan);  // with the odometry at its stamp; belief_mutex_ held
+  void applyScan(const da_bsp::PairedScan& paired);  // belief_mutex_ held
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   bool onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res);
@@ -111,11 +105,10 @@ class DaBspPlannerNode {
   LaserSource laser_;              // the model of the scans' laser, for its frame, mount and layout
   da_bsp::Gmm start_belief_;       // initial_components, restored when time jumps back
 
-  std::mutex belief_mutex_;             // guards everything below
-  SensorBridge sensors_;                // messages to core inputs or a drop reason; the clock's jumps
-  da_bsp::OdometryBuffer odom_buffer_;  // the last 10 s of odometry, for the pose at each scan's stamp
-  std::optional<PendingScan> pending_;  // a scan newer than every odometry message, waiting for the next
-  NodeCounters counters_;               // for /diagnostics
+  std::mutex belief_mutex_;      // guards everything below
+  SensorBridge sensors_;         // messages to core inputs or a drop reason; the clock's jumps
+  da_bsp::ScanPairing pairing_;  // each scan with the odometry of its stamp
+  NodeCounters counters_;        // for /diagnostics
 
   TfBridge tf_;  // the laser mount, map->odom
   // Scans wait in a tf2 MessageFilter until base->laser is known at their stamp.
