@@ -122,6 +122,7 @@ add_library(da_bsp_ros
   src/ros/node_diagnostics.cpp
   src/ros/node_options.cpp
   src/ros/params.cpp
+  src/ros/plan_service.cpp
   src/ros/sensor_bridge.cpp
   src/ros/tf_bridge.cpp)
 target_include_directories(da_bsp_ros PUBLIC include)

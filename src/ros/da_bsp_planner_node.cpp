@@ -7,8 +7,6 @@
 #include <stdexcept>
 
 #include "da_bsp_planner/core/inference/input_checks.h"
-#include "da_bsp_planner/core/planning/plan_request.h"
-#include "da_bsp_planner/ros/markers.h"
 #include "da_bsp_planner/ros/msg_conversion.h"
 #include "da_bsp_planner/ros/params.h"
 
@@ -59,8 +57,6 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     start_belief_ = tracker_.belief();
   }
   beliefs_ = std::make_unique<BeliefPublisher>(nh_, world_, options_.particlecloud_size);
-  plan_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 2, true);
-  plan_result_pub_ = nh_.advertise<da_bsp_planner::PlanResult>("plan_result", 1, true);
   maps_ = std::make_unique<MapPublisher>(nh_, world_, options_.world, options_.aliasing_map, options_.map_topic.empty());
   // Queues deep enough for a global search's second or two inside the scan callback (AMCL's scan
   // queue is 100): one spinner thread runs the callbacks in arrival order, so every queued scan is
@@ -89,21 +85,12 @@ DaBspPlannerNode::DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBs
     save_pose_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / options_.save_pose_rate), &DaBspPlannerNode::savePose, this);
   }
 
-  ros::AdvertiseServiceOptions plan_options = ros::AdvertiseServiceOptions::create<da_bsp_planner::PlanAction>(
-      "plan_action",
-      [this](da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) { return onPlan(req, res); },
-      ros::VoidPtr(), &plan_queue_);
-  plan_srv_ = nh_.advertiseService(plan_options);
-  plan_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &plan_queue_);
-  plan_spinner_->start();
+  plan_ = std::make_unique<PlanService>(nh_, world_, motion_, events_, primitives_, maps_->aliasing(), options_,
+                                        [this] { return planStart(); });
   const std::string source = options_.map_topic.empty() ? options_.world : "the map on " + options_.map_topic;
   ROS_INFO("da_bsp_planner: %s (%zu floors, %zu scenes), %zu primitives, policy %s, %zu initial components", source.c_str(),
            world_.floors.size(), world_.scenes.size(), primitives_.size(), da_bsp::toString(options_.tracker.update.policy),
            tracker_.belief().size());
-}
-
-DaBspPlannerNode::~DaBspPlannerNode() {
-  if (plan_spinner_) plan_spinner_->stop();
 }
 
 void DaBspPlannerNode::callbackFailed(const std::string& what) {
@@ -299,44 +286,12 @@ void DaBspPlannerNode::publish(const ros::Time& stamp, const std::optional<da_bs
   if (tracked.map_to_odom) tf_.sendMapToOdom(*tracked.map_to_odom, world_.floors[tracked.pose.floor].elevation, stamp);
 }
 
-bool DaBspPlannerNode::onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res) {
-  const auto start = std::chrono::steady_clock::now();
-  res.success = false;
-  const da_bsp::PlanRequest request = fromMsg(req);
-  da_bsp::Gmm belief;
-  std::shared_ptr<const da_bsp::LaserModel> laser;
-  {
-    std::lock_guard<std::mutex> lock(belief_mutex_);
-    laser = laser_.model();  // kept alive for this plan even if a new laser replaces it meanwhile
-    if (!tracker_.hasBelief() || !laser) {
-      res.message = !tracker_.hasBelief() ? "no belief yet (set initial_components, send initialpose or call global_localization)"
-                                          : "no scan yet: the laser model is not set up";
-      return true;
-    }
-    belief = tracker_.belief();
-  }
-  const da_bsp::PlanContext context{world_,
-                                    motion_,
-                                    *laser,
-                                    events_,
-                                    primitives_,
-                                    maps_->aliasing(),
-                                    options_.viewpoints,
-                                    options_.planner,
-                                    options_.plan_limits};
-  const da_bsp::PlanAnswer answer = da_bsp::planRequest(request, belief, context);
-  res.horizon = answer.horizon;
-  if (answer.outcome != da_bsp::PlanAnswer::Outcome::kPlanned) {
-    res.message = answer.error;
-    if (answer.outcome != da_bsp::PlanAnswer::Outcome::kRefused) ROS_WARN("da_bsp_planner: plan_action: %s", res.message.c_str());
-    return true;
-  }
-  toPlanResponse(answer, belief, world_, res);
-  res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  plan_markers_pub_.publish(planMarkers(res.scores, res.best, belief, world_, ros::Time::now()));
-  plan_result_pub_.publish(toPlanResultMsg(res));
-  ROS_INFO("da_bsp_planner: plan_action -> %s (%.0f ms)", res.best.c_str(), 1e3 * res.planning_time);
-  return true;
+PlanService::Start DaBspPlannerNode::planStart() {
+  std::lock_guard<std::mutex> lock(belief_mutex_);
+  if (!tracker_.hasBelief())
+    return {{}, nullptr, "no belief yet (set initial_components, send initialpose or call global_localization)"};
+  if (!laser_.model()) return {{}, nullptr, "no scan yet: the laser model is not set up"};
+  return {tracker_.belief(), laser_.model(), ""};
 }
 
 void DaBspPlannerNode::setAmclNamesRead(const AmclNamesRead& read) {

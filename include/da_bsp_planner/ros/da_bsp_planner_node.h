@@ -28,7 +28,6 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/SetMap.h>
-#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
 #include <sensor_msgs/LaserScan.h>
@@ -41,8 +40,6 @@
 #include <string>
 #include <vector>
 
-#include "da_bsp_planner/PlanAction.h"
-#include "da_bsp_planner/PlanResult.h"
 #include "da_bsp_planner/core/belief/pose_report.h"
 #include "da_bsp_planner/core/inference/association.h"
 #include "da_bsp_planner/core/inference/belief_tracker.h"
@@ -61,6 +58,7 @@
 #include "da_bsp_planner/ros/map_publisher.h"
 #include "da_bsp_planner/ros/node_diagnostics.h"
 #include "da_bsp_planner/ros/node_options.h"
+#include "da_bsp_planner/ros/plan_service.h"
 #include "da_bsp_planner/ros/sensor_bridge.h"
 #include "da_bsp_planner/ros/tf_bridge.h"
 
@@ -71,7 +69,6 @@ class DaBspPlannerNode {
   // With `switched`, its world and start instead of the options' world and start belief.
   DaBspPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, DaBspPlannerOptions options,
                    std::optional<MapSwitch> switched = std::nullopt);
-  ~DaBspPlannerNode();
   // A callback threw `what` (main's spin loop caught it): counted, in the diagnostics, logged.
   // What readAmclNames did with a launch file's AMCL names, shown in /diagnostics.
   void setAmclNamesRead(const AmclNamesRead& read);
@@ -84,7 +81,7 @@ class DaBspPlannerNode {
   void applyScan(const da_bsp::PairedScan& paired);  // belief_mutex_ held
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
-  bool onPlan(da_bsp_planner::PlanAction::Request& req, da_bsp_planner::PlanAction::Response& res);
+  PlanService::Start planStart();  // what plan_action plans from, under belief_mutex_
   bool onGlobalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onSetMap(nav_msgs::SetMap::Request& req, nav_msgs::SetMap::Response& res);
@@ -116,18 +113,14 @@ class DaBspPlannerNode {
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
   ros::Subscriber odom_sub_, initialpose_sub_;
   std::unique_ptr<BeliefPublisher> beliefs_;  // belief, pose, localization_state, markers, particlecloud, scan_fit
-  ros::Publisher plan_markers_pub_, plan_result_pub_;
-  std::unique_ptr<MapPublisher> maps_;  // map/<floor>, aliasing_map/<floor>, `map`
-  da_bsp::TrackReporter reporter_;      // pose, state and map->odom, as the whole-run evaluation says them
+  std::unique_ptr<MapPublisher> maps_;        // map/<floor>, aliasing_map/<floor>, `map`
+  da_bsp::TrackReporter reporter_;            // pose, state and map->odom, as the whole-run evaluation says them
   ros::ServiceServer global_srv_, nomotion_srv_, set_map_srv_;
   std::optional<MapSwitch> map_switch_;                         // guarded by belief_mutex_
   std::unique_ptr<NodeDiagnostics> diagnostics_;                // /diagnostics (after what it reads: destroyed first)
   ros::WallTimer save_pose_timer_;                              // save_pose_rate: ~initial_pose_* for a restart, as AMCL's
   std::optional<geometry_msgs::PoseWithCovariance> last_pose_;  // the last published `pose`
-  // Planning runs on its own queue and thread.
-  ros::CallbackQueue plan_queue_;
-  ros::ServiceServer plan_srv_;
-  std::unique_ptr<ros::AsyncSpinner> plan_spinner_;
+  std::unique_ptr<PlanService> plan_;                           // its own thread; last, so that it stops first
 };
 
 }  // namespace da_bsp_ros
