@@ -257,19 +257,10 @@ void DaBspPlannerNode::applyScan(const da_bsp::PairedScan& paired) {
     ++counters_.rejected_updates;
     return drop(step.message);
   }
-  counters_.countStep(step, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+  counters_.countStep(step, tracker_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                       options_.tracker.global.global_hypotheses);
-  if (step.global) {
-    reporter_.reset();  // a new belief: no incumbent mode
-    ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(),
-             da_bsp::heaviest(tracker_.belief()).weight);
-  } else if (tracker_.globalPending() || (!step.updated && !step.message.empty())) {
-    ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s", step.message.c_str());
-  }
-  if (!step.updated) {
-    publish(stamp, odom);
-    return;
-  }
+  if (step.global) reporter_.reset();  // a new belief: no incumbent mode
+  if (!step.updated) return publish(stamp, odom);
   if (!step.global && !step.informative) drop("scan explained by no hypothesis: " + step.message);
   counters_.addUpdate(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   beliefs_->publishFit(step.scan_fit);

@@ -25,12 +25,19 @@ NodeDiagnostics::NodeDiagnostics(ros::NodeHandle nh, ros::NodeHandle pnh,
   });
 }
 
-void NodeCounters::countStep(const da_bsp::TrackStep& step, double search_s, int global_hypotheses) {
+void NodeCounters::countStep(const da_bsp::TrackStep& step, const da_bsp::BeliefTracker& tracker, double search_s,
+                             int global_hypotheses) {
   if (step.global || step.recovered || step.researched || step.confirmed) {
     ++global_searches;
     last_search_s = search_s;
   }
-  if (step.global) global_dropped_mass = step.global_dropped_mass;
+  if (step.global) {
+    global_dropped_mass = step.global_dropped_mass;
+    ROS_INFO("da_bsp_planner: global localization: %s, heaviest %.3f", step.message.c_str(),
+             da_bsp::heaviest(tracker.belief()).weight);
+  } else if (tracker.globalPending() || (!step.updated && !step.message.empty())) {
+    ROS_WARN_THROTTLE(2.0, "da_bsp_planner: %s", step.message.c_str());
+  }
   if (step.global_dropped_mass > 0.0)
     ROS_WARN("da_bsp_planner: global localization: the cap of %d hypotheses dropped %.3f of the mass", global_hypotheses,
              step.global_dropped_mass);

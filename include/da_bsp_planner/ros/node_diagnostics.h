@@ -35,9 +35,9 @@ struct NodeCounters {
   double last_update_ms = 0.0;
 
   void addUpdate(double ms);
-  // What a scan's step did (`search_s`: the step's wall time when it ran a global search), with its
-  // log lines; the caller holds the node's mutex.
-  void countStep(const da_bsp::TrackStep& step, double search_s, int global_hypotheses);
+  // What a scan's step did to `tracker` (`search_s`: the step's wall time when it ran a global
+  // search), with its log lines; the caller holds the node's mutex.
+  void countStep(const da_bsp::TrackStep& step, const da_bsp::BeliefTracker& tracker, double search_s, int global_hypotheses);
   // The p-th percentile (0-100) of the last updates' durations [ms]; 0 before the first.
   double updatePercentile(double p) const;
 
