@@ -57,6 +57,7 @@ fuzz: deps build
 bench: build
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) bench_core bench_laser
 	bash scripts/dev/run_benchmarks.sh $(WS)
+	/usr/bin/python3 scripts/dev/render_figures.py --take bench build/bench/bench.json
 
 # The paper's evaluation over seeds (docs/evaluation.md) and its plots (docs/evaluation_*.png).
 evaluation: build
@@ -73,6 +74,7 @@ evaluation: build
 CALIBRATION_TRIALS ?= 500
 calibration: build
 	bash scripts/dev/run_calibration.sh $(WS) $(CALIBRATION_TRIALS)
+	/usr/bin/python3 scripts/dev/render_figures.py --take calibration build/calib/calibration.json
 
 # Whole runs on real logs whose map was made at another time (docs/realdata.md): the Wean Hall and
 # Olin bags and five CARMEN buildings (map from the first half) tracked from a global localization as the node tracks them, every belief message scored
@@ -82,6 +84,7 @@ calibration: build
 realdata: build evo
 	bash scripts/dev/run_realdata.sh $(WS)
 	bash scripts/dev/run_sim_mismatch.sh $(WS)
+	/usr/bin/python3 scripts/dev/render_figures.py --take realdata build/realdata/realdata.json
 
 evo:
 	bash scripts/install_deps.sh --evo build/evo
@@ -92,6 +95,7 @@ evo:
 ACTIVE_STARTS ?= 50
 active-localization: build
 	bash scripts/dev/run_active_localization.sh $(WS) $(ACTIVE_STARTS)
+	/usr/bin/python3 scripts/dev/render_figures.py --take active_loc build/active_loc/active_loc.json
 
 # The aliasing maps of the simulated worlds, cached next to their world files (config/worlds/
 # <world>_aliasing_<floor>.yaml, git-ignored), where the node picks them up: published on

@@ -32,6 +32,16 @@ def rays_per_second(b):
     return b["items_per_second"] / 1e6 if "items_per_second" in b else None
 
 
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return "%s, %d cores" % (cpu, os.cpu_count())
+
+
 def main(out_dir, files):
     results = {}
     for path in files:
@@ -97,6 +107,13 @@ def main(out_dir, files):
         for k in ("p50", "p99"):
             results["node_update_%s_ms" % k] = results["node_update_75hz_%s_ms" % k]
         results["node_rss_willow005_mb"] = results["node_rss_willow005_75hz_mb"]
+    for path in sorted(glob.glob(os.path.join(out_dir, "global_*.json"))):  # from scripts/dev/bench_global.sh
+        with open(path) as f:
+            results.update({k: round(v, 3) if isinstance(v, float) else v for k, v in json.load(f).items()})
+    # The bench's own figures (docs/figures/bench.json, read by the docs' tables); results.json adds the
+    # other commands' for one flat file.
+    with open(os.path.join(out_dir, "bench.json"), "w") as f:
+        json.dump(dict(results, machine=machine()), f, indent=2, sort_keys=True)
     calibration = os.path.join(out_dir, "..", "calib", "calibration.json")  # from scripts/dev/run_calibration.sh
     if os.path.exists(calibration):
         with open(calibration) as f:
@@ -109,16 +126,7 @@ def main(out_dir, files):
     if os.path.exists(realdata):
         with open(realdata) as f:
             results.update(json.load(f))
-    for path in sorted(glob.glob(os.path.join(out_dir, "global_*.json"))):  # from scripts/dev/bench_global.sh
-        with open(path) as f:
-            results.update({k: round(v, 3) if isinstance(v, float) else v for k, v in json.load(f).items()})
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    results["machine"] = "%s, %d cores" % (cpu, os.cpu_count())
+    results["machine"] = machine()
     with open(os.path.join(out_dir, "results.json"), "w") as f:
         json.dump(results, f, indent=2, sort_keys=True)
     print("%-34s %12s" % ("figure", "value"))

@@ -14,9 +14,10 @@
 set -euo pipefail
 WS=${1:-build/ws}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-OUT="$ROOT/build/realdata"
-EVO_SKIP=1 REALDATA_LOGS="wean1 olin freiburg-101" bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.check.log" 2>&1 || { cat "$OUT.check.log"; exit 1; }
-cat "$OUT.check.log" | grep "^realdata"
+OUT="$ROOT/build/realdata.check"  # its own: make realdata's build/realdata is what make bench and the docs read
+mkdir -p "$OUT"
+EVO_SKIP=1 REALDATA_OUT="$OUT" REALDATA_LOGS="wean1 olin freiburg-101" bash "$ROOT/scripts/dev/run_realdata.sh" "$WS" > "$OUT.log" 2>&1 || { cat "$OUT.log"; exit 1; }
+grep "^realdata" "$OUT.log"
 # shellcheck source=workspace_env.sh
 source "$(dirname "$0")/workspace_env.sh"
 use_workspace "$WS"

@@ -70,13 +70,15 @@ done
 for p in "${pids[@]}"; do wait "$p" || exit 1; done
 for name in $LOGS; do cat "$OUT/$name.out"; done
 /usr/bin/python3 - "$OUT" $LOGS <<'PY'
-import json, os, sys
+import csv, json, os, sys
 out = sys.argv[1]
 flat = {}
 for name in sys.argv[2:]:
     with open(os.path.join(out, name + ".json")) as f:
         r = json.load(f)
     flat["realdata_confident_wrong_share_%s" % name] = round(r["confident_wrong_share"], 4)
+    flat["realdata_confident_wrong_after_settle_%s" % name] = r["confident_wrong_after_settle"]
+    flat["realdata_messages_%s" % name] = r["messages"]
     flat["realdata_hijacks_%s" % name] = r["hijacks"]
     flat["realdata_ape_rmse_%s_m" % name] = round(r["ape_rmse_m"], 3)
     flat["realdata_seconds_localized_%s" % name] = round(r["seconds_localized"], 1)
@@ -96,6 +98,17 @@ for name in sys.argv[2:]:
     flat["realdata_global_p50_s_%s" % name] = round(r["global_p50_s"], 3)  # beside another log's run
     flat["realdata_global_p90_s_%s" % name] = round(r["global_p90_s"], 3)
     flat["realdata_global_truth_held_%s" % name] = r["global_truth_held"]
+    flat["realdata_global_n_%s" % name] = r["global_right"] + r["global_confident_wrong"] + r["global_ambiguous"]
+    flat["realdata_scans_%s" % name] = r["scans"]
+    flat["realdata_ape_rmse_localized_%s_m" % name] = round(r["ape_rmse_localized_m"], 3)
+    with open(os.path.join(out, name + ".csv")) as f:
+        comps = [int(row["components"]) for row in csv.DictReader(f)]
+    flat["realdata_components_mean_%s" % name] = round(sum(comps) / max(1, len(comps)), 1)
+    flat["realdata_components_max_%s" % name] = max(comps or [0])
+    txt = os.path.join(out, name + "_ape.txt")  # evo_ape's, where it ran
+    for line in open(txt) if os.path.exists(txt) else []:
+        if line.split() and line.split()[0] == "rmse":
+            flat["realdata_evo_ape_rmse_%s_m" % name] = round(float(line.split()[1]), 3)
 with open(os.path.join(out, "realdata.json"), "w") as f:
     json.dump(flat, f, indent=2, sort_keys=True)
 print("wrote %s" % os.path.join(out, "realdata.json"))

@@ -49,6 +49,19 @@ layers_out=$(/usr/bin/python3 "$ROOT/scripts/dev/check_layers.py" "$ROOT" 2>&1) 
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_layers.xml" check_layers "$layers_rc" "$layers_out"
 [ "$layers_rc" -eq 0 ] || { echo "$layers_out"; status=1; }
 
+# The docs' figure tables are their templates rendered from docs/figures/*.json (render_figures.py), one
+# case; and a second: rendered with the figures this run's unit tests recorded (test_figures.py), they
+# still read the same (the accuracy table says what the tests measure).
+figures_rc=0
+figures_out=$(/usr/bin/python3 "$ROOT/scripts/dev/render_figures.py" --check 2>&1) || figures_rc=$?
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/render_figures.xml" render_figures "$figures_rc" "$figures_out"
+[ "$figures_rc" -eq 0 ] || { echo "$figures_out"; status=1; }
+test_figures_rc=0
+test_figures_out=$(/usr/bin/python3 "$ROOT/scripts/dev/test_figures.py" "$RESULTS" "$ROOT/build/test_figures.json" 2>&1 &&
+  /usr/bin/python3 "$ROOT/scripts/dev/render_figures.py" --check --source test "$ROOT/build/test_figures.json" 2>&1) || test_figures_rc=$?
+/usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/test_figures.xml" test_figures "$test_figures_rc" "$test_figures_out"
+[ "$test_figures_rc" -eq 0 ] || { echo "$test_figures_out"; status=1; }
+
 # The C++ sources are formatted by .clang-format, one case.
 format_rc=0
 format_out=$(cd "$ROOT" && git ls-files '*.cpp' '*.h' | xargs clang-format-14 --dry-run -Werror 2>&1) || format_rc=$?
@@ -61,7 +74,7 @@ install_out=$(CATKIN_ARGS="${CATKIN_ARGS[*]}" bash "$ROOT/scripts/dev/check_inst
 echo "$install_out" | tail -3
 /usr/bin/python3 "$ROOT/scripts/dev/junit_case.py" "$RESULTS/da_bsp_planner/check_install.xml" check_install "$install_rc" "$install_out"
 [ "$install_rc" -eq 0 ] || status=1
-phase "catkin_lint, layers, clang-format, install"
+phase "catkin_lint, layers, figures, clang-format, install"
 
 # RViz loads the BeliefPanel plugin from rviz/da_bsp.rviz, headless under Xvfb, one case.
 panel_rc=0

@@ -3,12 +3,23 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "da_bsp_planner/core/belief/gmm.h"
 #include "da_bsp_planner/core/common/validation.h"
 
 namespace da_bsp {
+
+// A figure the docs show (docs/design.md's accuracy table): kept in the test's JUnit XML as the property
+// figure_<name>, collected by scripts/dev/test_figures.py, and compared with docs/figures/test.json at
+// the docs' precision (make test's test_figures case), so that the table says what the tests measure.
+inline void recordFigure(const std::string& name, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  ::testing::Test::RecordProperty("figure_" + name, text);
+}
 
 // The invariant every update must keep: finite, normalised, valid covariances.
 inline ::testing::AssertionResult isValidBelief(const Gmm& gmm, int dim) {

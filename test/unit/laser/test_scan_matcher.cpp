@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "laser_fixtures.h"
+#include "test_helpers.h"
 
 namespace da_bsp {
 namespace {
@@ -82,6 +83,8 @@ std::pair<double, double> recovery(const World& w, int trials, std::uint64_t see
 TEST(ScanMatcher, RecoversKnownOffsetsOnTwoRooms) {
   const auto [rate, median] = recovery(loadWorld(sourcePath("config/worlds/two_rooms.yaml")), 100, 1);
   std::printf("[recovery] two_rooms: %.2f within 0.1 m / 0.03 rad, median error %.4f m\n", rate, median);
+  recordFigure("recovery_two_rooms_rate", rate);
+  recordFigure("recovery_two_rooms_median_m", median);
   EXPECT_GE(rate, 0.95);
   EXPECT_LT(median, 0.02);
 }
@@ -90,6 +93,8 @@ TEST(ScanMatcher, RecoversKnownOffsetsOnWillow) {
   SKIP_WITHOUT_SHARED_DATA();
   const auto [rate, median] = recovery(loadWorld(sourcePath("config/worlds/willow.yaml")), 100, 2);
   std::printf("[recovery] willow (0.1 m cells): %.2f within 0.1 m / 0.03 rad, median error %.4f m\n", rate, median);
+  recordFigure("recovery_willow_rate", rate);
+  recordFigure("recovery_willow_median_m", median);
   EXPECT_GE(rate, 0.90);
   EXPECT_LT(median, 0.04);
 }
@@ -134,8 +139,11 @@ TEST(ScanMatcher, CovarianceIsConsistent) {
     ++used;
   }
   const double mean = nees_sum / used;
-  RecordProperty("mean_nees", std::to_string(mean));
-  RecordProperty("true_basin", used);
+  recordFigure("nees_mean", mean);
+  recordFigure("nees_true_basin", used);
+  recordFigure("nees_trials", N);
+  recordFigure("nees_bound_low", chi2Quantile(3.0 * used, -1.96) / used);
+  recordFigure("nees_bound_high", chi2Quantile(3.0 * used, 1.96) / used);
   std::printf("[nees] %d of %d matches in the true basin, mean NEES %.3f, 95%% bounds [%.3f, %.3f]\n", used, N, mean,
               chi2Quantile(3.0 * used, -1.96) / used, chi2Quantile(3.0 * used, 1.96) / used);
   EXPECT_GE(used, N * 95 / 100);

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "da_bsp_planner/paper/carmen_log.h"
 #include "laser_fixtures.h"
+#include "test_helpers.h"
 
 namespace da_bsp {
 namespace {
@@ -48,7 +50,14 @@ BeamModelOptions intelBeams() {
   return o;
 }
 
-void report(const char* what, Distribution& t, Distribution& r) {
+// Printed, and recorded as figures intel_<name>_* (translation [m], yaw [rad]).
+void report(const char* what, const char* name, Distribution& t, Distribution& r) {
+  const std::string n = std::string("intel_") + name;
+  recordFigure(n + "_matches", static_cast<double>(t.values.size()));
+  for (const auto& [q, label] : {std::pair<double, const char*>{0.5, "p50"}, {0.9, "p90"}, {0.95, "p95"}, {1.0, "max"}}) {
+    recordFigure(n + "_translation_" + label + "_m", t.quantile(q));
+    recordFigure(n + "_yaw_" + label + "_rad", r.quantile(q));
+  }
   std::printf(
       "[intel] %s: %zu matches; translation error [m] p50 %.4f p90 %.4f p95 %.4f max %.4f; "
       "yaw error [rad] p50 %.4f p90 %.4f p95 %.4f max %.4f\n",
@@ -86,7 +95,7 @@ TEST(IntelLog, ConsecutiveScansMatchTheCorrectedRelativePoses) {
     t.values.push_back(std::hypot(estimated.x - truth.x, estimated.y - truth.y));
     r.values.push_back(std::abs(wrapAngle(estimated.yaw - truth.yaw)));
   }
-  report("consecutive", t, r);
+  report("consecutive", "consecutive", t, r);
   EXPECT_LT(t.quantile(0.5), 0.05);
   EXPECT_LT(r.quantile(0.5), 1.0 * M_PI / 180);
   EXPECT_LT(t.quantile(0.9), 0.15);
@@ -121,7 +130,7 @@ TEST(IntelLog, ScansMatchAMapOfTheOtherScans) {
     t.values.push_back(std::hypot(m.posterior.mean[0] - truth.x, m.posterior.mean[1] - truth.y));
     r.values.push_back(std::abs(wrapAngle(m.posterior.mean[2] - truth.yaw)));
   }
-  report("against map of other scans", t, r);
+  report("against map of other scans", "against_map", t, r);
   EXPECT_LT(t.quantile(0.5), 0.05);
   EXPECT_LT(r.quantile(0.5), 1.0 * M_PI / 180);
   EXPECT_LT(t.quantile(0.9), 0.10);
