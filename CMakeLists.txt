@@ -56,9 +56,10 @@ add_library(da_bsp_core
   src/core/inference/association.cpp
   src/core/inference/belief_tracker.cpp
   src/core/inference/input_checks.cpp
+  src/core/inference/mount_check.cpp
   src/core/inference/odometry_buffer.cpp
-  src/core/inference/scan_pairing.cpp
   src/core/inference/recent_scans.cpp
+  src/core/inference/scan_pairing.cpp
   src/core/inference/track_report.cpp
   src/core/laser/aliasing_map.cpp
   src/core/laser/beam_model.cpp

@@ -9,7 +9,8 @@
 # wrong after 5 s, no hijack, no confidently wrong global localization; its control, the same run
 # without look-alikes held over time (--look-alike-window 0), must hijack. The mount alarm: never on
 # these three (freiburg-101's robot leaves its half-map and recovers 10 times); its control,
-# freiburg-101 with every scan's ranges reversed (an upside-down laser read upright), must raise it.
+# freiburg-101 with every scan's ranges reversed (an upside-down laser read upright), and intel with a
+# laser model that declares the laser 0.6 m ahead of where it is (a wrong tf), must raise it.
 # Usage: check_realdata.sh WORKSPACE
 set -euo pipefail
 WS=${1:-build/ws}
@@ -28,17 +29,21 @@ wean_control=$!
 "$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/freiburg-101-corrected.log.gz" \
   --name freiburg-101_reversed --global-every 0 --reverse-scans 1 --json "$OUT/freiburg-101_reversed.json" > /dev/null &
 reversed=$!
+"$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/intel-corrected.log.gz" \
+  --name intel_offset --global-every 0 --mount-error 0.6,0 --json "$OUT/intel_offset.json" > /dev/null &
+offset=$!
 "$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/freiburg-101-corrected.log.gz" \
   --name freiburg-101_control --global-every 0 --look-alike-window 0 --json "$OUT/freiburg-101_control.json"
 wait "$wean_control"
 wait "$reversed"
+wait "$offset"
 /usr/bin/python3 - "$OUT" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 load = lambda n: json.load(open(os.path.join(out, n + ".json")))
 wean, control, olin = load("wean1"), load("wean1_control"), load("olin")
 freiburg, freiburg_control = load("freiburg-101"), load("freiburg-101_control")
-reversed_scans = load("freiburg-101_reversed")
+reversed_scans, offset = load("freiburg-101_reversed"), load("intel_offset")
 failures = []
 if wean["confident_wrong_after_settle"] != 0:
     failures.append("wean1: %d belief messages confidently wrong after 5 s" % wean["confident_wrong_after_settle"])
@@ -59,15 +64,19 @@ for name, r in (("wean1", wean), ("olin", olin), ("freiburg-101", freiburg)):
         failures.append("%s: the mount alarm on a laser mounted as declared (%d steps)" % (name, r["mount_suspect"]))
 if reversed_scans["mount_suspect"] == 0:
     failures.append("control (freiburg-101, --reverse-scans 1) never raises the mount alarm: the check cannot fail")
+if offset["mount_suspect"] == 0:
+    failures.append("intel with the laser declared 0.6 m ahead (--mount-error 0.6,0) never raises the mount alarm")
 if olin["messages"] < 350 or olin["ape_max_m"] > 0.3 or olin["confident_wrong"] != 0 or olin["hijacks"] != 0:
     failures.append("olin: %d messages, APE max %.3f m, %d confidently wrong, %d hijacks"
                     % (olin["messages"], olin["ape_max_m"], olin["confident_wrong"], olin["hijacks"]))
 print("check_realdata: wean1 %d/%d confidently wrong after 5 s (control %d), %d hijacks; olin APE max %.3f m; "
-      "freiburg-101 %d/%d confidently wrong after 5 s, %d hijacks (control %d, %d); mount alarm %d, %d, %d (reversed scans %d)"
+      "freiburg-101 %d/%d confidently wrong after 5 s, %d hijacks (control %d, %d); mount alarm %d, %d, %d (reversed scans %d, "
+      "a tf 0.6 m off %d)"
       % (wean["confident_wrong_after_settle"], wean["messages_after_settle"], control["confident_wrong_after_settle"],
          wean["hijacks"], olin["ape_max_m"], freiburg["confident_wrong_after_settle"], freiburg["messages_after_settle"],
          freiburg["hijacks"], freiburg_control["confident_wrong_after_settle"], freiburg_control["hijacks"],
-         wean["mount_suspect"], olin["mount_suspect"], freiburg["mount_suspect"], reversed_scans["mount_suspect"]))
+         wean["mount_suspect"], olin["mount_suspect"], freiburg["mount_suspect"], reversed_scans["mount_suspect"],
+         offset["mount_suspect"]))
 for f in failures:
     print("check_realdata: FAILED: " + f)
 sys.exit(1 if failures else 0)

@@ -5,7 +5,8 @@
 //                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N] [--seed S])
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
 //            [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] [--look-alike-window N]
-//            [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench N] [--max-search-nodes N]
+//            [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--mount-error DX,DY] [--global-bench N]
+//            [--max-search-nodes N]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
@@ -16,7 +17,8 @@
 // --global-bench N: N scans of the run (where the map holds the reference) globally localised at 1 and 2
 // threads, timed (make bench's global_hypotheses_<name>_* keys), instead of the run.
 // --reverse-scans 1: every scan's ranges reversed, as an upside-down laser gives them to a node told
-// it is upright (the mount alarm's control, belief_tracker.h).
+// it is upright (the mount alarm's control, belief_tracker.h). --mount-error DX,DY: the laser model
+// declares the laser DX, DY [m] (base frame) from where it is, as a wrong tf does (the other control).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -134,6 +136,7 @@ int main(int argc, char** argv) {
   std::string carmen_path, sim_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
   double time_offset = 0.0, effective_beams = std::nan("");
   bool reverse_scans = false;
+  std::string mount_error;       // --mount-error DX,DY
   std::size_t global_bench = 0;  // --global-bench N: time N scans' global localizations instead of the run
   WholeRunOptions wo;
   BeliefTrackerOptions tracker_options;  // the node's defaults
@@ -147,8 +150,8 @@ int main(int argc, char** argv) {
                      "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
                      "[--tum-ref FILE] "
                      "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
-                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--global-bench "
-                     "N] [--max-search-nodes N]\n";
+                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--mount-error "
+                     "DX,DY] [--global-bench N] [--max-search-nodes N]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -196,6 +199,8 @@ int main(int argc, char** argv) {
         global_bench = static_cast<std::size_t>(flagValue(a, v, true));
       else if (a == "--reverse-scans")
         reverse_scans = flagValue(a, v, true) != 0.0;
+      else if (a == "--mount-error")
+        mount_error = v;
       else if (const auto d = std::find_if(std::begin(kTrackerNumbers), std::end(kTrackerNumbers),
                                            [&a](const auto& f) { return a == f.first; });
                d != std::end(kTrackerNumbers))
@@ -250,6 +255,10 @@ int main(int argc, char** argv) {
     if (log.empty()) throw std::runtime_error(name + ": no scans");
     if (reverse_scans)
       for (CarmenScan& s : log) std::reverse(s.scan.ranges.begin(), s.scan.ranges.end());
+    if (!mount_error.empty()) {
+      const Pose2 e = parsePose(mount_error + ",0", "--mount-error");
+      mount = Pose2{mount.x + e.x, mount.y + e.y, mount.yaw};
+    }
     LaserModelOptions lo;  // the node's defaults (config/da_bsp_planner.yaml), with this laser's range
     lo.beams.laser_range_max = range_max;
     if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;

@@ -4,12 +4,14 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <stdexcept>
 
 #include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
+#include "da_bsp_planner/core/inference/mount_check.h"
 
 namespace da_bsp {
 
@@ -115,13 +117,14 @@ bool BeliefTracker::restart(const Gmm& start) {
 
 void BeliefTracker::clearMountAlarm() {
   state_.recoveries.clear();
+  state_.mount_fits.clear();
   state_.not_lost = 0;
   state_.mount_suspect = false;
   state_.suspect_recoveries = 0;
 }
 
-void BeliefTracker::countRecovery(const LaserModel& laser, const LaserScan& scan, const GlobalHypotheses& found,
-                                  TrackStep& step) {
+void BeliefTracker::countRecovery(const LaserModel& laser, const LaserScan& scan, const Pose2& odom,
+                                  const GlobalHypotheses& found, TrackStep& step) {
   const int window = options_.mount_alarm_window;
   auto& r = state_.recoveries;
   r.erase(std::remove_if(r.begin(), r.end(), [&](int u) { return state_.updates - u >= window; }), r.end());
@@ -132,13 +135,52 @@ void BeliefTracker::countRecovery(const LaserModel& laser, const LaserScan& scan
   }
   // A robot off the map recovers as often (the second half of a CARMEN log in a map of its first):
   // only scans that explain clearly better read the other way round tell the mount.
+  if (options_.mount_alarm_recoveries <= 0) return;
   std::string why;
-  if (options_.mount_alarm_recoveries > 0 && static_cast<int>(r.size()) >= options_.mount_alarm_recoveries &&
-      readWrongWayRound(laser, scan, found, &why)) {
+  const bool other_mount = fitsAnotherMount(laser, scan, odom, &why);  // every recovery: its turn's fit
+  if (static_cast<int>(r.size()) >= options_.mount_alarm_recoveries &&
+      (other_mount || readWrongWayRound(laser, scan, found, &why))) {
     state_.mount_suspect = true;
     step.message += "; " + std::to_string(r.size()) + " recoveries in " + std::to_string(window) +
                     " updates found no place that holds, and " + why + ": the laser is likely upside down or its tf wrong";
   }
+}
+
+bool BeliefTracker::fitsAnotherMount(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, std::string* why) {
+  constexpr double kMinTurn = 0.35;  // [rad] below it a mount error moves the laser less than the matcher reaches
+  constexpr int kMaxAge = 30;        // [updates] odometry from further back has drifted too far
+  constexpr double kMargin = 0.2;    // on the explained scale, as readWrongWayRound's
+  constexpr double kFits = 0.6;      // the other mount explains the scan about as a right pose does
+  constexpr double kAgree = 0.15;    // [m]
+  const std::optional<State::Anchor> a = state_.anchor;
+  state_.anchor.reset();  // one turn, one fit
+  if (!a || state_.updates - a->update > kMaxAge) return false;
+  const Pose2 motion = between(a->odom, odom);
+  if (std::abs(motion.yaw) < kMinTurn) return false;
+  const auto z = laser.bind(scan);
+  const MountFit fit = fitMountAcrossTurn(laser.baseToLaser(), a->laser, a->floor, motion, [&](const Pose2& x, int floor) {
+    Component c;
+    c.mean = x.vector();
+    c.floor = floor;
+    return explainedAt(laser, z->beams(), c);
+  });
+  if (!(fit.explained >= kFits && fit.explained >= fit.declared + kMargin)) return false;
+  auto& fits = state_.mount_fits;
+  fits.erase(std::remove_if(fits.begin(), fits.end(),
+                            [&](const auto& f) { return state_.updates - f.first >= options_.mount_alarm_window; }),
+             fits.end());
+  fits.emplace_back(state_.updates, fit.mount);
+  std::vector<Pose2> mounts;
+  for (const auto& f : fits) mounts.push_back(f.second);
+  const std::optional<Pose2> agreed = agreedMount(mounts, options_.mount_alarm_recoveries - 1, kAgree);
+  if (!agreed) return false;
+  const Pose2& d = laser.baseToLaser();
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the scans after %zu turns fit a laser at (%.2f, %.2f) m in the base frame, not the tf's (%.2f, %.2f)",
+                mounts.size(), agreed->x, agreed->y, d.x, d.y);
+  *why = text;
+  return true;
 }
 
 bool BeliefTracker::lost() const {
@@ -473,7 +515,13 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   averageExplained(r.informative ? step.explained : 0.0);  // a scan nothing explains explains nothing
   ++state_.since_recovery;
   ++state_.since_search;
-  searchAfterUpdate(laser, scan, step);
+  searchAfterUpdate(laser, scan, odom, step);
+  // A well-explained update: where the laser is, for the mount check across the next turn.
+  constexpr double kAnchorExplained = 0.7;
+  if (r.informative && !step.recovered && !lost() && step.explained >= kAnchorExplained) {
+    const Component& h = heaviest(state_.belief);
+    state_.anchor = State::Anchor{compose(Pose2::fromVector(h.mean), laser.baseToLaser()), odom, h.floor, state_.updates};
+  }
   if (options_.look_alike_window > 0 && r.informative) {
     state_.recent.add(z->beams(), odom);
     step.held_look_alikes = holdLookAlikes(laser, odom, propagated);
@@ -510,7 +558,7 @@ void BeliefTracker::averageExplained(double explained) {
   state_.explained_slow = (1.0 - slow) * state_.explained_slow + slow * explained;
 }
 
-void BeliefTracker::searchAfterUpdate(const LaserModel& laser, const LaserScan& scan, TrackStep& step) {
+void BeliefTracker::searchAfterUpdate(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step) {
   ++state_.updates;
   state_.not_lost = lost() ? 0 : state_.not_lost + 1;
   if (state_.not_lost >= options_.mount_alarm_window) clearMountAlarm();
@@ -531,7 +579,7 @@ void BeliefTracker::searchAfterUpdate(const LaserModel& laser, const LaserScan& 
       state_.dropped.clear();
       step.message = std::string(kidnapped ? "kidnapped" : "lost (explained " + std::to_string(state_.explained) + ")") + ": " +
                      std::to_string(found.belief.size()) + " global hypotheses joined the belief";
-      if (!kidnapped) countRecovery(laser, scan, found, step);
+      if (!kidnapped) countRecovery(laser, scan, odom, found, step);
       state_.since_recovery = 0;
       state_.confirm_pending = true;
     }

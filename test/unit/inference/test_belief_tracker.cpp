@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <regex>
 
 #include "da_bsp_planner/core/inference/belief_tracker.h"
 #include "da_bsp_planner/paper/active_localization.h"
@@ -142,6 +144,51 @@ TEST(BeliefTracker, ScansThatFitNoPlaceForTheirMountRaiseTheMountAlarmAndRecover
   EXPECT_TRUE(alarmed.suspect_at_end);
   EXPECT_EQ(unalarmed.first_alarm, -1);
   EXPECT_LE(2 * alarmed.recoveries_after_scan_40, unalarmed.recoveries_after_scan_40);
+}
+
+// A tf that puts the laser 0.6 m ahead of where it is: each scan fits its place, and the tracker
+// follows it while the robot drives straight, its base pose off by the error; after a turn the declared
+// mount puts the laser half a metre or more from where it went, the tracker is lost and recovers, turn
+// after turn. The scans after those turns fit one other mount: the true one, which the alarm names.
+// With the tf right, the same drive raises nothing.
+TEST(BeliefTracker, ALaserTfOffByHalfAMetreRaisesTheMountAlarmNamingTheMountTheScansFit) {
+  SKIP_WITHOUT_SHARED_DATA();
+  Fixture f("willow");  // scans from a laser at (0.1, 0) in the base frame
+  struct Run {
+    int first_alarm = -1, recoveries = 0;
+    std::string said;
+  };
+  auto run = [&](const Pose2& declared) {
+    const LaserModel told(f.world, declared, sickLayout(), simulatedLaserOptions());
+    BeliefTracker tracker(f.events, f.motion, BeliefTrackerOptions());
+    std::mt19937_64 rng{5};
+    Drive d{f.world, 0, sampleFreePose(f.world, 0, rng, 0.8), Pose2{}};
+    // Localised where the told mount puts the laser's place: the base 0.6 m behind the truth.
+    tracker.setBelief(tightAt(compose(compose(d.truth, f.model.baseToLaser()), inverse(declared)), 0));
+    Run r;
+    for (int k = 0; k < 200 && r.first_alarm < 0; ++k) {
+      d.step();
+      const TrackStep s = tracker.onScan(told, noisyScan(f.model, d.truth, 0, 0.01, rng), d.odom);
+      EXPECT_TRUE(isValidBelief(tracker.belief(), 3));
+      r.recoveries += s.recovered;
+      if (s.mount_suspect) {
+        r.first_alarm = k;
+        r.said = s.message;
+      }
+    }
+    return r;
+  };
+  const Run wrong = run(Pose2{0.7, 0.0, 0.0}), right = run(f.model.baseToLaser());
+  std::printf("[mount] tf 0.6 m ahead: alarm after scan %d, %d recoveries; tf right: %d recoveries, alarm %d\n",
+              wrong.first_alarm, wrong.recoveries, right.recoveries, right.first_alarm);
+  ASSERT_GE(wrong.first_alarm, 0) << "never suspected the mount in 200 scans (" << wrong.recoveries << " recoveries)";
+  // The mount the scans fit, within 0.15 m of the true (0.1, 0) (the tracked poses the turns start
+  // from are off by the matcher's error with the wrong mount); and the one the tf declared.
+  std::smatch fit;
+  ASSERT_TRUE(std::regex_search(wrong.said, fit, std::regex(R"(fit a laser at \((-?[0-9.]+), (-?[0-9.]+)\) m)"))) << wrong.said;
+  EXPECT_LT(std::hypot(std::stod(fit[1]) - 0.1, std::stod(fit[2])), 0.15) << wrong.said;
+  EXPECT_NE(wrong.said.find("not the tf's (0.70, 0.00)"), std::string::npos) << wrong.said;
+  EXPECT_EQ(right.first_alarm, -1) << right.said;
 }
 
 TEST(BeliefTracker, KidnappedToTheLookAlikeFloorIsNotConfidentlyWrongOnceTheFloorsDiffer) {

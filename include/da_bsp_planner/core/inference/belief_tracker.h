@@ -64,6 +64,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "da_bsp_planner/core/inference/association.h"
@@ -87,10 +88,11 @@ struct BeliefTrackerOptions {
   double recovery_share = 0.5;             // the weight they get, (0, 1)
   double max_unrepresented = 0.1;          // search again above this unrepresented weight, [0, 1]
   int recovery_cooldown = 5;               // updates to wait after a recovery before the next one
-  // mount_alarm_recoveries recoveries within mount_alarm_window updates, and the recovering scan
-  // explains clearly better with its ranges reversed: the laser is likely upside down or its tf wrong
-  // (mountSuspect), and each further recovery waits twice as long (up to 32x) until the tracker goes a
-  // window without being lost; 0: never.
+  // mount_alarm_recoveries recoveries within mount_alarm_window updates, and either the recovering
+  // scan explains clearly better with its ranges reversed, or the scans after mount_alarm_recoveries - 1
+  // of the turns before them fit one other mount (mount_check.h): the laser is likely upside down or
+  // its tf wrong (mountSuspect), and each further recovery waits twice as long (up to 32x) until the
+  // tracker goes a window without being lost; 0: never.
   int mount_alarm_recoveries = 4;
   int mount_alarm_window = 50;     // [updates], >= 1
   double confirm_weight = 0.8;     // a searched belief's place passing this: search that scan again; 0: never
@@ -196,9 +198,11 @@ class BeliefTracker {
   double usualExplained() const { return state_.explained_slow; }
   bool lost() const;
   // The scans cannot be right for the mount the laser model declares (an upside-down laser read the
-  // right way up): recovery after recovery finds no place that holds, and the scans read the other way
-  // round explain the map clearly better (see mount_alarm_recoveries). A robot off the map recovers as
-  // often, but its scans read reversed explain nothing better. Recoveries then back off; a window not
+  // right way up, a tf that puts the laser 0.6 m from where it is): recovery after recovery finds no
+  // place that holds, and the scans read the other way round explain the map clearly better, or the
+  // scans after the turns before the recoveries fit one other mount (see mount_alarm_recoveries). A
+  // robot off the map recovers as often, but its scans read reversed explain nothing better, and the
+  // mounts that would explain its scans after turns (odometry that slipped) do not agree. Recoveries then back off; a window not
   // lost, a new laser or a global localization clears it.
   bool mountSuspect() const { return state_.mount_suspect; }
   const BeliefTrackerOptions& options() const { return options_; }
@@ -213,7 +217,12 @@ class BeliefTracker {
   Gmm propagate(const Pose2& delta);
   // The mount alarm's count of a recovery that found `found` for `scan` (mount_alarm_recoveries), and
   // its reset.
-  void countRecovery(const LaserModel& laser, const LaserScan& scan, const GlobalHypotheses& found, TrackStep& step);
+  void countRecovery(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, const GlobalHypotheses& found,
+                     TrackStep& step);
+  // The mount the recovering `scan` fits across the turn since the last well-explained update
+  // (fitMountAcrossTurn), kept when it explains the scan clearly better than the declared one; true
+  // when mount_alarm_recoveries - 1 of those in the window agree (`why` says on what).
+  bool fitsAnotherMount(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, std::string* why);
   // Whether `scan` with its ranges reversed explains the place a global search finds for it clearly
   // better than `scan` explains `found`'s best; `why` says by how much.
   bool readWrongWayRound(const LaserModel& laser, const LaserScan& scan, const GlobalHypotheses& found, std::string* why);
@@ -224,7 +233,7 @@ class BeliefTracker {
   void averageExplained(double explained);
   // After an update: the recovery search when lost or kidnapped, the confirming search before a
   // searched belief says `localized`, or the re-search of the unrepresented places.
-  void searchAfterUpdate(const LaserModel& laser, const LaserScan& scan, TrackStep& step);
+  void searchAfterUpdate(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step);
   void globalStep(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, TrackStep& step);
   // The global hypotheses of `scan` join the belief with `share` of the weight; the weight they and the
   // components cap drop stays unrepresented (with `carried`, what was unrepresented and is not searched).
@@ -266,7 +275,13 @@ class BeliefTracker {
     std::vector<int> recoveries;  // the updates of the recoveries within mount_alarm_window
     int not_lost = 0;             // updates in a row not lost
     bool mount_suspect = false;   // see mountSuspect()
-    int suspect_recoveries = 0;   // recoveries since it was raised (the back-off)
+    struct Anchor {
+      Pose2 laser, odom;  // the laser's pose (the heaviest mode with the declared mount) and the odometry
+      int floor = 0, update = 0;
+    };
+    std::optional<Anchor> anchor;                   // the last well-explained update, for fitsAnotherMount
+    std::vector<std::pair<int, Pose2>> mount_fits;  // the update and the mount of each fit in the window
+    int suspect_recoveries = 0;                     // recoveries since it was raised (the back-off)
     double unrepresented = 0.0;
     int since_search = 0;          // updates since the last global search
     bool confirm_pending = false;  // the belief came from a search and no place of it passed confirm_weight yet
