@@ -11,7 +11,6 @@
 #include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/validation.h"
 #include "da_bsp_planner/core/inference/input_checks.h"
-#include "da_bsp_planner/core/inference/mount_check.h"
 
 namespace da_bsp {
 
@@ -117,7 +116,7 @@ bool BeliefTracker::restart(const Gmm& start) {
 
 void BeliefTracker::clearMountAlarm() {
   state_.recoveries.clear();
-  state_.mount_fits.clear();
+  state_.turns.clear();
   state_.not_lost = 0;
   state_.mount_suspect = false;
   state_.suspect_recoveries = 0;
@@ -147,38 +146,46 @@ void BeliefTracker::countRecovery(const LaserModel& laser, const LaserScan& scan
 }
 
 bool BeliefTracker::fitsAnotherMount(const LaserModel& laser, const LaserScan& scan, const Pose2& odom, std::string* why) {
-  constexpr double kMinTurn = 0.35;  // [rad] below it a mount error moves the laser less than the matcher reaches
-  constexpr int kMaxAge = 30;        // [updates] odometry from further back has drifted too far
-  constexpr double kMargin = 0.2;    // on the explained scale, as readWrongWayRound's
-  constexpr double kFits = 0.6;      // the other mount explains the scan about as a right pose does
-  constexpr double kAgree = 0.15;    // [m]
+  constexpr double kMinTurn = 0.2;    // [rad] below it the turn pins the mount down too loosely (mount_check.h)
+  constexpr int kMaxAge = 30;         // [updates] odometry from further back has drifted too far
+  constexpr double kFits = 0.6;       // the other mount explains the scan about as a right pose does
+  constexpr double kAgree = 0.1;      // [m] of laser position, each turn from the mount they agree on
+  constexpr double kMinError = 0.25;  // [m] a mount this close to the declared one is the declared one
   const std::optional<State::Anchor> a = state_.anchor;
   state_.anchor.reset();  // one turn, one fit
   if (!a || state_.updates - a->update > kMaxAge) return false;
   const Pose2 motion = between(a->odom, odom);
   if (std::abs(motion.yaw) < kMinTurn) return false;
   const auto z = laser.bind(scan);
-  const MountFit fit = fitMountAcrossTurn(laser.baseToLaser(), a->laser, a->floor, motion, [&](const Pose2& x, int floor) {
+  const Pose2& declared = laser.baseToLaser();
+  const MountFit fit = fitMountAcrossTurn(declared, a->laser, a->floor, motion, [&](const Pose2& x, int floor) {
     Component c;
     c.mean = x.vector();
     c.floor = floor;
     return explainedAt(laser, z->beams(), c);
   });
-  if (!(fit.explained >= kFits && fit.explained >= fit.declared + kMargin)) return false;
-  auto& fits = state_.mount_fits;
-  fits.erase(std::remove_if(fits.begin(), fits.end(),
-                            [&](const auto& f) { return state_.updates - f.first >= options_.mount_alarm_window; }),
-             fits.end());
-  fits.emplace_back(state_.updates, fit.mount);
-  std::vector<Pose2> mounts;
-  for (const auto& f : fits) mounts.push_back(f.second);
-  const std::optional<Pose2> agreed = agreedMount(mounts, options_.mount_alarm_recoveries - 1, kAgree);
-  if (!agreed) return false;
-  const Pose2& d = laser.baseToLaser();
-  char text[160];
-  std::snprintf(text, sizeof text,
-                "the scans after %zu turns fit a laser at (%.2f, %.2f) m in the base frame, not the tf's (%.2f, %.2f)",
-                mounts.size(), agreed->x, agreed->y, d.x, d.y);
+  // Explained near some mount's prediction (a turn onto a part of the map that holds); how well the
+  // declared mount does is not the test: the explained scale saturates a few centimetres from the
+  // optimum, where a small turn moves a laser 0.6 m off by 0.14 m. The matched pose is.
+  if (!(fit.explained >= kFits)) return false;
+  // The laser's pose after the turn as the scan matcher puts it (the fit's grid only starts it).
+  const Pose2 start = compose(fit.laser_after, inverse(declared));
+  const Gaussian prior{start.vector(), Eigen::Vector3d(0.04, 0.04, 0.0025).asDiagonal()};
+  const ScanMatch m = laser.matcher().match(z->beams(), *laser.world().floors[a->floor].field, prior, start);
+  if (m.posterior.mean.size() != 3) return false;
+  // The last kTurns turns since the tracker last went a window without being lost (clearMountAlarm):
+  // a wrong mount keeps it lost, but the turns that show it may lie more than a window apart.
+  constexpr std::size_t kTurns = 10;
+  auto& turns = state_.turns;
+  turns.push_back(TurnObservation{a->laser, compose(Pose2::fromVector(m.posterior.mean), declared), motion});
+  if (turns.size() > kTurns) turns.erase(turns.begin());
+  const std::optional<MountEstimate> e = estimateMount(turns, declared.yaw, options_.mount_alarm_recoveries - 1, kAgree);
+  if (!e || std::hypot(e->mount.x - declared.x, e->mount.y - declared.y) < kMinError) return false;
+  char text[200];
+  std::snprintf(
+      text, sizeof text,
+      "the scans after %d turns fit a laser at (%.2f, %.2f) m in the base frame (within %.2f m), not the tf's (%.2f, %.2f)",
+      e->turns, e->mount.x, e->mount.y, e->worst_residual, declared.x, declared.y);
   *why = text;
   return true;
 }
@@ -519,8 +526,14 @@ TrackStep BeliefTracker::step(const LaserModel& laser, const LaserScan& scan, co
   // A well-explained update: where the laser is, for the mount check across the next turn.
   constexpr double kAnchorExplained = 0.7;
   if (r.informative && !step.recovered && !lost() && step.explained >= kAnchorExplained) {
+    // The laser's pose as the scan puts it: the update's mean leans on the odometry's prediction,
+    // which a wrong mount makes wrong after every turn.
     const Component& h = heaviest(state_.belief);
-    state_.anchor = State::Anchor{compose(Pose2::fromVector(h.mean), laser.baseToLaser()), odom, h.floor, state_.updates};
+    const Gaussian wide{h.mean, Eigen::Vector3d(0.09, 0.09, 0.01).asDiagonal()};
+    const ScanMatch m = laser.matcher().match(z->beams(), *laser.world().floors[h.floor].field, wide, Pose2::fromVector(h.mean));
+    if (m.posterior.mean.size() == 3)
+      state_.anchor =
+          State::Anchor{compose(Pose2::fromVector(m.posterior.mean), laser.baseToLaser()), odom, h.floor, state_.updates};
   }
   if (options_.look_alike_window > 0 && r.informative) {
     state_.recent.add(z->beams(), odom);

@@ -1,5 +1,7 @@
 #include "da_bsp_planner/core/inference/mount_check.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -54,25 +56,49 @@ MountFit fitMountAcrossTurn(const Pose2& declared, const Pose2& laser_before, in
         fit.mount = mount;
       }
     }
+  fit.laser_after = laserAfter(laser_before, motion, fit.mount, best_yaw);
   return fit;
 }
 
-std::optional<Pose2> agreedMount(const std::vector<Pose2>& fits, int count, double agree) {
-  if (count < 1 || static_cast<int>(fits.size()) < count) return std::nullopt;
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
-  std::vector<double> xs, ys;
-  for (const Pose2& f : fits) {
-    xs.push_back(f.x);
-    ys.push_back(f.y);
+std::optional<MountEstimate> estimateMount(const std::vector<TurnObservation>& turns, double declared_yaw, int count,
+                                           double tolerance) {
+  constexpr double kMinTurn = 0.2;  // [rad]: 2 sin(a / 2) = 0.2, an error of the laser's pose five times over in u
+  std::vector<Eigen::Matrix2d> as;
+  std::vector<Eigen::Vector2d> bs;
+  const Eigen::Matrix2d r_phi = Eigen::Rotation2Dd(declared_yaw).toRotationMatrix();
+  for (const TurnObservation& t : turns) {
+    if (std::abs(t.motion.yaw) < kMinTurn) continue;
+    const Eigen::Matrix2d r1 = Eigen::Rotation2Dd(t.laser_before.yaw).toRotationMatrix();
+    as.push_back(Eigen::Rotation2Dd(t.motion.yaw).toRotationMatrix() - Eigen::Matrix2d::Identity());
+    bs.push_back(r_phi * r1.transpose() *
+                     Eigen::Vector2d(t.laser_after.x - t.laser_before.x, t.laser_after.y - t.laser_before.y) -
+                 Eigen::Vector2d(t.motion.x, t.motion.y));
   }
-  const Pose2 mid{median(xs), median(ys), fits.front().yaw};
-  const int near = static_cast<int>(
-      std::count_if(fits.begin(), fits.end(), [&](const Pose2& f) { return std::hypot(f.x - mid.x, f.y - mid.y) <= agree; }));
-  if (near < count) return std::nullopt;
-  return mid;
+  // Least squares, the worst turn dropped while it misses by more than `tolerance`: a turn whose
+  // start or end was a look-alike's pose, or whose odometry slipped, is not evidence on the mount.
+  while (static_cast<int>(as.size()) >= std::max(1, count)) {
+    Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    for (std::size_t k = 0; k < as.size(); ++k) {
+      normal += as[k].transpose() * as[k];
+      rhs += as[k].transpose() * bs[k];
+    }
+    const Eigen::Vector2d u = normal.ldlt().solve(rhs);
+    std::size_t worst = 0;
+    double worst_residual = 0.0;
+    for (std::size_t k = 0; k < as.size(); ++k) {
+      const double r = (as[k] * u - bs[k]).norm();
+      if (r > worst_residual) {
+        worst_residual = r;
+        worst = k;
+      }
+    }
+    if (worst_residual <= tolerance)
+      return MountEstimate{Pose2{u.x(), u.y(), declared_yaw}, worst_residual, static_cast<int>(as.size())};
+    as.erase(as.begin() + static_cast<std::ptrdiff_t>(worst));
+    bs.erase(bs.begin() + static_cast<std::ptrdiff_t>(worst));
+  }
+  return std::nullopt;
 }
 
 }  // namespace da_bsp

@@ -68,6 +68,7 @@
 #include <vector>
 
 #include "da_bsp_planner/core/inference/association.h"
+#include "da_bsp_planner/core/inference/mount_check.h"
 #include "da_bsp_planner/core/inference/recent_scans.h"
 #include "da_bsp_planner/core/laser/global_search.h"
 #include "da_bsp_planner/core/laser/laser_model.h"
@@ -279,9 +280,9 @@ class BeliefTracker {
       Pose2 laser, odom;  // the laser's pose (the heaviest mode with the declared mount) and the odometry
       int floor = 0, update = 0;
     };
-    std::optional<Anchor> anchor;                   // the last well-explained update, for fitsAnotherMount
-    std::vector<std::pair<int, Pose2>> mount_fits;  // the update and the mount of each fit in the window
-    int suspect_recoveries = 0;                     // recoveries since it was raised (the back-off)
+    std::optional<Anchor> anchor;        // the last well-explained update, for fitsAnotherMount
+    std::vector<TurnObservation> turns;  // of the fits since the mount alarm was cleared (fitsAnotherMount)
+    int suspect_recoveries = 0;          // recoveries since it was raised (the back-off)
     double unrepresented = 0.0;
     int since_search = 0;          // updates since the last global search
     bool confirm_pending = false;  // the belief came from a search and no place of it passed confirm_weight yet
