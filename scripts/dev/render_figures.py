@@ -75,6 +75,15 @@ def span(source, pattern, fmt="", over=None):
     return lo if lo == hi else "%s-%s" % (lo, hi)
 
 
+def against(source, pattern, bound, over, unit=""):
+    """Whether every name's value of `pattern` is at most `bound`: 'met (span)', or 'not met (span; over
+    it: each name over it with its value)', so that a verdict in a doc follows its figures."""
+    values = dict(zip(over, source.matching(pattern, over)))
+    spread = "%.2f-%.2f%s" % (min(values.values()), max(values.values()), unit)
+    over_bound = ["%s %.3f%s" % (name, v, unit) for name, v in values.items() if v > bound]
+    return "met (%s)" % spread if not over_bound else "not met (%s; over it: %s)" % (spread, ", ".join(over_bound))
+
+
 def load_sources(paths):
     sources = {}
     for name in SOURCES:
@@ -85,7 +94,7 @@ def load_sources(paths):
 
 
 def render_template(path, sources):
-    env = dict(sources, total=total, span=span, REAL=REAL, CARMEN=CARMEN, round=round, min=min, max=max, abs=abs, int=int)
+    env = dict(sources, total=total, span=span, against=against, REAL=REAL, CARMEN=CARMEN, round=round, min=min, max=max, abs=abs, int=int)
     with open(os.path.join(ROOT, path)) as f:
         text = f.read()
 
