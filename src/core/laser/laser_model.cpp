@@ -288,8 +288,7 @@ std::unique_ptr<ObservationLikelihood> LaserModel::simulate(const Eigen::VectorX
 }
 
 bool LaserModel::isFor(const Pose2& m, const LaserScan& l) const {
-  return std::abs(wrapAngle(base_to_laser_.yaw - m.yaw)) < 1e-3 &&
-         std::hypot(base_to_laser_.x - m.x, base_to_laser_.y - m.y) < 1e-3 && layout_.ranges.size() == l.ranges.size() &&
+  return samePlace(base_to_laser_, m, {1e-3, 1e-3}) && layout_.ranges.size() == l.ranges.size() &&
          layout_.angle_min == l.angle_min && layout_.angle_increment == l.angle_increment && layout_.range_min == l.range_min &&
          layout_.range_max == l.range_max;
 }
