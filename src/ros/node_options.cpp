@@ -208,6 +208,9 @@ void DaBspPlannerOptions::validate() const {
   requireAtLeast("particlecloud_size", particlecloud_size, 0);
   requireAtMost("particlecloud_size", particlecloud_size, 100000, "poses per message");
   requireNonNegative("save_pose_rate", save_pose_rate);
+  if (save_pose_rate > 0.0 && save_pose_rate < 1.0 / kMaxTimeParameter)
+    throw std::invalid_argument("save_pose_rate must be 0 (off) or at least once a day (" +
+                                std::to_string(1.0 / kMaxTimeParameter) + " Hz), got " + std::to_string(save_pose_rate));
   requireAtMost("save_pose_rate", save_pose_rate, 100.0, "a parameter-server write per scan at most");
   if (!(odom_timeout >= odom_tolerance))  // below it a scan still takes the newest pose
     throw std::invalid_argument("odom_timeout must be at least odom_tolerance (" + std::to_string(odom_tolerance) + " s), got " +

@@ -21,6 +21,7 @@ void PlannerOptions::validate() const {
   if (!(lost_eta >= 0.0 && lost_eta < 1.0)) throw std::invalid_argument("lost_eta must be in [0, 1)");
   requireAtLeast("max_draws", max_draws, 1);
   requireNonNegative("plan_timeout", plan_timeout);
+  requireAtMost("plan_timeout", plan_timeout, 86400.0, "a day; the deadline is counted in nanoseconds");
   requireAtLeast("horizon", horizon, 1);
   requireAtLeast("hypothesis_budget", hypothesis_budget, 0);
   requireAtLeast("max_sequences", max_sequences, 1);

@@ -211,7 +211,11 @@ TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
                      {"odom_timeout", XmlRpc::XmlRpcValue(0.3)},
                      {"odom_timeout", XmlRpc::XmlRpcValue(-1e300)},
                      // its third: a cell of 1e-12 m overflowed the cell index
-                     {"view_cell", XmlRpc::XmlRpcValue(1e-12)}},
+                     {"view_cell", XmlRpc::XmlRpcValue(1e-12)},
+                     // its fifth: a plan deadline of 1e180 s was UB in the conversion to nanoseconds;
+                     // a save period of 1e300 s (1 / rate) overflows ros::WallDuration alike
+                     {"plan_timeout", XmlRpc::XmlRpcValue(9.9e179)},
+                     {"save_pose_rate", XmlRpc::XmlRpcValue(1e-300)}},
                     [](const MapParams& p) { DaBspPlannerOptions::fromParams(p); });
 }
 
