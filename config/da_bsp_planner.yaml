@@ -74,7 +74,7 @@ seed: 1                    # same seed, same plan
 threads: 2                 # primitives evaluated in parallel (code default: 1)
 horizon: 1                 # primitives per scored sequence: 1 myopic, 2+ non-myopic (open-loop sequences)
 hypothesis_budget: 0       # components kept per simulated posterior (0: max_components)
-branch_and_bound: true     # horizon > 1: stop scoring sequences that cannot beat the best (same choice, fewer updates)
+branch_and_bound: true     # stop scoring candidates and sequences that cannot beat the best (same choice, fewer updates)
 max_collision_risk: 0.1    # a primitive leaving the free space in the heaviest mode, or in more weight, is never chosen
 viewpoints: 3              # candidate paths from the map per plan (view_1 ...), besides the primitives; 0: none
 viewpoint_max_length: 6.0  # [m] a path's length at most

@@ -23,7 +23,6 @@ FIGURES = {
     "BM_GlobalHypothesesWillow005": ("global_hypotheses_willow005_s", "s"),
     "BM_GlobalHypothesesWillow005OneThread": ("global_hypotheses_willow005_1thread_s", "s"),
     "BM_GlobalSearchGridsWillow005": ("global_search_grids_willow005_ms", "ms"),
-    "BM_PlanMyopicMac32c": ("plan_myopic_mac_32c_ms", "ms"),
 }
 SCALE = {"s": 1e-3}  # benchmarks report ms; figures in s are divided
 
@@ -79,6 +78,10 @@ def main(out_dir, files):
                 name = "plan_h2_8cand_8c" if args[0] == "1" else "plan_h2_8cand_8c_exhaustive"  # branch and bound off
                 results[name + "_p50_ms"] = round(b["real_time"], 1)
                 results[name + "_updates"] = int(b.get("updates", 0))
+            elif base == "BM_PlanMyopicMac32c":
+                name = "plan_myopic_mac_32c" if args[0] == "1" else "plan_myopic_mac_32c_exhaustive"  # branch and bound off
+                results[name + "_ms"] = round(b["real_time"], 1)
+                results[name + "_updates"] = int(b.get("updates", 0))
             elif base == "BM_DaOverMlInterleaved":
                 results["da_over_ml_cost_ratio_no_alias"] = round(b["ratio"], 3)
             elif base == "BM_KidnapRecovery":
@@ -92,6 +95,9 @@ def main(out_dir, files):
     if "plan_h2_8cand_8c_p50_ms" in results and "plan_h2_8cand_8c_exhaustive_p50_ms" in results:
         results["plan_h2_branch_and_bound_time_ratio"] = round(
             results["plan_h2_8cand_8c_p50_ms"] / results["plan_h2_8cand_8c_exhaustive_p50_ms"], 3)
+    if "plan_myopic_mac_32c_ms" in results and "plan_myopic_mac_32c_exhaustive_ms" in results:
+        results["plan_myopic_branch_and_bound_time_ratio"] = round(
+            results["plan_myopic_mac_32c_ms"] / results["plan_myopic_mac_32c_exhaustive_ms"], 3)
     if "update_8c_no_alias_ms" in results and "update_8c_no_alias_ml_ms" in results:
         # Of two benchmarks one after the other: carries the VM's drift (the interleaved one does not).
         results["da_over_ml_cost_ratio_no_alias_separate"] = round(

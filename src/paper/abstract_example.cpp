@@ -85,6 +85,7 @@ PlanResult planWith(const AbstractWorld& w, const AbstractExampleOptions& o, Ass
   p.samples = o.samples;
   p.seed = o.seed;
   p.keep_samples = true;
+  p.branch_and_bound = false;  // Table 1 is of every candidate's J and samples, as the paper's
   p.cost = o.cost;
   p.update.policy = policy;
   const Planner planner(*w.motion, *w.model, *w.events, StateSpace::euclidean(2), p);

@@ -184,8 +184,10 @@ void BM_KidnapRecovery(benchmark::State& state) {
 BENCHMARK(BM_KidnapRecovery)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Algorithm 1 on four_floors from the elevator (config/scenarios/four_floors.yaml: 4 components), over
-// the first `primitives` of config/primitives.yaml, with config/da_bsp_planner.yaml's ambiguity weight.
-void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads, int horizon = 1) {
+// the first `primitives` of config/primitives.yaml, with config/da_bsp_planner.yaml's ambiguity weight;
+// `bound` false: every sample of every candidate (the scaling's worst case).
+void planFourFloors(benchmark::State& state, std::size_t primitives, int samples, int threads, int horizon = 1,
+                    bool bound = true) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/four_floors.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
                                 simulatedLaserOptions());
@@ -200,6 +202,7 @@ void planFourFloors(benchmark::State& state, std::size_t primitives, int samples
   o.horizon = horizon;
   if (horizon > 1) o.hypothesis_budget = 8;
   o.cost.ambiguity_weight = 10.0;
+  o.branch_and_bound = bound;
   const Planner planner(motion, model, events, StateSpace::se2(), o);
   for (auto _ : state) benchmark::DoNotOptimize(planner.plan(prior, candidates));
 }
@@ -243,7 +246,8 @@ BENCHMARK(BM_PlanH2Map8c)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRea
 // The myopic plan (horizon 1, the configured primitives, 10 observations each, one thread) right
 // after a global localization on the real Olin map (mac_1st_floor), from the belief
 // `make active-localization` planned its slowest step from: 32 hypotheses at (24.93, -26.81, 1.01)
-// (plan_myopic_mac_32c_ms). Needs ../shared/data (DA_BSP_SHARED_DATA).
+// (plan_myopic_mac_32c_ms; range(0) 0: without branch and bound, plan_myopic_mac_32c_exhaustive_ms).
+// Needs ../shared/data (DA_BSP_SHARED_DATA).
 void BM_PlanMyopicMac32c(benchmark::State& state) {
   static const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/mac_1st_floor.yaml");
   static const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, makeScanLayout(181, -M_PI / 2, M_PI / 2, 0.05, 8.0),
@@ -257,6 +261,7 @@ void BM_PlanMyopicMac32c(benchmark::State& state) {
   o.samples = 10;
   o.cost.ambiguity_weight = 10.0;
   o.update = simulatedTrackerOptions().update;
+  o.branch_and_bound = state.range(0) != 0;
   const Se2MotionModel motion{Se2MotionOptions()};
   const Planner planner(motion, model, events, StateSpace::se2(), o);
   std::string best;
@@ -270,7 +275,7 @@ void BM_PlanMyopicMac32c(benchmark::State& state) {
   state.counters["updates"] = static_cast<double>(updates);
   state.SetLabel("best " + best);
 }
-BENCHMARK(BM_PlanMyopicMac32c)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PlanMyopicMac32c)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/da_bsp_planner.yaml: 2).
 void BM_Plan3x50x4c(benchmark::State& state) {
@@ -358,9 +363,10 @@ void BM_UpdateScenes(benchmark::State& state) {
 }
 BENCHMARK(BM_UpdateScenes)->ArgsProduct({{16, 8, 4}, {1, 0}})->Unit(benchmark::kMillisecond);
 
-// Scaling of planning with the number of primitives (range(0)) and of observations (range(1)), one thread.
+// Scaling of planning with the number of primitives (range(0)) and of observations (range(1)), one
+// thread, every sample of every candidate.
 void BM_PlanScaling(benchmark::State& state) {
-  planFourFloors(state, static_cast<std::size_t>(state.range(0)), static_cast<int>(state.range(1)), 1);
+  planFourFloors(state, static_cast<std::size_t>(state.range(0)), static_cast<int>(state.range(1)), 1, 1, false);
 }
 BENCHMARK(BM_PlanScaling)->ArgsProduct({{1, 3, 5}, {10, 50}})->ArgsProduct({{3}, {25, 100}})->Unit(benchmark::kMillisecond);
 

@@ -239,6 +239,7 @@ void Planner::checkDeadline(std::chrono::steady_clock::time_point deadline, cons
 
 Planner::Stats Planner::summarize(const std::vector<Rollout>& rollouts) const {
   Stats st;
+  if (rollouts.empty()) return st;  // a candidate bounded before its first sample
   const double n = static_cast<double>(rollouts.size());
   for (const Rollout& r : rollouts) {
     add(st.terms, r.terms);
@@ -277,8 +278,8 @@ PrimitiveScore Planner::scoreUntil(const Gmm& belief, const Primitive& primitive
   checkGmm(belief, space_.dim());
   PrimitiveScore eval;
   eval.primitive = primitive;
-  const std::vector<Rollout> rollouts =
-      firstStep(belief, primitive, goal, deadline, &eval.propagated, options_.keep_samples ? &eval.samples : nullptr);
+  std::vector<Rollout> rollouts;
+  firstStep(belief, primitive, goal, deadline, &eval.propagated, &rollouts, options_.keep_samples ? &eval.samples : nullptr);
   setStats(summarize(rollouts), prior_dropped, &eval);
   eval.J = eval.mean_terms.total;
   return eval;
@@ -304,17 +305,24 @@ double Planner::laterStepBound(const std::vector<Primitive>& candidates) const {
   return least;
 }
 
-std::vector<Planner::Rollout> Planner::firstStep(const Gmm& planned, const Primitive& first,
-                                                 const std::optional<Eigen::VectorXd>& goal,
-                                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated,
-                                                 std::vector<SampleOutcome>* kept) const {
+Planner::Extension Planner::firstStep(const Gmm& planned, const Primitive& first, const std::optional<Eigen::VectorXd>& goal,
+                                      std::chrono::steady_clock::time_point deadline, Gmm* propagated, std::vector<Rollout>* out,
+                                      std::vector<SampleOutcome>* kept, double threshold) const {
   *propagated = propagate(planned, motion_, first);
   normalize(*propagated);
-  std::vector<Rollout> out(options_.samples);
+  const double n = options_.samples;
+  // The bound: the samples simulated at their cost, the others at this step's bound.
+  const double pending = stepBound(first, planned.size());
+  double sum = n * pending;
+  out->assign(options_.samples, Rollout());
   for (int s = 0; s < options_.samples; ++s) {
+    if (sum / n >= threshold) {
+      out->resize(s);
+      return {false, sum / n};
+    }
     checkDeadline(deadline, first, 0, static_cast<std::size_t>(s));
     std::mt19937_64 rng = stepRng(options_.seed, s, 0);
-    Rollout& r = out[s];
+    Rollout& r = (*out)[s];
     r.truth = drawTruth(*propagated, rng, &r.floor);
     SampleOutcome o = observe(*propagated, r.truth, r.floor, first.controlCost(), goal, rng, &r.pruned);
     r.terms = o.cost;
@@ -322,8 +330,9 @@ std::vector<Planner::Rollout> Planner::firstStep(const Gmm& planned, const Primi
     r.eta_da = o.eta_da;
     if (kept) kept->push_back(o);
     r.belief = std::move(o.posterior);
+    sum += r.terms.total - pending;
   }
-  return out;
+  return {true, sum / n};
 }
 
 Planner::Extension Planner::extend(const std::vector<Rollout>& prev, const Primitive& p, int h, Descent& d, double threshold,
@@ -400,7 +409,7 @@ PlanResult Planner::planSequences(const Gmm& planned, const std::vector<Primitiv
   std::vector<std::vector<Rollout>> first(C);
   std::vector<double> first_cost(C, 0.0);
   forEach(C, [&](std::size_t a) {
-    first[a] = firstStep(planned, candidates[a], goal, deadline, &result.scores[a].propagated);
+    firstStep(planned, candidates[a], goal, deadline, &result.scores[a].propagated, &first[a]);
     for (const Rollout& r : first[a]) first_cost[a] += r.terms.total / n;
   });
   result.updates = C * static_cast<std::size_t>(options_.samples);
@@ -430,6 +439,47 @@ PlanResult Planner::planSequences(const Gmm& planned, const std::vector<Primitiv
     setStats(scored ? b.stats : summarize(first[a]), prior_dropped, &e);
     for (std::size_t c : scored ? b.sequence : b.bound_sequence) e.continuation.push_back(candidates[c]);
   }
+  return result;
+}
+
+PlanResult Planner::planMyopic(const Gmm& planned, const std::vector<Primitive>& candidates, const std::vector<bool>& blocked,
+                               const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
+                               double prior_dropped) const {
+  const std::size_t C = candidates.size();
+  PlanResult result;
+  result.scores.resize(C);
+  // The candidates that may be chosen first, each group of the least bound first, so that a low
+  // incumbent comes early (the cheapest control is often the best where ambiguity dominates).
+  std::vector<double> least(C);
+  for (std::size_t a = 0; a < C; ++a) least[a] = stepBound(candidates[a], planned.size());
+  std::vector<std::size_t> order(C);
+  for (std::size_t a = 0; a < C; ++a) order[a] = a;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    const bool bx = blocked[x], by = blocked[y];
+    return bx != by ? by : least[x] < least[y];
+  });
+  Incumbent incumbent;
+  std::vector<std::size_t> updates(C, 0);
+  const auto score = [&](std::size_t k) {
+    const std::size_t a = order[k];
+    PrimitiveScore& e = result.scores[a];
+    e.primitive = candidates[a];
+    const double threshold = options_.branch_and_bound ? incumbent.get() : std::numeric_limits<double>::infinity();
+    std::vector<Rollout> rollouts;
+    const Extension step = firstStep(planned, candidates[a], goal, deadline, &e.propagated, &rollouts,
+                                     options_.keep_samples ? &e.samples : nullptr, threshold);
+    updates[a] = rollouts.size();
+    setStats(summarize(rollouts), prior_dropped, &e);
+    e.bounded = !step.complete;
+    e.J = step.complete ? e.mean_terms.total : step.bound;
+    if (step.complete && !blocked[a]) incumbent.offer(e.J);
+  };
+  // With the bound, the first candidate alone (it sets the incumbent every other is measured
+  // against: scored beside it, the second would run without one), then the rest in parallel.
+  const std::size_t alone = options_.branch_and_bound ? 1 : 0;
+  if (alone > 0) score(0);
+  forEach(C - alone, [&](std::size_t k) { score(alone + k); });
+  for (std::size_t u : updates) result.updates += u;
   return result;
 }
 
@@ -470,10 +520,7 @@ PlanResult Planner::plan(const Gmm& belief, const std::vector<Primitive>& candid
                             : std::chrono::steady_clock::time_point::max();
   PlanResult result;
   if (options_.horizon == 1) {
-    result.scores.resize(candidates.size());
-    forEach(candidates.size(),
-            [&](std::size_t a) { result.scores[a] = scoreUntil(planned, candidates[a], goal, deadline, dropped); });
-    result.updates = candidates.size() * static_cast<std::size_t>(options_.samples);
+    result = planMyopic(planned, candidates, blocked, goal, deadline, dropped);
   } else {
     result = planSequences(planned, candidates, blocked, goal, deadline, dropped);
   }

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include <cmath>
+#include <utility>
 
 #include "da_bsp_planner/core/belief/belief_io.h"
 #include "da_bsp_planner/core/laser/global_search.h"
@@ -183,8 +184,9 @@ TEST_F(PlannerTest, TheHypothesisBudgetReportsTheWeightItDrops) {
 
 // Branch and bound changes how much is simulated, not what is chosen: at the four_floors elevator, as
 // a robot that wakes up there plans (its first scan's global hypotheses, the configured primitives and
-// the paths from the map, horizon 2), the choice and its J are those of the exhaustive search, every
-// bounded J is at most the exhaustive one, and far fewer updates run. With either ambiguity cost.
+// the paths from the map, horizon 2 and the myopic plan), the choice and its J are those of the
+// exhaustive search, every bounded J is at most the exhaustive one, and fewer updates run (horizon 2:
+// far fewer). With either ambiguity cost.
 TEST(PlannerBranchAndBound, TheSameChoiceWithFewerUpdates) {
   const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
   const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
@@ -193,10 +195,11 @@ TEST(PlannerBranchAndBound, TheSameChoiceWithFewerUpdates) {
   const Gmm belief = globalHypotheses(model, events, model.expectedScan(Pose2{2.0, 0.5, 0.3}, 1), GlobalSearchOptions()).belief;
   std::vector<Primitive> candidates = loadPrimitives(sourcePath("config/primitives.yaml"));
   for (Primitive& p : viewpointPaths(belief, w, ViewpointOptions())) candidates.push_back(std::move(p));
-  for (const AmbiguityCost cost : {AmbiguityCost::kKlInverse, AmbiguityCost::kModeEntropy}) {
+  for (const auto& [horizon, cost] : {std::pair{2, AmbiguityCost::kKlInverse}, std::pair{2, AmbiguityCost::kModeEntropy},
+                                      std::pair{1, AmbiguityCost::kKlInverse}, std::pair{1, AmbiguityCost::kModeEntropy}}) {
     PlannerOptions o;
     o.samples = 6;
-    o.horizon = 2;
+    o.horizon = horizon;
     o.hypothesis_budget = 8;
     o.cost.ambiguity_weight = 10.0;
     o.cost.ambiguity_cost = cost;
@@ -204,7 +207,7 @@ TEST(PlannerBranchAndBound, TheSameChoiceWithFewerUpdates) {
     const PlanResult all = Planner(motion, model, events, StateSpace::se2(), o).plan(belief, candidates);
     o.branch_and_bound = true;
     const PlanResult bnb = Planner(motion, model, events, StateSpace::se2(), o).plan(belief, candidates);
-    std::printf("[bnb] %s: %zu updates against %zu; best %s\n", toString(cost), bnb.updates, all.updates,
+    std::printf("[bnb] horizon %d, %s: %zu updates against %zu; best %s\n", horizon, toString(cost), bnb.updates, all.updates,
                 candidates[all.best].name.c_str());
     ASSERT_EQ(bnb.best, all.best) << toString(cost);
     EXPECT_FALSE(bnb.scores[bnb.best].bounded);
@@ -222,7 +225,12 @@ TEST(PlannerBranchAndBound, TheSameChoiceWithFewerUpdates) {
       }
     }
     EXPECT_GT(bounded, 0) << toString(cost);
-    EXPECT_LT(bnb.updates, all.updates / 2) << toString(cost);
+    o.threads = 2;  // the node's: the candidates after the first in parallel
+    const PlanResult parallel = Planner(motion, model, events, StateSpace::se2(), o).plan(belief, candidates);
+    EXPECT_EQ(parallel.best, all.best) << toString(cost);
+    EXPECT_NEAR(parallel.scores[parallel.best].J, all.scores[all.best].J, 1e-12);
+    // Horizon 2's first steps are every candidate's; horizon 1 has nothing else.
+    EXPECT_LT(bnb.updates, horizon > 1 ? all.updates / 2 : all.updates) << toString(cost);
   }
 }
 

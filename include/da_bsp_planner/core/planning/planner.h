@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -39,10 +40,11 @@ struct PlannerOptions {
   int horizon = 1;                    // primitives per scored sequence (1: myopic), >= 1
   int hypothesis_budget = 0;          // components kept of the belief and per simulated posterior (0: update.max_components)
   int max_sequences = 4096;           // candidates^horizon above this is refused
-  // horizon > 1: stop scoring a sequence once a lower bound on its expected cost (exact control, the
-  // least ambiguity its association space allows, no goal or uncertainty cost) cannot beat the best
-  // found so far. The same choice, with fewer simulated updates; the other candidates' J may then be
-  // lower bounds (PrimitiveScore::bounded).
+  // Stop scoring a candidate (horizon 1) or a sequence once a lower bound on its expected cost (the
+  // samples simulated at their cost, the others at the exact control and the least ambiguity their
+  // association space allows, no goal or uncertainty cost) cannot beat the best found so far. The
+  // same choice, with fewer simulated updates; the other candidates' J may then be lower bounds
+  // (PrimitiveScore::bounded).
   bool branch_and_bound = true;
   // A candidate is not chosen when, driven from the means of the components, it leaves the free space
   // (ObservationModel::admissible) in the heaviest one or in more weight than this.
@@ -131,10 +133,13 @@ class Planner {
     bool complete = false;  // every sample stepped; false: stopped once `bound` reached the threshold
     double bound = 0.0;     // on the expected cost of the sequences through this step
   };
-  // Step 0 of every sample (horizon 1 is this alone); each sample's outcome into `kept` when given.
-  std::vector<Rollout> firstStep(const Gmm& planned, const Primitive& first, const std::optional<Eigen::VectorXd>& goal,
-                                 std::chrono::steady_clock::time_point deadline, Gmm* propagated,
-                                 std::vector<SampleOutcome>* kept = nullptr) const;
+  // Step 0 of every sample (horizon 1 is this alone) into `out`, until the bound on the mean cost
+  // reaches `threshold` (horizon 1's branch and bound; infinity: every sample); each sample's outcome
+  // into `kept` when given.
+  Extension firstStep(const Gmm& planned, const Primitive& first, const std::optional<Eigen::VectorXd>& goal,
+                      std::chrono::steady_clock::time_point deadline, Gmm* propagated, std::vector<Rollout>* out,
+                      std::vector<SampleOutcome>* kept = nullptr,
+                      double threshold = std::numeric_limits<double>::infinity()) const;
   // Step h, primitive `p`, from every sample of `prev` into `next`, until the bound reaches `threshold`.
   Extension extend(const std::vector<Rollout>& prev, const Primitive& p, int h, Descent& d, double threshold, double rest,
                    std::vector<Rollout>* next) const;
@@ -147,6 +152,11 @@ class Planner {
   // within the budget, the cheapest candidate).
   double stepBound(const Primitive& p, std::size_t components) const;
   double laterStepBound(const std::vector<Primitive>& candidates) const;
+  // Horizon 1: each candidate's samples, the candidates of the least bound first, each stopped once
+  // its bound reaches the best candidate's J so far.
+  PlanResult planMyopic(const Gmm& planned, const std::vector<Primitive>& candidates, const std::vector<bool>& blocked,
+                        const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
+                        double prior_dropped) const;
   PlanResult planSequences(const Gmm& planned, const std::vector<Primitive>& candidates, const std::vector<bool>& blocked,
                            const std::optional<Eigen::VectorXd>& goal, std::chrono::steady_clock::time_point deadline,
                            double prior_dropped) const;
