@@ -29,33 +29,30 @@ MountFit fitMountAcrossTurn(const Pose2& declared, const Pose2& laser_before, in
   MountFit fit;
   fit.mount = declared;
   fit.explained = fit.declared = -1e300;
+  // The mounts of the square grid of (2 half + 1)^2 about `centre`, `step` apart, at the yaw offset
+  // dyaw: the best into `fit`; true when one beat it.
+  auto grid = [&](const Pose2 centre, double step, int half, double dyaw) {
+    bool better = false;
+    for (int i = -half; i <= half; ++i)
+      for (int j = -half; j <= half; ++j) {
+        const Pose2 mount{centre.x + i * step, centre.y + j * step, declared.yaw};
+        const double e = score(mount, dyaw);
+        if (e > fit.explained) {
+          fit.explained = e;
+          fit.mount = mount;
+          better = true;
+        }
+      }
+    return better;
+  };
   double best_yaw = 0.0;
   const int n = static_cast<int>(std::lround(kExtent / kStep)), n_yaw = static_cast<int>(std::lround(kYaw / kYawStep));
   for (int k = -n_yaw; k <= n_yaw; ++k) {
     const double dyaw = k * kYawStep;
     fit.declared = std::max(fit.declared, score(declared, dyaw));
-    for (int i = -n; i <= n; ++i)
-      for (int j = -n; j <= n; ++j) {
-        const Pose2 mount{declared.x + i * kStep, declared.y + j * kStep, declared.yaw};
-        const double e = score(mount, dyaw);
-        if (e > fit.explained) {
-          fit.explained = e;
-          fit.mount = mount;
-          best_yaw = dyaw;
-        }
-      }
+    if (grid(declared, kStep, n, dyaw)) best_yaw = dyaw;
   }
-  const Pose2 coarse = fit.mount;
-  const int m = static_cast<int>(std::lround(kStep / kFine));
-  for (int i = -m; i <= m; ++i)
-    for (int j = -m; j <= m; ++j) {
-      const Pose2 mount{coarse.x + i * kFine, coarse.y + j * kFine, declared.yaw};
-      const double e = score(mount, best_yaw);
-      if (e > fit.explained) {
-        fit.explained = e;
-        fit.mount = mount;
-      }
-    }
+  grid(fit.mount, kFine, static_cast<int>(std::lround(kStep / kFine)), best_yaw);  // finer about the best
   fit.laser_after = laserAfter(laser_before, motion, fit.mount, best_yaw);
   return fit;
 }
