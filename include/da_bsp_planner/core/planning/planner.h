@@ -82,9 +82,10 @@ struct PrimitiveScore {
   double pruning_bound = 0.0;
   double collision_risk = 0.0;  // weight of the components in which the primitive leaves the free space
   bool blocked = false;         // it does so in the heaviest one or in more than max_collision_risk: not chosen
-  // Branch and bound stopped scoring some of its sequences once they could not beat the best: J is a
-  // lower bound of its expected cost, the other figures are of the best sequence it did score (or of
-  // its first step). Never the chosen candidate.
+  // Branch and bound stopped scoring it (horizon 1) or some of its sequences once they could not beat
+  // the best: J is a lower bound of its expected cost, the other figures are of the best sequence it
+  // did score (or of its first step; horizon 1: of the samples it scored, zeros for none). Never the
+  // chosen candidate.
   bool bounded = false;
   Gmm propagated;                      // b[X_{k+1}^-]
   std::vector<SampleOutcome> samples;  // only with keep_samples
