@@ -1,5 +1,6 @@
 #include "da_bsp_planner/core/world/occupancy_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,9 +15,18 @@ OccupancyMap::OccupancyMap(int width, int height, double resolution, Eigen::Vect
     throw std::invalid_argument("map cell count does not match width * height");
 }
 
+namespace {
+// A coordinate in cells as an int: however far (a pose drawn from a belief metres wide, a return at
+// 1e30 m) at most 1e9 cells off, on its side of the map; not a number, a cell outside it.
+int cellIndex(double v) {
+  constexpr double kFar = 1e9;
+  return std::isnan(v) ? static_cast<int>(-kFar) : static_cast<int>(std::clamp(std::floor(v), -kFar, kFar));
+}
+}  // namespace
+
 Eigen::Vector2i OccupancyMap::cellOf(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d c = (p - origin_) / resolution_;
-  return {static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))};
+  return {cellIndex(c.x()), cellIndex(c.y())};
 }
 
 Eigen::Vector2d OccupancyMap::centerOf(int cx, int cy) const {

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "da_bsp_planner/core/world/map_io.h"
 #include "laser_fixtures.h"
@@ -47,6 +49,21 @@ TEST(MapIo, TrinaryThresholdsOriginAndRowOrder) {
   EXPECT_EQ(m.origin(), Eigen::Vector2d(1.0, 2.0));
   EXPECT_TRUE(m.isFree({1.35, 2.05}));
   EXPECT_FALSE(m.isFree({0.9, 2.05}));  // outside
+}
+
+// fuzz_parameters' sixth finding: a pose drawn 1e8 m off the map made its cell index 2.6e9, cast to an
+// int (undefined behaviour). A point however far is a cell on its side of the map, and not a number is
+// a cell outside it.
+TEST(OccupancyMap, AFarPointIsACellOnItsSideOfTheMap) {
+  const OccupancyMap m(10, 10, 0.05, Eigen::Vector2d(1.0, 2.0), std::vector<Cell>(100, Cell::kFree));
+  const Eigen::Vector2i right = m.cellOf(Eigen::Vector2d(1.3e8, 2.225));
+  EXPECT_GE(right.x(), m.width());
+  EXPECT_EQ(right.y(), 4);
+  const Eigen::Vector2i below = m.cellOf(Eigen::Vector2d(1.225, -1e300));
+  EXPECT_EQ(below.x(), 4);
+  EXPECT_LT(below.y(), 0);
+  const Eigen::Vector2i nan = m.cellOf(Eigen::Vector2d(std::nan(""), 2.2));
+  EXPECT_FALSE(m.contains(nan.x(), nan.y()));
 }
 
 TEST(MapIo, NegateFlipsOccupancy) {

@@ -23,7 +23,7 @@ class OccupancyMap {
 
   bool contains(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width_ && cy < height_; }
   Cell at(int cx, int cy) const { return cells_[static_cast<std::size_t>(cy) * width_ + cx]; }
-  // The cell holding world point p (may lie outside the map: check contains()).
+  // The cell holding world point p (may lie outside the map: check contains(); at most 1e9 cells off).
   Eigen::Vector2i cellOf(const Eigen::Vector2d& p) const;
   Eigen::Vector2d centerOf(int cx, int cy) const;
   // Unknown or outside the map counts as not free.
