@@ -4,7 +4,8 @@
 # globally localised at 1 and 2 threads (realdata --global-bench), one log at a time so that the
 # threads have the cores to themselves. Writes build/bench/global_<log>.json; bench_summary.py merges them.
 # Usage: bench_global.sh WORKSPACE [SCANS]; BENCH_GLOBAL_ARGS: more realdata options for every log
-# (--max-search-nodes N).
+# (--max-search-nodes N). Also Wean's scans on Wean's map with the Olin floor beside it (side_by_side_map.py),
+# the building-scale case.
 set -euo pipefail
 WS=${1:-build/ws}
 SCANS=${2:-20}
@@ -27,6 +28,21 @@ bag wean1 wean_robotdata1.bag
 "$TOOL" --name wean1 --log "$OUT/wean1.log" --world "$ROOT/config/worlds/wean.yaml" \
   --reference "$DATA/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 \
   --global-bench "$SCANS" --json "$OUT/global_wean1.json" "${EXTRA[@]}"
+# The building scale: Wean Hall's map with the Olin floor beside it (109 x 80 m at 0.1 m), Wean's scans.
+/usr/bin/python3 "$ROOT/scripts/dev/side_by_side_map.py" "$DATA/maps/wean.yaml" "$DATA/maps/mac_1st_floor_final.yaml" \
+  "$OUT/wean_beside_olin_map.yaml" > /dev/null
+cat > "$OUT/wean_beside_olin.yaml" <<WORLD
+# Wean Hall with the Olin floor beside it, one floor (scripts/dev/bench_global.sh)
+frame: map
+laser_height: 0.3
+scene_size: 4.0
+max_distance: 2.0
+floors:
+  - {name: wean_beside_olin, elevation: 0.0, map: "$OUT/wean_beside_olin_map.yaml"}
+WORLD
+"$TOOL" --name wean-beside-olin --log "$OUT/wean1.log" --world "$OUT/wean_beside_olin.yaml" \
+  --reference "$DATA/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 \
+  --global-bench "$SCANS" --json "$OUT/global_wean-beside-olin.json" "${EXTRA[@]}"
 bag olin macfirst_floor_take_2.bag
 "$TOOL" --name olin --log "$OUT/olin.log" --world "$ROOT/config/worlds/mac_1st_floor.yaml" --start global \
   --global-bench "$SCANS" --json "$OUT/global_olin.json" "${EXTRA[@]}"
