@@ -43,7 +43,9 @@ DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
       resolution_(map.resolution()),
       origin_(map.origin()),
       width_(map.width() + 2 * kPad),
-      height_(map.height() + 2 * kPad) {
+      height_(map.height() + 2 * kPad),
+      last_row_(height_ + 1.0),
+      last_col_(width_ + 1.0) {
   if (!(max_distance > 0.0)) throw std::invalid_argument("distance field max_distance must be > 0");
   const int w = map.width(), h = map.height();
   std::vector<double> sq(static_cast<std::size_t>(w) * h, kFar);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <utility>
 
 #include <ceres/jet.h>
 
@@ -66,6 +67,21 @@ TEST(DistanceField, InlinedBicubicIsCeresInterpolator) {
     EXPECT_NEAR(gx, ceres_d.v[0], 1e-9) << x << ", " << y;
     EXPECT_NEAR(gy, ceres_d.v[1], 1e-9) << x << ", " << y;
     EXPECT_EQ(f.distance(x, y), d);
+  }
+}
+
+// fuzz_parameters' seventh finding: a scan match that diverged asked the field at a pose that is not
+// a number, and the cell index was cast from it (undefined behaviour; the value came back NaN). Far
+// off or not a number, a point reads the flat edge: max_distance and no gradient.
+TEST(DistanceField, AFarPointOrNotANumberReadsTheFlatEdge) {
+  const OccupancyMap m = boxMap();
+  const DistanceField f(m, 1.0);
+  for (const auto& [x, y] : {std::pair{std::nan(""), 3.0}, std::pair{2.0, std::nan("")}, std::pair{1e300, 3.0},
+                             std::pair{2.0, -1e300}, std::pair{-3e9, 3e9}}) {
+    double gx = -1.0, gy = -1.0;
+    EXPECT_DOUBLE_EQ(f.distance(x, y, &gx, &gy), 1.0) << x << ", " << y;
+    EXPECT_EQ(gx, 0.0) << x << ", " << y;
+    EXPECT_EQ(gy, 0.0) << x << ", " << y;
   }
 }
 

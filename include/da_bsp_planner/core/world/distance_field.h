@@ -70,6 +70,10 @@ class DistanceField {
   }
   // At fractional (row, col) of the padded grid, clamped to its edge as ceres::Grid2D does.
   void evaluate(double r, double c, double* f, double* dfdr, double* dfdc) const {
+    // Beyond the stencil's reach of the grid every point reads its flat edge; so do a point far off
+    // and one that is not a number (a diverged solver's step), within an int.
+    r = r >= -2.0 ? std::min(r, last_row_) : -2.0;
+    c = c >= -2.0 ? std::min(c, last_col_) : -2.0;
     const int row = static_cast<int>(std::floor(r)), col = static_cast<int>(std::floor(c));
     const double fr = r - row, fc = c - col;
     int cols[4];
@@ -89,9 +93,10 @@ class DistanceField {
   double max_distance_;
   double resolution_;
   Eigen::Vector2d origin_;
-  int width_;                  // padded
-  int height_;                 // padded
-  std::vector<float> values_;  // row-major, padded; float: half the memory traffic of the hot bicubic
+  int width_;                   // padded
+  int height_;                  // padded
+  double last_row_, last_col_;  // height_ + 1, width_ + 1: beyond them evaluate() reads the edge alone
+  std::vector<float> values_;   // row-major, padded; float: half the memory traffic of the hot bicubic
   std::unique_ptr<Grid> grid_;
   std::unique_ptr<ceres::BiCubicInterpolator<Grid>> interpolator_;
 };
