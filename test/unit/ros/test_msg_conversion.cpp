@@ -215,7 +215,9 @@ TEST(Params, TheNodesOptionsLoadFromAMapOfParametersAsFromTheServer) {
                      // its fifth: a plan deadline of 1e180 s was UB in the conversion to nanoseconds;
                      // a save period of 1e300 s (1 / rate) overflows ros::WallDuration alike
                      {"plan_timeout", XmlRpc::XmlRpcValue(9.9e179)},
-                     {"save_pose_rate", XmlRpc::XmlRpcValue(1e-300)}},
+                     {"save_pose_rate", XmlRpc::XmlRpcValue(1e-300)},
+                     // its eighth: a range of 1e10 m made the global search's grid padding 1e11 cells
+                     {"laser_range_max", XmlRpc::XmlRpcValue(1e10)}},
                     [](const MapParams& p) { DaBspPlannerOptions::fromParams(p); });
 }
 
