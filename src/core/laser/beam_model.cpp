@@ -16,7 +16,8 @@ void BeamModelOptions::validate() const {
   if (std::abs(z_hit + z_rand + z_max - 1.0) > 1e-6) throw std::invalid_argument("z_hit + z_rand + z_max must sum to 1");
   if (!(z_hit > 0.0)) throw std::invalid_argument("z_hit must be positive");
   requirePositive("laser_range_max", laser_range_max);
-  requireAtMost("laser_range_max", laser_range_max, 1000.0, "farther than a laser reads; it sizes the global search's grids");
+  requireAtMost("laser_range_max", laser_range_max, kMaxLaserRange,
+                "farther than a laser reads; it sizes the global search's grids");
   requireAtLeast("max_beams", static_cast<long>(max_beams), 1);
   requireNonNegative("see_through_margin", see_through_margin);
   requireNonNegative("see_through_tolerance", see_through_tolerance);
