@@ -127,14 +127,17 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
       const double u0 = (p.x() - grid.origin.x()) * inv_res, v0 = (p.y() - grid.origin.y()) * inv_res;
       float sum = 0.0f;
       if (u0 + u_lo >= 0.0 && v0 + v_lo >= 0.0 && u0 + u_hi < grid.width && v0 + v_hi < grid.height) {
-        // Every return inside the grid (most poses): no test per return.
+        // Every return inside the grid (most poses): no test per return. The cell's indices through
+        // int, which x86-64 converts in one instruction (to an unsigned type it takes a test and a branch).
         for (std::size_t b = 0; b < n_beams; ++b)
-          sum += grid.values[static_cast<std::size_t>(v0 + bv[b]) * grid.width + static_cast<std::size_t>(u0 + bu[b])];
+          sum += grid.values[static_cast<std::size_t>(static_cast<int>(v0 + bv[b])) * grid.width +
+                             static_cast<std::size_t>(static_cast<int>(u0 + bu[b]))];
       } else {
         for (std::size_t b = 0; b < n_beams; ++b) {
           const double u = u0 + bu[b], v = v0 + bv[b];
           sum += u >= 0.0 && v >= 0.0 && u < grid.width && v < grid.height
-                     ? grid.values[static_cast<std::size_t>(v) * grid.width + static_cast<std::size_t>(u)]
+                     ? grid.values[static_cast<std::size_t>(static_cast<int>(v)) * grid.width +
+                                   static_cast<std::size_t>(static_cast<int>(u))]
                      : grid.outside;
         }
       }
