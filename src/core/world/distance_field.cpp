@@ -41,6 +41,7 @@ void transform1d(const std::vector<double>& f, std::vector<double>& d, std::vect
 DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
     : max_distance_(max_distance),
       resolution_(map.resolution()),
+      inv_resolution_(1.0 / map.resolution()),
       origin_(map.origin()),
       width_(map.width() + 2 * kPad),
       height_(map.height() + 2 * kPad),

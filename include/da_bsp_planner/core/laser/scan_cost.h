@@ -27,6 +27,7 @@ class ScanCost final : public ceres::CostFunction {
         points_(std::move(points)),
         inv_sigma_(1.0 / sigma),
         a2_(robust_scale * robust_scale),
+        inv_a2_(1.0 / a2_),
         scale_(std::sqrt(tempering)) {
     set_num_residuals(static_cast<int>(points_.size()));
     mutable_parameter_block_sizes()->push_back(3);
@@ -42,7 +43,7 @@ class ScanCost final : public ceres::CostFunction {
       double gx, gy;
       const double u = field_.distance(x[0] + rx, x[1] + ry, &gx, &gy) * inv_sigma_;
       // Cauchy: rho(s) = a^2 log(1 + s / a^2), rho'(s) = 1 / (1 + s / a^2).
-      const double t = u * u / a2_;
+      const double t = u * u * inv_a2_;
       const double q = 1.0 + t;
       // log(q) rather than log1p(t), which cost a quarter of a match; below 1e-3, where log(q) would
       // lose digits, three terms of log1p's series (error < t^4 / 4).
@@ -51,7 +52,7 @@ class ScanCost final : public ceres::CostFunction {
       residuals[k] = scale_ * f;
       if (J) {
         // df/du = rho'(u^2) |u| / sqrt(rho(u^2)), which tends to 1 as u -> 0.
-        const double dfdu = std::abs(u) > 1e-6 ? (std::abs(u) / q) / std::sqrt(rho) : 1.0;
+        const double dfdu = std::abs(u) > 1e-6 ? std::abs(u) / (q * std::sqrt(rho)) : 1.0;
         const double w = scale_ * dfdu * inv_sigma_;
         J[3 * k + 0] = w * gx;
         J[3 * k + 1] = w * gy;
@@ -66,6 +67,7 @@ class ScanCost final : public ceres::CostFunction {
   std::vector<Eigen::Vector2d> points_;
   double inv_sigma_;
   double a2_;
+  double inv_a2_;
   double scale_;
 };
 
