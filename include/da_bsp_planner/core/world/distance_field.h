@@ -77,12 +77,18 @@ class DistanceField {
     c = c >= -2.0 ? std::min(c, last_col_) : -2.0;
     const int row = static_cast<int>(std::floor(r)), col = static_cast<int>(std::floor(c));
     const double fr = r - row, fc = c - col;
-    int cols[4];
-    for (int k = 0; k < 4; ++k) cols[k] = std::min(std::max(col - 1 + k, 0), width_ - 1);
     double rows_f[4], rows_dc[4];
-    for (int k = 0; k < 4; ++k) {
-      const float* line = values_.data() + static_cast<std::size_t>(std::min(std::max(row - 1 + k, 0), height_ - 1)) * width_;
-      hermite(line[cols[0]], line[cols[1]], line[cols[2]], line[cols[3]], fc, &rows_f[k], &rows_dc[k]);
+    if (row >= 1 && col >= 1 && row + 2 < height_ && col + 2 < width_) {
+      // The stencil inside the grid (almost every point: the padding is flat): no clamp per cell.
+      const float* line = values_.data() + static_cast<std::size_t>(row - 1) * width_ + (col - 1);
+      for (int k = 0; k < 4; ++k, line += width_) hermite(line[0], line[1], line[2], line[3], fc, &rows_f[k], &rows_dc[k]);
+    } else {
+      int cols[4];
+      for (int k = 0; k < 4; ++k) cols[k] = std::min(std::max(col - 1 + k, 0), width_ - 1);
+      for (int k = 0; k < 4; ++k) {
+        const float* line = values_.data() + static_cast<std::size_t>(std::min(std::max(row - 1 + k, 0), height_ - 1)) * width_;
+        hermite(line[cols[0]], line[cols[1]], line[cols[2]], line[cols[3]], fc, &rows_f[k], &rows_dc[k]);
+      }
     }
     hermite(rows_f[0], rows_f[1], rows_f[2], rows_f[3], fr, f, dfdr);
     double unused;
