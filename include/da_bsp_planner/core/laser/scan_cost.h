@@ -48,11 +48,13 @@ class ScanCost final : public ceres::CostFunction {
       // log(q) rather than log1p(t), which cost a quarter of a match; below 1e-3, where log(q) would
       // lose digits, three terms of log1p's series (error < t^4 / 4).
       const double rho = a2_ * (t < 1e-3 ? t * (1.0 - t * (0.5 - t / 3.0)) : std::log(q));
-      const double f = std::copysign(std::sqrt(rho), u);
+      // One sqrt for the residual and its derivative (with errno semantics the compiler keeps two).
+      const double root = std::sqrt(rho);
+      const double f = std::copysign(root, u);
       residuals[k] = scale_ * f;
       if (J) {
         // df/du = rho'(u^2) |u| / sqrt(rho(u^2)), which tends to 1 as u -> 0.
-        const double dfdu = std::abs(u) > 1e-6 ? std::abs(u) / (q * std::sqrt(rho)) : 1.0;
+        const double dfdu = std::abs(u) > 1e-6 ? std::abs(u) / (q * root) : 1.0;
         const double w = scale_ * dfdu * inv_sigma_;
         J[3 * k + 0] = w * gx;
         J[3 * k + 1] = w * gy;
