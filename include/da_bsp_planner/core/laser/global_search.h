@@ -6,7 +6,8 @@
 // each return's score (the beam model at `global_search_sigma` on the likelihood field, plus the presence
 // prior of the pose's cell) max-pooled over 2^h x 2^h blocks bound the score of every pose in a
 // block, so whole blocks are discarded at once; at the finest level the bound covers every pose within
-// half a cell and half a yaw step of the lattice pose. Nodes are expanded best first; the bar is the
+// half a cell and half a yaw step of the lattice pose. Nodes are expanded best first (to within
+// 0.01 nats: a bucket queue, first in first out among near ties); the bar is the
 // best score reached from below at a visited pose (each return anywhere in its cell); a bound's sum
 // stops once the returns left cannot lift it to the bar. The threads share the top nodes out by yaw,
 // each with its own bar and an even share of the node budget, so that a scan gives the same
