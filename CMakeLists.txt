@@ -213,7 +213,8 @@ if(CATKIN_ENABLE_TESTING)
   da_bsp_gtest(test_belief test/unit/belief/test_gmm.cpp test/unit/belief/test_pose_report.cpp)
   da_bsp_gtest(test_inference test/unit/inference/test_association.cpp test/unit/inference/test_property.cpp test/unit/inference/test_belief_tracker.cpp test/unit/inference/test_bad_input.cpp
   test/unit/inference/test_odometry_buffer.cpp test/unit/inference/test_scan_pairing.cpp test/unit/inference/test_mount_check.cpp)
-  da_bsp_gtest(test_laser test/unit/laser/test_aliasing_map.cpp test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp)
+  da_bsp_gtest(test_laser test/unit/laser/test_aliasing_map.cpp test/unit/laser/test_ceres_residuals.cpp test/unit/laser/test_scan_matcher.cpp test/unit/laser/test_laser_association.cpp test/unit/laser/test_laser_bad_input.cpp test/unit/laser/test_global_search.cpp
+    test/unit/laser/test_bucket_queue.cpp)
   da_bsp_gtest(test_world test/unit/world/test_world.cpp test/unit/world/test_map_io.cpp test/unit/world/test_raycaster.cpp)
   da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp test/unit/planning/test_plan_request.cpp
                test/unit/planning/test_viewpoints.cpp)

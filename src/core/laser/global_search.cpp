@@ -14,6 +14,7 @@
 
 #include "da_bsp_planner/core/common/same_place.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/laser/bucket_queue.h"
 #include "da_bsp_planner/core/laser/loose_direction.h"
 
 namespace da_bsp {
@@ -143,59 +144,6 @@ struct Node {
   std::int16_t floor, level;
   std::int32_t i, j, yaw;
   float bound;  // on the score of every lattice pose in the node (its exact score at level 0)
-};
-
-// The open nodes in buckets of kWidth nats below the first bound, first in first out within one (ties
-// are many where the coarse blocks' bounds saturate: the oldest first spreads them over the map): best
-// first to within a bucket's width. A child's bound never exceeds its parent's, so the front only
-// moves down, and a push or pop costs O(1) where a binary heap of a search's few hundred thousand
-// nodes missed the cache at every level of each pop. Bounds more than kBuckets buckets down (absurd
-// scores of many returns) wait in a heap behind them.
-class BucketQueue {
- public:
-  explicit BucketQueue(double top) : top_(top) {}
-  bool empty() const { return front_ >= buckets_.size() && rest_.empty(); }
-  const Node& top() const { return front_ < buckets_.size() ? buckets_[front_].nodes[buckets_[front_].head] : rest_.front(); }
-  // No node left has a bound above this.
-  double ceiling() const {
-    return front_ < buckets_.size() ? top_ - static_cast<double>(front_) * kWidth + 1e-9 : rest_.front().bound;
-  }
-  void push(const Node& n) {
-    const double b = (top_ - n.bound) / kWidth;
-    if (!(b < static_cast<double>(kBuckets))) {
-      rest_.push_back(n);
-      std::push_heap(rest_.begin(), rest_.end(), lower);
-      return;
-    }
-    const std::size_t k = b > 0.0 ? static_cast<std::size_t>(b) : 0;
-    if (k >= buckets_.size()) buckets_.resize(k + 1);
-    buckets_[k].nodes.push_back(n);
-    front_ = std::min(front_, k);
-  }
-  void pop() {
-    if (front_ >= buckets_.size()) {
-      std::pop_heap(rest_.begin(), rest_.end(), lower);
-      rest_.pop_back();
-      return;
-    }
-    Bucket& b = buckets_[front_];
-    if (++b.head < b.nodes.size()) return;
-    b = Bucket();
-    while (front_ < buckets_.size() && buckets_[front_].nodes.empty()) ++front_;
-  }
-
- private:
-  static constexpr double kWidth = 0.01;
-  static constexpr std::size_t kBuckets = 1 << 16;
-  static bool lower(const Node& a, const Node& b) { return a.bound < b.bound; }
-  struct Bucket {
-    std::vector<Node> nodes;
-    std::size_t head = 0;  // the next out
-  };
-  double top_;
-  std::vector<Bucket> buckets_;
-  std::size_t front_ = std::numeric_limits<std::size_t>::max();  // the first bucket not empty
-  std::vector<Node> rest_;
 };
 
 struct Leaf {
@@ -431,7 +379,8 @@ void GlobalSearcher::Search::branchAndBound(int t, int threads, long share, Run&
           highest = std::max(highest, first.back().bound);
         }
   }
-  BucketQueue open(highest);
+  // Best first to within 0.01 nats; bounds 655 nats below the first in their exact order.
+  BucketQueue<Node> open(highest, 0.01, std::size_t{1} << 16);
   for (const Node& n : first) open.push(n);
   std::vector<Node> stack;
   while (!open.empty()) {
