@@ -67,6 +67,7 @@ add_library(da_bsp_core
   src/core/laser/global_search.cpp
   src/core/laser/laser_model.cpp
   src/core/laser/loose_direction.cpp
+  src/core/laser/scan_cost.cpp
   src/core/laser/scan_matcher.cpp
   src/core/models/event_likelihood.cpp
   src/core/models/motion_model.cpp
@@ -106,7 +107,9 @@ add_library(da_bsp_paper
   src/paper/stripe_events.cpp
   src/paper/whole_run.cpp)
 target_link_libraries(da_bsp_paper PUBLIC da_bsp_core PRIVATE yaml-cpp ZLIB::ZLIB)
-target_compile_options(da_bsp_core PRIVATE ${DA_BSP_WARNINGS})
+# The core never reads errno after a math call; without this flag GCC keeps a branch and a call behind
+# every sqrt, which stops its hot loops from vectorising (the results are the same to the bit).
+target_compile_options(da_bsp_core PRIVATE ${DA_BSP_WARNINGS} -fno-math-errno)
 target_compile_options(da_bsp_paper PRIVATE ${DA_BSP_WARNINGS})
 set_target_properties(da_bsp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

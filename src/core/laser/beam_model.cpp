@@ -77,10 +77,20 @@ double throughShare(const Raycaster& raycaster, const DistanceField& field, cons
     at_face = at_face || field.at(end + d) > 0.0;
   if (!at_face) return 1.0;
   const double lo = 0.5 * sigma, hi = 1.5 * sigma;
+  // The field along the ray in half cells from the hit, to the endpoint or until clear; in chunks
+  // through the field's batch.
   double clear = 0.0;
-  for (double t = hit; t <= range && clear < hi; t += 0.5 * res) {
-    const Eigen::Vector2d p = origin + t * dir;
-    clear = std::max(clear, field.distance(p.x(), p.y()));
+  constexpr int kChunk = 16;
+  double px[kChunk], py[kChunk], d[kChunk], d_dx[kChunk], d_dy[kChunk];
+  for (double t = hit; t <= range && clear < hi;) {
+    int m = 0;
+    for (; m < kChunk && t <= range; ++m, t += 0.5 * res) {
+      const Eigen::Vector2d p = origin + t * dir;
+      px[m] = p.x();
+      py[m] = p.y();
+    }
+    field.distances(static_cast<std::size_t>(m), px, py, d, d_dx, d_dy);
+    for (int k = 0; k < m && clear < hi; ++k) clear = std::max(clear, d[k]);
   }
   return std::clamp((clear - lo) / (hi - lo), 0.0, 1.0);
 }
@@ -95,11 +105,25 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
                                x.y + s * beams.origin.x() + c * beams.origin.y());
   const double random = std::log(rand_);
   double sum = 0.0;
-  for (const Eigen::Vector2d& p : beams.points) {
-    const Eigen::Vector2d end(x.x + c * p.x() - s * p.y(), x.y + s * p.x() + c * p.y());
-    const double hit = logBeam(field.distance(end.x(), end.y()));
-    if (check) {
-      const Eigen::Vector2d ray = end - origin;
+  // In blocks: the field's batch of endpoints (DistanceField::distances), then the returns in order.
+  constexpr std::size_t kBlock = 64;
+  double ex[kBlock], ey[kBlock], d[kBlock], gx[kBlock], gy[kBlock];
+  const std::size_t n = beams.points.size();
+  for (std::size_t start = 0; start < n; start += kBlock) {
+    const std::size_t m = std::min(kBlock, n - start);
+    const Eigen::Vector2d* p = beams.points.data() + start;
+    for (std::size_t k = 0; k < m; ++k) {
+      ex[k] = x.x + c * p[k].x() - s * p[k].y();
+      ey[k] = x.y + s * p[k].x() + c * p[k].y();
+    }
+    field.distances(m, ex, ey, d, gx, gy);
+    for (std::size_t k = 0; k < m; ++k) {
+      const double hit = logBeam(d[k]);
+      if (!check) {
+        sum += hit;
+        continue;
+      }
+      const Eigen::Vector2d ray = Eigen::Vector2d(ex[k], ey[k]) - origin;
       const double range = ray.norm();
       // The share of the return that went through an obstacle of this map scores as random.
       const double through = range > options_.see_through_margin
@@ -107,9 +131,7 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
                                                 range, options_.see_through_tolerance, options_.sigma_hit)
                                  : 0.0;
       sum += hit + through * (random - hit);
-      continue;
     }
-    sum += hit;
   }
   return tempering(beams.points.size()) * sum;
 }

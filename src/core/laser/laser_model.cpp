@@ -13,6 +13,7 @@
 #include "da_bsp_planner/core/common/se2.h"
 #include "da_bsp_planner/core/common/state_space.h"
 #include "da_bsp_planner/core/common/validation.h"
+#include "da_bsp_planner/core/common/vector_clones.h"
 #include "da_bsp_planner/core/laser/loose_direction.h"
 
 namespace da_bsp {
@@ -71,6 +72,38 @@ void LaserLikelihood::setRepeated(const std::vector<bool>& repeated) {
     if (repeated[k]) repeated_.points.push_back(beams_.points[k]);
 }
 
+namespace {
+
+// The score grid summed over the returns (bu, bv: in cells from the pose) from each of n poses (u0,
+// v0: in cells) whose returns all fall inside it. Eight poses at a time, each lane adding its returns
+// in order: each sum is the float sum one pose at a time makes, and the compiler vectorises the lanes.
+DA_BSP_VECTOR_CLONES
+void sumScoresInside(const LaserModel::ScoreGrid& grid, const double* u0, const double* v0, std::size_t n, const double* bu,
+                     const double* bv, std::size_t n_beams, float* sums) {
+  const float* values = grid.values.data();
+  const std::size_t width = static_cast<std::size_t>(grid.width);
+  // The cell's indices through int, which x86-64 converts in one instruction (to an unsigned type it
+  // takes a test and a branch).
+  auto at = [&](double u, double v) {
+    return values[static_cast<std::size_t>(static_cast<int>(v)) * width + static_cast<std::size_t>(static_cast<int>(u))];
+  };
+  constexpr std::size_t kLanes = 8;
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    float lane[kLanes] = {};
+    for (std::size_t b = 0; b < n_beams; ++b)
+      for (std::size_t j = 0; j < kLanes; ++j) lane[j] += at(u0[i + j] + bu[b], v0[i + j] + bv[b]);
+    std::copy(lane, lane + kLanes, sums + i);
+  }
+  for (; i < n; ++i) {
+    float sum = 0.0f;
+    for (std::size_t b = 0; b < n_beams; ++b) sum += at(u0[i] + bu[b], v0[i] + bv[b]);
+    sums[i] = sum;
+  }
+}
+
+}  // namespace
+
 std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scene, int count) const {
   const World& world = model_.world();
   const Scene& s = world.scenes[scene];
@@ -109,6 +142,10 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
     }
   std::vector<Scored> scored;
   scored.reserve(cells.size() * static_cast<std::size_t>(n_yaw));
+  std::vector<double> u0(cells.size()), v0(cells.size()), inside_u(cells.size()), inside_v(cells.size());
+  std::vector<float> inside_sums(cells.size());
+  std::vector<std::size_t> inside;  // indices into cells
+  inside.reserve(cells.size());
   for (int k = 0; k < n_yaw; ++k) {
     const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
     const double c = std::cos(yaw), sn = std::sin(yaw);
@@ -123,18 +160,25 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
       v_hi = std::max(v_hi, bv[b]);
     }
     const double yaw_offset = wrapAngle(yaw - prior.mean[2]), wrapped = wrapAngle(yaw);
-    for (const Eigen::Vector2d& p : cells) {
-      const double u0 = (p.x() - grid.origin.x()) * inv_res, v0 = (p.y() - grid.origin.y()) * inv_res;
+    // Every return inside the grid (most poses): no test per return, and many poses at once.
+    inside.clear();
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      u0[i] = (cells[i].x() - grid.origin.x()) * inv_res;
+      v0[i] = (cells[i].y() - grid.origin.y()) * inv_res;
+      if (u0[i] + u_lo >= 0.0 && v0[i] + v_lo >= 0.0 && u0[i] + u_hi < grid.width && v0[i] + v_hi < grid.height) {
+        inside_u[inside.size()] = u0[i];
+        inside_v[inside.size()] = v0[i];
+        inside.push_back(i);
+      }
+    }
+    sumScoresInside(grid, inside_u.data(), inside_v.data(), inside.size(), bu.data(), bv.data(), n_beams, inside_sums.data());
+    for (std::size_t j = 0, i = 0; i < cells.size(); ++i) {
       float sum = 0.0f;
-      if (u0 + u_lo >= 0.0 && v0 + v_lo >= 0.0 && u0 + u_hi < grid.width && v0 + v_hi < grid.height) {
-        // Every return inside the grid (most poses): no test per return. The cell's indices through
-        // int, which x86-64 converts in one instruction (to an unsigned type it takes a test and a branch).
-        for (std::size_t b = 0; b < n_beams; ++b)
-          sum += grid.values[static_cast<std::size_t>(static_cast<int>(v0 + bv[b])) * grid.width +
-                             static_cast<std::size_t>(static_cast<int>(u0 + bu[b]))];
+      if (j < inside.size() && inside[j] == i) {
+        sum = inside_sums[j++];
       } else {
         for (std::size_t b = 0; b < n_beams; ++b) {
-          const double u = u0 + bu[b], v = v0 + bv[b];
+          const double u = u0[i] + bu[b], v = v0[i] + bv[b];
           sum += u >= 0.0 && v >= 0.0 && u < grid.width && v < grid.height
                      ? grid.values[static_cast<std::size_t>(static_cast<int>(v)) * grid.width +
                                    static_cast<std::size_t>(static_cast<int>(u))]
@@ -142,6 +186,7 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
         }
       }
       // Scaled to the full (tempered) beam count, so the prior weighs as it will in the match.
+      const Eigen::Vector2d& p = cells[i];
       const Eigen::Vector3d d(p.x() - prior.mean[0], p.y() - prior.mean[1], yaw_offset);
       scored.push_back({{p.x(), p.y(), wrapped}, scale * sum - 0.5 * d.dot(info * d)});
     }

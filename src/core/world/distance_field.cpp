@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "da_bsp_planner/core/common/vector_clones.h"
+
 namespace da_bsp {
 namespace {
 
@@ -93,6 +95,26 @@ double DistanceField::bilinear(double x, double y) const {
   const float* row0 = &values_[static_cast<std::size_t>(r0) * width_ + c0];
   const float* row1 = row0 + width_;
   return (1 - fr) * ((1 - fc) * row0[0] + fc * row0[1]) + fr * ((1 - fc) * row1[0] + fc * row1[1]);
+}
+
+DA_BSP_VECTOR_CLONES
+void DistanceField::distances(std::size_t n, const double* x, const double* y, double* value, double* d_dx, double* d_dy) const {
+  constexpr std::size_t kBlock = 64;  // the stencils of a block stay in L1
+  float cells[16 * kBlock];
+  double fr[kBlock], fc[kBlock];
+  for (std::size_t start = 0; start < n; start += kBlock) {
+    const std::size_t m = std::min(kBlock, n - start);
+    for (std::size_t k = 0; k < m; ++k)
+      stencil((y[start + k] - origin_.y()) * inv_resolution_ - (0.5 - kPad),
+              (x[start + k] - origin_.x()) * inv_resolution_ - (0.5 - kPad), cells + k, kBlock, &fr[k], &fc[k]);
+    for (std::size_t k = 0; k < m; ++k) {
+      double f, dfdr, dfdc;
+      spline(cells + k, kBlock, fr[k], fc[k], &f, &dfdr, &dfdc);
+      value[start + k] = f;
+      d_dx[start + k] = dfdc * inv_resolution_;
+      d_dy[start + k] = dfdr * inv_resolution_;
+    }
+  }
 }
 
 }  // namespace da_bsp

@@ -85,6 +85,42 @@ TEST(DistanceField, AFarPointOrNotANumberReadsTheFlatEdge) {
   }
 }
 
+// The batch that the scan cost and the beam model use is distance() at each point, to the bit: on a
+// real map, at points inside it, along its edge, far off and not a number, in a count that is not a
+// whole number of the batch's blocks. Whichever clone the CPU gets (AVX2 here) must round as the
+// scalar code does, or the weights would move with the machine.
+TEST(DistanceField, TheBatchIsEachPointToTheBit) {
+  SKIP_WITHOUT_SHARED_DATA();
+  const OccupancyMap m = loadMapServerMap(sharedPath("maps/wean.yaml"));
+  const DistanceField f(m, 2.0);
+  std::mt19937_64 rng(7);
+  const Eigen::Vector2d lo = m.origin() - Eigen::Vector2d(1.0, 1.0);
+  const Eigen::Vector2d size = Eigen::Vector2d(m.width(), m.height()) * m.resolution() + Eigen::Vector2d(2.0, 2.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> x, y;
+  for (int k = 0; k < 5000; ++k) {
+    x.push_back(lo.x() + size.x() * unit(rng));
+    y.push_back(lo.y() + size.y() * unit(rng));
+  }
+  for (const auto& [px, py] : {std::pair{std::nan(""), 3.0}, std::pair{2.0, -1e300}, std::pair{-3e9, 3e9}}) {
+    x.push_back(px);
+    y.push_back(py);
+  }
+  const std::size_t n = x.size();
+  ASSERT_NE(n % 64, 0u);
+  std::vector<double> value(n), d_dx(n), d_dy(n);
+  f.distances(n, x.data(), y.data(), value.data(), d_dx.data(), d_dy.data());
+  int differ = 0, nonzero_gradient = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    double gx, gy;
+    const double d = f.distance(x[k], y[k], &gx, &gy);
+    differ += d != value[k] || gx != d_dx[k] || gy != d_dy[k];
+    nonzero_gradient += gx != 0.0;
+  }
+  EXPECT_EQ(differ, 0) << "of " << n << " points";
+  EXPECT_GT(nonzero_gradient, 500);  // the points reach the walls' slopes, not the flat far field alone
+}
+
 TEST(Raycaster, BoxDistancesWithinHalfACell) {
   const OccupancyMap m = boxMap();
   const DistanceField f(m, 2.0);

@@ -47,6 +47,10 @@ class DistanceField {
     double d_dx, d_dy;
     return distance(x, y, &d_dx, &d_dy);
   }
+  // distance(x[k], y[k], ...) for k < n, the same to the bit: the scan cost's hot loop. The stencils
+  // are gathered first and the splines then run over many points at once, which the compiler
+  // vectorises (and, on x86-64, clones for AVX2: without FMA, so every lane rounds as the scalar does).
+  void distances(std::size_t n, const double* x, const double* y, double* value, double* d_dx, double* d_dy) const;
   // The value of cell (cx, cy) of the map, which must be inside it (hot loops: the ray caster).
   double atCell(int cx, int cy) const { return values_[static_cast<std::size_t>(cy + kPad) * width_ + cx + kPad]; }
 
@@ -69,30 +73,45 @@ class DistanceField {
     *f = p1 + x * (c + x * (b + x * a));
     *dfdx = c + x * (2.0 * b + 3.0 * a * x);
   }
-  // At fractional (row, col) of the padded grid, clamped to its edge as ceres::Grid2D does.
-  void evaluate(double r, double c, double* f, double* dfdr, double* dfdc) const {
+  // The 4 x 4 cells about fractional (r, c) of the padded grid, clamped to its edge as ceres::Grid2D
+  // does, into cells[(4 * row + col) * stride], and (r, c)'s fractions within its cell.
+  void stencil(double r, double c, float* cells, std::size_t stride, double* fr, double* fc) const {
     // Beyond the stencil's reach of the grid every point reads its flat edge; so do a point far off
     // and one that is not a number (a diverged solver's step), within an int.
     r = r >= -2.0 ? std::min(r, last_row_) : -2.0;
     c = c >= -2.0 ? std::min(c, last_col_) : -2.0;
     const int row = static_cast<int>(std::floor(r)), col = static_cast<int>(std::floor(c));
-    const double fr = r - row, fc = c - col;
-    double rows_f[4], rows_dc[4];
+    *fr = r - row;
+    *fc = c - col;
     if (row >= 1 && col >= 1 && row + 2 < height_ && col + 2 < width_) {
       // The stencil inside the grid (almost every point: the padding is flat): no clamp per cell.
       const float* line = values_.data() + static_cast<std::size_t>(row - 1) * width_ + (col - 1);
-      for (int k = 0; k < 4; ++k, line += width_) hermite(line[0], line[1], line[2], line[3], fc, &rows_f[k], &rows_dc[k]);
-    } else {
-      int cols[4];
-      for (int k = 0; k < 4; ++k) cols[k] = std::min(std::max(col - 1 + k, 0), width_ - 1);
-      for (int k = 0; k < 4; ++k) {
-        const float* line = values_.data() + static_cast<std::size_t>(std::min(std::max(row - 1 + k, 0), height_ - 1)) * width_;
-        hermite(line[cols[0]], line[cols[1]], line[cols[2]], line[cols[3]], fc, &rows_f[k], &rows_dc[k]);
-      }
+      for (int k = 0; k < 4; ++k, line += width_)
+        for (int i = 0; i < 4; ++i) cells[(4 * k + i) * stride] = line[i];
+      return;
     }
+    int cols[4];
+    for (int k = 0; k < 4; ++k) cols[k] = std::min(std::max(col - 1 + k, 0), width_ - 1);
+    for (int k = 0; k < 4; ++k) {
+      const float* line = values_.data() + static_cast<std::size_t>(std::min(std::max(row - 1 + k, 0), height_ - 1)) * width_;
+      for (int i = 0; i < 4; ++i) cells[(4 * k + i) * stride] = line[cols[i]];
+    }
+  }
+  // Catmull-Rom over a stencil: the value and its derivatives along rows and along columns.
+  static void spline(const float* cells, std::size_t stride, double fr, double fc, double* f, double* dfdr, double* dfdc) {
+    double rows_f[4], rows_dc[4];
+    for (int k = 0; k < 4; ++k)
+      hermite(cells[4 * k * stride], cells[(4 * k + 1) * stride], cells[(4 * k + 2) * stride], cells[(4 * k + 3) * stride], fc,
+              &rows_f[k], &rows_dc[k]);
     hermite(rows_f[0], rows_f[1], rows_f[2], rows_f[3], fr, f, dfdr);
     double unused;
     hermite(rows_dc[0], rows_dc[1], rows_dc[2], rows_dc[3], fr, dfdc, &unused);
+  }
+  void evaluate(double r, double c, double* f, double* dfdr, double* dfdc) const {
+    float cells[16];
+    double fr, fc;
+    stencil(r, c, cells, 1, &fr, &fc);
+    spline(cells, 1, fr, fc, f, dfdr, dfdc);
   }
 
   static constexpr int kPad = 2;  // cells of max_distance around the map, so the border is flat
