@@ -80,6 +80,8 @@ def main(out_dir, files):
                 results[name + "_updates"] = int(b.get("updates", 0))
             elif base == "BM_PlanMyopicMac32c":
                 name = "plan_myopic_mac_32c" if args[0] == "1" else "plan_myopic_mac_32c_exhaustive"  # branch and bound off
+                if len(args) > 1 and args[1] == "2":
+                    name += "_2threads"  # config/da_bsp_planner.yaml's threads; wall time
                 results[name + "_ms"] = round(b["real_time"], 1)
                 results[name + "_updates"] = int(b.get("updates", 0))
             elif base == "BM_DaOverMlInterleaved":

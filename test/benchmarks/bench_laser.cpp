@@ -262,6 +262,7 @@ void BM_PlanMyopicMac32c(benchmark::State& state) {
   o.cost.ambiguity_weight = 10.0;
   o.update = simulatedTrackerOptions().update;
   o.branch_and_bound = state.range(0) != 0;
+  o.threads = static_cast<int>(state.range(1));
   const Se2MotionModel motion{Se2MotionOptions()};
   const Planner planner(motion, model, events, StateSpace::se2(), o);
   std::string best;
@@ -275,7 +276,8 @@ void BM_PlanMyopicMac32c(benchmark::State& state) {
   state.counters["updates"] = static_cast<double>(updates);
   state.SetLabel("best " + best);
 }
-BENCHMARK(BM_PlanMyopicMac32c)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+// range(0): branch and bound; range(1): threads (2: config/da_bsp_planner.yaml's).
+BENCHMARK(BM_PlanMyopicMac32c)->Args({1, 1})->Args({0, 1})->Args({1, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 3 primitives (fwd_1, fwd_2, bwd_1) x 50 observations on range(0) threads (config/da_bsp_planner.yaml: 2).
 void BM_Plan3x50x4c(benchmark::State& state) {

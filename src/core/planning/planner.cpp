@@ -307,7 +307,7 @@ double Planner::laterStepBound(const std::vector<Primitive>& candidates) const {
 
 Planner::Extension Planner::firstStep(const Gmm& planned, const Primitive& first, const std::optional<Eigen::VectorXd>& goal,
                                       std::chrono::steady_clock::time_point deadline, Gmm* propagated, std::vector<Rollout>* out,
-                                      std::vector<SampleOutcome>* kept, double threshold) const {
+                                      std::vector<SampleOutcome>* kept, double threshold, bool parallel) const {
   *propagated = propagate(planned, motion_, first);
   normalize(*propagated);
   const double n = options_.samples;
@@ -315,22 +315,37 @@ Planner::Extension Planner::firstStep(const Gmm& planned, const Primitive& first
   const double pending = stepBound(first, planned.size());
   double sum = n * pending;
   out->assign(options_.samples, Rollout());
-  for (int s = 0; s < options_.samples; ++s) {
-    if (sum / n >= threshold) {
-      out->resize(s);
-      return {false, sum / n};
-    }
-    checkDeadline(deadline, first, 0, static_cast<std::size_t>(s));
-    std::mt19937_64 rng = stepRng(options_.seed, s, 0);
+  const auto simulate = [&](std::size_t s) {
+    checkDeadline(deadline, first, 0, s);
+    std::mt19937_64 rng = stepRng(options_.seed, static_cast<int>(s), 0);
     Rollout& r = (*out)[s];
     r.truth = drawTruth(*propagated, rng, &r.floor);
-    SampleOutcome o = observe(*propagated, r.truth, r.floor, first.controlCost(), goal, rng, &r.pruned);
+    return observe(*propagated, r.truth, r.floor, first.controlCost(), goal, rng, &r.pruned);
+  };
+  const auto take = [&](std::size_t s, SampleOutcome o) {  // in the order of the samples, so the sum is too
+    Rollout& r = (*out)[s];
     r.terms = o.cost;
     r.max_cost = o.cost.total;
     r.eta_da = o.eta_da;
     if (kept) kept->push_back(o);
     r.belief = std::move(o.posterior);
     sum += r.terms.total - pending;
+  };
+  const std::size_t samples = static_cast<std::size_t>(options_.samples);
+  if (parallel && options_.threads > 1 && threshold == std::numeric_limits<double>::infinity() && std::isfinite(pending)) {
+    // Nothing can cut the samples short: each draws from its own generator, so they run on the
+    // workers and come out as they would one after another.
+    std::vector<SampleOutcome> outcomes(samples);
+    forEach(samples, [&](std::size_t s) { outcomes[s] = simulate(s); });
+    for (std::size_t s = 0; s < samples; ++s) take(s, std::move(outcomes[s]));
+    return {true, sum / n};
+  }
+  for (std::size_t s = 0; s < samples; ++s) {
+    if (sum / n >= threshold) {
+      out->resize(s);
+      return {false, sum / n};
+    }
+    take(s, simulate(s));
   }
   return {true, sum / n};
 }
@@ -460,6 +475,10 @@ PlanResult Planner::planMyopic(const Gmm& planned, const std::vector<Primitive>&
   });
   Incumbent incumbent;
   std::vector<std::size_t> updates(C, 0);
+  // With the bound, the first candidate alone (it sets the incumbent every other is measured
+  // against: scored beside it, the second would run without one), its samples over the workers; then
+  // the rest in parallel.
+  const std::size_t alone = options_.branch_and_bound ? 1 : 0;
   const auto score = [&](std::size_t k) {
     const std::size_t a = order[k];
     PrimitiveScore& e = result.scores[a];
@@ -467,16 +486,13 @@ PlanResult Planner::planMyopic(const Gmm& planned, const std::vector<Primitive>&
     const double threshold = options_.branch_and_bound ? incumbent.get() : std::numeric_limits<double>::infinity();
     std::vector<Rollout> rollouts;
     const Extension step = firstStep(planned, candidates[a], goal, deadline, &e.propagated, &rollouts,
-                                     options_.keep_samples ? &e.samples : nullptr, threshold);
+                                     options_.keep_samples ? &e.samples : nullptr, threshold, k < alone);
     updates[a] = rollouts.size();
     setStats(summarize(rollouts), prior_dropped, &e);
     e.bounded = !step.complete;
     e.J = step.complete ? e.mean_terms.total : step.bound;
     if (step.complete && !blocked[a]) incumbent.offer(e.J);
   };
-  // With the bound, the first candidate alone (it sets the incumbent every other is measured
-  // against: scored beside it, the second would run without one), then the rest in parallel.
-  const std::size_t alone = options_.branch_and_bound ? 1 : 0;
   if (alone > 0) score(0);
   forEach(C - alone, [&](std::size_t k) { score(alone + k); });
   for (std::size_t u : updates) result.updates += u;

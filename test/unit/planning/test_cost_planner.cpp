@@ -234,6 +234,38 @@ TEST(PlannerBranchAndBound, TheSameChoiceWithFewerUpdates) {
   }
 }
 
+// The candidate scored alone sets the first incumbent, with no bound to cut its samples short, so with
+// the node's two threads its samples run on both: its J, and every J scored in full, to the bit as one
+// thread sums them, and its samples in their order (four_floors, where each sample's cost differs).
+TEST(PlannerBranchAndBound, TheFirstCandidatesSamplesOnTheWorkersSumAsOneThreadDoes) {
+  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
+  const SceneEvents events(w);
+  const Se2MotionModel motion{Se2MotionOptions()};
+  const Gmm prior = loadBelief(sourcePath("config/scenarios/four_floors.yaml"), 4);
+  const std::vector<Primitive> candidates = loadPrimitives(sourcePath("config/primitives.yaml"));
+  PlannerOptions o;
+  o.samples = 10;
+  o.cost.ambiguity_weight = 10.0;
+  o.keep_samples = true;
+  const PlanResult one = Planner(motion, model, events, StateSpace::se2(), o).plan(prior, candidates);
+  o.threads = 2;
+  const PlanResult two = Planner(motion, model, events, StateSpace::se2(), o).plan(prior, candidates);
+  ASSERT_EQ(two.best, one.best);
+  int complete = 0;
+  for (std::size_t a = 0; a < candidates.size(); ++a) {
+    if (one.scores[a].bounded || two.scores[a].bounded) continue;  // a bound depends on when the incumbent came
+    ++complete;
+    EXPECT_EQ(two.scores[a].J, one.scores[a].J) << candidates[a].name;
+    EXPECT_EQ(two.scores[a].mean_terms.ambiguity, one.scores[a].mean_terms.ambiguity) << candidates[a].name;
+    ASSERT_EQ(two.scores[a].samples.size(), one.scores[a].samples.size()) << candidates[a].name;
+    for (std::size_t k = 0; k < one.scores[a].samples.size(); ++k)
+      EXPECT_EQ(two.scores[a].samples[k].cost.total, one.scores[a].samples[k].cost.total)
+          << candidates[a].name << " sample " << k;
+  }
+  EXPECT_GE(complete, 1);
+}
+
 // A primitive that drives into a wall in every mode is never chosen, though its J is the least: at the
 // four_floors elevator, with a goal behind the corridor's wall where "left_3" leads.
 TEST(PlannerCollisions, APrimitiveIntoAWallIsNotChosen) {

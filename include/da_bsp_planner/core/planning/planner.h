@@ -136,11 +136,12 @@ class Planner {
   };
   // Step 0 of every sample (horizon 1 is this alone) into `out`, until the bound on the mean cost
   // reaches `threshold` (horizon 1's branch and bound; infinity: every sample); each sample's outcome
-  // into `kept` when given.
+  // into `kept` when given; `parallel`: the samples over the workers, when nothing can cut them short
+  // (the candidate scored alone, that sets the first incumbent).
   Extension firstStep(const Gmm& planned, const Primitive& first, const std::optional<Eigen::VectorXd>& goal,
                       std::chrono::steady_clock::time_point deadline, Gmm* propagated, std::vector<Rollout>* out,
-                      std::vector<SampleOutcome>* kept = nullptr,
-                      double threshold = std::numeric_limits<double>::infinity()) const;
+                      std::vector<SampleOutcome>* kept = nullptr, double threshold = std::numeric_limits<double>::infinity(),
+                      bool parallel = false) const;
   // Step h, primitive `p`, from every sample of `prev` into `next`, until the bound reaches `threshold`.
   Extension extend(const std::vector<Rollout>& prev, const Primitive& p, int h, Descent& d, double threshold, double rest,
                    std::vector<Rollout>* next) const;
