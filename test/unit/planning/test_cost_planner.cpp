@@ -3,7 +3,9 @@
 #include <cstdio>
 
 #include <cmath>
+#include <optional>
 #include <utility>
+#include <vector>
 
 #include "da_bsp_planner/core/belief/belief_io.h"
 #include "da_bsp_planner/core/laser/global_search.h"
@@ -234,23 +236,33 @@ TEST(PlannerBranchAndBound, TheSameChoiceWithFewerUpdates) {
   }
 }
 
+// four_floors with the simulated SICK, its scenario's 4-component belief and the shipped primitives.
+struct FourFloors {
+  World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
+  LaserModel model{w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions()};
+  SceneEvents events{w};
+  Se2MotionModel motion{Se2MotionOptions()};
+  Gmm prior = loadBelief(sourcePath("config/scenarios/four_floors.yaml"), 4);
+  std::vector<Primitive> candidates = loadPrimitives(sourcePath("config/primitives.yaml"));
+
+  PlanResult plan(const PlannerOptions& o, const std::optional<Eigen::VectorXd>& goal = std::nullopt) const {
+    return Planner(motion, model, events, StateSpace::se2(), o).plan(prior, candidates, goal);
+  }
+};
+
 // The candidate scored alone sets the first incumbent, with no bound to cut its samples short, so with
 // the node's two threads its samples run on both: its J, and every J scored in full, to the bit as one
 // thread sums them, and its samples in their order (four_floors, where each sample's cost differs).
 TEST(PlannerBranchAndBound, TheFirstCandidatesSamplesOnTheWorkersSumAsOneThreadDoes) {
-  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
-  const SceneEvents events(w);
-  const Se2MotionModel motion{Se2MotionOptions()};
-  const Gmm prior = loadBelief(sourcePath("config/scenarios/four_floors.yaml"), 4);
-  const std::vector<Primitive> candidates = loadPrimitives(sourcePath("config/primitives.yaml"));
+  const FourFloors f;
+  const std::vector<Primitive>& candidates = f.candidates;
   PlannerOptions o;
   o.samples = 10;
   o.cost.ambiguity_weight = 10.0;
   o.keep_samples = true;
-  const PlanResult one = Planner(motion, model, events, StateSpace::se2(), o).plan(prior, candidates);
+  const PlanResult one = f.plan(o);
   o.threads = 2;
-  const PlanResult two = Planner(motion, model, events, StateSpace::se2(), o).plan(prior, candidates);
+  const PlanResult two = f.plan(o);
   ASSERT_EQ(two.best, one.best);
   int complete = 0;
   for (std::size_t a = 0; a < candidates.size(); ++a) {
@@ -269,18 +281,12 @@ TEST(PlannerBranchAndBound, TheFirstCandidatesSamplesOnTheWorkersSumAsOneThreadD
 // A primitive that drives into a wall in every mode is never chosen, though its J is the least: at the
 // four_floors elevator, with a goal behind the corridor's wall where "left_3" leads.
 TEST(PlannerCollisions, APrimitiveIntoAWallIsNotChosen) {
-  const World w = loadWorld(sourcePath("config/worlds/four_floors.yaml"));
-  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), simulatedLaserOptions());
-  const SceneEvents events(w);
-  const Se2MotionModel motion{Se2MotionOptions()};
-  const Gmm prior = loadBelief(sourcePath("config/scenarios/four_floors.yaml"), 4);
-  std::vector<Primitive> candidates = loadPrimitives(sourcePath("config/primitives.yaml"));
-  candidates.push_back({"left_3", {Eigen::Vector3d(0.0, 0.0, M_PI / 2), Eigen::Vector3d(3.0, 0.0, 0.0)}});
+  FourFloors f;
+  f.candidates.push_back({"left_3", {Eigen::Vector3d(0.0, 0.0, M_PI / 2), Eigen::Vector3d(3.0, 0.0, 0.0)}});
   PlannerOptions o;
   o.samples = 10;
   o.cost.goal_weight = 100.0;
-  const PlanResult r =
-      Planner(motion, model, events, StateSpace::se2(), o).plan(prior, candidates, Eigen::VectorXd(Eigen::Vector2d(2.0, 3.0)));
+  const PlanResult r = f.plan(o, Eigen::VectorXd(Eigen::Vector2d(2.0, 3.0)));
   const PrimitiveScore& left = r.scores.back();
   for (const PrimitiveScore& s : r.scores)
     std::printf("[plan] %s: J %.2f, collision risk %.2f%s\n", s.primitive.name.c_str(), s.J, s.collision_risk,
@@ -295,7 +301,8 @@ TEST(PlannerCollisions, APrimitiveIntoAWallIsNotChosen) {
   EXPECT_NE(r.scores[r.best].primitive.name, "left_3");
   EXPECT_FALSE(r.scores[r.best].blocked);
   // Every candidate blocked: the plan fails, saying why.
-  EXPECT_THROW(Planner(motion, model, events, StateSpace::se2(), o).plan(prior, {candidates.back()}), std::runtime_error);
+  f.candidates = {f.candidates.back()};
+  EXPECT_THROW(f.plan(o), std::runtime_error);
 }
 
 TEST_F(PlannerTest, RejectsAnEmptyCandidateList) {
