@@ -71,7 +71,7 @@ max_components: 32
 # planning (Algorithm 1)
 samples: 30                # simulated observations per primitive (code default: 50)
 seed: 1                    # same seed, same plan
-threads: 2                 # primitives evaluated in parallel (code default: 1)
+threads: 2                 # primitives evaluated in parallel, and the first-scored one's samples (code default: 1)
 horizon: 1                 # primitives per scored sequence: 1 myopic, 2+ non-myopic (open-loop sequences)
 hypothesis_budget: 0       # components kept per simulated posterior (0: max_components)
 branch_and_bound: true     # stop scoring candidates and sequences that cannot beat the best (same choice, fewer updates)

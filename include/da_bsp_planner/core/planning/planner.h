@@ -31,7 +31,7 @@ namespace da_bsp {
 struct PlannerOptions {
   int samples = 50;                   // simulated observations per primitive, >= 1
   std::uint64_t seed = 1;             // same seed, same plan
-  int threads = 1;                    // primitives evaluated in parallel, >= 1
+  int threads = 1;                    // primitives (and the first-scored one's samples) in parallel, >= 1
   double truth_gate_squared = 11.34;  // squared Mahalanobis radius within which a component holds the true pose
   double lost_eta = 0.01;             // eta_da below this counts as the true mode lost (truth_lost)
   int max_draws = 20;                 // draws of a simulated true pose until one is admissible (then the last)
