@@ -25,51 +25,70 @@ void ScanMatcherOptions::validate() const {
 namespace {
 
 // The MAP problem of one match for Ceres' TinySolver (a dense Levenberg-Marquardt for small problems,
-// without the general solver's per-solve set-up, which cost more than the 60 returns): the scan's
-// robustified residuals, then the whitened prior's three.
+// without the general solver's per-solve set-up, which cost more than the 60 returns). TinySolver
+// uses the residuals r and Jacobian J only through J^T J, J^T r and r^T r, so the scan's hundreds of
+// rows come to it as four with the same three: R and g with R^T R = J^T J and R^T g = J^T r, and one
+// row of r^T r - g^T g with no gradient. Then the whitened prior's three rows. Its J^T J on the full
+// Jacobian (Eigen's general product, with packing) was an eighth of an update.
 struct MatchProblem {
   using Scalar = double;
-  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = 3 };
+  enum { NUM_RESIDUALS = 7, NUM_PARAMETERS = 3 };
 
   MatchProblem(const ScanCost& scan, const Eigen::Vector3d& mean, const Eigen::Matrix3d& sqrt_info)
-      : scan_(scan), mean_(mean), sqrt_info_(sqrt_info), n_(scan.num_residuals()), residuals_(n_), row_major_(3 * n_) {}
+      : scan_(scan), mean_(mean), sqrt_info_(sqrt_info) {}
 
-  int NumResiduals() const { return n_ + 3; }
+  int NumResiduals() const { return NUM_RESIDUALS; }
 
-  // `jacobian`: column-major, NumResiduals() x 3 (TinySolver's layout; ScanCost's is row-major).
-  // TinySolver evaluates an accepted step twice, the cost and then the Jacobian at the same x: the
-  // Jacobian costs the scan little more than its residuals, so each evaluation keeps both and the
-  // second is a copy (a third of a match's time).
+  // `jacobian`: column-major, 7 x 3 (TinySolver's layout). TinySolver evaluates an accepted step
+  // twice, the cost and then the Jacobian at the same x, so each evaluation is kept for the second.
   bool operator()(const double* x, double* residuals, double* jacobian) const {
     if (!(valid_ && x[0] == x_[0] && x[1] == x_[1] && x[2] == x_[2])) {
-      double* row_major = row_major_.data();
-      valid_ = scan_.Evaluate(&x, residuals_.data(), &row_major);
-      if (!valid_) return false;
+      ScanCost::NormalEquations n;
+      scan_.normalEquations(x, &n);
+      compress(n);
+      valid_ = true;
       std::copy(x, x + 3, x_);
     }
-    std::copy(residuals_.begin(), residuals_.end(), residuals);
+    std::copy(g_.data(), g_.data() + 3, residuals);
+    residuals[3] = rest_;
     const Eigen::Vector3d d(x[0] - mean_.x(), x[1] - mean_.y(), wrapAngle(x[2] - mean_.z()));
-    Eigen::Map<Eigen::Vector3d>(residuals + n_) = sqrt_info_ * d;
+    Eigen::Map<Eigen::Vector3d>(residuals + 4) = sqrt_info_ * d;
     if (jacobian) {
-      const int rows = n_ + 3;
-      for (int k = 0; k < n_; ++k)
-        for (int c = 0; c < 3; ++c) jacobian[c * rows + k] = row_major_[3 * k + c];
-      for (int i = 0; i < 3; ++i)
-        for (int c = 0; c < 3; ++c) jacobian[c * rows + n_ + i] = sqrt_info_(i, c);
+      Eigen::Map<Eigen::Matrix<double, 7, 3>> J(jacobian);
+      J.topRows<3>() = R_;
+      J.row(3).setZero();
+      J.bottomRows<3>() = sqrt_info_;
     }
     return true;
   }
 
  private:
+  // R and g from J^T J = P^T L D L^T P (pivoted, so a scan that leaves a direction free is exact): R =
+  // D^1/2 L^T P, g = D^-1/2 L^-1 P J^T r, a pivot below 1e-12 of the largest dropped with its row.
+  void compress(const ScanCost::NormalEquations& n) const {
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(n.jtj);
+    const Eigen::Vector3d D = ldlt.vectorD();
+    const Eigen::Vector3d c = ldlt.matrixL().solve(ldlt.transpositionsP() * n.jtr);
+    const Eigen::Matrix3d LtP = Eigen::Matrix3d(ldlt.matrixU()) * (ldlt.transpositionsP() * Eigen::Matrix3d::Identity());
+    const double floor = 1e-12 * D.maxCoeff();
+    for (int i = 0; i < 3; ++i) {
+      const bool kept = D[i] > floor && D[i] > 0.0;
+      const double root = kept ? std::sqrt(D[i]) : 0.0;
+      R_.row(i) = root * LtP.row(i);
+      g_[i] = kept ? c[i] / root : 0.0;
+    }
+    rest_ = std::sqrt(std::max(0.0, n.rtr - g_.squaredNorm()));
+  }
+
   const ScanCost& scan_;
   Eigen::Vector3d mean_;
   Eigen::Matrix3d sqrt_info_;
-  int n_;
   // The last evaluation: one solve per problem object, not shared between threads.
   mutable bool valid_ = false;
   mutable double x_[3] = {0.0, 0.0, 0.0};
-  mutable std::vector<double> residuals_;
-  mutable std::vector<double> row_major_;
+  mutable Eigen::Matrix3d R_;
+  mutable Eigen::Vector3d g_;
+  mutable double rest_ = 0.0;
 };
 
 }  // namespace

@@ -76,6 +76,47 @@ TEST(CeresResiduals, ScanCostMatchesNumericDerivatives) {
   }
 }
 
+// What the scan matcher's solver gets instead of the residuals and Jacobian is their normal
+// equations: they must be J^T J, J^T r and r^T r of Ceres' Evaluate at the same pose, for a return
+// count that fills neither the batch's blocks of 64 nor its four lanes, and 0 for a scan whose
+// returns all land far from every wall (no gradient: the field is flat there).
+TEST(CeresResiduals, ScanCostsNormalEquationsAreThoseOfItsResidualsAndJacobian) {
+  const int n = 120;
+  std::vector<Cell> cells(n * n, Cell::kFree);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      if (std::abs(std::hypot(x + 0.5 - 60.0, y + 0.5 - 60.0) * 0.05 - 2.5) < 0.04) cells[y * n + x] = Cell::kOccupied;
+  const DistanceField field(OccupancyMap(n, n, 0.05, Eigen::Vector2d(-3.0, -3.0), cells), 1.0);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 10; ++k) {
+    std::vector<Eigen::Vector2d> points;
+    for (int b = 0; b < 131; ++b) points.emplace_back(2.5 * u(rng), 2.5 * u(rng));
+    const ScanCost cost(field, points, 0.05, 2.0, 0.3);
+    const Eigen::Vector3d x(0.3 * u(rng), 0.3 * u(rng), M_PI * u(rng));
+    Eigen::VectorXd r(points.size());
+    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> J(points.size(), 3);
+    const double* params[] = {x.data()};
+    double* jacobians[] = {J.data()};
+    ASSERT_TRUE(cost.Evaluate(params, r.data(), jacobians));
+    ScanCost::NormalEquations ne;
+    cost.normalEquations(x.data(), &ne);
+    const Eigen::Matrix3d jtj = J.transpose() * J;
+    EXPECT_LT((ne.jtj - jtj).norm(), 1e-12 * jtj.norm()) << "pose " << k;
+    EXPECT_GT(jtj.norm(), 0.0);
+    EXPECT_LT((ne.jtr - J.transpose() * r).norm(), 1e-12 * (J.transpose() * r).norm() + 1e-300) << "pose " << k;
+    EXPECT_NEAR(ne.rtr, r.squaredNorm(), 1e-12 * r.squaredNorm()) << "pose " << k;
+  }
+  // Every return 10 m out, beyond the map: the field's flat edge.
+  const ScanCost far(field, std::vector<Eigen::Vector2d>(70, Eigen::Vector2d(10.0, 0.0)), 0.05, 2.0);
+  ScanCost::NormalEquations ne;
+  const Eigen::Vector3d origin(0.0, 0.0, 0.0);
+  far.normalEquations(origin.data(), &ne);
+  EXPECT_EQ(ne.jtj.norm(), 0.0);
+  EXPECT_EQ(ne.jtr.norm(), 0.0);
+  EXPECT_GT(ne.rtr, 0.0);
+}
+
 TEST(CeresResiduals, ResidualIsZeroAtTheTruth) {
   const Eigen::Vector3d x(1.0, 2.0, 0.5);
   const Eigen::Vector2d landmark(4.0, 6.0);

@@ -35,8 +35,18 @@ class ScanCost final : public ceres::CostFunction {
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
+  // J^T J, J^T r and r^T r at pose x, without storing J: all a Gauss-Newton step needs (the scan
+  // matcher's TinySolver gets them as an equivalent problem of four rows).
+  struct NormalEquations {
+    Eigen::Matrix3d jtj;
+    Eigen::Vector3d jtr;
+    double rtr = 0.0;
+  };
+  void normalEquations(const double* x, NormalEquations* out) const;
+
  private:
-  void evaluate(const double* x, double* residuals, double* J) const;  // J row-major, or null
+  // Any of residuals, J (row-major) and normal may be null.
+  void evaluate(const double* x, double* residuals, double* J, NormalEquations* normal) const;
 
   const DistanceField& field_;
   std::vector<Eigen::Vector2d> points_;
