@@ -102,6 +102,37 @@ void sumScoresInside(const LaserModel::ScoreGrid& grid, const double* u0, const 
   }
 }
 
+// The same for poses some of whose returns fall outside the grid, each such return scoring the
+// grid's `outside`: the cell index is taken only where the return is inside, so the lanes load
+// from the grid alone.
+DA_BSP_VECTOR_CLONES
+void sumScoresAtEdge(const LaserModel::ScoreGrid& grid, const double* u0, const double* v0, std::size_t n, const double* bu,
+                     const double* bv, std::size_t n_beams, float* sums) {
+  const float* values = grid.values.data();
+  const std::size_t width = static_cast<std::size_t>(grid.width);
+  const double w = grid.width, h = grid.height;
+  const float outside = grid.outside;
+  auto at = [&](double u, double v) {
+    const bool in = u >= 0.0 && v >= 0.0 && u < w && v < h;
+    const std::size_t cell =
+        in ? static_cast<std::size_t>(static_cast<int>(v)) * width + static_cast<std::size_t>(static_cast<int>(u)) : 0;
+    return in ? values[cell] : outside;
+  };
+  constexpr std::size_t kLanes = 8;
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    float lane[kLanes] = {};
+    for (std::size_t b = 0; b < n_beams; ++b)
+      for (std::size_t j = 0; j < kLanes; ++j) lane[j] += at(u0[i + j] + bu[b], v0[i + j] + bv[b]);
+    std::copy(lane, lane + kLanes, sums + i);
+  }
+  for (; i < n; ++i) {
+    float sum = 0.0f;
+    for (std::size_t b = 0; b < n_beams; ++b) sum += at(u0[i] + bu[b], v0[i] + bv[b]);
+    sums[i] = sum;
+  }
+}
+
 }  // namespace
 
 std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scene, int count) const {
@@ -129,10 +160,6 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
   const double inv_res = 1.0 / grid.resolution;
   const std::size_t n_beams = search_beams_.points.size();
   std::vector<double> bu(n_beams), bv(n_beams);  // the returns at one yaw, in cells from the pose
-  struct Scored {
-    Pose2 pose;
-    double score;
-  };
   // The free positions of the lattice inside the scene, the same at every yaw.
   std::vector<Eigen::Vector2d> cells;
   for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
@@ -140,12 +167,23 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
       const Eigen::Vector2d p(x, y);
       if (floor.map->isFree(p) && s.region.contains(p)) cells.push_back(p);
     }
-  std::vector<Scored> scored;
-  scored.reserve(cells.size() * static_cast<std::size_t>(n_yaw));
-  std::vector<double> u0(cells.size()), v0(cells.size()), inside_u(cells.size()), inside_v(cells.size());
-  std::vector<float> inside_sums(cells.size());
-  std::vector<std::size_t> inside;  // indices into cells
-  inside.reserve(cells.size());
+  const std::size_t n_cells = cells.size();
+  if (n_cells == 0) return {Pose2{start.x(), start.y(), prior.mean[2]}};
+  // Pose k * n_cells + i: cell i at yaw k.
+  std::vector<double> scores(n_cells * static_cast<std::size_t>(n_yaw)), yaws(static_cast<std::size_t>(n_yaw));
+  std::vector<double> u0(n_cells), v0(n_cells);
+  // The poses whose returns all fall inside the grid (most of them: no test per return), then the
+  // others: their cells in cell units, their indices into cells, and their sums.
+  std::vector<double> part_u[2], part_v[2];
+  std::vector<std::size_t> part[2];
+  std::vector<float> part_sums[2];
+  for (int q = 0; q < 2; ++q) {
+    part_u[q].resize(n_cells);
+    part_v[q].resize(n_cells);
+    part_sums[q].resize(n_cells);
+    part[q].reserve(n_cells);
+  }
+  std::vector<float> sums(n_cells);
   for (int k = 0; k < n_yaw; ++k) {
     const double yaw = prior.mean[2] + (n_yaw == 1 ? 0.0 : -yaw_half + 2.0 * yaw_half * k / (n_yaw - 1));
     const double c = std::cos(yaw), sn = std::sin(yaw);
@@ -159,53 +197,51 @@ std::vector<Pose2> LaserLikelihood::searchStarts(const Gaussian& prior, int scen
       v_lo = std::min(v_lo, bv[b]);
       v_hi = std::max(v_hi, bv[b]);
     }
-    const double yaw_offset = wrapAngle(yaw - prior.mean[2]), wrapped = wrapAngle(yaw);
-    // Every return inside the grid (most poses): no test per return, and many poses at once.
-    inside.clear();
-    for (std::size_t i = 0; i < cells.size(); ++i) {
+    const double yaw_offset = wrapAngle(yaw - prior.mean[2]);
+    yaws[static_cast<std::size_t>(k)] = wrapAngle(yaw);
+    for (int q = 0; q < 2; ++q) part[q].clear();
+    for (std::size_t i = 0; i < n_cells; ++i) {
       u0[i] = (cells[i].x() - grid.origin.x()) * inv_res;
       v0[i] = (cells[i].y() - grid.origin.y()) * inv_res;
-      if (u0[i] + u_lo >= 0.0 && v0[i] + v_lo >= 0.0 && u0[i] + u_hi < grid.width && v0[i] + v_hi < grid.height) {
-        inside_u[inside.size()] = u0[i];
-        inside_v[inside.size()] = v0[i];
-        inside.push_back(i);
-      }
+      const int q = u0[i] + u_lo >= 0.0 && v0[i] + v_lo >= 0.0 && u0[i] + u_hi < grid.width && v0[i] + v_hi < grid.height ? 0 : 1;
+      part_u[q][part[q].size()] = u0[i];
+      part_v[q][part[q].size()] = v0[i];
+      part[q].push_back(i);
     }
-    sumScoresInside(grid, inside_u.data(), inside_v.data(), inside.size(), bu.data(), bv.data(), n_beams, inside_sums.data());
-    for (std::size_t j = 0, i = 0; i < cells.size(); ++i) {
-      float sum = 0.0f;
-      if (j < inside.size() && inside[j] == i) {
-        sum = inside_sums[j++];
-      } else {
-        for (std::size_t b = 0; b < n_beams; ++b) {
-          const double u = u0[i] + bu[b], v = v0[i] + bv[b];
-          sum += u >= 0.0 && v >= 0.0 && u < grid.width && v < grid.height
-                     ? grid.values[static_cast<std::size_t>(static_cast<int>(v)) * grid.width +
-                                   static_cast<std::size_t>(static_cast<int>(u))]
-                     : grid.outside;
-        }
-      }
+    sumScoresInside(grid, part_u[0].data(), part_v[0].data(), part[0].size(), bu.data(), bv.data(), n_beams, part_sums[0].data());
+    sumScoresAtEdge(grid, part_u[1].data(), part_v[1].data(), part[1].size(), bu.data(), bv.data(), n_beams, part_sums[1].data());
+    for (int q = 0; q < 2; ++q)
+      for (std::size_t j = 0; j < part[q].size(); ++j) sums[part[q][j]] = part_sums[q][j];
+    double* score = scores.data() + static_cast<std::size_t>(k) * n_cells;
+    for (std::size_t i = 0; i < n_cells; ++i) {
       // Scaled to the full (tempered) beam count, so the prior weighs as it will in the match.
       const Eigen::Vector2d& p = cells[i];
       const Eigen::Vector3d d(p.x() - prior.mean[0], p.y() - prior.mean[1], yaw_offset);
-      scored.push_back({{p.x(), p.y(), wrapped}, scale * sum - 0.5 * d.dot(info * d)});
+      score[i] = scale * sums[i] - 0.5 * d.dot(info * d);
     }
   }
-  if (scored.empty()) return {Pose2{start.x(), start.y(), prior.mean[2]}};
-  // The best first, greedily kept when 1 m or 0.5 rad from those kept: the head of the ranking is
-  // selected and sorted (a few dozen per start usually suffice), the rest only if the head runs out.
-  const auto higher = [](const Scored& a, const Scored& b) { return a.score > b.score; };
-  const std::size_t head = std::min(scored.size(), static_cast<std::size_t>(64 * count));
-  const auto head_end = scored.begin() + static_cast<std::ptrdiff_t>(head);
-  std::nth_element(scored.begin(), head_end - 1, scored.end(), higher);
-  std::sort(scored.begin(), head_end, higher);
+  // The best first, greedily kept when 1 m or 0.5 rad from those kept: `count` passes, each taking
+  // the best pose (the earliest of equals) away from those kept, which is what walking the poses
+  // sorted best first would keep.
+  const auto pose = [&](std::size_t at) {
+    const Eigen::Vector2d& p = cells[at % n_cells];
+    return Pose2{p.x(), p.y(), yaws[at / n_cells]};
+  };
   std::vector<Pose2> out;
-  for (std::size_t i = 0; i < scored.size() && static_cast<int>(out.size()) < count; ++i) {
-    if (i == head) std::sort(scored.begin() + static_cast<std::ptrdiff_t>(head), scored.end(), higher);
-    const Scored& c = scored[i];
-    const bool near = std::any_of(out.begin(), out.end(), [&](const Pose2& q) { return samePlace(q, c.pose, {1.0, 0.5}); });
-    if (!near) out.push_back(c.pose);
+  while (static_cast<int>(out.size()) < count) {
+    std::size_t best = scores.size();
+    double best_score = -std::numeric_limits<double>::infinity();
+    for (std::size_t at = 0; at < scores.size(); ++at) {
+      if (!(scores[at] > best_score)) continue;
+      const Pose2 c = pose(at);
+      if (std::any_of(out.begin(), out.end(), [&](const Pose2& q) { return samePlace(q, c, {1.0, 0.5}); })) continue;
+      best = at;
+      best_score = scores[at];
+    }
+    if (best == scores.size()) break;
+    out.push_back(pose(best));
   }
+  if (out.empty()) out.push_back(Pose2{start.x(), start.y(), prior.mean[2]});
   return out;
 }
 
@@ -214,24 +250,41 @@ bool LaserLikelihood::matchFromMean(const Gaussian& prior, int scene) const {
   return model_.world().scenes.at(scene).region.contains(prior.mean.head<2>()) && spread <= model_.options().match_basin;
 }
 
-LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, const Pose2& start) const {
-  LocalPosterior out;
+bool LaserLikelihood::samePosterior(const LocalPosterior& a, const LocalPosterior& b) const {
+  const LaserModelOptions& o = model_.options();
+  return samePlace(a.posterior.mean, b.posterior.mean, {o.search_step, 2.0 * o.search_yaw_step});
+}
+
+LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, const Pose2& start,
+                                          const std::vector<LocalPosterior>& found) const {
   const World& world = model_.world();
   const Scene& s = world.scenes.at(scene);
   const Floor& floor = world.floors[s.floor];
   const LaserModelOptions& o = model_.options();
-  for (const Solved& done : solved_) {
-    if (done.floor != s.floor || done.prior.mean != prior.mean || done.prior.cov != prior.cov) continue;
-    const Eigen::VectorXd& m = done.local.posterior.mean;
-    if (samePlace(m, start.vector(), {o.search_step, 2.0 * o.search_yaw_step})) return done.local;
+  Solved* done = nullptr;
+  for (Solved& d : solved_) {
+    if (d.floor != s.floor || d.prior.mean != prior.mean || d.prior.cov != prior.cov) continue;
+    if (samePlace(d.local.posterior.mean, start.vector(), {o.search_step, 2.0 * o.search_yaw_step})) {
+      done = &d;
+      break;
+    }
   }
-  const ScanMatch m = model_.matcher().match(beams_, *floor.field, prior, start);
-  out.status = m.status;
-  if (!out.usable()) return out;
-  out.posterior = m.posterior;
-  out.log_likelihood = logLikelihood(out.posterior.mean, scene);
-  solved_.push_back({prior, s.floor, out});
-  return out;
+  if (!done) {
+    LocalPosterior out;
+    const ScanMatch m = model_.matcher().match(beams_, *floor.field, prior, start);
+    out.status = m.status;
+    if (!out.usable()) return out;
+    out.posterior = m.posterior;
+    solved_.push_back({prior, s.floor, out, false});
+    done = &solved_.back();
+  }
+  const bool duplicate =
+      std::any_of(found.begin(), found.end(), [&](const LocalPosterior& f) { return samePosterior(f, done->local); });
+  if (!done->scored && !duplicate) {
+    done->local.log_likelihood = logLikelihood(done->local.posterior.mean, scene);
+    done->scored = true;
+  }
+  return done->local;
 }
 
 LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
@@ -248,13 +301,10 @@ std::vector<LocalPosterior> LaserLikelihood::solveAll(const Gaussian& prior, int
   if (matchFromMean(prior, scene)) return {solve(prior, scene)};
   std::vector<LocalPosterior> out;
   for (const Pose2& start : searchStarts(prior, scene, model_.options().search_starts)) {
-    LocalPosterior local = solveFrom(prior, scene, start);
+    LocalPosterior local = solveFrom(prior, scene, start, out);
     if (!local.usable()) continue;
     // Two starts that converge to one optimum are one hypothesis.
-    const bool seen = std::any_of(out.begin(), out.end(), [&](const LocalPosterior& o) {
-      return samePlace(o.posterior.mean, local.posterior.mean,
-                       {model_.options().search_step, 2.0 * model_.options().search_yaw_step});
-    });
+    const bool seen = std::any_of(out.begin(), out.end(), [&](const LocalPosterior& o) { return samePosterior(o, local); });
     if (!seen) out.push_back(std::move(local));
   }
   if (out.empty()) out.push_back(LocalPosterior());

@@ -72,7 +72,12 @@ class LaserLikelihood final : public ObservationLikelihood {
   std::vector<Pose2> searchStarts(const Gaussian& prior, int scene, int count) const;
   // Whether a plain match from the mean suits (the mean in the scene, the prior within the basin).
   bool matchFromMean(const Gaussian& prior, int scene) const;
-  LocalPosterior solveFrom(const Gaussian& prior, int scene, const Pose2& start) const;
+  // The match from `start`; its log-likelihood too unless the match lands on one of `found` (a
+  // duplicate its caller drops: the see-through check's ray casts are most of a log-likelihood).
+  LocalPosterior solveFrom(const Gaussian& prior, int scene, const Pose2& start,
+                           const std::vector<LocalPosterior>& found = {}) const;
+  // Whether two optima of one scene's search are one hypothesis.
+  bool samePosterior(const LocalPosterior& a, const LocalPosterior& b) const;
 
   const LaserModel& model_;
   BeamSet beams_;
@@ -85,6 +90,7 @@ class LaserLikelihood final : public ObservationLikelihood {
     Gaussian prior;
     int floor;
     LocalPosterior local;
+    bool scored;  // local.log_likelihood holds the log-likelihood at its mean
   };
   mutable std::vector<Solved> solved_;
 };
