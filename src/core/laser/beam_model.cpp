@@ -130,7 +130,7 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
                                  ? throughShare(*raycaster, field, origin, ray / range, range - options_.see_through_margin,
                                                 range, options_.see_through_tolerance, options_.sigma_hit)
                                  : 0.0;
-      sum += hit + through * (random - hit);
+      sum += through > 0.0 ? hit + through * (random - hit) : hit;  // 0 x -inf is NaN where z_rand is 0
     }
   }
   return tempering(beams.points.size()) * sum;

@@ -39,6 +39,26 @@ TEST(BeamModel, TableMatchesTheFormula) {
   }
 }
 
+// A model without a random part (z_rand 0, which the options allow) and the see-through check on:
+// a return whose ray is clear adds its hit part alone, so the scan's log-likelihood is not NaN (its
+// share of a random reading, 0 x -inf, was, for every clear ray). two_rooms, a noise-free scan at its
+// truth and 2 cm off.
+TEST(BeamModel, WithoutARandomPartTheSeeThroughCheckScoresClearRaysByTheirHits) {
+  const World w = loadWorld(sourcePath("config/worlds/two_rooms.yaml"));
+  LaserModelOptions o = simulatedLaserOptions();
+  o.beams.z_rand = 0.0;
+  o.beams.z_max = 0.1;
+  o.beams.sigma_hit = 0.3;  // so that a pose off by centimetres keeps every return finite
+  const LaserModel model(w, Pose2{0.1, 0.0, 0.0}, sickLayout(), o);
+  const Pose2 truth{3.0, 5.5, 1.2};
+  const auto z = model.bind(model.expectedScan(truth, 0));
+  const double at_truth = z->logLikelihood(truth.vector(), 0);
+  const BeamModel& bm = model.beamModel();
+  EXPECT_TRUE(std::isfinite(at_truth)) << at_truth;
+  EXPECT_NEAR(at_truth, bm.logLikelihood(z->beams(), truth, *w.floors[0].field), 1e-9);
+  EXPECT_FALSE(std::isnan(z->logLikelihood(Eigen::Vector3d(3.0, 5.52, 1.2), 0)));
+}
+
 // sigma_hit matched to the simulated sensor (1-2 cm range noise) and the maps' 5 cm cells; its
 // returns are independent (ray-cast on the exact map, independent noise), so no tempering: these tests
 // check the matcher and its Laplace covariance under the model's own assumptions.
