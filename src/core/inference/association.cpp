@@ -66,6 +66,27 @@ struct Hypothesis {
 // either (prune_relative's 7 nats at 1e-3, and a refine moves an evidence by a few nats at most).
 constexpr double kRefineMargin = 15.0;
 
+// Scores the bound-only hypotheses (LocalPosterior::bound_only: their log weight an upper bound),
+// highest `key` first, while their key reaches `bar`, each scored one raising the bar to its exact
+// key less `slack`. A score only lowers a key, so every hypothesis whose exact key reaches the final
+// bar is scored, the best one with it.
+template <typename Key, typename Rescore>
+void scoreDownTo(std::vector<Hypothesis>& hypotheses, const Key& key, double bar, double slack, const Rescore& rescore) {
+  std::vector<std::size_t> open;
+  for (std::size_t k = 0; k < hypotheses.size(); ++k)
+    if (hypotheses[k].local.bound_only) open.push_back(k);
+  std::sort(open.begin(), open.end(), [&](std::size_t a, std::size_t b) {
+    const double ka = key(hypotheses[a]), kb = key(hypotheses[b]);
+    return ka > kb || (ka == kb && a < b);
+  });
+  for (std::size_t k : open) {
+    Hypothesis& h = hypotheses[k];
+    if (!(key(h) >= bar)) break;
+    rescore(h);
+    bar = std::max(bar, key(h) - slack);
+  }
+}
+
 // log w_ij of one hypothesis under `policy`, or -inf when it cannot explain z.
 double logWeight(AssociationPolicy policy, const Component& prior, int scene, const LocalPosterior& local,
                  const ObservationLikelihood& likelihood, const EventLikelihood& events, const StateSpace& space,
@@ -79,8 +100,9 @@ double logWeight(AssociationPolicy policy, const Component& prior, int scene, co
   }
   const double p = events.expectedProbability(scene, local.posterior);
   if (!(p >= min_event_probability)) return minus_inf;
-  // The returns whose part of the scene earlier updates weighed already count in those weights.
-  const double repeated = likelihood.repeatedLogLikelihood(local.posterior.mean, scene);
+  // The returns whose part of the scene earlier updates weighed already count in those weights (a
+  // bound-only log-likelihood bounds what is left without them).
+  const double repeated = local.bound_only ? 0.0 : likelihood.repeatedLogLikelihood(local.posterior.mean, scene);
   if (local.log_evidence) return *local.log_evidence - repeated + std::log(p);
   // Laplace's method for the integral of eq:wi_def around the MAP x*.
   return local.log_likelihood - repeated + logDensity(prior.gaussian(), local.posterior.mean, space) +
@@ -100,6 +122,12 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
   result.support = static_cast<std::size_t>(events.numScenes()) * prior.size();
   std::vector<Hypothesis> hypotheses;
   bool informed = false;  // some hypothesis's solve had the returns to say something
+  const auto rescore = [&](Hypothesis& h) {
+    const Component& c = normalized_prior.components[h.prior_index];
+    likelihood.score(h.scene, &h.local);
+    h.log_weight = std::log(c.weight) +
+                   logWeight(options.policy, c, h.scene, h.local, likelihood, events, space, options.min_event_probability);
+  };
   for (std::size_t j = 0; j < normalized_prior.size(); ++j) {
     const Component& c = normalized_prior.components[j];
     if (!(c.weight > 0.0)) continue;
@@ -118,6 +146,11 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
         from_j.push_back({static_cast<int>(j), i, std::log(c.weight) + log_w, local});
       }
     }
+    if (options.policy == AssociationPolicy::kMl) {
+      for (Hypothesis& h : from_j) rescore(h);
+      from_j.erase(std::remove_if(from_j.begin(), from_j.end(), [](const Hypothesis& h) { return !std::isfinite(h.log_weight); }),
+                   from_j.end());
+    }
     if (options.policy == AssociationPolicy::kMl && from_j.size() > 1) {
       const auto best = std::max_element(from_j.begin(), from_j.end(),
                                          [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight < b.log_weight; });
@@ -125,21 +158,42 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
     }
     hypotheses.insert(hypotheses.end(), from_j.begin(), from_j.end());
   }
-  // The hypotheses that may keep weight, integrated where the model does better than Laplace.
+  const auto drop = [&](auto what) {
+    hypotheses.erase(std::remove_if(hypotheses.begin(), hypotheses.end(), what), hypotheses.end());
+  };
+  const auto not_finite = [](const Hypothesis& h) { return !std::isfinite(h.log_weight); };
+  // The hypotheses that may keep weight, scored exactly (within the margin of the best that neither a
+  // refine nor the pruning crosses), then integrated where the model does better than Laplace.
   if (options.policy != AssociationPolicy::kPoint && !hypotheses.empty()) {
-    double best = -std::numeric_limits<double>::infinity();
+    const double minus_inf = -std::numeric_limits<double>::infinity();
+    const auto weight = [](const Hypothesis& h) { return h.log_weight; };
+    const auto evidence = [&](const Hypothesis& h) {
+      return h.log_weight - std::log(normalized_prior.components[h.prior_index].weight);
+    };
+    const double margin = std::max(kRefineMargin, -std::log(options.prune_relative));
+    double best = minus_inf;
+    for (const Hypothesis& h : hypotheses)
+      if (!h.local.bound_only) best = std::max(best, h.log_weight);
+    scoreDownTo(hypotheses, weight, best - margin, margin, rescore);
+    drop(not_finite);
+    best = minus_inf;
     for (const Hypothesis& h : hypotheses) best = std::max(best, h.log_weight);
     for (Hypothesis& h : hypotheses) {
-      if (h.log_weight < best - kRefineMargin) continue;
+      if (h.local.bound_only || h.log_weight < best - kRefineMargin) continue;
       const Component& c = normalized_prior.components[h.prior_index];
       likelihood.refine(c.gaussian(), h.scene, &h.local);
       if (h.local.log_evidence)
         h.log_weight = std::log(c.weight) +
                        logWeight(options.policy, c, h.scene, h.local, likelihood, events, space, options.min_event_probability);
     }
-    hypotheses.erase(
-        std::remove_if(hypotheses.begin(), hypotheses.end(), [](const Hypothesis& h) { return !std::isfinite(h.log_weight); }),
-        hypotheses.end());
+    drop(not_finite);
+    // And those whose evidence may be the best (UpdateResult::log_best, the weight without the
+    // prior's); the others would be pruned.
+    double best_evidence = minus_inf;
+    for (const Hypothesis& h : hypotheses)
+      if (!h.local.bound_only) best_evidence = std::max(best_evidence, evidence(h));
+    scoreDownTo(hypotheses, evidence, best_evidence, 0.0, rescore);
+    drop([](const Hypothesis& h) { return h.local.bound_only || !std::isfinite(h.log_weight); });
   }
 
   if (hypotheses.empty()) {

@@ -280,11 +280,30 @@ LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, cons
   }
   const bool duplicate =
       std::any_of(found.begin(), found.end(), [&](const LocalPosterior& f) { return samePosterior(f, done->local); });
-  if (!done->scored && !duplicate) {
-    done->local.log_likelihood = logLikelihood(done->local.posterior.mean, scene);
-    done->scored = true;
+  if (!done->bounded && !duplicate) {
+    LocalPosterior& local = done->local;
+    const BeamModel& bm = model_.beamModel();
+    if (floor.raycaster && bm.options().see_through_margin > 0.0) {
+      // The returns' hit parts alone: the see-through check only moves a return towards random,
+      // below its hit part, and the repeated returns take at least their random part away.
+      const Pose2 x{local.posterior.mean[0], local.posterior.mean[1], local.posterior.mean[2]};
+      local.log_likelihood = bm.logLikelihood(beams_, x, *floor.field);
+      if (!repeated_.points.empty())
+        local.log_likelihood -=
+            bm.tempering(beams_.points.size()) * static_cast<double>(repeated_.points.size()) * bm.logRandom();
+      local.bound_only = true;
+    } else {
+      local.log_likelihood = logLikelihood(local.posterior.mean, scene);  // as cheap as a bound
+    }
+    done->bounded = true;
   }
   return done->local;
+}
+
+void LaserLikelihood::score(int scene, LocalPosterior* local) const {
+  if (!local->bound_only) return;
+  local->log_likelihood = logLikelihood(local->posterior.mean, scene);
+  local->bound_only = false;
 }
 
 LocalPosterior LaserLikelihood::solve(const Gaussian& prior, int scene) const {
@@ -319,6 +338,7 @@ void LaserLikelihood::refine(const Gaussian& prior, int scene, LocalPosterior* l
   // Along the loosest direction, the beam model times the prior is summed over a line of poses in
   // half sigmas out to 3 of the prior's sigmas there, as the global search does along a plateau.
   if (local->status != SolveStatus::kDegenerate) return;
+  score(scene, local);
   const Eigen::Matrix3d cov = local->posterior.cov;
   const StateSpace se2 = StateSpace::se2();
   const Floor& floor = model_.world().floors[model_.world().scenes.at(scene).floor];

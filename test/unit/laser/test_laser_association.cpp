@@ -224,5 +224,89 @@ TEST(LaserSymmetry, WideComponentsInIdenticalCorridorsKeepTheirWeights) {
   EXPECT_LE(apart, trials / 100);
 }
 
+// The laser's solves leave each hypothesis's log-likelihood as a bound (its returns without the
+// see-through ray casts, LocalPosterior::bound_only), and the update scores exactly only those that
+// may keep weight. On the real Wean map with the real laser's tempered model: 24 wide components over
+// the building and one at the truth. The update that scores only some of them ends as the update
+// that scores all of them, and it scores fewer.
+class ForwardingLikelihood : public ObservationLikelihood {
+ public:
+  ForwardingLikelihood(const ObservationLikelihood& inner, bool eager) : inner_(inner), eager_(eager) {}
+  double logLikelihood(const Eigen::VectorXd& x, int scene) const override { return inner_.logLikelihood(x, scene); }
+  LocalPosterior solve(const Gaussian& prior, int scene) const override { return finish(inner_.solve(prior, scene), scene); }
+  std::vector<LocalPosterior> solveAll(const Gaussian& prior, int scene) const override {
+    std::vector<LocalPosterior> out = inner_.solveAll(prior, scene);
+    for (LocalPosterior& l : out) l = finish(l, scene);
+    return out;
+  }
+  void refine(const Gaussian& prior, int scene, LocalPosterior* local) const override { inner_.refine(prior, scene, local); }
+  double repeatedLogLikelihood(const Eigen::VectorXd& x, int scene) const override {
+    return inner_.repeatedLogLikelihood(x, scene);
+  }
+  void score(int scene, LocalPosterior* local) const override {
+    if (local->bound_only) ++scored;
+    inner_.score(scene, local);
+  }
+  mutable int bounds = 0, scored = 0, looser = 0;  // bound-only solves, scored, bounds 0.1 nat above the score
+
+ private:
+  LocalPosterior finish(LocalPosterior l, int scene) const {
+    if (!l.bound_only) return l;
+    ++bounds;
+    if (!eager_) return l;
+    const double bound = l.log_likelihood;
+    inner_.score(scene, &l);
+    EXPECT_LE(l.log_likelihood, bound + 1e-9);
+    if (l.log_likelihood < bound - 0.1) ++looser;
+    return l;
+  }
+  const ObservationLikelihood& inner_;
+  bool eager_;
+};
+
+TEST(LaserBoundedScores, TheUpdateScoresWhatMayKeepWeightAndEndsAsScoringEveryHypothesis) {
+  SKIP_WITHOUT_SHARED_DATA();
+  const World world = loadWorld(sourcePath("config/worlds/wean.yaml"));
+  const LaserModel model(world, Pose2{0.1, 0.0, 0.0}, sickLayout(), LaserModelOptions());
+  const SceneEvents events(world);
+  const OccupancyMap& map = *world.floors[0].map;
+  const double x0 = map.origin().x(), y0 = map.origin().y();
+  const double x1 = x0 + map.width() * map.resolution(), y1 = y0 + map.height() * map.resolution();
+  std::mt19937_64 rng(3);
+  const Eigen::Matrix3d wide = Eigen::Vector3d(0.8 * 0.8, 0.8 * 0.8, 0.15 * 0.15).asDiagonal();
+  int bounds = 0, scored = 0, looser = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const Pose2 truth = freePoseIn(world, x0, x1, y0, y1, rng);
+    Gmm prior;
+    prior.components.push_back(makeComponent(1.0, truth.vector() + Eigen::Vector3d(0.3, -0.2, 0.05), wide));
+    for (int k = 0; k < 24; ++k)
+      prior.components.push_back(makeComponent(1.0, freePoseIn(world, x0, x1, y0, y1, rng).vector(), wide));
+    const LaserScan scan = noisyScan(model, truth, 0, 0.02, rng);
+    const auto z_lazy = model.bind(scan), z_eager = model.bind(scan);
+    const ForwardingLikelihood lazy(*z_lazy, false), eager(*z_eager, true);
+    const UpdateResult some = update(prior, lazy, events, StateSpace::se2(), UpdateOptions());
+    const UpdateResult all = update(prior, eager, events, StateSpace::se2(), UpdateOptions());
+    ASSERT_TRUE(some.informative && all.informative) << some.message;
+    ASSERT_EQ(some.posterior.size(), all.posterior.size()) << "trial " << trial;
+    for (std::size_t k = 0; k < all.posterior.size(); ++k) {
+      const Component &a = some.posterior.components[k], &b = all.posterior.components[k];
+      EXPECT_NEAR(a.weight, b.weight, 1e-6 * b.weight) << "trial " << trial << ", component " << k;
+      // A merge of components weighs them by their weights: the last bits may move.
+      EXPECT_LT((a.mean - b.mean).norm(), 1e-9) << "trial " << trial << ", component " << k;
+      EXPECT_LT((a.cov - b.cov).norm(), 1e-9) << "trial " << trial << ", component " << k;
+    }
+    EXPECT_EQ(some.log_best, all.log_best);
+    EXPECT_NEAR(some.log_evidence, all.log_evidence, 1e-6);
+    EXPECT_NEAR(some.pruned_mass, all.pruned_mass, 1e-6);
+    EXPECT_EQ(some.hypotheses, all.hypotheses);
+    bounds += lazy.bounds;
+    scored += lazy.scored;
+    looser += eager.looser;
+  }
+  std::printf("bound-only solves %d, scored %d; bounds looser than their score by 0.1 nat: %d\n", bounds, scored, looser);
+  EXPECT_GT(looser, 0);               // the see-through check bites, so a wrong bound would show
+  EXPECT_LT(scored, bounds * 3 / 4);  // many hypotheses never need their ray casts
+}
+
 }  // namespace
 }  // namespace da_bsp

@@ -69,6 +69,8 @@ class BeamModel {
     return table_end_ > 0.0 ? log_rand_ : exactLogBeam(d);
   }
   double exactLogBeam(double d) const;
+  // log p of a return scored as random (-inf with z_rand 0): no return scores below it.
+  double logRandom() const { return std::log(rand_); }
   // The factor min(1, effective_beams / n) that tempers the sum over n returns.
   double tempering(std::size_t n) const;
 

@@ -56,6 +56,7 @@ class LaserLikelihood final : public ObservationLikelihood {
   std::vector<LocalPosterior> solveAll(const Gaussian& prior, int scene) const override;
   // A degenerate match: its loose direction's profile (LooseProfile) instead of Laplace's curvature.
   void refine(const Gaussian& prior, int scene, LocalPosterior* local) const override;
+  void score(int scene, LocalPosterior* local) const override;
 
   // The tempered log-likelihood of the returns marked repeated (setRepeated), at the whole scan's
   // tempering: the share of logLikelihood they make.
@@ -72,8 +73,8 @@ class LaserLikelihood final : public ObservationLikelihood {
   std::vector<Pose2> searchStarts(const Gaussian& prior, int scene, int count) const;
   // Whether a plain match from the mean suits (the mean in the scene, the prior within the basin).
   bool matchFromMean(const Gaussian& prior, int scene) const;
-  // The match from `start`; its log-likelihood too unless the match lands on one of `found` (a
-  // duplicate its caller drops: the see-through check's ray casts are most of a log-likelihood).
+  // The match from `start`, bound_only with its log-likelihood's bound (none when the match lands on
+  // one of `found`: a duplicate its caller drops).
   LocalPosterior solveFrom(const Gaussian& prior, int scene, const Pose2& start,
                            const std::vector<LocalPosterior>& found = {}) const;
   // Whether two optima of one scene's search are one hypothesis.
@@ -90,7 +91,7 @@ class LaserLikelihood final : public ObservationLikelihood {
     Gaussian prior;
     int floor;
     LocalPosterior local;
-    bool scored;  // local.log_likelihood holds the log-likelihood at its mean
+    bool bounded;  // local.log_likelihood holds its bound
   };
   mutable std::vector<Solved> solved_;
 };

@@ -28,6 +28,11 @@ struct LocalPosterior {
   // log of the integral of p(z | x) N(x; prior) over x, where the model sums it better than Laplace's
   // method at the optimum does (a scan's loose direction); empty: Laplace's.
   std::optional<double> log_evidence;
+  // log_likelihood holds only an upper bound of log_likelihood - repeatedLogLikelihood at the mean,
+  // cheaper than them (the laser's returns without their see-through ray casts, which only lower
+  // them), until ObservationLikelihood::score. The update scores only the hypotheses that may keep
+  // weight (association.cpp).
+  bool bound_only = false;
 
   bool usable() const {
     return status == SolveStatus::kConverged || status == SolveStatus::kNotConverged || status == SolveStatus::kDegenerate;
@@ -54,6 +59,8 @@ class ObservationLikelihood {
   // the hypotheses' weights, not their poses (belief_tracker.h, "Evidence per newly seen part").
   // By default, nothing was seen before.
   virtual double repeatedLogLikelihood(const Eigen::VectorXd& /*x*/, int /*scene*/) const { return 0.0; }
+  // Makes a bound_only local's log_likelihood exact. By default solves leave none bound only.
+  virtual void score(int /*scene*/, LocalPosterior* /*local*/) const {}
 };
 
 class ObservationModel {
