@@ -75,18 +75,12 @@ void LaserLikelihood::setRepeated(const std::vector<bool>& repeated) {
 namespace {
 
 // The score grid summed over the returns (bu, bv: in cells from the pose) from each of n poses (u0,
-// v0: in cells) whose returns all fall inside it. Eight poses at a time, each lane adding its returns
-// in order: each sum is the float sum one pose at a time makes, and the compiler vectorises the lanes.
-DA_BSP_VECTOR_CLONES
-void sumScoresInside(const LaserModel::ScoreGrid& grid, const double* u0, const double* v0, std::size_t n, const double* bu,
-                     const double* bv, std::size_t n_beams, float* sums) {
-  const float* values = grid.values.data();
-  const std::size_t width = static_cast<std::size_t>(grid.width);
-  // The cell's indices through int, which x86-64 converts in one instruction (to an unsigned type it
-  // takes a test and a branch).
-  auto at = [&](double u, double v) {
-    return values[static_cast<std::size_t>(static_cast<int>(v)) * width + static_cast<std::size_t>(static_cast<int>(u))];
-  };
+// v0: in cells), `at` reading the grid. Eight poses at a time, each lane adding its returns in order:
+// each sum is the float sum one pose at a time makes, and the compiler vectorises the lanes (inlined
+// into each of the clones below).
+template <typename At>
+[[gnu::always_inline]] inline void sumScores(const double* u0, const double* v0, std::size_t n, const double* bu,
+                                             const double* bv, std::size_t n_beams, float* sums, const At& at) {
   constexpr std::size_t kLanes = 8;
   std::size_t i = 0;
   for (; i + kLanes <= n; i += kLanes) {
@@ -102,9 +96,20 @@ void sumScoresInside(const LaserModel::ScoreGrid& grid, const double* u0, const 
   }
 }
 
-// The same for poses some of whose returns fall outside the grid, each such return scoring the
-// grid's `outside`: the cell index is taken only where the return is inside, so the lanes load
-// from the grid alone.
+// Poses whose returns all fall inside the grid: no test per return. The cell's indices through int,
+// which x86-64 converts in one instruction (to an unsigned type it takes a test and a branch).
+DA_BSP_VECTOR_CLONES
+void sumScoresInside(const LaserModel::ScoreGrid& grid, const double* u0, const double* v0, std::size_t n, const double* bu,
+                     const double* bv, std::size_t n_beams, float* sums) {
+  const float* values = grid.values.data();
+  const std::size_t width = static_cast<std::size_t>(grid.width);
+  sumScores(u0, v0, n, bu, bv, n_beams, sums, [&](double u, double v) {
+    return values[static_cast<std::size_t>(static_cast<int>(v)) * width + static_cast<std::size_t>(static_cast<int>(u))];
+  });
+}
+
+// Poses some of whose returns fall outside the grid, each such return scoring the grid's `outside`:
+// the cell index is taken only where the return is inside, so the lanes load from the grid alone.
 DA_BSP_VECTOR_CLONES
 void sumScoresAtEdge(const LaserModel::ScoreGrid& grid, const double* u0, const double* v0, std::size_t n, const double* bu,
                      const double* bv, std::size_t n_beams, float* sums) {
@@ -112,25 +117,12 @@ void sumScoresAtEdge(const LaserModel::ScoreGrid& grid, const double* u0, const 
   const std::size_t width = static_cast<std::size_t>(grid.width);
   const double w = grid.width, h = grid.height;
   const float outside = grid.outside;
-  auto at = [&](double u, double v) {
+  sumScores(u0, v0, n, bu, bv, n_beams, sums, [&](double u, double v) {
     const bool in = u >= 0.0 && v >= 0.0 && u < w && v < h;
     const std::size_t cell =
         in ? static_cast<std::size_t>(static_cast<int>(v)) * width + static_cast<std::size_t>(static_cast<int>(u)) : 0;
     return in ? values[cell] : outside;
-  };
-  constexpr std::size_t kLanes = 8;
-  std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
-    float lane[kLanes] = {};
-    for (std::size_t b = 0; b < n_beams; ++b)
-      for (std::size_t j = 0; j < kLanes; ++j) lane[j] += at(u0[i + j] + bu[b], v0[i + j] + bv[b]);
-    std::copy(lane, lane + kLanes, sums + i);
-  }
-  for (; i < n; ++i) {
-    float sum = 0.0f;
-    for (std::size_t b = 0; b < n_beams; ++b) sum += at(u0[i] + bu[b], v0[i] + bv[b]);
-    sums[i] = sum;
-  }
+  });
 }
 
 }  // namespace
