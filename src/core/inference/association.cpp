@@ -147,7 +147,8 @@ UpdateResult update(const Gmm& prior, const ObservationLikelihood& likelihood, c
       }
     }
     if (options.policy == AssociationPolicy::kMl) {
-      for (Hypothesis& h : from_j) rescore(h);
+      for (Hypothesis& h : from_j)
+        if (h.local.bound_only) rescore(h);
       from_j.erase(std::remove_if(from_j.begin(), from_j.end(), [](const Hypothesis& h) { return !std::isfinite(h.log_weight); }),
                    from_j.end());
     }
