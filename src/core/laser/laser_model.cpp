@@ -275,9 +275,11 @@ LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, cons
   if (!done->bounded && !duplicate) {
     LocalPosterior& local = done->local;
     const BeamModel& bm = model_.beamModel();
-    if (floor.raycaster && bm.options().see_through_margin > 0.0) {
-      // The returns' hit parts alone: the see-through check only moves a return towards random,
-      // below its hit part, and the repeated returns take at least their random part away.
+    // The returns' hit parts alone bound it: the see-through check only moves a return towards a
+    // random reading, below its hit part, and a repeated return takes at least its random part away
+    // (which bounds nothing without a random part). Without the check, or such a bound: exactly.
+    const bool check = floor.raycaster && bm.options().see_through_margin > 0.0;
+    if (check && (repeated_.points.empty() || std::isfinite(bm.logRandom()))) {
       const Pose2 x{local.posterior.mean[0], local.posterior.mean[1], local.posterior.mean[2]};
       local.log_likelihood = bm.logLikelihood(beams_, x, *floor.field);
       if (!repeated_.points.empty())
@@ -285,7 +287,7 @@ LocalPosterior LaserLikelihood::solveFrom(const Gaussian& prior, int scene, cons
             bm.tempering(beams_.points.size()) * static_cast<double>(repeated_.points.size()) * bm.logRandom();
       local.bound_only = true;
     } else {
-      local.log_likelihood = logLikelihood(local.posterior.mean, scene);  // as cheap as a bound
+      local.log_likelihood = logLikelihood(local.posterior.mean, scene);
     }
     done->bounded = true;
   }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "da_bsp_planner/core/inference/association.h"
 #include "laser_fixtures.h"
 #include "test_helpers.h"
 
@@ -57,6 +58,17 @@ TEST(BeamModel, WithoutARandomPartTheSeeThroughCheckScoresClearRaysByTheirHits) 
   EXPECT_TRUE(std::isfinite(at_truth)) << at_truth;
   EXPECT_NEAR(at_truth, bm.logLikelihood(z->beams(), truth, *w.floors[0].field), 1e-9);
   EXPECT_FALSE(std::isnan(z->logLikelihood(Eigen::Vector3d(3.0, 5.52, 1.2), 0)));
+  // With returns seen before (the tracker's evidence per newly seen part), the update still weighs
+  // the hypothesis at the truth: without a random part nothing bounds what the repeated ones take away.
+  std::vector<bool> repeated(z->beams().points.size());
+  for (std::size_t k = 0; k < repeated.size(); k += 2) repeated[k] = true;
+  z->setRepeated(repeated);
+  const SceneEvents events(w);
+  Gmm prior;
+  prior.components = {makeComponent(1.0, truth.vector(), Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.02 * 0.02).asDiagonal())};
+  const UpdateResult r = update(prior, *z, events, StateSpace::se2(), UpdateOptions());
+  EXPECT_TRUE(r.informative) << r.message;
+  EXPECT_EQ(r.posterior.size(), 1u);
 }
 
 // sigma_hit matched to the simulated sensor (1-2 cm range noise) and the maps' 5 cm cells; its

@@ -91,7 +91,7 @@ class LaserLikelihood final : public ObservationLikelihood {
     Gaussian prior;
     int floor;
     LocalPosterior local;
-    bool bounded;  // local.log_likelihood holds its bound
+    bool bounded;  // local.log_likelihood is set: its bound where local.bound_only
   };
   mutable std::vector<Solved> solved_;
 };
