@@ -55,6 +55,7 @@ see_through_margin: 0.3    # [m] a return whose ray meets an obstacle this far b
 see_through_tolerance: 0.0  # [m] ... when the parallel rays this far to either side (at least half a cell) meet one too
 effective_beams: 4.0       # independent returns a scan is worth to the DA update (tempers the evidence; 0: every return)
 global_effective_beams: 8.0  # the same for global localization's weights (measured: docs/calibration.md)
+unmapped_hit_share: 0.01   # a return ending where the map never saw (unknown, off it) scores at least this share of a hit
 unknown_prior: 0.1         # presence prior of an unknown (grey) map cell, relative to a free one
 occupied_prior: 0.01       # presence prior of an occupied map cell
 match_basin: 0.3           # [m] components tighter than this start their scan match at their mean

@@ -6,6 +6,7 @@
 # simulatedTrackerOptions() in belief_tracker.h.
 effective_beams: 0.0
 global_effective_beams: 0.0
+unmapped_hit_share: 0.0  # its map is the world: nothing there is unmapped (simulatedLaserOptions())
 see_through_tolerance: 0.05  # [m] a see-through here is pose error, not a map that disagrees (beam_model.h)
 view_cell: 0.0  # its returns are independent scan after scan too: none counts as seen before (simulatedTrackerOptions())
 confirm_weight: 0.0  # its map is the world: a searched belief has nothing a search of a later scan could add (simulatedTrackerOptions())

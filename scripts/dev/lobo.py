@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Leave one building out: a swept constant chosen on the other buildings, reported on the one left out.
 
-usage: lobo.py SWEEP.csv [--kind update|global|pooled] [--configured 4]
-SWEEP.csv is calibrate --sweep-csv's (data, kind, effective_beams, trials, right, confident_wrong, ece,
+usage: lobo.py SWEEP.csv [SWEEP.csv ...] [--kind update|global|pooled] [--column effective_beams] [--configured 4]
+SWEEP.csv is calibrate --sweep-csv's (data, kind, effective_beams, unmapped_hit_share, trials, right, confident_wrong, ece,
 brier, ece_floor, ece_floor_p95), one row per building, kind and value. Per building left out: the
 value whose trial-weighted ECE over the other buildings is least, the left-out building's ECE (with the
 mean and 95th percentile of the ECE exactly calibrated claims would read there: sampling noise) and
-confident-wrong count at that value, and at the configured one. Prints a Markdown table."""
+confident-wrong count at that value, and at the configured one. Prints a Markdown table. --column is
+the swept constant (a sweep of unmapped_hit_share is one calibrate run per value, their CSVs given
+together)."""
 import argparse
 import collections
 import csv
@@ -14,16 +16,18 @@ import csv
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("sweep")
+    parser.add_argument("sweep", nargs="+")
     parser.add_argument("--kind", default="update", help="the trials the value is chosen on: update, global, "
                         "or pooled (both kinds of claim in one reliability diagram)")
+    parser.add_argument("--column", default="effective_beams", help="the swept constant's column")
     parser.add_argument("--configured", type=float, default=4.0, help="the shipped value, for comparison")
     args = parser.parse_args()
     rows = collections.defaultdict(dict)  # building -> value -> row
-    with open(args.sweep) as f:
-        for r in csv.DictReader(f):
-            if r["kind"] == args.kind:
-                rows[r["data"]][float(r["effective_beams"])] = r
+    for path in args.sweep:
+        with open(path) as f:
+            for r in csv.DictReader(f):
+                if r["kind"] == args.kind:
+                    rows[r["data"]][float(r[args.column])] = r
     buildings = sorted(rows)
     values = sorted(set.intersection(*(set(v) for v in rows.values())))
     if len(buildings) < 2 or not values:

@@ -25,6 +25,7 @@ void loadFromParams(const ParamSource& pnh, da_bsp::BeamModelOptions& o) {
   DA_BSP_LOAD(pnh, o, max_beams);
   DA_BSP_LOAD(pnh, o, see_through_margin);
   DA_BSP_LOAD(pnh, o, see_through_tolerance);
+  DA_BSP_LOAD(pnh, o, unmapped_hit_share);
   DA_BSP_LOAD(pnh, o, effective_beams);
 }
 

@@ -5,7 +5,8 @@
 // for the real data, simulated_laser.yaml's for the simulator), the top-label ECE, the Brier score, the confident-wrong
 // count and the reliability diagram's bins (CSV, drawn by scripts/plot_calibration).
 //   calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log F] [--trials N]
-//   [--effective-beams 0,8,...] [--global-effective-beams N] [--max-search-nodes N] [--global-dump PREFIX]
+//   [--effective-beams 0,8,...] [--global-effective-beams N] [--unmapped-hit-share U] [--max-search-nodes N] [--global-dump
+//   PREFIX]
 //             [--see-through-tolerance M] [--root REPO] [--shared DIR]
 //             [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S] [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]
 // Data sets: sim, the shipped worlds (four_floors, two_rooms, two_corridors, willow) with ray-cast
@@ -58,6 +59,7 @@ struct Result {
   std::string data;
   double effective_beams;         // the DA update's
   double global_effective_beams;  // the global search's
+  double unmapped_hit_share = 0.0;
   CalibrationRecorder global_claims, update_claims;
   // The pooled summary is one reliability diagram over both kinds of claim: the weights a user is
   // shown either way, with its floor drawn over all of them together.
@@ -100,7 +102,9 @@ bool g_list = false;                             // --list-confident-wrong
 double g_fov = 0.0, g_range = 0.0;               // --crop FOV_DEG,RANGE: real scans as a narrower, shorter laser sees them
 double g_see_through_tolerance = std::nan("");   // --see-through-tolerance M (NaN: the configured)
 double g_global_effective_beams = std::nan("");  // --global-effective-beams N (NaN: as --effective-beams, or the configured)
-void applyTolerance(LaserModelOptions& o) {
+double g_unmapped_hit_share = std::nan("");      // --unmapped-hit-share U (NaN: the configured)
+void applyOverrides(LaserModelOptions& o) {
+  if (!std::isnan(g_unmapped_hit_share)) o.beams.unmapped_hit_share = g_unmapped_hit_share;
   if (!std::isnan(g_see_through_tolerance)) o.beams.see_through_tolerance = g_see_through_tolerance;
   if (!std::isnan(g_global_effective_beams)) o.global_effective_beams = g_global_effective_beams;
 }
@@ -140,8 +144,9 @@ LaserScan crop(const LaserScan& s) {
 Result runSim(const std::string& root, int trials, double effective_beams, std::uint64_t seed) {
   LaserModelOptions configured = simulatedLaserOptions();
   if (!std::isnan(effective_beams)) configured.beams.effective_beams = configured.global_effective_beams = effective_beams;
-  applyTolerance(configured);
+  applyOverrides(configured);
   Result r("sim", configured.beams.effective_beams, configured.global_effective_beams);
+  r.unmapped_hit_share = configured.beams.unmapped_hit_share;
   TrialRecorders rec;
   const std::vector<std::string> worlds = {"four_floors", "two_rooms", "two_corridors", "willow"};
   for (std::size_t w = 0; w < worlds.size(); ++w) {
@@ -160,8 +165,9 @@ Result runSim(const std::string& root, int trials, double effective_beams, std::
 Result runIntel(const std::string& shared, int trials, double effective_beams, std::uint64_t seed) {
   LaserModelOptions lo;
   if (!std::isnan(effective_beams)) lo.beams.effective_beams = lo.global_effective_beams = effective_beams;
-  applyTolerance(lo);
+  applyOverrides(lo);
   Result r("intel", lo.beams.effective_beams, lo.global_effective_beams);
+  r.unmapped_hit_share = lo.beams.unmapped_hit_share;
   const std::vector<CarmenScan> log = readCarmenLog(shared + "/recordings/intel-corrected.log.gz");
   TrialRecorders rec;
   for (int half = 0; half < 2; ++half) {
@@ -195,8 +201,9 @@ Result runIntel(const std::string& shared, int trials, double effective_beams, s
 Result runBuilding(const std::string& shared, const std::string& name, int trials, double effective_beams, std::uint64_t seed) {
   LaserModelOptions lo;
   if (!std::isnan(effective_beams)) lo.beams.effective_beams = lo.global_effective_beams = effective_beams;
-  applyTolerance(lo);
+  applyOverrides(lo);
   Result r(name, lo.beams.effective_beams, lo.global_effective_beams);
+  r.unmapped_hit_share = lo.beams.unmapped_hit_share;
   const CarmenBuilding b = splitCarmenLog(readCarmenLog(shared + "/recordings/" + name + "-corrected.log.gz"), name, 0.5,
                                           g_fov > 0.0 ? g_fov : M_PI, g_fov > 0.0 ? g_range : 8.0);
   lo.beams.laser_range_max = g_fov > 0.0 ? g_range : 8.0;
@@ -232,9 +239,10 @@ Result runOlin(const std::string& root, const std::string& log_path, int trials,
   const LaserModel model(world, Pose2{}, log.front().scan, lo);
   LaserModelOptions trial = lo;
   if (!std::isnan(effective_beams)) trial.beams.effective_beams = trial.global_effective_beams = effective_beams;
-  applyTolerance(trial);
+  applyOverrides(trial);
   r.effective_beams = trial.beams.effective_beams;
   r.global_effective_beams = trial.global_effective_beams;
+  r.unmapped_hit_share = trial.beams.unmapped_hit_share;
   if (g_fov > 0.0) trial.beams.laser_range_max = g_range;
   const LaserModel trial_model(world, Pose2{}, crop(log.front().scan), trial);
   const SceneEvents events(world);
@@ -300,7 +308,8 @@ int main(int argc, char** argv) {
     if (k == "--help" || k == "-h" || a + 1 >= argc) {
       std::cerr << "usage: calibrate [--data sim,intel,olin,intel-split,csail,freiburg-101,orebro,seattle] [--olin-log FILE] "
                    "[--trials N] [--effective-beams 0,8,...] [--root REPO]\n"
-                   "                 [--global-effective-beams N] [--see-through-tolerance M] [--max-search-nodes N] "
+                   "                 [--global-effective-beams N] [--unmapped-hit-share U] [--see-through-tolerance M] "
+                   "[--max-search-nodes N] "
                    "[--global-dump PREFIX]\n"
                    "                 [--shared DIR] [--json FILE] [--bins-csv FILE] [--sweep-csv FILE] [--seed S]\n"
                    "                 [--crop FOV_DEG,RANGE_M] [--list-confident-wrong]\n";
@@ -329,6 +338,8 @@ int main(int argc, char** argv) {
       olin_log = v;
     else if (k == "--see-through-tolerance")
       g_see_through_tolerance = std::stod(v);
+    else if (k == "--unmapped-hit-share")
+      g_unmapped_hit_share = std::stod(v);
     else if (k == "--global-effective-beams")
       g_global_effective_beams = std::stod(v);
     else if (k == "--max-search-nodes")
@@ -394,13 +405,13 @@ int main(int argc, char** argv) {
   }
   if (!sweep_path.empty()) {  // one row per data set, kind and tempering (scripts/dev/lobo.py reads it)
     std::ofstream out(sweep_path);
-    out << "data,kind,effective_beams,trials,right,confident_wrong,ece,brier,ece_floor,ece_floor_p95\n";
+    out << "data,kind,effective_beams,unmapped_hit_share,trials,right,confident_wrong,ece,brier,ece_floor,ece_floor_p95\n";
     for (const Result& r : results)
       for (const auto& [kind, s] :
            {std::pair<const char*, const CalibrationSummary*>{"global", &r.global}, {"update", &r.update}, {"pooled", &r.pooled}})
         out << r.data << "," << kind << "," << (std::string(kind) == "global" ? r.global_effective_beams : r.effective_beams)
-            << "," << s->trials << "," << s->right << "," << s->confident_wrong << "," << s->ece << "," << s->brier << ","
-            << s->ece_floor << "," << s->ece_floor_p95 << "\n";
+            << "," << r.unmapped_hit_share << "," << s->trials << "," << s->right << "," << s->confident_wrong << "," << s->ece
+            << "," << s->brier << "," << s->ece_floor << "," << s->ece_floor_p95 << "\n";
   }
   if (!bins_path.empty()) {
     std::ofstream out(bins_path);

@@ -22,6 +22,8 @@ void BeamModelOptions::validate() const {
   requireNonNegative("see_through_margin", see_through_margin);
   requireNonNegative("see_through_tolerance", see_through_tolerance);
   requireNonNegative("effective_beams", effective_beams);
+  requireNonNegative("unmapped_hit_share", unmapped_hit_share);
+  requireAtMost("unmapped_hit_share", unmapped_hit_share, 1.0, "a share of the hit part's peak");
 }
 
 BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
@@ -29,6 +31,8 @@ BeamModel::BeamModel(BeamModelOptions options) : options_(options) {
   hit_norm_ = options_.z_hit / (std::sqrt(2.0 * M_PI) * options_.sigma_hit);
   rand_ = options_.z_rand / options_.laser_range_max;
   inv_sigma_ = 1.0 / options_.sigma_hit;
+  unmapped_ = options_.unmapped_hit_share > 0.0;
+  log_unmapped_ = std::log(options_.unmapped_hit_share * hit_norm_ + rand_);
   if (rand_ > 0.0) {
     log_rand_ = std::log(rand_);
     // Where hit_norm exp(-u^2 / 2) < 1e-9 rand: log(hit + rand) is log(rand) within 1e-9.
@@ -118,7 +122,7 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
     }
     field.distances(m, ex, ey, d, gx, gy);
     for (std::size_t k = 0; k < m; ++k) {
-      const double hit = logBeam(d[k]);
+      const double hit = logEndpoint(d[k], ex[k], ey[k], field);
       if (!check) {
         sum += hit;
         continue;

@@ -64,6 +64,43 @@ struct GlobalSearcher::FloorGrids {
 };
 
 namespace {
+// Per lattice cell (width x height of `res` from `origin`): whether a point within `slack` of its
+// centre may lie on a cell the map never saw (unknown, or off the map), where a return scores at
+// least the beam model's logUnmapped(). The lattice cells that touch such a cell, grown by slack.
+std::vector<std::uint8_t> unmappedNear(const OccupancyMap& map, const Eigen::Vector2d& origin, double res, int width, int height,
+                                       double slack) {
+  std::vector<std::uint8_t> touch(static_cast<std::size_t>(width) * height, 0);
+  const auto index = [&](double v, double o, int n) { return std::clamp(static_cast<int>(std::floor((v - o) / res)), 0, n - 1); };
+  const double m = map.resolution();
+  for (int cy = 0; cy < map.height(); ++cy)
+    for (int cx = 0; cx < map.width(); ++cx) {
+      if (map.at(cx, cy) != Cell::kUnknown) continue;
+      const Eigen::Vector2d lo = map.origin() + m * Eigen::Vector2d(cx, cy);
+      const int i1 = index(lo.x() + m, origin.x(), width), j1 = index(lo.y() + m, origin.y(), height);
+      for (int j = index(lo.y(), origin.y(), height); j <= j1; ++j)
+        for (int i = index(lo.x(), origin.x(), width); i <= i1; ++i) touch[static_cast<std::size_t>(j) * width + i] = 1;
+    }
+  // Lattice cells that reach beyond the map: off it is unmapped too.
+  const Eigen::Vector2d end = map.maxCorner();
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i)
+      if (origin.x() + res * (i + 1) > end.x() || origin.y() + res * (j + 1) > end.y() ||
+          origin.x() + res * i < map.origin().x() || origin.y() + res * j < map.origin().y())
+        touch[static_cast<std::size_t>(j) * width + i] = 1;
+  // Grown by k cells (a square holds the disc of radius slack), rows then columns.
+  const int k = static_cast<int>(std::ceil(slack / res));
+  std::vector<std::uint8_t> rows(touch.size(), 0), out(touch.size(), 0);
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i)
+      if (touch[static_cast<std::size_t>(j) * width + i])
+        for (int q = std::max(0, i - k); q <= std::min(width - 1, i + k); ++q) rows[static_cast<std::size_t>(j) * width + q] = 1;
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i)
+      if (rows[static_cast<std::size_t>(j) * width + i])
+        for (int q = std::max(0, j - k); q <= std::min(height - 1, j + k); ++q) out[static_cast<std::size_t>(q) * width + i] = 1;
+  return out;
+}
+
 std::unique_ptr<LaserModel> globallyTempered(const LaserModel& model) {
   LaserModelOptions o = model.options();
   if (o.global_effective_beams == o.beams.effective_beams) return nullptr;
@@ -100,21 +137,24 @@ GlobalSearcher::GlobalSearcher(const LaserModel& model, const SceneEvents& event
     int levels = 0;
     while (levels < options_.max_levels && (1 << levels) < std::max(g->width, g->height)) ++levels;
     g->levels = levels + 1;
-    g->outside = static_cast<float>(scorer.logBeam(floor.field->maxDistance()));
+    g->outside = static_cast<float>(std::max(scorer.logBeam(floor.field->maxDistance()), scorer.logUnmapped()));
     g->pad = (1 << levels) + static_cast<int>(std::ceil(reach_ / res)) + 1;
     g->stride = g->width + 2 * g->pad;
     const std::size_t n = static_cast<std::size_t>(g->width) * g->height;
     g->score.assign(g->levels, std::vector<float>(static_cast<std::size_t>(g->stride) * (g->height + 2 * g->pad), g->outside));
     g->presence.assign(g->levels, std::vector<float>(n));
     g->low.assign(g->score[0].size(), g->outside);
+    const std::vector<std::uint8_t> unmapped = unmappedNear(*floor.map, g->origin, res, g->width, g->height, slack);
+    const float unmapped_score = static_cast<float>(scorer.logUnmapped());
     for (int j = 0; j < g->height; ++j)
       for (int i = 0; i < g->width; ++i) {
         const Eigen::Vector2d c = g->origin + res * Eigen::Vector2d(i + 0.5, j + 0.5);
         // An upper bound over the leaf's poses: a return lands at most `slack` from where the cell's
         // centre puts it (the pose anywhere in its cell and half a yaw step, the return anywhere in
         // its cell), and the score falls with the distance to the obstacle.
-        g->score[0][g->scoreIndex(i, j)] =
-            static_cast<float>(scorer.logBeam(std::max(0.0, floor.field->bilinear(c.x(), c.y()) - slack)));
+        float& score = g->score[0][g->scoreIndex(i, j)];
+        score = static_cast<float>(scorer.logBeam(std::max(0.0, floor.field->bilinear(c.x(), c.y()) - slack)));
+        if (unmapped[static_cast<std::size_t>(j) * g->width + i]) score = std::max(score, unmapped_score);
         g->low[g->scoreIndex(i, j)] = static_cast<float>(scorer.logBeam(floor.field->bilinear(c.x(), c.y()) + M_SQRT1_2 * res));
         const double p = events.presence(static_cast<int>(f), c);
         g->presence[0][static_cast<std::size_t>(j) * g->width + i] =

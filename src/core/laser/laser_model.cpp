@@ -38,6 +38,7 @@ LaserModelOptions simulatedLaserOptions() {
   o.beams.effective_beams = 0.0;
   o.global_effective_beams = 0.0;
   o.beams.see_through_tolerance = 0.05;
+  o.beams.unmapped_hit_share = 0.0;  // its map is the world: nothing there is unmapped
   return o;
 }
 
@@ -363,12 +364,14 @@ LaserModel::LaserModel(const World& world, const Pose2& base_to_laser, LaserScan
     g.resolution = floor.map->resolution();
     g.width = floor.map->width();
     g.height = floor.map->height();
-    g.outside = static_cast<float>(beam_model_.logBeam(floor.field->maxDistance()));
+    g.outside = static_cast<float>(std::max(beam_model_.logBeam(floor.field->maxDistance()), beam_model_.logUnmapped()));
     g.values.resize(static_cast<std::size_t>(g.width) * g.height);
     for (int cy = 0; cy < g.height; ++cy)
-      for (int cx = 0; cx < g.width; ++cx)
+      for (int cx = 0; cx < g.width; ++cx) {
+        const Eigen::Vector2d c = floor.map->centerOf(cx, cy);
         g.values[static_cast<std::size_t>(cy) * g.width + cx] =
-            static_cast<float>(beam_model_.logBeam(floor.field->atCell(cx, cy)));
+            static_cast<float>(beam_model_.logEndpoint(floor.field->atCell(cx, cy), c.x(), c.y(), *floor.field));
+      }
     score_grids_.push_back(std::move(g));
   }
 }

@@ -48,9 +48,14 @@ DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
       width_(map.width() + 2 * kPad),
       height_(map.height() + 2 * kPad),
       last_row_(height_ + 1.0),
-      last_col_(width_ + 1.0) {
+      last_col_(width_ + 1.0),
+      map_width_(map.width()),
+      map_height_(map.height()) {
   if (!(max_distance > 0.0)) throw std::invalid_argument("distance field max_distance must be > 0");
   const int w = map.width(), h = map.height();
+  unmapped_.resize(static_cast<std::size_t>(w) * h);
+  for (int cy = 0; cy < h; ++cy)
+    for (int cx = 0; cx < w; ++cx) unmapped_[static_cast<std::size_t>(cy) * w + cx] = map.at(cx, cy) == Cell::kUnknown;
   std::vector<double> sq(static_cast<std::size_t>(w) * h, kFar);
   for (int cy = 0; cy < h; ++cy)
     for (int cx = 0; cx < w; ++cx)

@@ -97,6 +97,7 @@ TEST(ConfigDefaults, PlannerYamlHoldsTheCoreDefaultsButTheMarkedOverrides) {
                   {"see_through_tolerance", l.beams.see_through_tolerance},
                   {"effective_beams", l.beams.effective_beams},
                   {"global_effective_beams", l.global_effective_beams},
+                  {"unmapped_hit_share", l.beams.unmapped_hit_share},
                   {"unknown_prior", e.unknown_prior},
                   {"occupied_prior", e.occupied_prior},
                   {"match_basin", l.match_basin},
@@ -161,6 +162,8 @@ TEST(ConfigDefaults, SimulatedLaserYamlHoldsSimulatedLaserOptions) {
   EXPECT_DOUBLE_EQ(doc["view_cell"].as<double>(), simulatedTrackerOptions().view_cell);
   ASSERT_TRUE(doc["see_through_tolerance"]);
   EXPECT_DOUBLE_EQ(doc["see_through_tolerance"].as<double>(), simulatedLaserOptions().beams.see_through_tolerance);
+  ASSERT_TRUE(doc["unmapped_hit_share"]);
+  EXPECT_DOUBLE_EQ(doc["unmapped_hit_share"].as<double>(), simulatedLaserOptions().beams.unmapped_hit_share);
 }
 
 // docs/ros_api.md's parameter tables list every parameter of config/da_bsp_planner.yaml and config/aliased_world_sim.yaml

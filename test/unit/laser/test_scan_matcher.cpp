@@ -71,6 +71,51 @@ TEST(BeamModel, WithoutARandomPartTheSeeThroughCheckScoresClearRaysByTheirHits) 
   EXPECT_EQ(r.posterior.size(), 1u);
 }
 
+// A map made at another time has rooms it never saw (the real Wean Hall map's grey): a return that
+// ends there contradicts nothing the map holds and scores at least unmapped_hit_share of a hit, where
+// one that ends in space the map saw free, as far from every obstacle, scores as a random reading. The
+// per-scene search's score grid and the global search see it alike.
+TEST(BeamModel, AReturnWhereTheMapNeverSawScoresAboveOneInSpaceItSawFree) {
+  SKIP_WITHOUT_SHARED_DATA();
+  const World world = loadWorld(sourcePath("config/worlds/wean.yaml"));
+  const OccupancyMap& map = *world.floors[0].map;
+  const DistanceField& field = *world.floors[0].field;
+  int unknown = -1, free = -1;  // cells 1.5 m or more from every obstacle
+  for (int k = 0; k < map.width() * map.height() && (unknown < 0 || free < 0); k += 7) {
+    const int cx = k % map.width(), cy = k / map.width();
+    if (field.atCell(cx, cy) < 1.5) continue;
+    if (map.at(cx, cy) == Cell::kUnknown && unknown < 0) unknown = k;
+    if (map.at(cx, cy) == Cell::kFree && free < 0) free = k;
+  }
+  ASSERT_GE(unknown, 0);
+  ASSERT_GE(free, 0);
+  const auto endpoint = [&](int k) { return map.centerOf(k % map.width(), k / map.width()); };
+  const auto one = [](const Eigen::Vector2d& p) {
+    BeamSet b;
+    b.points = {p};
+    b.total_beams = 1;
+    return b;
+  };
+  const LaserModel model(world, Pose2{}, sickLayout(), LaserModelOptions());
+  const BeamModel& bm = model.beamModel();
+  ASSERT_GT(bm.options().unmapped_hit_share, 0.0);
+  const double in_unknown = bm.logLikelihood(one(endpoint(unknown)), Pose2{}, field);
+  const double in_free = bm.logLikelihood(one(endpoint(free)), Pose2{}, field);
+  EXPECT_NEAR(in_free, bm.logRandom(), 1e-6);
+  EXPECT_NEAR(in_unknown, bm.logUnmapped(), 1e-6);
+  EXPECT_GT(in_unknown, in_free + 1.5);
+  const LaserModel::ScoreGrid& grid = model.scoreGrid(0);
+  EXPECT_NEAR(grid.values[static_cast<std::size_t>(unknown)], bm.logUnmapped(), 1e-5);
+  EXPECT_NEAR(grid.values[static_cast<std::size_t>(free)], bm.logRandom(), 1e-5);
+  EXPECT_GE(grid.outside, bm.logUnmapped() - 1e-5);  // off the map is unmapped too
+  // At 0, AMCL's likelihood field: both by their distance to the nearest mapped obstacle.
+  LaserModelOptions flat;
+  flat.beams.unmapped_hit_share = 0.0;
+  const BeamModel at_zero(flat.beams);
+  EXPECT_DOUBLE_EQ(at_zero.logLikelihood(one(endpoint(unknown)), Pose2{}, field),
+                   at_zero.logLikelihood(one(endpoint(free)), Pose2{}, field));
+}
+
 // sigma_hit matched to the simulated sensor (1-2 cm range noise) and the maps' 5 cm cells; its
 // returns are independent (ray-cast on the exact map, independent noise), so no tempering: these tests
 // check the matcher and its Laplace covariance under the model's own assumptions.

@@ -14,8 +14,15 @@
 // returns: log p(z | x) = min(1, n_eff / n) * sum_k log p(z_k | x). The Laplace covariance of the
 // scan matcher is tempered alike, so weights and covariances tell the same story. n_eff was chosen
 // by measurement (the calibrate tool; README, "Calibrated evidence").
+//
+// A map made at another time, or from part of a run, leaves rooms and corners unknown. A return that
+// ends there contradicts nothing the map holds, unlike one that ends in space the map saw free, so it
+// scores at least as a hit would at `unmapped_hit_share` of the hit part's peak. Without it the truth
+// whose scan reaches into what the map never saw scored below a look-alike whose scan the map
+// contradicts (docs/calibration.md, "What the map never saw").
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -44,6 +51,10 @@ struct BeamModelOptions {
   // localization in 500, 2 at 0).
   double see_through_tolerance = 0.0;
   double effective_beams = 4.0;  // independent returns a scan is worth to the DA update; 0: every return independent
+  // [0, 1] an endpoint on an unknown cell or off the map scores at least log(z_hit u N(0; 0, sigma_hit) + random
+  // part); 0: by the distance to the nearest mapped obstacle alone, as AMCL's likelihood field. Chosen by
+  // leaving one building out (docs/calibration.md).
+  double unmapped_hit_share = 0.01;
 
   void validate() const;
 };
@@ -71,6 +82,14 @@ class BeamModel {
   double exactLogBeam(double d) const;
   // log p of a return scored as random (-inf with z_rand 0): no return scores below it.
   double logRandom() const { return std::log(rand_); }
+  // The least log p of a return that ends where the map never saw (unmapped_hit_share); logRandom()
+  // when that is 0.
+  double logUnmapped() const { return log_unmapped_; }
+  // logBeam(d) of an endpoint at (x, y) of `field`, raised to logUnmapped() where the map never saw.
+  double logEndpoint(double d, double x, double y, const DistanceField& field) const {
+    const double hit = logBeam(d);
+    return unmapped_ && field.unmapped(x, y) ? std::max(hit, log_unmapped_) : hit;
+  }
   // The factor min(1, effective_beams / n) that tempers the sum over n returns.
   double tempering(std::size_t n) const;
 
@@ -80,6 +99,8 @@ class BeamModel {
   double rand_;                            // z_rand / laser_range_max
   static constexpr int kTableSteps = 128;  // entries per sigma_hit
   double inv_sigma_ = 0.0, log_rand_ = 0.0;
+  bool unmapped_ = false;  // unmapped_hit_share > 0
+  double log_unmapped_ = 0.0;
   double table_end_ = 0.0;     // in sigmas; 0: no table (z_rand 0, or a hit part that never fades below it)
   std::vector<double> table_;  // logBeam at u = k / kTableSteps
 };

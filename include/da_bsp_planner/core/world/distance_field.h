@@ -3,7 +3,8 @@
 // that Ceres can differentiate. Maps built from laser data mark the cells where returns fell, so a
 // return lies about its cell's centre: distance 0 there (the ray caster returns such ranges). Being
 // interpolated, the field is flat along a straight wall, so a corridor does not invent information
-// along its axis.
+// along its axis. It also keeps which cells the map never saw (unknown, or off the map): a return
+// that ends there contradicts nothing the map holds (BeamModelOptions::unmapped_hit_share).
 #pragma once
 
 #include <ceres/cubic_interpolation.h>
@@ -11,6 +12,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -27,6 +29,12 @@ class DistanceField {
 
   // The value of the cell holding p; max_distance outside the map.
   double at(const Eigen::Vector2d& p) const;
+  // Whether the cell holding (x, y) is unknown to the map or off it.
+  bool unmapped(double x, double y) const {
+    const double c = std::floor((x - origin_.x()) * inv_resolution_), r = std::floor((y - origin_.y()) * inv_resolution_);
+    if (!(c >= 0.0 && r >= 0.0 && c < map_width_ && r < map_height_)) return true;  // NaN too
+    return unmapped_[static_cast<std::size_t>(r) * map_width_ + static_cast<std::size_t>(c)] != 0;
+  }
   // Bilinear between cell centres (cheap: coarse searches).
   double bilinear(double x, double y) const;
   // Bicubic between cell centres, for doubles or Ceres Jets (scan matching, beam likelihoods). Outside
@@ -124,6 +132,8 @@ class DistanceField {
   int height_;                  // padded
   double last_row_, last_col_;  // height_ + 1, width_ + 1: beyond them evaluate() reads the edge alone
   std::vector<float> values_;   // row-major, padded; float: half the memory traffic of the hot bicubic
+  int map_width_, map_height_;
+  std::vector<std::uint8_t> unmapped_;  // per map cell (not padded): 1 where unknown
   std::unique_ptr<Grid> grid_;
   std::unique_ptr<ceres::BiCubicInterpolator<Grid>> interpolator_;
 };
