@@ -7,8 +7,8 @@
 # every scan independent evidence), must be confidently wrong, or the check cannot fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
 # freiburg-101 (the later half of the CARMEN log on a map of its first half): no message confidently
 # wrong after 5 s, no hijack, no confidently wrong global localization; its control, the same run
-# without look-alikes held over time or confirmation (--look-alike-window 0 --confirm-weight 0), must
-# hijack. The mount alarm: never on
+# without look-alikes held over time, confirmation or the credit of what the map never saw
+# (--look-alike-window 0 --confirm-weight 0 --unmapped-hit-share 0), must hijack. The mount alarm: never on
 # these three (freiburg-101's robot leaves its half-map and recovers 10 times); its control,
 # freiburg-101 with every scan's ranges reversed (an upside-down laser read upright), and intel with a
 # laser model that declares the laser 0.6 m ahead of where it is (a wrong tf), must raise it.
@@ -34,7 +34,7 @@ reversed=$!
   --name intel_offset --global-every 0 --mount-error 0.6,0 --json "$OUT/intel_offset.json" > /dev/null &
 offset=$!
 "$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/freiburg-101-corrected.log.gz" \
-  --name freiburg-101_control --global-every 0 --look-alike-window 0 --confirm-weight 0 --json "$OUT/freiburg-101_control.json"
+  --name freiburg-101_control --global-every 0 --look-alike-window 0 --confirm-weight 0 --unmapped-hit-share 0 --json "$OUT/freiburg-101_control.json"
 wait "$wean_control"
 wait "$reversed"
 wait "$offset"
@@ -59,7 +59,8 @@ for name, r in (("freiburg-101", freiburg),):
         failures.append("%s: %d confidently wrong after 5 s, %d hijacks, %d global localizations confidently wrong"
                         % (name, r["confident_wrong_after_settle"], r["hijacks"], r["global_confident_wrong"]))
 if freiburg_control["hijacks"] == 0:
-    failures.append("control (freiburg-101, --look-alike-window 0 --confirm-weight 0) never hijacks: the check cannot fail")
+    failures.append("control (freiburg-101, --look-alike-window 0 --confirm-weight 0 --unmapped-hit-share 0) never hijacks: "
+                    "the check cannot fail")
 for name, r in (("wean1", wean), ("olin", olin), ("freiburg-101", freiburg)):
     if r["mount_suspect"]:
         failures.append("%s: the mount alarm on a laser mounted as declared (%d steps)" % (name, r["mount_suspect"]))

@@ -134,7 +134,7 @@ void reportGlobalBench(const std::string& name, const GlobalBench& b, const std:
 
 int main(int argc, char** argv) {
   std::string carmen_path, sim_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
-  double time_offset = 0.0, effective_beams = std::nan("");
+  double time_offset = 0.0, effective_beams = std::nan(""), unmapped_hit_share = std::nan("");
   bool reverse_scans = false;
   std::string mount_error;       // --mount-error DX,DY
   std::size_t global_bench = 0;  // --global-bench N: time N scans' global localizations instead of the run
@@ -149,7 +149,8 @@ int main(int argc, char** argv) {
                      "--start X,Y,YAW|global) | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch A,R] [--scans N] [--seed "
                      "S]) [--json FILE] [--samples-csv FILE] [--tum-est FILE] "
                      "[--tum-ref FILE] "
-                     "[--global-every S] [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] "
+                     "[--global-every S] [--effective-beams N] [--unmapped-hit-share U] [--view-cell M] [--view-memory N] "
+                     "[--confirm-weight W] "
                      "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--mount-error "
                      "DX,DY] [--global-bench N] [--max-search-nodes N]\n";
         return 0;
@@ -193,6 +194,8 @@ int main(int argc, char** argv) {
         wo.global_every = std::stod(v);
       else if (a == "--effective-beams")
         effective_beams = std::stod(v);
+      else if (a == "--unmapped-hit-share")
+        unmapped_hit_share = flagValue(a, v, false);
       else if (a == "--max-search-nodes")  // the global search's node budget (GlobalSearchOptions)
         tracker_options.global.max_search_nodes = static_cast<long>(flagValue(a, v, true));
       else if (a == "--global-bench")
@@ -262,6 +265,7 @@ int main(int argc, char** argv) {
     LaserModelOptions lo;  // the node's defaults (config/da_bsp_planner.yaml), with this laser's range
     lo.beams.laser_range_max = range_max;
     if (!std::isnan(effective_beams)) lo.beams.effective_beams = effective_beams;
+    if (!std::isnan(unmapped_hit_share)) lo.beams.unmapped_hit_share = unmapped_hit_share;
     const LaserModel model(world, mount, simulated ? layout : log.front().scan, lo);
     const SceneEvents events(world);
     const Se2MotionModel motion{Se2MotionOptions()};

@@ -218,7 +218,8 @@ double BeliefTracker::explainedAt(const LaserModel& laser, const BeamSet& beams,
   const Floor& floor = laser.world().floors[c.floor];
   const BeamModel& bm = laser.beamModel();
   const double n = static_cast<double>(beams.points.size());
-  const double per_return = bm.logLikelihood(beams, Pose2::fromVector(c.mean), *floor.field, floor.raycaster.get()) /
+  // By what the map holds: a scan that reaches into what the map never saw is not explained by it.
+  const double per_return = bm.logLikelihood(beams, Pose2::fromVector(c.mean), *floor.field, floor.raycaster.get(), false) /
                             (bm.tempering(beams.points.size()) * n);
   return explainedScale(laser, per_return);
 }

@@ -101,8 +101,8 @@ double throughShare(const Raycaster& raycaster, const DistanceField& field, cons
 
 }  // namespace
 
-double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
-                                const Raycaster* raycaster) const {
+double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field, const Raycaster* raycaster,
+                                bool credit_unmapped) const {
   const double c = std::cos(x.yaw), s = std::sin(x.yaw);
   const bool check = raycaster && options_.see_through_margin > 0.0;
   const Eigen::Vector2d origin(x.x + c * beams.origin.x() - s * beams.origin.y(),
@@ -122,7 +122,7 @@ double BeamModel::logLikelihood(const BeamSet& beams, const Pose2& x, const Dist
     }
     field.distances(m, ex, ey, d, gx, gy);
     for (std::size_t k = 0; k < m; ++k) {
-      const double hit = logEndpoint(d[k], ex[k], ey[k], field);
+      const double hit = credit_unmapped ? logEndpoint(d[k], ex[k], ey[k], field) : logBeam(d[k]);
       if (!check) {
         sum += hit;
         continue;

@@ -64,9 +64,10 @@ class BeamModel {
   explicit BeamModel(BeamModelOptions options);
   const BeamModelOptions& options() const { return options_; }
   // log p(z | x) over the beams (endpoints in the base frame) on one floor; with `raycaster`, the
-  // free-space check too.
-  double logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field,
-                       const Raycaster* raycaster = nullptr) const;
+  // free-space check too. `credit_unmapped` false: what the map holds alone (unmapped_hit_share 0), the
+  // tracker's `explained`, so that a scan into what the map never saw does not read as explained.
+  double logLikelihood(const BeamSet& beams, const Pose2& x, const DistanceField& field, const Raycaster* raycaster = nullptr,
+                       bool credit_unmapped = true) const;
   // log p of one endpoint at distance d from the nearest obstacle. From a table in d / sigma_hit,
   // linearly interpolated (within 1e-4 nats of the formula; log and exp were 40% of a plan's time);
   // beyond it, where the hit part is below 1e-9 of the random one, the random part's log.
