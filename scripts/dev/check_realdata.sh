@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # The real-data regression of make test, one JUnit case: make realdata's whole runs (without evo), then
 # what a user of a robot with an old map must see. Wean Hall: no belief message confidently wrong after
-# the first 5 s, no hijack, every 10 s global localization never confidently wrong; the control, the
+# the first 5 s, no hijack, every 10 s global localization never confidently wrong, the truth never
+# without weight after 5 s (Wean's and Olin's maps hold every place of their runs); the control, the
 # same run with the update before "evidence per newly seen part of the scene", confirmation and
 # look-alikes held over time (--view-cell 0 --confirm-weight 0 --look-alike-window 0: every return of
-# every scan independent evidence), must be confidently wrong, or the check cannot fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
+# every scan independent evidence), must be confidently wrong and drop the truth, or the check cannot fail. Olin: tracked, every belief message within 0.3 m of its matched track, none confidently wrong.
 # freiburg-101 (the later half of the CARMEN log on a map of its first half): no message confidently
 # wrong after 5 s, no hijack, no confidently wrong global localization; its control, the same run
 # without look-alikes held over time, confirmation or the credit of what the map never saw
 # (--look-alike-window 0 --confirm-weight 0 --unmapped-hit-share 0), must hijack. The mount alarm: never on
-# these three (freiburg-101's robot leaves its half-map and recovers 10 times); its control,
+# these three (freiburg-101's robot leaves its half-map and recovers 11 times); its control,
 # freiburg-101 with every scan's ranges reversed (an upside-down laser read upright), and intel with a
 # laser model that declares the laser 0.6 m ahead of where it is (a wrong tf), must raise it.
 # Usage: check_realdata.sh WORKSPACE
@@ -52,6 +53,12 @@ if wean["hijacks"] != 0:
     failures.append("wean1: %d hijacks" % wean["hijacks"])
 if wean["global_confident_wrong"] != 0:
     failures.append("wean1: %d global localizations confidently wrong" % wean["global_confident_wrong"])
+for name, r in (("wean1", wean), ("olin", olin)):  # logs whose map holds every place of the run
+    if r["truth_dropped_after_settle"] != 0:
+        failures.append("%s: the truth holds no weight in %d belief messages after 5 s, where the map holds it"
+                        % (name, r["truth_dropped_after_settle"]))
+if control["truth_dropped_after_settle"] == 0:
+    failures.append("control (--view-cell 0 --confirm-weight 0 --look-alike-window 0) never drops the truth: the check cannot fail")
 if control["confident_wrong_after_settle"] == 0:
     failures.append("control (--view-cell 0 --confirm-weight 0 --look-alike-window 0) is never confidently wrong: the check cannot fail")
 for name, r in (("freiburg-101", freiburg),):
@@ -71,11 +78,12 @@ if offset["mount_suspect"] == 0:
 if olin["messages"] < 350 or olin["ape_max_m"] > 0.3 or olin["confident_wrong"] != 0 or olin["hijacks"] != 0:
     failures.append("olin: %d messages, APE max %.3f m, %d confidently wrong, %d hijacks"
                     % (olin["messages"], olin["ape_max_m"], olin["confident_wrong"], olin["hijacks"]))
-print("check_realdata: wean1 %d/%d confidently wrong after 5 s (control %d), %d hijacks; olin APE max %.3f m; "
+print("check_realdata: wean1 %d/%d confidently wrong after 5 s (control %d), the truth dropped in %d (control %d), %d hijacks; "
+      "olin APE max %.3f m; "
       "freiburg-101 %d/%d confidently wrong after 5 s, %d hijacks (control %d, %d); mount alarm %d, %d, %d (reversed scans %d, "
       "a tf 0.6 m off %d)"
       % (wean["confident_wrong_after_settle"], wean["messages_after_settle"], control["confident_wrong_after_settle"],
-         wean["hijacks"], olin["ape_max_m"], freiburg["confident_wrong_after_settle"], freiburg["messages_after_settle"],
+         wean["truth_dropped_after_settle"], control["truth_dropped_after_settle"], wean["hijacks"], olin["ape_max_m"], freiburg["confident_wrong_after_settle"], freiburg["messages_after_settle"],
          freiburg["hijacks"], freiburg_control["confident_wrong_after_settle"], freiburg_control["hijacks"],
          wean["mount_suspect"], olin["mount_suspect"], freiburg["mount_suspect"], reversed_scans["mount_suspect"],
          offset["mount_suspect"]))

@@ -79,6 +79,7 @@ for name in sys.argv[2:]:
     flat["realdata_confident_wrong_share_%s" % name] = round(r["confident_wrong_share"], 4)
     flat["realdata_confident_wrong_after_settle_%s" % name] = r["confident_wrong_after_settle"]
     flat["realdata_messages_%s" % name] = r["messages"]
+    flat["realdata_truth_dropped_after_settle_%s" % name] = r["truth_dropped_after_settle"]
     flat["realdata_hijacks_%s" % name] = r["hijacks"]
     flat["realdata_ape_rmse_%s_m" % name] = round(r["ape_rmse_m"], 3)
     flat["realdata_seconds_localized_%s" % name] = round(r["seconds_localized"], 1)

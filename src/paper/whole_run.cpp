@@ -260,11 +260,14 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
         r.hijack = !right && last_localized_right && *last_localized_right;
         last_localized_right = right;
       }
+      const bool dropped = !(r.truth_weight > 0.0);
       ++s.messages;
       s.confident_wrong += r.confident_wrong;
+      s.truth_dropped += dropped;
       if (scan.timestamp >= *first_belief + o.settle) {
         ++s.messages_after_settle;
         s.confident_wrong_after_settle += r.confident_wrong;
+        s.truth_dropped_after_settle += dropped;
       }
     }
     s.hijacks += r.hijack;

@@ -309,27 +309,27 @@ int main(int argc, char** argv) {
         runWholeLog(model, events, motion, tracker_options, PoseReportOptions(), log, reference, base_to_laser, wo);
     const WholeRunSummary& s = run.summary;
     std::printf(
-        "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), hijacks %zu, recoveries %zu, mount "
-        "suspect %zu; "
+        "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), the truth dropped %zu (%zu after), "
+        "hijacks %zu, recoveries %zu, mount suspect %zu; "
         "localized %.1f s, ambiguous %.1f s, lost %.1f s; APE rmse %.3f m (localized %.3f m), median %.3f, max %.3f; "
         "global every %.0f s: right %zu, confidently wrong %zu, ambiguous %zu, truth held %zu, %.2f / %.2f s p50 / p90; off the "
         "map %zu messages (%zu above 0.9), %zu "
         "global; tracking CPU %.2f s, a scan's step p50 %.2f ms, p99 %.2f ms\n",
         name.c_str(), s.messages, s.confident_wrong, s.confident_wrong_after_settle, s.messages_after_settle, wo.settle,
-        s.hijacks, s.recoveries, s.mount_suspect, s.seconds_localized, s.seconds_ambiguous, s.seconds_lost, s.ape_rmse,
-        s.ape_rmse_localized, s.ape_median, s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong,
-        s.global_ambiguous, s.global_truth_held, s.global_p50_s, s.global_p90_s, s.off_map, s.confident_wrong_off_map,
-        s.global_off_map, s.cpu_s, s.step_p50_ms, s.step_p99_ms);
+        s.truth_dropped, s.truth_dropped_after_settle, s.hijacks, s.recoveries, s.mount_suspect, s.seconds_localized,
+        s.seconds_ambiguous, s.seconds_lost, s.ape_rmse, s.ape_rmse_localized, s.ape_median, s.ape_max, wo.global_every,
+        s.global_right, s.global_confident_wrong, s.global_ambiguous, s.global_truth_held, s.global_p50_s, s.global_p90_s,
+        s.off_map, s.confident_wrong_off_map, s.global_off_map, s.cpu_s, s.step_p50_ms, s.step_p99_ms);
     if (!samples_path.empty()) {
       std::ofstream out(samples_path);
       out.precision(12);
       out << "t_s,state,x_m,y_m,yaw_rad,weight,error_m,truth_weight,other_weight,confident_wrong,hijack,components,"
-             "unrepresented,updated,recovered,repeated_share\n";
+             "unrepresented,updated,recovered,repeated_share,scored\n";
       for (const RunSample& r : run.samples)
         out << r.t << ',' << stateName(r.state) << ',' << r.reported.x << ',' << r.reported.y << ',' << r.reported.yaw << ','
             << r.reported_weight << ',' << r.error << ',' << r.truth_weight << ',' << r.other_weight << ',' << r.confident_wrong
             << ',' << r.hijack << ',' << r.components << ',' << r.unrepresented << ',' << r.updated << ',' << r.recovered << ','
-            << r.repeated_share << '\n';
+            << r.repeated_share << ',' << r.scored << '\n';
     }
     if (!tum_est.empty()) writeTum(tum_est, run, false);
     if (!tum_ref.empty()) writeTum(tum_ref, run, true);
@@ -340,6 +340,7 @@ int main(int argc, char** argv) {
       out << "{\"log\": \"" << name << "\", \"messages\": " << s.messages << ", \"confident_wrong\": " << s.confident_wrong
           << ", \"confident_wrong_after_settle\": " << s.confident_wrong_after_settle
           << ", \"messages_after_settle\": " << s.messages_after_settle << ", \"confident_wrong_share\": " << share
+          << ", \"truth_dropped\": " << s.truth_dropped << ", \"truth_dropped_after_settle\": " << s.truth_dropped_after_settle
           << ", \"hijacks\": " << s.hijacks << ", \"recoveries\": " << s.recoveries << ", \"mount_suspect\": " << s.mount_suspect
           << ", \"updates\": " << s.updates << ", \"seconds_localized\": " << s.seconds_localized
           << ", \"seconds_ambiguous\": " << s.seconds_ambiguous << ", \"seconds_lost\": " << s.seconds_lost

@@ -124,6 +124,9 @@ struct GlobalTrial {
 struct WholeRunSummary {
   std::size_t messages = 0, messages_after_settle = 0;
   std::size_t confident_wrong = 0, confident_wrong_after_settle = 0;
+  // Scored messages (the map holds the place) with no weight within wrong_distance of the reference:
+  // the truth dropped while it explains the scan within the map's error.
+  std::size_t truth_dropped = 0, truth_dropped_after_settle = 0;
   std::size_t hijacks = 0, recoveries = 0, updates = 0;
   std::size_t mount_suspect = 0;  // belief messages while the tracker suspected the laser's mount
   double seconds_localized = 0.0, seconds_ambiguous = 0.0, seconds_lost = 0.0;
