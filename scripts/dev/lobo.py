@@ -10,7 +10,8 @@ that no one building chooses for the rest; --weight trials: weighted by their tr
 mean and 95th percentile of the ECE exactly calibrated claims would read there: sampling noise) and
 confident-wrong count at that value, and at the configured one. Prints a Markdown table. --column is
 the swept constant (a sweep of unmapped_hit_share is one calibrate run per value, their CSVs given
-together). Several runs of one value (seeds: --seed 1, 2, 3) count as their mean, for choosing and for
+together; several columns, comma-separated, are chosen as one: --column effective_beams,unmapped_hit_share
+--configured 4,0.01). Several runs of one value (seeds: --seed 1, 2, 3) count as their mean, for choosing and for
 reporting: a seed changes the DA update's drawn priors, and a choice made per seed follows that noise."""
 import argparse
 import collections
@@ -34,17 +35,23 @@ def main():
     parser.add_argument("sweep", nargs="+")
     parser.add_argument("--kind", default="update", help="the trials the value is chosen on: update, global, "
                         "or pooled (both kinds of claim in one reliability diagram)")
-    parser.add_argument("--column", default="effective_beams", help="the swept constant's column")
-    parser.add_argument("--configured", type=float, default=4.0, help="the shipped value, for comparison")
+    parser.add_argument("--column", default="effective_beams", help="the swept constant's column; several, "
+                        "comma-separated, are chosen together")
+    parser.add_argument("--configured", default="4", help="the shipped value (several: comma-separated), for comparison")
     parser.add_argument("--weight", choices=("buildings", "trials"), default="buildings",
                         help="how the other buildings' ECEs are averaged: each once, or by their trials")
     args = parser.parse_args()
+    columns = args.column.split(",")
+    configured = tuple(float(v) for v in args.configured.split(","))
+    if len(configured) != len(columns):
+        raise SystemExit("lobo.py: --configured needs one value per --column")
+    show = lambda value: ", ".join("%g" % v for v in value)
     runs = collections.defaultdict(lambda: collections.defaultdict(list))  # building -> value -> rows
     for path in args.sweep:
         with open(path) as f:
             for r in csv.DictReader(f):
                 if r["kind"] == args.kind:
-                    runs[r["data"]][float(r[args.column])].append(r)
+                    runs[r["data"]][tuple(float(r[c]) for c in columns)].append(r)
     rows = {b: {v: mean(rs) for v, rs in by_value.items()} for b, by_value in runs.items()}
     seeds = sorted({len(rs) for by_value in runs.values() for rs in by_value.values()})
     if len(seeds) > 1:
@@ -66,16 +73,16 @@ def main():
     def count(row):
         return "%g" % round(float(row["confident_wrong"]), 1)
 
-    print("| left out | chosen on the others (their ECE) | left out's ECE there | confident wrong there | at the shipped %g: ECE, confident wrong |"
-          % args.configured)
+    print("| left out | chosen on the others (their ECE) | left out's ECE there | confident wrong there | at the shipped %s: ECE, confident wrong |"
+          % show(configured))
     print("|---|---|---|---|---|")
     for b in buildings:
         others = [o for o in buildings if o != b]
         best = min(values, key=lambda v: pooled(others, v))
         at = rows[b][best]
-        shipped = rows[b].get(args.configured)
-        print("| %s | %g (%.3f) | %s | %s | %s |" % (
-            b, best, pooled(others, best), ece(at), count(at),
+        shipped = rows[b].get(configured)
+        print("| %s | %s (%.3f) | %s | %s | %s |" % (
+            b, show(best), pooled(others, best), ece(at), count(at),
             "%s, %s" % (ece(shipped), count(shipped)) if shipped else "not swept"))
 
 
