@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -209,6 +210,7 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
   tracker.requestGlobalLocalization();
   std::optional<bool> last_localized_right;  // whether the last `localized` report held the truth
   std::optional<double> first_belief;
+  bool truth_held = true;  // the last message with a reference had weight within wrong_distance of it
   const std::clock_t cpu_start = std::clock();
   std::vector<double> step_ms;
   step_ms.reserve(log.size());
@@ -227,6 +229,7 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
     r.lost = tracker.lost();
     r.state = report.state;
     r.reported = baseOf(compose(Pose2::fromVector(report.pose.mean), moved), base_to_laser);
+    r.reported_fit = scanFit(model, scan.scan, compose(r.reported, base_to_laser));
     r.reported_weight = report.pose.weight;
     r.components = tracker.belief().size();
     r.unrepresented = tracker.unrepresented();
@@ -236,6 +239,20 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
     s.mount_suspect += step.mount_suspect;
     const std::optional<Pose2> truth = reference.at(scan.timestamp);
     if (!first_belief) first_belief = scan.timestamp;
+    if (truth) {  // where the truth is in the mixture, on the map or off it
+      r.nearest = std::numeric_limits<double>::infinity();
+      const double held = 1.0 - tracker.unrepresented();
+      for (const Component& c : tracker.belief().components) {
+        const Pose2 at = baseOf(compose(Pose2::fromVector(c.mean), moved), base_to_laser);
+        r.nearest = std::min(r.nearest, distance(at, *truth));
+        if (distance(at, *truth) <= o.wrong_distance)
+          r.truth_weight += c.weight * held;
+        else
+          r.other_weight = std::max(r.other_weight, modeWeight(tracker.belief(), c, report_options) * held);
+      }
+    }
+    const bool held_before = truth_held;
+    if (truth) truth_held = r.truth_weight > 0.0;
     if (truth && !onMap(model, reference, scan.scan, *truth, base_to_laser, o.min_truth_fit, &r.truth_fit)) {
       ++s.off_map;  // scored apart: no update can be right where the map does not hold the place
       r.off_map = true;
@@ -243,35 +260,28 @@ WholeRun runWholeLog(const LaserModel& model, const SceneEvents& events, const S
       r.scored = true;
       r.truth = *truth;
       r.error = distance(r.reported, *truth);
-      const double held = 1.0 - tracker.unrepresented();
-      for (const Component& c : tracker.belief().components) {
-        const Pose2 at = baseOf(compose(Pose2::fromVector(c.mean), moved), base_to_laser);
-        if (distance(at, *truth) <= o.wrong_distance) {
-          r.truth_weight += c.weight * held;
-        } else {
-          const double w = modeWeight(tracker.belief(), c, report_options) * held;
-          r.other_weight = std::max(r.other_weight, w);
-          r.confident_wrong = r.confident_wrong || w > o.confident;
-        }
-      }
+      r.confident_wrong = r.other_weight > o.confident;
       if (r.state == LocalizationState::kLocalized) {
         // A hijack: localized somewhere else after being localized at the truth.
         const bool right = r.error <= o.wrong_distance;
         r.hijack = !right && last_localized_right && *last_localized_right;
         last_localized_right = right;
       }
-      const bool dropped = !(r.truth_weight > 0.0);
+      const bool dropped = !truth_held;
+      r.truth_pruned = dropped && held_before;
       ++s.messages;
       s.confident_wrong += r.confident_wrong;
       s.truth_dropped += dropped;
+      s.truth_pruned += r.truth_pruned;
       if (scan.timestamp >= *first_belief + o.settle) {
         ++s.messages_after_settle;
         s.confident_wrong_after_settle += r.confident_wrong;
         s.truth_dropped_after_settle += dropped;
+        s.truth_pruned_after_settle += r.truth_pruned;
       }
     }
     s.hijacks += r.hijack;
-    if (r.off_map) s.confident_wrong_off_map += r.other_weight > o.confident || (r.reported_weight > o.confident);
+    if (r.off_map) s.confident_wrong_off_map += r.reported_weight > o.confident;  // right or wrong, off the map
     run.samples.push_back(r);
   }
   s.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

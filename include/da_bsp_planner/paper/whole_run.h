@@ -16,6 +16,7 @@
 // mode above `confident` beyond it) or ambiguous (neither).
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,16 +100,19 @@ struct RunSample {
   Pose2 reported;  // the reported mode carried by the odometry to this scan
   double reported_weight = 0.0;
   double error = 0.0;         // [m] of `reported` from the reference
-  double truth_weight = 0.0;  // of the components within wrong_distance of the reference
-  double other_weight = 0.0;  // of the heaviest mode beyond it
+  double truth_weight = 0.0;  // of the components within wrong_distance of the reference (off the map too)
+  double other_weight = 0.0;  // of the heaviest mode beyond it (off the map too)
   bool confident_wrong = false;
+  bool truth_pruned = false;  // scored, no weight within wrong_distance, and the previous message held it
   bool hijack = false;
   std::size_t components = 0;
   double unrepresented = 0.0;
-  double repeated_share = 0.0;  // of the update's returns, seen before (belief_tracker.h)
-  bool scored = false;          // the reference has a pose at t and the map holds it
-  bool off_map = false;         // the reference has a pose at t, but the scan does not fit the map there
-  double truth_fit = 0.0;       // of the scan at the reference (NaN without the reference's yaw)
+  double repeated_share = 0.0;    // of the update's returns, seen before (belief_tracker.h)
+  bool scored = false;            // the reference has a pose at t and the map holds it
+  bool off_map = false;           // the reference has a pose at t, but the scan does not fit the map there
+  double truth_fit = 0.0;         // of the scan at the reference (NaN without the reference's yaw)
+  double reported_fit = 0.0;      // of the scan at the reported pose
+  double nearest = std::nan("");  // [m] from the reference to the nearest component (NaN without a reference)
   Pose2 truth;
 };
 
@@ -124,9 +128,11 @@ struct GlobalTrial {
 struct WholeRunSummary {
   std::size_t messages = 0, messages_after_settle = 0;
   std::size_t confident_wrong = 0, confident_wrong_after_settle = 0;
-  // Scored messages (the map holds the place) with no weight within wrong_distance of the reference:
-  // the truth dropped while it explains the scan within the map's error.
+  // Scored messages (the map holds the place) with no weight within wrong_distance of the reference;
+  // of them, those whose previous message (on the map or off it) held the truth: the update pruned it
+  // on a scan the map holds. The rest were dropped off the map and not yet found again.
   std::size_t truth_dropped = 0, truth_dropped_after_settle = 0;
+  std::size_t truth_pruned = 0, truth_pruned_after_settle = 0;
   std::size_t hijacks = 0, recoveries = 0, updates = 0;
   std::size_t mount_suspect = 0;  // belief messages while the tracker suspected the laser's mount
   double seconds_localized = 0.0, seconds_ambiguous = 0.0, seconds_lost = 0.0;

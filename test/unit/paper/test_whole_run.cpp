@@ -64,18 +64,32 @@ TEST(CarmenBuilding, ALogTooShortToSplitIsRefused) {
   EXPECT_THROW(splitCarmenLog(log, "tiny", 1.0), std::invalid_argument);
 }
 
+// A run in the simulator in two_rooms, its world its map.
+struct TwoRoomsRun {
+  explicit TwoRoomsRun(int scans)
+      : world(loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/two_rooms.yaml")),
+        run(simulateRun(world, options(scans))),
+        model(world, run.base_to_laser, run.layout, LaserModelOptions()),
+        events(world) {}
+  static SimulatedRunOptions options(int scans) {
+    SimulatedRunOptions o;
+    o.scans = scans;
+    o.mismatch.added_per_100m2 = o.mismatch.removed_per_100m2 = 0.0;
+    return o;
+  }
+  World world;
+  SimulatedRun run;
+  LaserModel model;
+  SceneEvents events;
+};
+
 // make bench's global localizations on real logs: every scan it says it timed is localised at each
 // thread count, and the truth among the hypotheses is counted (in the simulator, whose world is its
 // map, every search holds it; two_rooms' look-alike room too).
 TEST(GlobalBench, LocalisesEachScanAtEveryThreadCountAndCountsTheTruth) {
-  const World world = loadWorld(std::string(DA_BSP_SOURCE_DIR) + "/config/worlds/two_rooms.yaml");
-  SimulatedRunOptions so;
-  so.scans = 40;
-  so.mismatch.added_per_100m2 = so.mismatch.removed_per_100m2 = 0.0;
-  const SimulatedRun run = simulateRun(world, so);
-  const LaserModel model(world, run.base_to_laser, run.layout, LaserModelOptions());
-  const SceneEvents events(world);
-  const GlobalBench b = benchGlobalLocalization(model, events, GlobalSearchOptions(), run.log, run.reference, Pose2{}, 5, {1, 2});
+  const TwoRoomsRun t(40);
+  const GlobalBench b =
+      benchGlobalLocalization(t.model, t.events, GlobalSearchOptions(), t.run.log, t.run.reference, Pose2{}, 5, {1, 2});
   ASSERT_EQ(b.seconds.size(), 2u);
   EXPECT_EQ(b.seconds[0].size(), 5u);
   EXPECT_EQ(b.seconds[1].size(), 5u);
@@ -83,6 +97,32 @@ TEST(GlobalBench, LocalisesEachScanAtEveryThreadCountAndCountsTheTruth) {
   EXPECT_EQ(b.truth_held, 5u);
   EXPECT_GT(b.lattice_seconds, 0.0);
   EXPECT_GT(b.returns, 5u * 50u);
+}
+
+// The truth pruned is counted once, where the belief first lets go of it, and the truth dropped in
+// every message after: a run tracked right, scored against a reference that jumps 6 m away halfway
+// (the belief, which follows the scans, no longer holds it), and the same run against its own reference.
+TEST(WholeRun, CountsTheTruthPrunedOnceAndDroppedAfter) {
+  const TwoRoomsRun t(60);
+  const SimulatedRun& run = t.run;
+  const Se2MotionModel motion{Se2MotionOptions()};
+  ReferenceTrack moved = run.reference;
+  moved.has_yaw = false;  // the map holds every place: each message is scored
+  const std::size_t half = moved.pose.size() / 2;
+  for (std::size_t k = half; k < moved.pose.size(); ++k) moved.pose[k].x += 6.0;
+  WholeRunOptions o;
+  o.global_every = 0.0;
+  const WholeRunSummary right = runWholeLog(t.model, t.events, motion, simulatedTrackerOptions(), PoseReportOptions(), run.log,
+                                            run.reference, run.base_to_laser, o)
+                                    .summary;
+  const WholeRun jumped = runWholeLog(t.model, t.events, motion, simulatedTrackerOptions(), PoseReportOptions(), run.log, moved,
+                                      run.base_to_laser, o);
+  EXPECT_EQ(right.truth_dropped, 0u);
+  EXPECT_EQ(right.truth_pruned, 0u);
+  EXPECT_EQ(jumped.summary.truth_pruned, 1u);
+  std::size_t after = 0;
+  for (const RunSample& r : jumped.samples) after += r.t >= moved.t[half];
+  EXPECT_EQ(jumped.summary.truth_dropped, after);
 }
 
 }  // namespace
