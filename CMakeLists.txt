@@ -99,6 +99,7 @@ add_library(da_bsp_paper
   src/paper/calibration.cpp
   src/paper/calibration_trials.cpp
   src/paper/carmen_log.cpp
+  src/paper/carmen_odometry.cpp
   src/paper/evaluation.cpp
   src/paper/linear_gaussian_model.cpp
   src/paper/linear_motion_model.cpp
@@ -222,7 +223,7 @@ if(CATKIN_ENABLE_TESTING)
   da_bsp_gtest(test_planning test/unit/planning/test_cost_planner.cpp test/unit/planning/test_plan_request.cpp
                test/unit/planning/test_viewpoints.cpp)
   da_bsp_gtest(test_sim test/unit/sim/test_diff_drive_sim.cpp test/unit/sim/test_scenario.cpp test/unit/sim/test_map_mismatch.cpp)
-  da_bsp_gtest(test_paper test/unit/paper/test_abstract_example.cpp test/unit/paper/test_calibration.cpp test/unit/paper/test_evaluation.cpp test/unit/paper/test_intel_log.cpp test/unit/paper/test_paper_worlds.cpp test/unit/paper/test_whole_run.cpp)
+  da_bsp_gtest(test_paper test/unit/paper/test_abstract_example.cpp test/unit/paper/test_calibration.cpp test/unit/paper/test_carmen_odometry.cpp test/unit/paper/test_evaluation.cpp test/unit/paper/test_intel_log.cpp test/unit/paper/test_paper_worlds.cpp test/unit/paper/test_whole_run.cpp)
   da_bsp_gtest(test_config test/unit/config/test_config_defaults.cpp test/unit/config/test_options.cpp)
   da_bsp_gtest(test_ros test/unit/ros/test_msg_conversion.cpp test/unit/ros/test_node_diagnostics.cpp)
   if(TARGET test_ros)

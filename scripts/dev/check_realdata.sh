@@ -12,7 +12,8 @@
 # (--look-alike-window 0 --confirm-weight 0 --unmapped-hit-share 0), must hijack. The mount alarm: never on
 # these three (freiburg-101's robot leaves its half-map and recovers 11 times); its control,
 # freiburg-101 with every scan's ranges reversed (an upside-down laser read upright), and intel with a
-# laser model that declares the laser 0.6 m ahead of where it is (a wrong tf), must raise it.
+# laser model that declares the laser 0.6 m ahead of where it is (a wrong tf), must raise it. orebro's
+# log, which has no raw odometry, is refused without --odometry-from.
 # Usage: check_realdata.sh WORKSPACE
 set -euo pipefail
 WS=${1:-build/ws}
@@ -39,9 +40,19 @@ offset=$!
 wait "$wean_control"
 wait "$reversed"
 wait "$offset"
-/usr/bin/python3 - "$OUT" <<'PY'
+# orebro's log has no raw odometry (its ODOM lines echo the corrected poses): a run on it would stand
+# still, so realdata refuses it unless it borrows real logs' odometry errors (--odometry-from).
+orebro_refused=0
+if ! msg=$("$WS/devel/lib/da_bsp_planner/realdata" --carmen "$ROOT/../shared/data/recordings/orebro-corrected.log.gz" \
+  --name orebro_still --global-every 0 2>&1) && grep -q "no raw odometry" <<< "$msg"; then
+  orebro_refused=1
+fi
+/usr/bin/python3 - "$OUT" "$orebro_refused" <<'PY'
 import json, os, sys
 out = sys.argv[1]
+if sys.argv[2] != "1":
+    print("check_realdata: FAILED: realdata ran orebro's log, which has no raw odometry, without --odometry-from")
+    sys.exit(1)
 load = lambda n: json.load(open(os.path.join(out, n + ".json")))
 wean, control, olin = load("wean1"), load("wean1_control"), load("olin")
 freiburg, freiburg_control = load("freiburg-101"), load("freiburg-101_control")

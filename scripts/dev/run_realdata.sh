@@ -51,7 +51,8 @@ finish() {
 # A CARMEN building: its map from the log's first half, the run its second half (realdata --carmen).
 carmen() {
   local name=$1
-  "$TOOL" --carmen "$DATA/recordings/$name-corrected.log.gz" --name "$name" "${EXTRA[@]}" --json "$OUT/$name.json" \
+  shift
+  "$TOOL" --carmen "$DATA/recordings/$name-corrected.log.gz" --name "$name" "$@" "${EXTRA[@]}" --json "$OUT/$name.json" \
     --samples-csv "$OUT/$name.csv" --tum-est "$OUT/${name}_est.tum" --tum-ref "$OUT/${name}_ref.tum"
   finish "$name"
 }
@@ -62,6 +63,8 @@ for name in $LOGS; do  # two at a time
   case $name in
     wean1) run wean1 wean_robotdata1.bag wean --reference "$DATA/recordings/wean_robotdata1_reference.csv" --time-offset 1700000000 ;;
     olin) run olin macfirst_floor_take_2.bag mac_1st_floor --start global ;;
+    # orebro's log has no raw odometry (its ODOM lines echo the corrected poses): it borrows the others' errors.
+    orebro) carmen orebro --odometry-from "$(printf "$DATA/recordings/%s-corrected.log.gz," intel csail freiburg-101 seattle | sed 's/,$//')" ;;
     *) carmen "$name" ;;
   esac > "$OUT/$name.out" 2>&1 &
   pids+=($!)
@@ -80,6 +83,7 @@ for name in sys.argv[2:]:
     flat["realdata_confident_wrong_after_settle_%s" % name] = r["confident_wrong_after_settle"]
     flat["realdata_messages_%s" % name] = r["messages"]
     flat["realdata_truth_dropped_after_settle_%s" % name] = r["truth_dropped_after_settle"]
+    flat["realdata_truth_pruned_after_settle_%s" % name] = r["truth_pruned_after_settle"]
     flat["realdata_hijacks_%s" % name] = r["hijacks"]
     flat["realdata_ape_rmse_%s_m" % name] = round(r["ape_rmse_m"], 3)
     flat["realdata_seconds_localized_%s" % name] = round(r["seconds_localized"], 1)

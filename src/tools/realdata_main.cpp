@@ -2,16 +2,21 @@
 // message scored against a reference track (paper/whole_run.h). Run by make realdata
 // (scripts/dev/run_realdata.sh) on the Wean Hall and Olin bags, converted by scripts/bag_to_carmen.
 //   realdata --name NAME (--log LOG --world WORLD.yaml (--reference CSV [--time-offset S] | --start X,Y,YAW|global)
-//                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N] [--seed S])
+//                         | --carmen CARMEN.log.gz | --sim WORLD.yaml [--mismatch ADDED,REMOVED] [--scans N]) [--seed S]
 //            [--json FILE] [--samples-csv FILE] [--tum-est FILE] [--tum-ref FILE] [--global-every S]
 //            [--effective-beams N] [--view-cell M] [--view-memory N] [--confirm-weight W] [--look-alike-window N]
 //            [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--mount-error DX,DY] [--global-bench N]
-//            [--max-search-nodes N]
+//            [--max-search-nodes N] [--odometry-from A.log.gz,B.log.gz] [--odom-alpha-rot-rot A] [--odom-alpha-rot-trans A]
+//            [--odom-alpha-trans-trans A] [--odom-alpha-trans-rot A] [--max-unrepresented U] [--recovery-share S]
+//            [--lost-explained E] [--recovery-cooldown N]
 // --reference: t_s, x_m, y_m[, yaw_rad] of the base in the map (--time-offset added to t_s to give the
 // log's stamps); --start: no reference exists, the laser's track matched scan by scan from this pose
 // (`global`: the mode of the first scan's global localization, which must weigh above 0.9) is the
 // reference. The log's header gives the laser's mount (base->laser). --carmen: a CARMEN log with
 // corrected poses, its first half the map, its second half the run (paper/whole_run.h, splitCarmenLog).
+// A CARMEN log without raw odometry (orebro's: paper/carmen_odometry.h) is refused unless
+// --odometry-from A.log.gz,B.log.gz names logs with raw odometry, whose errors its run borrows
+// (drawn with --seed).
 // --sim: the package's simulator driving in the world with --mismatch objects added and removed per
 // 100 m² of free space (core/sim/map_mismatch.h), tracked on the world's own map (simulateRun).
 // --global-bench N: N scans of the run (where the map holds the reference) globally localised at 1 and 2
@@ -33,6 +38,7 @@
 #include "da_bsp_planner/core/inference/track_report.h"
 #include "da_bsp_planner/core/world/world.h"
 #include "da_bsp_planner/paper/carmen_log.h"
+#include "da_bsp_planner/paper/carmen_odometry.h"
 #include "da_bsp_planner/paper/whole_run.h"
 
 namespace {
@@ -78,10 +84,22 @@ const std::pair<const char*, double BeliefTrackerOptions::*> kTrackerNumbers[] =
     {"--view-cell", &BeliefTrackerOptions::view_cell},
     {"--look-alike-margin", &BeliefTrackerOptions::look_alike_margin},
     {"--look-alike-floor", &BeliefTrackerOptions::look_alike_floor},
+    {"--max-unrepresented", &BeliefTrackerOptions::max_unrepresented},
+    {"--recovery-share", &BeliefTrackerOptions::recovery_share},
+    {"--lost-explained", &BeliefTrackerOptions::lost_explained},
+};
+// The motion model's odometry noise, named after the node's parameters (odom_alpha_rot_trans:
+// --odom-alpha-rot-trans): a robot's odometry is as good as its own, not as the node's defaults.
+const std::pair<const char*, double Se2MotionOptions::*> kMotionNumbers[] = {
+    {"--odom-alpha-rot-rot", &Se2MotionOptions::odom_alpha_rot_rot},
+    {"--odom-alpha-rot-trans", &Se2MotionOptions::odom_alpha_rot_trans},
+    {"--odom-alpha-trans-trans", &Se2MotionOptions::odom_alpha_trans_trans},
+    {"--odom-alpha-trans-rot", &Se2MotionOptions::odom_alpha_trans_rot},
 };
 const std::pair<const char*, int BeliefTrackerOptions::*> kTrackerCounts[] = {
     {"--view-memory", &BeliefTrackerOptions::view_memory},
     {"--look-alike-window", &BeliefTrackerOptions::look_alike_window},
+    {"--recovery-cooldown", &BeliefTrackerOptions::recovery_cooldown},
 };
 
 // `v`, all of it, as a finite number (integer: whole and within 1e9); throws naming `flag` otherwise.
@@ -133,6 +151,7 @@ void reportGlobalBench(const std::string& name, const GlobalBench& b, const std:
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string odometry_from;  // --odometry-from: CARMEN logs whose raw odometry's errors a log without it borrows
   std::string carmen_path, sim_path, log_path, world_path, name, reference_path, json_path, samples_path, tum_est, tum_ref, start;
   double time_offset = 0.0, effective_beams = std::nan(""), unmapped_hit_share = std::nan("");
   bool reverse_scans = false;
@@ -141,6 +160,7 @@ int main(int argc, char** argv) {
   WholeRunOptions wo;
   BeliefTrackerOptions tracker_options;  // the node's defaults
   SimulatedRunOptions sim_options;
+  Se2MotionOptions motion_options;  // the node's defaults
   try {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
@@ -151,8 +171,12 @@ int main(int argc, char** argv) {
                      "[--tum-ref FILE] "
                      "[--global-every S] [--effective-beams N] [--unmapped-hit-share U] [--view-cell M] [--view-memory N] "
                      "[--confirm-weight W] "
-                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--reverse-scans 1] [--mount-error "
-                     "DX,DY] [--global-bench N] [--max-search-nodes N]\n";
+                     "[--look-alike-window N] [--look-alike-margin S] [--look-alike-floor R] [--max-unrepresented U] "
+                     "[--recovery-share S] "
+                     "[--lost-explained E] [--recovery-cooldown N] [--reverse-scans 1] [--mount-error "
+                     "DX,DY] [--global-bench N] [--max-search-nodes N] [--odometry-from A.log.gz,B.log.gz] [--odom-alpha-rot-rot "
+                     "A] [--odom-alpha-rot-trans A] "
+                     "[--odom-alpha-trans-trans A] [--odom-alpha-trans-rot A]\n";
         return 0;
       }
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
@@ -161,6 +185,8 @@ int main(int argc, char** argv) {
         carmen_path = v;
       else if (a == "--sim")
         sim_path = v;
+      else if (a == "--odometry-from")
+        odometry_from = v;
       else if (a == "--scans")
         sim_options.scans = std::stoi(v);
       else if (a == "--seed")
@@ -208,6 +234,10 @@ int main(int argc, char** argv) {
                                            [&a](const auto& f) { return a == f.first; });
                d != std::end(kTrackerNumbers))
         tracker_options.*(d->second) = flagValue(a, v, false);
+      else if (const auto m = std::find_if(std::begin(kMotionNumbers), std::end(kMotionNumbers),
+                                           [&a](const auto& f) { return a == f.first; });
+               m != std::end(kMotionNumbers))
+        motion_options.*(m->second) = flagValue(a, v, false);
       else if (const auto i = std::find_if(std::begin(kTrackerCounts), std::end(kTrackerCounts),
                                            [&a](const auto& f) { return a == f.first; });
                i != std::end(kTrackerCounts))
@@ -238,7 +268,28 @@ int main(int argc, char** argv) {
       mount = r.base_to_laser;
       layout = r.layout;
     } else if (carmen) {  // the building's map from the log's first half, the run its second half
-      CarmenBuilding b = splitCarmenLog(readCarmenLog(carmen_path), name);
+      std::vector<CarmenScan> whole = readCarmenLog(carmen_path);
+      const double still = stillOdometryShare(whole);
+      if (still > 0.5) {  // the log's odometry echoes its corrected poses: a run on it stands still
+        if (odometry_from.empty())
+          throw std::runtime_error(carmen_path + ": " + std::to_string(static_cast<int>(std::lround(100 * still))) +
+                                   "% of its moving scans have a zero odometry increment (no raw odometry); give "
+                                   "--odometry-from with logs that have it");
+        std::vector<OdometryError> errors;
+        std::stringstream paths(odometry_from);
+        for (std::string path; std::getline(paths, path, ',');) {
+          const std::vector<CarmenScan> other = readCarmenLog(path);
+          if (stillOdometryShare(other) > 0.5) throw std::runtime_error(path + ": --odometry-from log has no raw odometry");
+          const std::vector<OdometryError> e = odometryErrors(other);
+          errors.insert(errors.end(), e.begin(), e.end());
+        }
+        borrowOdometry(whole, errors, sim_options.seed);
+        std::printf(
+            "realdata %s: no raw odometry (%.0f%% of moving scans still); each increment has the error of one of "
+            "%zu increments of %s\n",
+            name.c_str(), 100 * still, errors.size(), odometry_from.c_str());
+      }
+      CarmenBuilding b = splitCarmenLog(whole, name);
       world = std::move(b.world);
       log = std::move(b.run);
       reference = std::move(b.reference);
@@ -268,7 +319,8 @@ int main(int argc, char** argv) {
     if (!std::isnan(unmapped_hit_share)) lo.beams.unmapped_hit_share = unmapped_hit_share;
     const LaserModel model(world, mount, simulated ? layout : log.front().scan, lo);
     const SceneEvents events(world);
-    const Se2MotionModel motion{Se2MotionOptions()};
+    motion_options.validate();
+    const Se2MotionModel motion{motion_options};
     if (!reference_path.empty()) {
       reference = readReferenceCsv(reference_path, time_offset);
     } else if (!carmen && !simulated) {
@@ -309,27 +361,31 @@ int main(int argc, char** argv) {
         runWholeLog(model, events, motion, tracker_options, PoseReportOptions(), log, reference, base_to_laser, wo);
     const WholeRunSummary& s = run.summary;
     std::printf(
-        "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), the truth dropped %zu (%zu after), "
+        "realdata %s: %zu belief messages, confidently wrong %zu (%zu of %zu after %.0f s), the truth dropped %zu (%zu after; "
+        "pruned on the "
+        "map %zu, %zu after), "
         "hijacks %zu, recoveries %zu, mount suspect %zu; "
         "localized %.1f s, ambiguous %.1f s, lost %.1f s; APE rmse %.3f m (localized %.3f m), median %.3f, max %.3f; "
         "global every %.0f s: right %zu, confidently wrong %zu, ambiguous %zu, truth held %zu, %.2f / %.2f s p50 / p90; off the "
         "map %zu messages (%zu above 0.9), %zu "
         "global; tracking CPU %.2f s, a scan's step p50 %.2f ms, p99 %.2f ms\n",
         name.c_str(), s.messages, s.confident_wrong, s.confident_wrong_after_settle, s.messages_after_settle, wo.settle,
-        s.truth_dropped, s.truth_dropped_after_settle, s.hijacks, s.recoveries, s.mount_suspect, s.seconds_localized,
-        s.seconds_ambiguous, s.seconds_lost, s.ape_rmse, s.ape_rmse_localized, s.ape_median, s.ape_max, wo.global_every,
-        s.global_right, s.global_confident_wrong, s.global_ambiguous, s.global_truth_held, s.global_p50_s, s.global_p90_s,
-        s.off_map, s.confident_wrong_off_map, s.global_off_map, s.cpu_s, s.step_p50_ms, s.step_p99_ms);
+        s.truth_dropped, s.truth_dropped_after_settle, s.truth_pruned, s.truth_pruned_after_settle, s.hijacks, s.recoveries,
+        s.mount_suspect, s.seconds_localized, s.seconds_ambiguous, s.seconds_lost, s.ape_rmse, s.ape_rmse_localized, s.ape_median,
+        s.ape_max, wo.global_every, s.global_right, s.global_confident_wrong, s.global_ambiguous, s.global_truth_held,
+        s.global_p50_s, s.global_p90_s, s.off_map, s.confident_wrong_off_map, s.global_off_map, s.cpu_s, s.step_p50_ms,
+        s.step_p99_ms);
     if (!samples_path.empty()) {
       std::ofstream out(samples_path);
       out.precision(12);
       out << "t_s,state,x_m,y_m,yaw_rad,weight,error_m,truth_weight,other_weight,confident_wrong,hijack,components,"
-             "unrepresented,updated,recovered,repeated_share,scored\n";
+             "unrepresented,updated,recovered,repeated_share,scored,truth_fit,reported_fit,nearest_m,truth_pruned\n";
       for (const RunSample& r : run.samples)
         out << r.t << ',' << stateName(r.state) << ',' << r.reported.x << ',' << r.reported.y << ',' << r.reported.yaw << ','
             << r.reported_weight << ',' << r.error << ',' << r.truth_weight << ',' << r.other_weight << ',' << r.confident_wrong
             << ',' << r.hijack << ',' << r.components << ',' << r.unrepresented << ',' << r.updated << ',' << r.recovered << ','
-            << r.repeated_share << ',' << r.scored << '\n';
+            << r.repeated_share << ',' << r.scored << ',' << r.truth_fit << ',' << r.reported_fit << ',' << r.nearest << ','
+            << r.truth_pruned << '\n';
     }
     if (!tum_est.empty()) writeTum(tum_est, run, false);
     if (!tum_ref.empty()) writeTum(tum_ref, run, true);
@@ -341,6 +397,7 @@ int main(int argc, char** argv) {
           << ", \"confident_wrong_after_settle\": " << s.confident_wrong_after_settle
           << ", \"messages_after_settle\": " << s.messages_after_settle << ", \"confident_wrong_share\": " << share
           << ", \"truth_dropped\": " << s.truth_dropped << ", \"truth_dropped_after_settle\": " << s.truth_dropped_after_settle
+          << ", \"truth_pruned\": " << s.truth_pruned << ", \"truth_pruned_after_settle\": " << s.truth_pruned_after_settle
           << ", \"hijacks\": " << s.hijacks << ", \"recoveries\": " << s.recoveries << ", \"mount_suspect\": " << s.mount_suspect
           << ", \"updates\": " << s.updates << ", \"seconds_localized\": " << s.seconds_localized
           << ", \"seconds_ambiguous\": " << s.seconds_ambiguous << ", \"seconds_lost\": " << s.seconds_lost
