@@ -26,7 +26,7 @@ lost_explained: 0.45       # the belief is lost below this fast average ...
 explained_drop: 0.15       # ... or this far below the slow one
 recover: true              # when lost, the scan's global hypotheses join the mixture
 recovery_share: 0.5        # the weight they get
-confirm_weight: 0.8         # a belief found by a search: the first time a place of it passes this, that scan is searched again (0: never)
+confirm_weight: 0.0         # a belief found by a search: the first time a place of it passes this, that scan is searched again (0: never; docs/realdata.md)
 max_unrepresented: 0.1     # the weight of places a global search's cap left out above which the scan is searched again
 recovery_cooldown: 5       # updates between two recoveries
 mount_alarm_recoveries: 4  # this many recoveries within ...

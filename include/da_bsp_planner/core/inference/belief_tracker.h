@@ -44,7 +44,8 @@
 // place of such a belief passes `confirm_weight`, that scan is searched again and its places join with
 // 1 - confirm_weight of the weight, by their evidence (the held place among them, if the scan fits it); the
 // next scans decide between them. A wide initial pose bounds its search: its belief is not confirmed
-// beyond it. The simulator on its exact map has nothing to confirm (simulatedTrackerOptions: 0).
+// beyond it. Off by default (0): since look-alikes are held over time (below) it changes no confidently
+// wrong count on the real logs, and leaving one building out chooses 0 in every fold (docs/realdata.md).
 //
 // Look-alikes held over time: on a map of another time, a look-alike can explain a run of scans a
 // little better than the truth (a door the map has closed, shelves moved), and the evidence of each
@@ -96,7 +97,7 @@ struct BeliefTrackerOptions {
   // tracker goes a window without being lost; 0: never.
   int mount_alarm_recoveries = 4;
   int mount_alarm_window = 50;     // [updates], >= 1
-  double confirm_weight = 0.8;     // a searched belief's place passing this: search that scan again; 0: never
+  double confirm_weight = 0.0;     // a searched belief's place passing this: search that scan again; 0: never
   double view_cell = 0.5;          // [m] cell of the odometry frame a seen return marks; 0: every
                                    // return of every scan counts, as independent evidence
   int view_memory = 100;           // updates a cell stays seen, >= 1
